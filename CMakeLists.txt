@@ -1,0 +1,51 @@
+cmake_minimum_required(VERSION 3.25)
+project(uavsim VERSION 0.1.0 LANGUAGES CXX)
+
+# Release by default: CGAL and Eigen are unusably slow in Debug, and the golden images and
+# benchmarks are defined on the optimised build.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# The program lands at build/uavsim, as the README promises.
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+option(UAVSIM_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(UAVSIM_BUILD_BENCH "Build the Google Benchmark programs" ON)
+
+# Warnings for our code only; determinism: no FMA contraction, no fast-math, so the same
+# scenario gives the same bits on every machine of this kind.
+add_library(uavsim_options INTERFACE)
+target_compile_options(uavsim_options INTERFACE -Wall -Wextra -ffp-contract=off -fno-fast-math)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(CGAL REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Threads REQUIRED)
+
+add_subdirectory(src/planner)
+add_subdirectory(src/sim)
+add_subdirectory(src/render)
+add_subdirectory(src/cli)
+
+if(UAVSIM_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_subdirectory(tests)
+endif()
+
+if(UAVSIM_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

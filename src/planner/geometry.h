@@ -1,0 +1,80 @@
+#pragma once
+/// Plane geometry shared by the planner: points in km, segments, the battlefield rectangle.
+#include <Eigen/Core>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace uav::planner {
+
+/// A point or vector in the flight plane, km.
+using Vec2 = Eigen::Vector2d;
+/// An open polyline of points, km.
+using Polyline = std::vector<Vec2>;
+
+/// Axis-aligned battlefield rectangle, km.
+struct Rect {
+  Vec2 min{0.0, 0.0};
+  Vec2 max{4000.0, 4000.0};
+
+  bool contains(const Vec2& p) const {
+    return p.x() >= min.x() && p.x() <= max.x() && p.y() >= min.y() && p.y() <= max.y();
+  }
+  double width() const { return max.x() - min.x(); }
+  double height() const { return max.y() - min.y(); }
+  double diagonal() const { return (max - min).norm(); }
+};
+
+/// Point of segment [a, b] nearest to p.
+inline Vec2 closestPointOnSegment(const Vec2& a, const Vec2& b, const Vec2& p) {
+  const Vec2 ab = b - a;
+  const double len2 = ab.squaredNorm();
+  if (len2 <= 0.0) return a;
+  const double t = std::clamp((p - a).dot(ab) / len2, 0.0, 1.0);
+  return a + t * ab;
+}
+
+/// True distance from p to the segment [a, b], km (not only at sample points).
+inline double distancePointSegment(const Vec2& a, const Vec2& b, const Vec2& p) {
+  return (p - closestPointOnSegment(a, b, p)).norm();
+}
+
+/// Length of a polyline, km.
+inline double polylineLength(const Polyline& line) {
+  double length = 0.0;
+  for (size_t i = 1; i < line.size(); ++i) length += (line[i] - line[i - 1]).norm();
+  return length;
+}
+
+/// Clips the parametric line p(t) = origin + t * dir, t in [t0, t1], to the rectangle
+/// (Liang-Barsky). Returns false when nothing is left; otherwise narrows [t0, t1].
+inline bool clipToRect(const Rect& rect, const Vec2& origin, const Vec2& dir, double& t0,
+                       double& t1) {
+  const double p[4] = {-dir.x(), dir.x(), -dir.y(), dir.y()};
+  const double q[4] = {origin.x() - rect.min.x(), rect.max.x() - origin.x(),
+                       origin.y() - rect.min.y(), rect.max.y() - origin.y()};
+  for (int i = 0; i < 4; ++i) {
+    if (p[i] == 0.0) {
+      if (q[i] < 0.0) return false;  // parallel and outside this slab
+      continue;
+    }
+    const double r = q[i] / p[i];
+    if (p[i] < 0.0) {
+      if (r > t1) return false;
+      t0 = std::max(t0, r);
+    } else {
+      if (r < t0) return false;
+      t1 = std::min(t1, r);
+    }
+  }
+  return t0 <= t1;
+}
+
+/// Wraps an angle to (-pi, pi], rad.
+inline double wrapAngle(double a) {
+  a = std::remainder(a, 2.0 * M_PI);
+  return a <= -M_PI ? a + 2.0 * M_PI : a;
+}
+
+}  // namespace uav::planner

@@ -1,0 +1,49 @@
+#pragma once
+/// The known threats of a battlefield: radars with a kill zone and surface-to-air missile sites.
+#include <string>
+#include <vector>
+
+#include "planner/geometry.h"
+
+namespace uav::planner {
+
+/// A radar. Inside its kill radius the UAV is detected and destroyed (paper section 3.1.1).
+struct Radar {
+  std::string id;
+  Vec2 position{0.0, 0.0};   ///< km
+  double killRadius = 0.0;   ///< r0, km
+  double gain = 1.0;         ///< multiplies 1/d^4 in the radar cost, km^4
+};
+
+/// A surface-to-air missile site (paper section 3.1.2).
+struct SamSite {
+  std::string id;
+  Vec2 position{0.0, 0.0};     ///< km
+  double relativeHeight = 0.0; ///< dh, the UAV's height above the site, km
+  double gain = 1.0;           ///< K in equation (2), dimensionless
+  double range = 0.0;          ///< engagement range, km: drawn, and repels the APF connectors
+};
+
+/// Radars and SAM sites in a battlefield rectangle. A plain value: the planner copies it.
+struct ThreatField {
+  Rect battlefield;
+  std::vector<Radar> radars;
+  std::vector<SamSite> sams;
+
+  size_t threatCount() const { return radars.size() + sams.size(); }
+  /// Position of threat i, radars first then SAM sites (the Voronoi generator order).
+  Vec2 threatPosition(size_t i) const {
+    return i < radars.size() ? radars[i].position : sams[i - radars.size()].position;
+  }
+  /// Smallest (distance to radar - r0) over all radars from the segment [a, b], km.
+  /// Negative inside a kill zone; +infinity without radars.
+  double radarMargin(const Vec2& a, const Vec2& b) const;
+  /// Smallest (distance to radar - r0) from the point p, km.
+  double radarMargin(const Vec2& p) const { return radarMargin(p, p); }
+  /// Smallest radar margin along a polyline, km.
+  double radarMargin(const Polyline& line) const;
+  /// True when p lies strictly inside some radar's kill zone.
+  bool inKillZone(const Vec2& p) const { return radarMargin(p) < 0.0; }
+};
+
+}  // namespace uav::planner

@@ -1,0 +1,1 @@
+# The renderer library arrives with issue 4.

@@ -1,0 +1,6 @@
+# The simulation library: scenarios, time, the world and its recording.
+add_library(uavsim_sim STATIC
+  scenario.cpp
+)
+target_include_directories(uavsim_sim PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(uavsim_sim PUBLIC uavsim_planner PRIVATE nlohmann_json::nlohmann_json uavsim_options)

@@ -1,0 +1,95 @@
+#pragma once
+/// A scenario: everything a run needs, loaded from JSON (docs/scenario-format.md) and validated.
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "planner/planner.h"
+#include "planner/threat_field.h"
+
+namespace uav::sim {
+
+using planner::Vec2;
+
+/// The UAV at the start of the mission.
+struct UavSpec {
+  Vec2 start{0.0, 0.0};            ///< km
+  double headingRad = NAN;         ///< initial heading; NaN = towards the first plan
+  double speed = 0.25;             ///< km/s
+  double maxTurnRad = M_PI / 3.0;  ///< largest heading change per km flown (paper: 60 degrees)
+  double hitRadius = 2.0;          ///< a target within this distance is hit, km
+  double sensingRange = INFINITY;  ///< target moves farther than this are not seen, km
+};
+
+/// One discrete move of a target: at a time, either to a point or a distance along a heading.
+struct TargetMove {
+  double atTime = 0.0;                 ///< s
+  std::optional<Vec2> to;              ///< km; set, or direction + distance
+  double directionRad = 0.0;           ///< heading of the move, rad (x axis = 0, ccw)
+  double distance = 0.0;               ///< km
+};
+
+struct TargetSpec {
+  std::string id;
+  Vec2 position{0.0, 0.0};         ///< initial position, km
+  std::vector<TargetMove> moves;   ///< sorted by time
+};
+
+/// Timed events beyond target moves (issue 3 fills their effect in sim::World).
+struct ThreatEvent {
+  enum class Kind { AddRadar, AddSam, Remove, SetWeight };
+  Kind kind = Kind::SetWeight;
+  double atTime = 0.0;             ///< s
+  planner::Radar radar;            ///< AddRadar
+  planner::SamSite sam;            ///< AddSam
+  std::string threatId;            ///< Remove: id of a radar or SAM site
+  double k = 0.5;                  ///< SetWeight
+};
+
+enum class TargetOrder { Scenario, LeastCost };
+
+struct SimSpec {
+  double dt = 4.0;             ///< s per step
+  double timeLimit = 1.0e5;    ///< s
+  TargetOrder order = TargetOrder::Scenario;
+};
+
+/// Render settings; issue 4 gives them meaning. Kept so files can carry them now.
+struct RenderSpec {
+  int width = 1024;
+  int height = 1024;
+  std::string title;           ///< empty = the scenario name
+};
+
+struct Scenario {
+  std::string name;
+  std::string description;
+  std::string sourcePath;      ///< the file it was loaded from, for messages
+  planner::ThreatField threats;
+  UavSpec uav;
+  std::vector<TargetSpec> targets;
+  planner::PlannerParams planner;
+  std::vector<ThreatEvent> events;  ///< sorted by time, stable
+  SimSpec sim;
+  RenderSpec render;
+};
+
+/// Every problem found in a scenario file, each as "FILE: FIELD: what is wrong".
+class ScenarioError : public std::runtime_error {
+ public:
+  explicit ScenarioError(std::vector<std::string> problems);
+  const std::vector<std::string>& problems() const { return problems_; }
+
+ private:
+  std::vector<std::string> problems_;
+};
+
+/// Loads and validates a scenario file. Throws ScenarioError listing every problem found
+/// (unknown keys, wrong types, out-of-range values, with the JSON path of each).
+Scenario loadScenario(const std::string& path);
+
+/// The same from JSON text; `sourceName` stands for the file in messages.
+Scenario parseScenario(const std::string& jsonText, const std::string& sourceName);
+
+}  // namespace uav::sim

@@ -1,0 +1,11 @@
+# Test suites mirror src/. Labels: unit (planner), sim, golden (render images).
+function(uavsim_test name label)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE GTest::gtest_main uavsim_options)
+  gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60
+                       WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+endfunction()
+
+add_subdirectory(planner)
+add_subdirectory(sim)
+add_subdirectory(render)
