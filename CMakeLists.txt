@@ -26,6 +26,11 @@ option(UAVSIM_BUILD_BENCH "Build the Google Benchmark programs" ON)
 # scenario gives the same bits on every machine of this kind.
 add_library(uavsim_options INTERFACE)
 target_compile_options(uavsim_options INTERFACE -Wall -Wextra -ffp-contract=off -fno-fast-math)
+# GCC 12 reports a false -Wrestrict inside libstdc++ for `"literal" + std::string` at -O2
+# (GCC bug 105329); it says nothing about our code.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(uavsim_options INTERFACE -Wno-restrict)
+endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(CGAL REQUIRED)

@@ -1,5 +1,7 @@
 # The uavsim program: argument parsing and wiring, no algorithms.
 add_executable(uavsim
+  cmd_plan.cpp
+  cmd_validate.cpp
   main.cpp
 )
 target_link_libraries(uavsim PRIVATE uavsim_sim uavsim_planner CLI11::CLI11 nlohmann_json::nlohmann_json uavsim_options)

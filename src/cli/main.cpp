@@ -1,1 +1,42 @@
-int main() { return 0; }
+// uavsim: UAV path planning against threats and moving targets (see README.md).
+#include <iostream>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "cli/commands.h"
+#include "sim/scenario.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"uavsim: Voronoi/Dijkstra/APF path planning for a UAV attacking moving targets"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "uavsim 0.1.0");
+
+  const std::vector<std::pair<std::string, uav::cli::Runner>> commands = {
+      {"plan", uav::cli::addPlanCommand(app)},
+      {"validate", uav::cli::addValidateCommand(app)},
+  };
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "uavsim: " << e.what() << " (see uavsim --help)\n";
+    return uav::cli::kBadInput;
+  }
+
+  try {
+    for (const auto& [name, run] : commands)
+      if (app.got_subcommand(name)) return run();
+  } catch (const uav::sim::ScenarioError& e) {
+    for (const std::string& p : e.problems()) std::cerr << p << "\n";
+    return uav::cli::kBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "uavsim: error: " << e.what() << "\n";
+    return uav::cli::kFailed;
+  }
+  return uav::cli::kBadInput;
+}

@@ -1,0 +1,95 @@
+// `uavsim plan SCENARIO`: one plan from the UAV's start to a target, printed or as JSON.
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+
+#include "cli/commands.h"
+#include "sim/json_report.h"
+#include "sim/scenario.h"
+
+namespace uav::cli {
+namespace {
+
+struct PlanOptions {
+  std::string scenario;
+  std::optional<double> k;
+  int target = 1;
+  bool json = false;
+};
+
+double msSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+void printHuman(const sim::Scenario& sc, const sim::TargetSpec& target, const planner::Planner& planner,
+                const planner::Plan& plan, double roadmapMs, double planMs) {
+  auto where = [](bool inside) { return inside ? "inside the threat region" : "outside the threat region"; };
+  std::printf("scenario %s: plan to %s, k = %.2f: %s\n", sc.name.c_str(), target.id.c_str(), plan.k,
+              std::string(toString(plan.status)).c_str());
+  std::printf("  start (%.1f, %.1f) km, %s\n", sc.uav.start.x(), sc.uav.start.y(),
+              where(plan.startInsideThreatRegion));
+  std::printf("  goal  (%.1f, %.1f) km, %s\n", target.position.x(), target.position.y(),
+              where(plan.goalInsideThreatRegion));
+  std::printf("  roadmap: %zu vertices, %zu edges\n", planner.roadmap().nodes.size(),
+              planner.roadmap().edges.size());
+  if (!plan.found()) {
+    std::printf("  no plan: %s\n", plan.reason.c_str());
+    return;
+  }
+  for (const planner::PlanPart& part : plan.parts) {
+    std::printf("  %-16s %8.1f km  radar %10.3f  sam %10.3f\n", std::string(toString(part.kind)).c_str(),
+                part.cost.fuel, part.cost.radar, part.cost.sam);
+  }
+  std::printf("  cost: fuel %.1f km, radar %.3f, sam %.3f, total J %.3f\n", plan.cost.fuel, plan.cost.radar,
+              plan.cost.sam, plan.total);
+  std::printf("  %zu route edges, %zu path points, closest kill zone %.1f km away\n", plan.routeEdges.size(),
+              plan.path.size(), plan.minRadarMargin);
+  std::printf("  roadmap %.2f ms, planning %.2f ms\n", roadmapMs, planMs);
+}
+
+}  // namespace
+
+Runner addPlanCommand(CLI::App& app) {
+  auto* cmd = app.add_subcommand("plan", "Plan from the UAV's start to one target and print the plan");
+  auto opt = std::make_shared<PlanOptions>();
+  cmd->add_option("scenario", opt->scenario, "Scenario JSON file")->required();
+  cmd->add_option("--k", opt->k, "Threat/fuel weight k in [0, 1] (default: the scenario's)")
+      ->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--target", opt->target, "Target number, 1-based (default 1)")->check(CLI::PositiveNumber);
+  cmd->add_flag("--json", opt->json, "Print one JSON object instead of text");
+
+  return [opt]() {
+    sim::Scenario sc = sim::loadScenario(opt->scenario);
+    if (opt->target > static_cast<int>(sc.targets.size())) {
+      std::cerr << opt->scenario << ": targets: --target " << opt->target << " but the scenario has "
+                << sc.targets.size() << " target(s)\n";
+      return int(kBadInput);
+    }
+    if (opt->k) sc.planner.k = *opt->k;
+    const sim::TargetSpec& target = sc.targets[opt->target - 1];
+
+    auto t0 = std::chrono::steady_clock::now();
+    const planner::Planner planner(sc.threats, sc.planner);
+    const double roadmapMs = msSince(t0);
+    t0 = std::chrono::steady_clock::now();
+    const planner::Plan plan = planner.plan(sc.uav.start, target.position, sc.uav.headingRad);
+    const double planMs = msSince(t0);
+
+    if (opt->json) {
+      nlohmann::json j = sim::planJson(plan, true);
+      j["scenario"] = sc.name;
+      j["target"] = target.id;
+      j["start_km"] = sim::pointJson(sc.uav.start);
+      j["goal_km"] = sim::pointJson(target.position);
+      j["voronoi"] = sim::roadmapJson(planner);
+      j["roadmap_ms"] = roadmapMs;
+      j["planning_ms"] = planMs;
+      std::cout << j.dump(2) << "\n";
+    } else {
+      printHuman(sc, target, planner, plan, roadmapMs, planMs);
+    }
+    return int(plan.found() ? kOk : kFailed);
+  };
+}
+
+}  // namespace uav::cli

@@ -1,0 +1,60 @@
+#include "sim/json_report.h"
+
+namespace uav::sim {
+
+using nlohmann::json;
+
+json pointJson(const planner::Vec2& p) { return json::array({p.x(), p.y()}); }
+
+json costJson(const planner::CostParts& c, double k) {
+  json j{{"fuel", c.fuel}, {"radar", c.radar}, {"sam", c.sam}};
+  j["threat"] = c.lethal ? json(nullptr) : json(c.radar + c.sam);
+  j["total"] = c.lethal ? json(nullptr) : json(c.weighted(k));
+  if (c.lethal) j["lethal"] = true;
+  return j;
+}
+
+json planJson(const planner::Plan& plan, bool withPath) {
+  json j{{"status", std::string(toString(plan.status))}, {"k", plan.k}};
+  if (!plan.reason.empty()) j["reason"] = plan.reason;
+  j["start_inside_threat_region"] = plan.startInsideThreatRegion;
+  j["goal_inside_threat_region"] = plan.goalInsideThreatRegion;
+  if (!plan.found()) return j;
+  j["cost"] = costJson(plan.cost, plan.k);
+  j["length_km"] = plan.length();
+  j["min_radar_margin_km"] = plan.minRadarMargin;
+  json parts = json::array();
+  for (const planner::PlanPart& part : plan.parts) {
+    parts.push_back({{"kind", std::string(toString(part.kind))},
+                     {"length_km", part.cost.fuel},
+                     {"points", part.points.size()},
+                     {"cost", costJson(part.cost, plan.k)}});
+  }
+  j["parts"] = parts;
+  j["route_nodes"] = plan.routeNodes;
+  j["route_edges"] = plan.routeEdges;
+  if (withPath) {
+    json path = json::array();
+    for (const planner::Vec2& p : plan.path) path.push_back(pointJson(p));
+    j["path"] = path;
+  }
+  return j;
+}
+
+json roadmapJson(const planner::Planner& planner) {
+  const planner::VoronoiRoadmap& map = planner.roadmap();
+  json vertices = json::array();
+  for (const planner::Vec2& p : map.nodes) vertices.push_back(pointJson(p));
+  json edges = json::array();
+  for (size_t i = 0; i < map.edges.size(); ++i) {
+    const planner::RoadmapEdge& e = map.edges[i];
+    edges.push_back({{"a", e.a},
+                     {"b", e.b},
+                     {"generators", {e.generatorA, e.generatorB}},
+                     {"lethal", planner.edgeCosts()[i].lethal},
+                     {"cost", costJson(planner.edgeCosts()[i], planner.params().k)}});
+  }
+  return {{"vertices", vertices}, {"edges", edges}};
+}
+
+}  // namespace uav::sim
