@@ -1,6 +1,7 @@
 # The simulation library: scenarios, time, the world and its recording.
 add_library(uavsim_sim STATIC
+  json_report.cpp
   scenario.cpp
 )
 target_include_directories(uavsim_sim PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(uavsim_sim PUBLIC uavsim_planner PRIVATE nlohmann_json::nlohmann_json uavsim_options)
+target_link_libraries(uavsim_sim PUBLIC uavsim_planner nlohmann_json::nlohmann_json PRIVATE uavsim_options)
