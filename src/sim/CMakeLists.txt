@@ -1,5 +1,6 @@
 # The simulation library: scenarios, time, the world and its recording.
 add_library(uavsim_sim STATIC
+  json_reader.cpp
   json_report.cpp
   scenario.cpp
 )

@@ -69,13 +69,21 @@ struct Scenario {
   planner::ThreatField threats;
   UavSpec uav;
   std::vector<TargetSpec> targets;
+  /// planner.apf.maxTurn is not read from the file: it is uav.maxTurnRad * apf.step (at
+  /// most pi), so the APF connectors turn no sharper than the UAV can fly.
   planner::PlannerParams planner;
   std::vector<ThreatEvent> events;  ///< sorted by time, stable
   SimSpec sim;
   RenderSpec render;
 };
 
-/// Every problem found in a scenario file, each as "FILE: FIELD: what is wrong".
+/// Gain of a radar (km^4) and of a SAM site used when neither the threat nor the file's
+/// "planner" section gives one (defined, and tuned, in scenario.cpp).
+extern const double kDefaultRadarGainKm4;
+extern const double kDefaultSamGain;
+
+/// Every problem found in a scenario file, each one line "FILE: JSON.PATH: what is wrong"
+/// ("FILE:LINE:COLUMN: ..." for JSON syntax errors); what() joins them with newlines.
 class ScenarioError : public std::runtime_error {
  public:
   explicit ScenarioError(std::vector<std::string> problems);

@@ -1,0 +1,645 @@
+#include "sim/scenario.h"
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "sim/json_reader.h"
+
+namespace uav::sim {
+
+// The threat gains used when neither the threat nor the planner section gives one. They set the
+// scale of threat cost against fuel cost; tune them here (docs/scenario-format.md quotes them).
+const double kDefaultRadarGainKm4 = 1.0e10;
+const double kDefaultSamGain = 100.0;
+
+namespace {
+
+std::string joinLines(const std::vector<std::string>& lines) {
+  std::string out;
+  for (size_t i = 0; i < lines.size(); ++i) {
+    if (i > 0) out += '\n';
+    out += lines[i];
+  }
+  return out;
+}
+
+}  // namespace
+
+ScenarioError::ScenarioError(std::vector<std::string> problems)
+    : std::runtime_error(joinLines(problems)), problems_(std::move(problems)) {}
+
+namespace {
+
+using json::Json;
+using json::ObjectReader;
+using json::Presence;
+using json::Problems;
+using json::Range;
+
+constexpr double kRadPerDeg = M_PI / 180.0;
+constexpr auto kRequired = Presence::Required;
+constexpr auto kOptional = Presence::Optional;
+
+Vec2 toVec(const std::array<double, 2>& a) { return {a[0], a[1]}; }
+
+/// A heading in degrees (any number) as radians in (-pi, pi]. Wrapped in degrees, where
+/// std::remainder is exact, so 180 stays +pi and 540 becomes it too.
+double headingFromDegrees(double degrees) {
+  double wrapped = std::remainder(degrees, 360.0);
+  if (wrapped <= -180.0) wrapped += 360.0;
+  return wrapped * kRadPerDeg;
+}
+
+std::string formatPoint(const Vec2& p) { return json::formatPoint(p.x(), p.y()); }
+
+std::string inQuotes(const std::string& s) { return "\"" + s + "\""; }
+
+// Parsed pieces with what the cross-checks need: where they came from, and which of their
+// values were valid (a value that failed to parse is not checked again, to avoid echoes).
+
+struct RadarDraft {
+  planner::Radar radar;
+  std::string path;
+  bool positionOk = false;
+  bool gainGiven = false;
+};
+
+struct SamDraft {
+  planner::SamSite sam;
+  std::string path;
+  bool positionOk = false;
+  bool gainGiven = false;
+};
+
+struct TargetDraft {
+  TargetSpec target;
+  std::string path;
+  bool positionOk = false;
+  std::vector<std::string> movePaths;
+  /// Moves up to this count parsed fully, so their destinations can be followed.
+  size_t validMovePrefix = 0;
+};
+
+struct EventDraft {
+  ThreatEvent event;
+  std::string path;
+  /// Time and type known: the event has a place in the timeline.
+  bool placed = false;
+  RadarDraft radar;
+  SamDraft sam;
+  std::string idPath;  ///< path of the id it adds or removes
+};
+
+struct Draft {
+  Scenario scenario;
+  bool battlefieldOk = false;
+  bool startOk = false;
+  std::vector<RadarDraft> radars;
+  std::vector<SamDraft> sams;
+  std::vector<TargetDraft> targets;
+  std::vector<EventDraft> events;
+  double radarGain = kDefaultRadarGainKm4;
+  double samGain = kDefaultSamGain;
+};
+
+// ---------------------------------------------------------------------------------------------
+// Sections
+
+void readBattlefield(ObjectReader& root, Draft& draft) {
+  auto section = root.object("battlefield", kRequired);
+  if (!section) return;
+  const auto lo = section->point("min_km", kRequired);
+  const auto hi = section->point("max_km", kRequired);
+  section->finish();
+  if (!lo || !hi) return;
+  planner::Rect& rect = draft.scenario.threats.battlefield;
+  rect.min = toVec(*lo);
+  rect.max = toVec(*hi);
+  if (rect.max.x() <= rect.min.x() || rect.max.y() <= rect.min.y()) {
+    root.problems().add(section->path(), "max_km " + formatPoint(rect.max) +
+                                             " must exceed min_km " + formatPoint(rect.min) +
+                                             " on both axes");
+    return;
+  }
+  draft.battlefieldOk = true;
+}
+
+void readUav(ObjectReader& root, Draft& draft) {
+  auto section = root.object("uav", kRequired);
+  if (!section) return;
+  UavSpec& uav = draft.scenario.uav;
+  if (auto p = section->point("start_km", kRequired)) {
+    uav.start = toVec(*p);
+    draft.startOk = true;
+  }
+  if (auto h = section->number("heading_deg", kOptional)) {
+    uav.headingRad = headingFromDegrees(*h);
+  }
+  if (auto v = section->number("speed_km_s", kRequired, Range::above(0.0))) uav.speed = *v;
+  if (auto t = section->number("max_turn_deg_per_km", kRequired, Range::aboveUpTo(0.0, 180.0))) {
+    uav.maxTurnRad = *t * kRadPerDeg;
+  }
+  if (auto r = section->number("hit_radius_km", kRequired, Range::above(0.0))) uav.hitRadius = *r;
+  if (auto s = section->number("sensing_range_km", kOptional, Range::above(0.0))) {
+    uav.sensingRange = *s;
+  }
+  section->finish();
+}
+
+RadarDraft readRadar(const Json& value, const std::string& path, Problems& problems) {
+  RadarDraft draft;
+  draft.path = path;
+  ObjectReader r(value, path, problems);
+  if (auto id = r.string("id", kRequired, true)) draft.radar.id = *id;
+  if (auto p = r.point("position_km", kRequired)) {
+    draft.radar.position = toVec(*p);
+    draft.positionOk = true;
+  }
+  if (auto k = r.number("kill_radius_km", kRequired, Range::atLeast(0.0))) {
+    draft.radar.killRadius = *k;
+  }
+  if (auto g = r.number("gain_km4", kOptional, Range::atLeast(0.0))) {
+    draft.radar.gain = *g;
+    draft.gainGiven = true;
+  }
+  r.finish();
+  return draft;
+}
+
+SamDraft readSam(const Json& value, const std::string& path, Problems& problems) {
+  SamDraft draft;
+  draft.path = path;
+  ObjectReader r(value, path, problems);
+  if (auto id = r.string("id", kRequired, true)) draft.sam.id = *id;
+  if (auto p = r.point("position_km", kRequired)) {
+    draft.sam.position = toVec(*p);
+    draft.positionOk = true;
+  }
+  if (auto h = r.number("relative_height_km", kRequired, Range::atLeast(0.0))) {
+    draft.sam.relativeHeight = *h;
+  }
+  if (auto g = r.number("gain", kOptional, Range::atLeast(0.0))) {
+    draft.sam.gain = *g;
+    draft.gainGiven = true;
+  }
+  draft.sam.range = 0.0;
+  if (auto range = r.number("range_km", kOptional, Range::atLeast(0.0))) draft.sam.range = *range;
+  r.finish();
+  return draft;
+}
+
+void readThreats(ObjectReader& root, Draft& draft) {
+  auto section = root.object("threats", kOptional);
+  if (!section) return;
+  Problems& problems = root.problems();
+  if (const Json* radars = section->array("radars", kOptional, "an array of radars")) {
+    for (size_t i = 0; i < radars->size(); ++i) {
+      draft.radars.push_back(
+          readRadar((*radars)[i], json::indexPath(section->pathOf("radars"), i), problems));
+    }
+  }
+  if (const Json* sams = section->array("sams", kOptional, "an array of SAM sites")) {
+    for (size_t i = 0; i < sams->size(); ++i) {
+      draft.sams.push_back(
+          readSam((*sams)[i], json::indexPath(section->pathOf("sams"), i), problems));
+    }
+  }
+  section->finish();
+}
+
+struct MoveStatus {
+  bool ok = false;      ///< fully read: its destination can be followed
+  bool timeOk = false;  ///< its time was read
+};
+
+/// Reads one move and appends it to target.moves (a placeholder when unreadable, so that
+/// moves and their paths stay in step).
+MoveStatus readMove(const Json& value, const std::string& path, Problems& problems,
+                    TargetSpec& target) {
+  ObjectReader m(value, path, problems);
+  TargetMove& move = target.moves.emplace_back();
+  if (!m.valid()) return {};
+  bool ok = true;
+  const auto at = m.number("at_s", kRequired, Range::atLeast(0.0));
+  if (at) {
+    move.atTime = *at;
+  } else {
+    ok = false;
+  }
+  const bool hasTo = m.has("to_km");
+  const bool hasDirection = m.has("direction_deg");
+  const bool hasDistance = m.has("distance_km");
+  if (hasTo && (hasDirection || hasDistance)) {
+    problems.add(path,
+                 "gives both \"to_km\" and \"direction_deg\"/\"distance_km\", expected either "
+                 "\"to_km\" or \"direction_deg\" with \"distance_km\"");
+    ok = false;
+  } else if (hasTo) {
+    if (auto to = m.point("to_km", kRequired)) {
+      move.to = toVec(*to);
+    } else {
+      ok = false;
+    }
+  } else if (hasDirection || hasDistance) {
+    const auto direction = m.number("direction_deg", kRequired);
+    const auto distance = m.number("distance_km", kRequired, Range::atLeast(0.0));
+    if (direction && distance) {
+      move.directionRad = headingFromDegrees(*direction);
+      move.distance = *distance;
+    } else {
+      ok = false;
+    }
+  } else {
+    problems.add(path, "says nowhere to go, expected \"to_km\", or \"direction_deg\" with "
+                       "\"distance_km\"");
+    ok = false;
+  }
+  m.finish();
+  return {ok, at.has_value()};
+}
+
+TargetDraft readTarget(const Json& value, const std::string& path, Problems& problems) {
+  TargetDraft draft;
+  draft.path = path;
+  ObjectReader t(value, path, problems);
+  if (auto id = t.string("id", kRequired, true)) draft.target.id = *id;
+  if (auto p = t.point("position_km", kRequired)) {
+    draft.target.position = toVec(*p);
+    draft.positionOk = true;
+  }
+  if (const Json* moves = t.array("moves", kOptional, "an array of moves")) {
+    bool prefixOk = true;
+    std::optional<double> previousTime;
+    for (size_t i = 0; i < moves->size(); ++i) {
+      const std::string movePath = json::indexPath(t.pathOf("moves"), i);
+      const MoveStatus status = readMove((*moves)[i], movePath, problems, draft.target);
+      draft.movePaths.push_back(movePath);
+      prefixOk = prefixOk && status.ok;
+      if (prefixOk) draft.validMovePrefix = i + 1;
+      if (!status.timeOk) continue;
+      // Moves come in time order; equal times are applied in file order.
+      const double time = draft.target.moves.back().atTime;
+      if (previousTime && time < *previousTime) {
+        problems.add(json::childPath(movePath, "at_s"),
+                     json::formatNumber(time) + " is earlier than the previous move's " +
+                         json::formatNumber(*previousTime) +
+                         ", expected moves sorted by at_s, ascending");
+      }
+      previousTime = time;
+    }
+  }
+  t.finish();
+  return draft;
+}
+
+void readTargets(ObjectReader& root, Draft& draft) {
+  const Json* targets = root.array("targets", kRequired, "an array of targets");
+  if (targets == nullptr) return;
+  if (targets->empty()) {
+    root.problems().add(root.pathOf("targets"), "is empty, expected at least one target");
+    return;
+  }
+  for (size_t i = 0; i < targets->size(); ++i) {
+    draft.targets.push_back(
+        readTarget((*targets)[i], json::indexPath(root.pathOf("targets"), i), root.problems()));
+  }
+}
+
+void readApf(ObjectReader& planner, planner::ApfParams& apf) {
+  auto section = planner.object("apf", kOptional);
+  if (!section) return;
+  if (auto v = section->number("xi", kOptional, Range::above(0.0))) apf.xi = *v;
+  if (auto v = section->number("eta", kOptional, Range::atLeast(0.0))) apf.eta = *v;
+  if (auto v = section->number("rho0_km", kOptional, Range::above(0.0))) apf.rho0 = *v;
+  if (auto v = section->number("n", kOptional, Range::above(0.0))) apf.n = *v;
+  if (auto v = section->number("step_km", kOptional, Range::above(0.0))) apf.step = *v;
+  if (auto v = section->number("goal_tolerance_km", kOptional, Range::above(0.0))) {
+    apf.goalTolerance = *v;
+  }
+  if (auto v = section->integer("max_steps", kOptional, 1)) apf.maxSteps = static_cast<size_t>(*v);
+  if (auto v = section->integer("stall_window", kOptional, 1)) {
+    apf.stallWindow = static_cast<size_t>(*v);
+  }
+  section->finish();
+}
+
+void readPlanner(ObjectReader& root, Draft& draft) {
+  auto section = root.object("planner", kOptional);
+  planner::PlannerParams& params = draft.scenario.planner;
+  if (section) {
+    if (auto v = section->number("k", kOptional, Range::closed(0.0, 1.0))) params.k = *v;
+    if (auto v = section->number("radar_gain_km4", kOptional, Range::atLeast(0.0))) {
+      draft.radarGain = *v;
+    }
+    if (auto v = section->number("sam_gain", kOptional, Range::atLeast(0.0))) draft.samGain = *v;
+    if (auto v = section->integer("connector_candidates", kOptional, 1)) {
+      params.connectorCandidates = static_cast<size_t>(*v);
+    }
+    if (auto v = section->number("connector_piece_km", kOptional, Range::atLeast(0.0))) {
+      params.connectorPiece = *v;
+    }
+    if (auto v = section->boolean("allow_direct", kOptional)) params.allowDirect = *v;
+    readApf(*section, params.apf);
+    section->finish();
+  }
+  // The connectors are flown by the UAV: no sharper per step than it can turn over one step.
+  params.apf.maxTurn = std::min(M_PI, draft.scenario.uav.maxTurnRad * params.apf.step);
+}
+
+const std::vector<std::string>& eventTypes() {
+  static const std::vector<std::string> types = {"add_radar", "add_sam", "remove_threat",
+                                                 "set_k"};
+  return types;
+}
+
+EventDraft readEvent(const Json& value, const std::string& path, Problems& problems) {
+  EventDraft draft;
+  draft.path = path;
+  ObjectReader e(value, path, problems);
+  if (!e.valid()) return draft;
+  ThreatEvent& event = draft.event;
+  const auto at = e.number("at_s", kRequired, Range::atLeast(0.0));
+  if (at) event.atTime = *at;
+  const auto type = e.choice("type", kRequired, eventTypes());
+  if (!type) {
+    // Unknown type: its other keys cannot be judged; do not call them unknown.
+    for (const char* key : {"radar", "sam", "id", "k"}) e.has(key);
+  } else if (*type == "add_radar") {
+    event.kind = ThreatEvent::Kind::AddRadar;
+    if (const Json* radar = e.get("radar", kRequired, "an object (a radar)")) {
+      draft.radar = readRadar(*radar, e.pathOf("radar"), problems);
+      event.radar = draft.radar.radar;
+      draft.idPath = json::childPath(e.pathOf("radar"), "id");
+    }
+  } else if (*type == "add_sam") {
+    event.kind = ThreatEvent::Kind::AddSam;
+    if (const Json* sam = e.get("sam", kRequired, "an object (a SAM site)")) {
+      draft.sam = readSam(*sam, e.pathOf("sam"), problems);
+      event.sam = draft.sam.sam;
+      draft.idPath = json::childPath(e.pathOf("sam"), "id");
+    }
+  } else if (*type == "remove_threat") {
+    event.kind = ThreatEvent::Kind::Remove;
+    if (auto id = e.string("id", kRequired, true)) event.threatId = *id;
+    draft.idPath = e.pathOf("id");
+  } else {
+    event.kind = ThreatEvent::Kind::SetWeight;
+    if (auto k = e.number("k", kRequired, Range::closed(0.0, 1.0))) event.k = *k;
+  }
+  e.finish();
+  draft.placed = at.has_value() && type.has_value();
+  return draft;
+}
+
+void readEvents(ObjectReader& root, Draft& draft) {
+  const Json* events = root.array("events", kOptional, "an array of events");
+  if (events == nullptr) return;
+  for (size_t i = 0; i < events->size(); ++i) {
+    draft.events.push_back(
+        readEvent((*events)[i], json::indexPath(root.pathOf("events"), i), root.problems()));
+  }
+}
+
+void readSim(ObjectReader& root, Draft& draft) {
+  auto section = root.object("sim", kOptional);
+  if (!section) return;
+  SimSpec& sim = draft.scenario.sim;
+  if (auto v = section->number("dt_s", kOptional, Range::above(0.0))) sim.dt = *v;
+  if (auto v = section->number("time_limit_s", kOptional, Range::above(0.0))) sim.timeLimit = *v;
+  if (auto v = section->choice("target_order", kOptional, {"scenario", "least_cost"})) {
+    sim.order = *v == "least_cost" ? TargetOrder::LeastCost : TargetOrder::Scenario;
+  }
+  section->finish();
+}
+
+void readRender(ObjectReader& root, Draft& draft) {
+  auto section = root.object("render", kOptional);
+  if (!section) return;
+  RenderSpec& render = draft.scenario.render;
+  if (auto v = section->integer("width_px", kOptional, 16, 8192)) render.width = static_cast<int>(*v);
+  if (auto v = section->integer("height_px", kOptional, 16, 8192)) {
+    render.height = static_cast<int>(*v);
+  }
+  if (auto v = section->string("title", kOptional)) render.title = *v;
+  section->finish();
+}
+
+// ---------------------------------------------------------------------------------------------
+// Checks across sections
+
+void applyDefaultGains(Draft& draft) {
+  for (auto& r : draft.radars) {
+    if (!r.gainGiven) r.radar.gain = draft.radarGain;
+  }
+  for (auto& s : draft.sams) {
+    if (!s.gainGiven) s.sam.gain = draft.samGain;
+  }
+  for (auto& e : draft.events) {
+    if (e.event.kind == ThreatEvent::Kind::AddRadar && !e.radar.gainGiven) {
+      e.event.radar.gain = draft.radarGain;
+    }
+    if (e.event.kind == ThreatEvent::Kind::AddSam && !e.sam.gainGiven) {
+      e.event.sam.gain = draft.samGain;
+    }
+  }
+}
+
+std::string describeRect(const planner::Rect& r) {
+  return "[" + json::formatNumber(r.min.x()) + ", " + json::formatNumber(r.max.x()) + "] x [" +
+         json::formatNumber(r.min.y()) + ", " + json::formatNumber(r.max.y()) + "] km";
+}
+
+void checkInside(const Draft& draft, Problems& problems, const std::string& path,
+                 const std::string& what, const Vec2& p) {
+  const planner::Rect& field = draft.scenario.threats.battlefield;
+  if (field.contains(p)) return;
+  problems.add(path, what + formatPoint(p) + " lies outside the battlefield " +
+                         describeRect(field));
+}
+
+void checkPositions(const Draft& draft, Problems& problems) {
+  if (!draft.battlefieldOk) return;
+  for (const auto& r : draft.radars) {
+    if (r.positionOk) checkInside(draft, problems, r.path + ".position_km", "", r.radar.position);
+  }
+  for (const auto& s : draft.sams) {
+    if (s.positionOk) checkInside(draft, problems, s.path + ".position_km", "", s.sam.position);
+  }
+  if (draft.startOk) checkInside(draft, problems, "uav.start_km", "", draft.scenario.uav.start);
+  for (const auto& t : draft.targets) {
+    if (!t.positionOk) continue;
+    checkInside(draft, problems, t.path + ".position_km", "", t.target.position);
+    Vec2 p = t.target.position;
+    for (size_t i = 0; i < t.validMovePrefix; ++i) {
+      const TargetMove& move = t.target.moves[i];
+      p = move.to ? *move.to
+                  : Vec2(p + move.distance * Vec2(std::cos(move.directionRad),
+                                                  std::sin(move.directionRad)));
+      checkInside(draft, problems, t.movePaths[i], "destination ", p);
+    }
+  }
+  for (const auto& e : draft.events) {
+    if (e.event.kind == ThreatEvent::Kind::AddRadar && e.radar.positionOk) {
+      checkInside(draft, problems, e.radar.path + ".position_km", "", e.event.radar.position);
+    }
+    if (e.event.kind == ThreatEvent::Kind::AddSam && e.sam.positionOk) {
+      checkInside(draft, problems, e.sam.path + ".position_km", "", e.event.sam.position);
+    }
+  }
+}
+
+/// Radar and SAM ids share one name space; target ids have their own.
+void checkIds(const Draft& draft, Problems& problems) {
+  std::map<std::string, std::string> threatIds;  // id -> path of its first use
+  auto claim = [&](const std::string& id, const std::string& path) {
+    if (id.empty()) return;  // already reported as missing or empty
+    const auto [it, fresh] = threatIds.emplace(id, path);
+    if (!fresh) {
+      problems.add(path + ".id", inQuotes(id) + " is already the id of " + it->second +
+                                     ", expected ids unique across radars and SAM sites");
+    }
+  };
+  for (const auto& r : draft.radars) claim(r.radar.id, r.path);
+  for (const auto& s : draft.sams) claim(s.sam.id, s.path);
+
+  std::map<std::string, std::string> targetIds;
+  for (const auto& t : draft.targets) {
+    if (t.target.id.empty()) continue;
+    const auto [it, fresh] = targetIds.emplace(t.target.id, t.path);
+    if (!fresh) {
+      problems.add(t.path + ".id", inQuotes(t.target.id) + " is already the id of " + it->second +
+                                       ", expected unique target ids");
+    }
+  }
+}
+
+void checkKillZones(const Draft& draft, Problems& problems) {
+  auto check = [&](const std::string& path, const std::string& who, const Vec2& p) {
+    for (const auto& r : draft.radars) {
+      if (!r.positionOk) continue;
+      const double d = (p - r.radar.position).norm();
+      if (d < r.radar.killRadius) {
+        problems.add(path, who + " starts inside the kill zone of radar " + inQuotes(r.radar.id) +
+                               " (" + json::formatNumber(d) + " km from it, kill radius " +
+                               json::formatNumber(r.radar.killRadius) + " km)");
+      }
+    }
+  };
+  if (draft.startOk) check("uav.start_km", "the UAV", draft.scenario.uav.start);
+  for (const auto& t : draft.targets) {
+    if (t.positionOk) check(t.path + ".position_km", "target " + inQuotes(t.target.id), t.target.position);
+  }
+}
+
+/// Events sorted stably by time; a remove must name a threat present then, an add a new id.
+std::vector<const EventDraft*> checkEventTimeline(const Draft& draft, Problems& problems) {
+  std::vector<const EventDraft*> order;
+  for (const auto& e : draft.events) order.push_back(&e);
+  std::stable_sort(order.begin(), order.end(), [](const EventDraft* a, const EventDraft* b) {
+    return a->event.atTime < b->event.atTime;
+  });
+
+  std::map<std::string, std::string> live;  // id -> where it was introduced
+  for (const auto& r : draft.radars) {
+    if (!r.radar.id.empty()) live.emplace(r.radar.id, r.path);
+  }
+  for (const auto& s : draft.sams) {
+    if (!s.sam.id.empty()) live.emplace(s.sam.id, s.path);
+  }
+  for (const EventDraft* e : order) {
+    if (!e->placed) continue;
+    const std::string at = json::formatNumber(e->event.atTime) + " s";
+    std::string id;
+    switch (e->event.kind) {
+      case ThreatEvent::Kind::AddRadar:
+        id = e->event.radar.id;
+        break;
+      case ThreatEvent::Kind::AddSam:
+        id = e->event.sam.id;
+        break;
+      case ThreatEvent::Kind::Remove:
+        id = e->event.threatId;
+        break;
+      case ThreatEvent::Kind::SetWeight:
+        continue;
+    }
+    if (id.empty()) continue;  // already reported
+    if (e->event.kind == ThreatEvent::Kind::Remove) {
+      if (live.erase(id) == 0) {
+        problems.add(e->idPath, "no threat " + inQuotes(id) + " exists at " + at +
+                                    ", expected the id of a radar or SAM site in threats or "
+                                    "added by an earlier event (and not yet removed)");
+      }
+    } else {
+      const auto [it, fresh] = live.emplace(id, e->path);
+      if (!fresh) {
+        problems.add(e->idPath, inQuotes(id) + " is already in use at " + at + " (by " +
+                                    it->second + "), expected a new threat id");
+      }
+    }
+  }
+  return order;
+}
+
+}  // namespace
+
+Scenario parseScenario(const std::string& jsonText, const std::string& sourceName) {
+  Problems problems(sourceName);
+  const std::optional<Json> document = json::parseJson(jsonText, problems);
+  if (!document) throw ScenarioError(problems.list());
+
+  Draft draft;
+  draft.scenario.sourcePath = sourceName;
+  ObjectReader root(*document, "", problems);
+  if (auto name = root.string("name", kRequired, true)) draft.scenario.name = *name;
+  if (auto d = root.string("description", kOptional)) draft.scenario.description = *d;
+  readBattlefield(root, draft);
+  readUav(root, draft);
+  readThreats(root, draft);
+  readTargets(root, draft);
+  readPlanner(root, draft);
+  readEvents(root, draft);
+  readSim(root, draft);
+  readRender(root, draft);
+  root.finish();
+
+  applyDefaultGains(draft);
+  checkPositions(draft, problems);
+  checkIds(draft, problems);
+  checkKillZones(draft, problems);
+  const std::vector<const EventDraft*> timeline = checkEventTimeline(draft, problems);
+  if (!problems.empty()) throw ScenarioError(problems.list());
+
+  Scenario& scenario = draft.scenario;
+  for (const auto& r : draft.radars) scenario.threats.radars.push_back(r.radar);
+  for (const auto& s : draft.sams) scenario.threats.sams.push_back(s.sam);
+  for (const auto& t : draft.targets) scenario.targets.push_back(t.target);
+  for (const EventDraft* e : timeline) scenario.events.push_back(e->event);
+  return scenario;
+}
+
+Scenario loadScenario(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    throw ScenarioError({path + ": cannot read the file: it is a directory, expected a "
+                                "scenario file (JSON)"});
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    throw ScenarioError({path + ": cannot read the file: " + std::strerror(errno)});
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) {
+    throw ScenarioError({path + ": cannot read the file: " + std::strerror(errno)});
+  }
+  return parseScenario(text.str(), path);
+}
+
+}  // namespace uav::sim
