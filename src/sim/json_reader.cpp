@@ -1,8 +1,8 @@
 #include "sim/json_reader.h"
 
 #include <algorithm>
-#include <charconv>
 #include <cctype>
+#include <charconv>
 #include <cmath>
 #include <set>
 
@@ -93,7 +93,9 @@ void reportType(Problems& problems, const std::string& path, std::string_view ex
   problems.add(path, "expected " + std::string(expected) + ", got " + describeValue(value));
 }
 
-char lower(char c) { return static_cast<char>(std::tolower(static_cast<unsigned char>(c))); }
+char lower(char c) {
+  return static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+}
 
 }  // namespace
 
@@ -280,7 +282,8 @@ size_t tokenStart(std::string_view text, size_t offset, std::string_view message
   }
   if (message.find("unexpected number literal") != std::string_view::npos) {
     size_t i = offset;
-    while (i > 0 && std::string_view("0123456789+-.eE").find(text[i - 1]) != std::string_view::npos) {
+    while (i > 0 &&
+           std::string_view("0123456789+-.eE").find(text[i - 1]) != std::string_view::npos) {
       --i;
     }
     return i;
@@ -338,8 +341,8 @@ std::optional<double> readNumber(const Json& value, const std::string& path, Pro
   }
   const double x = value.get<double>();
   if (!std::isfinite(x)) {
-    problems.add(path, numberText(value) + " is not a finite number, expected " +
-                           expectedNumber(range));
+    problems.add(path,
+                 numberText(value) + " is not a finite number, expected " + expectedNumber(range));
     return std::nullopt;
   }
   if (!range.contains(x)) {
@@ -349,8 +352,8 @@ std::optional<double> readNumber(const Json& value, const std::string& path, Pro
   return x;
 }
 
-std::optional<int64_t> readInteger(const Json& value, const std::string& path,
-                                   Problems& problems, int64_t lo, int64_t hi) {
+std::optional<int64_t> readInteger(const Json& value, const std::string& path, Problems& problems,
+                                   int64_t lo, int64_t hi) {
   const std::string expected = expectedInteger(lo, hi);
   if (!value.is_number()) {
     reportType(problems, path, expected, value);
@@ -421,8 +424,7 @@ bool ObjectReader::has(std::string_view key) {
   return object_ != nullptr && object_->contains(key);
 }
 
-const Json* ObjectReader::get(std::string_view key, Presence presence,
-                              std::string_view expected) {
+const Json* ObjectReader::get(std::string_view key, Presence presence, std::string_view expected) {
   if (!has(key)) {
     if (object_ != nullptr && presence == Presence::Required) {
       // Reported by finish(), once the unknown keys are known: one of them may be a typo of it.
@@ -433,15 +435,14 @@ const Json* ObjectReader::get(std::string_view key, Presence presence,
   return &object_->find(key).value();
 }
 
-std::optional<double> ObjectReader::number(std::string_view key, Presence presence,
-                                           Range range) {
+std::optional<double> ObjectReader::number(std::string_view key, Presence presence, Range range) {
   const Json* value = get(key, presence, expectedNumber(range));
   if (value == nullptr) return std::nullopt;
   return readNumber(*value, pathOf(key), *problems_, range);
 }
 
-std::optional<int64_t> ObjectReader::integer(std::string_view key, Presence presence,
-                                             int64_t lo, int64_t hi) {
+std::optional<int64_t> ObjectReader::integer(std::string_view key, Presence presence, int64_t lo,
+                                             int64_t hi) {
   const Json* value = get(key, presence, expectedInteger(lo, hi));
   if (value == nullptr) return std::nullopt;
   return readInteger(*value, pathOf(key), *problems_, lo, hi);
@@ -464,8 +465,7 @@ std::optional<std::string> ObjectReader::string(std::string_view key, Presence p
   return readString(*value, pathOf(key), *problems_, nonEmpty);
 }
 
-std::optional<std::array<double, 2>> ObjectReader::point(std::string_view key,
-                                                         Presence presence,
+std::optional<std::array<double, 2>> ObjectReader::point(std::string_view key, Presence presence,
                                                          std::string_view unit) {
   const Json* value = get(key, presence, expectedPoint(unit));
   if (value == nullptr) return std::nullopt;

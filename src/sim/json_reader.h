@@ -6,13 +6,12 @@
 #include <cstdint>
 #include <initializer_list>
 #include <limits>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <utility>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 namespace uav::sim::json {
 
@@ -48,8 +47,12 @@ struct Range {
   bool hiOpen = false;
 
   static Range any() { return {}; }
-  static Range atLeast(double lo) { return {lo, std::numeric_limits<double>::infinity(), false, false}; }
-  static Range above(double lo) { return {lo, std::numeric_limits<double>::infinity(), true, false}; }
+  static Range atLeast(double lo) {
+    return {lo, std::numeric_limits<double>::infinity(), false, false};
+  }
+  static Range above(double lo) {
+    return {lo, std::numeric_limits<double>::infinity(), true, false};
+  }
   static Range closed(double lo, double hi) { return {lo, hi, false, false}; }
   /// (lo, hi]
   static Range aboveUpTo(double lo, double hi) { return {lo, hi, true, false}; }
@@ -89,8 +92,8 @@ std::pair<size_t, size_t> lineColumn(std::string_view text, size_t offset);
 /// Free readers for a single value at a path; report and return nullopt on a problem.
 std::optional<double> readNumber(const Json& value, const std::string& path, Problems& problems,
                                  Range range = Range::any());
-std::optional<int64_t> readInteger(const Json& value, const std::string& path,
-                                   Problems& problems, int64_t lo, int64_t hi);
+std::optional<int64_t> readInteger(const Json& value, const std::string& path, Problems& problems,
+                                   int64_t lo, int64_t hi);
 std::optional<std::string> readString(const Json& value, const std::string& path,
                                       Problems& problems, bool nonEmpty);
 /// A point [x, y] of two finite numbers; `unit` names it in messages ("km").
@@ -100,8 +103,8 @@ std::optional<std::array<double, 2>> readPoint(const Json& value, const std::str
 /// Reads the members of one JSON object. Every getter declares its key as known; finish()
 /// then reports each member that no getter asked for as an unknown key, with a "did you mean"
 /// suggestion among the known keys, and each missing required key (hinting at an unknown key
-/// that may be its misspelling). Call finish() on every valid reader. When the value is not an object, the constructor reports
-/// it once and the getters return nothing without further messages.
+/// that may be its misspelling). Call finish() on every valid reader. When the value is not an
+/// object, the constructor reports it once and the getters return nothing without further messages.
 class ObjectReader {
  public:
   ObjectReader(const Json& value, std::string path, Problems& problems);
@@ -116,13 +119,11 @@ class ObjectReader {
   /// Declares key known; the member, or nullptr (reported when Required).
   const Json* get(std::string_view key, Presence presence, std::string_view expected);
 
-  std::optional<double> number(std::string_view key, Presence presence,
-                               Range range = Range::any());
+  std::optional<double> number(std::string_view key, Presence presence, Range range = Range::any());
   std::optional<int64_t> integer(std::string_view key, Presence presence, int64_t lo,
                                  int64_t hi = std::numeric_limits<int64_t>::max());
   std::optional<bool> boolean(std::string_view key, Presence presence);
-  std::optional<std::string> string(std::string_view key, Presence presence,
-                                    bool nonEmpty = false);
+  std::optional<std::string> string(std::string_view key, Presence presence, bool nonEmpty = false);
   std::optional<std::array<double, 2>> point(std::string_view key, Presence presence,
                                              std::string_view unit = "km");
   /// A string that must be one of options.

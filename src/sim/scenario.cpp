@@ -46,7 +46,9 @@ constexpr double kRadPerDeg = M_PI / 180.0;
 constexpr auto kRequired = Presence::Required;
 constexpr auto kOptional = Presence::Optional;
 
-Vec2 toVec(const std::array<double, 2>& a) { return {a[0], a[1]}; }
+Vec2 toVec(const std::array<double, 2>& a) {
+  return {a[0], a[1]};
+}
 
 /// A heading in degrees (any number) as radians in (-pi, pi]. Wrapped in degrees, where
 /// std::remainder is exact, so 180 stays +pi and 540 becomes it too.
@@ -56,9 +58,13 @@ double headingFromDegrees(double degrees) {
   return wrapped * kRadPerDeg;
 }
 
-std::string formatPoint(const Vec2& p) { return json::formatPoint(p.x(), p.y()); }
+std::string formatPoint(const Vec2& p) {
+  return json::formatPoint(p.x(), p.y());
+}
 
-std::string inQuotes(const std::string& s) { return "\"" + s + "\""; }
+std::string inQuotes(const std::string& s) {
+  return "\"" + s + "\"";
+}
 
 // Parsed pieces with what the cross-checks need: where they came from, and which of their
 // values were valid (a value that failed to parse is not checked again, to avoid echoes).
@@ -256,8 +262,9 @@ MoveStatus readMove(const Json& value, const std::string& path, Problems& proble
       ok = false;
     }
   } else {
-    problems.add(path, "says nowhere to go, expected \"to_km\", or \"direction_deg\" with "
-                       "\"distance_km\"");
+    problems.add(path,
+                 "says nowhere to go, expected \"to_km\", or \"direction_deg\" with "
+                 "\"distance_km\"");
     ok = false;
   }
   m.finish();
@@ -353,8 +360,7 @@ void readPlanner(ObjectReader& root, Draft& draft) {
 }
 
 const std::vector<std::string>& eventTypes() {
-  static const std::vector<std::string> types = {"add_radar", "add_sam", "remove_threat",
-                                                 "set_k"};
+  static const std::vector<std::string> types = {"add_radar", "add_sam", "remove_threat", "set_k"};
   return types;
 }
 
@@ -422,7 +428,8 @@ void readRender(ObjectReader& root, Draft& draft) {
   auto section = root.object("render", kOptional);
   if (!section) return;
   RenderSpec& render = draft.scenario.render;
-  if (auto v = section->integer("width_px", kOptional, 16, 8192)) render.width = static_cast<int>(*v);
+  if (auto v = section->integer("width_px", kOptional, 16, 8192))
+    render.width = static_cast<int>(*v);
   if (auto v = section->integer("height_px", kOptional, 16, 8192)) {
     render.height = static_cast<int>(*v);
   }
@@ -459,8 +466,8 @@ void checkInside(const Draft& draft, Problems& problems, const std::string& path
                  const std::string& what, const Vec2& p) {
   const planner::Rect& field = draft.scenario.threats.battlefield;
   if (field.contains(p)) return;
-  problems.add(path, what + formatPoint(p) + " lies outside the battlefield " +
-                         describeRect(field));
+  problems.add(path,
+               what + formatPoint(p) + " lies outside the battlefield " + describeRect(field));
 }
 
 void checkPositions(const Draft& draft, Problems& problems) {
@@ -479,8 +486,8 @@ void checkPositions(const Draft& draft, Problems& problems) {
     for (size_t i = 0; i < t.validMovePrefix; ++i) {
       const TargetMove& move = t.target.moves[i];
       p = move.to ? *move.to
-                  : Vec2(p + move.distance * Vec2(std::cos(move.directionRad),
-                                                  std::sin(move.directionRad)));
+                  : Vec2(p + move.distance *
+                                 Vec2(std::cos(move.directionRad), std::sin(move.directionRad)));
       checkInside(draft, problems, t.movePaths[i], "destination ", p);
     }
   }
@@ -533,7 +540,8 @@ void checkKillZones(const Draft& draft, Problems& problems) {
   };
   if (draft.startOk) check("uav.start_km", "the UAV", draft.scenario.uav.start);
   for (const auto& t : draft.targets) {
-    if (t.positionOk) check(t.path + ".position_km", "target " + inQuotes(t.target.id), t.target.position);
+    if (t.positionOk)
+      check(t.path + ".position_km", "target " + inQuotes(t.target.id), t.target.position);
   }
 }
 
