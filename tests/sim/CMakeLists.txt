@@ -1,0 +1,3 @@
+# Simulation tests: scenario loading and validation (more suites append below).
+uavsim_test(scenario_test unit scenario_test.cpp)
+target_link_libraries(scenario_test PRIVATE uavsim_sim)
