@@ -2,31 +2,43 @@
 
 #include <algorithm>
 #include <limits>
-#include <numeric>
+#include <map>
 #include <tuple>
 
 #include "planner/threat_region.h"
 
 namespace uav::planner {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+/// Cost of the piece [from, to] of a roadmap edge. Fuel and radar are evaluated on the piece;
+/// the SAM term of equation (2) is a per-edge quantity that does not scale with length, so a
+/// piece carries the edge's SAM term in proportion to its length (two pieces sum to the edge,
+/// and a zero-length piece is free).
+CostParts edgePieceCost(const ThreatField& field, const Vec2& from, const Vec2& to, const CostParts& edge) {
+  CostParts c = segmentCost(field, from, to);
+  c.sam = edge.fuel > 0.0 ? edge.sam * (c.fuel / edge.fuel) : 0.0;
+  return c;
+}
+
+}  // namespace
 
 Planner::Planner(ThreatField field, PlannerParams params)
     : field_(std::move(field)), params_(params), roadmap_(VoronoiRoadmap::build(field_)) {
   edgeCosts_.reserve(roadmap_.edges.size());
-  nodeUsable_.assign(roadmap_.nodes.size(), 0);
   double safeLength = 0.0;
-  size_t safeCount = 0;
   for (const RoadmapEdge& e : roadmap_.edges) {
     edgeCosts_.push_back(segmentCost(field_, roadmap_.edgeStart(e), roadmap_.edgeEnd(e)));
     if (!edgeCosts_.back().lethal) {
-      nodeUsable_[e.a] = nodeUsable_[e.b] = 1;
       safeLength += edgeCosts_.back().fuel;
-      ++safeCount;
+      ++safeEdgeCount_;
     }
   }
   if (params_.connectorPiece > 0.0) {
     pieceLength_ = params_.connectorPiece;
-  } else if (safeCount > 0) {
-    pieceLength_ = safeLength / static_cast<double>(safeCount);
+  } else if (safeEdgeCount_ > 0) {
+    pieceLength_ = safeLength / static_cast<double>(safeEdgeCount_);
   }
   Polyline sites;
   for (size_t i = 0; i < field_.threatCount(); ++i) sites.push_back(field_.threatPosition(i));
@@ -51,32 +63,37 @@ void Planner::setWeight(double k) {
   graph_ = Graph(static_cast<uint32_t>(roadmap_.nodes.size()), ends, weights);
 }
 
-std::vector<uint32_t> Planner::nearestNodes(const Vec2& p) const {
+std::vector<uint32_t> Planner::nearestEdges(const Vec2& p) const {
+  std::vector<std::pair<double, uint32_t>> byDistance;
+  for (uint32_t i = 0; i < roadmap_.edges.size(); ++i) {
+    if (edgeCosts_[i].lethal) continue;
+    const RoadmapEdge& e = roadmap_.edges[i];
+    byDistance.emplace_back(distancePointSegment(roadmap_.edgeStart(e), roadmap_.edgeEnd(e), p), i);
+  }
+  const size_t keep = std::min(byDistance.size(), params_.connectorCandidates);
+  std::partial_sort(byDistance.begin(), byDistance.begin() + keep, byDistance.end());
   std::vector<uint32_t> ids;
-  for (uint32_t i = 0; i < roadmap_.nodes.size(); ++i)
-    if (nodeUsable_[i]) ids.push_back(i);
-  const size_t keep = std::min(ids.size(), params_.connectorCandidates);
-  std::partial_sort(ids.begin(), ids.begin() + keep, ids.end(), [&](uint32_t a, uint32_t b) {
-    return std::make_pair((roadmap_.nodes[a] - p).squaredNorm(), a) <
-           std::make_pair((roadmap_.nodes[b] - p).squaredNorm(), b);
-  });
-  ids.resize(keep);
+  for (size_t i = 0; i < keep; ++i) ids.push_back(byDistance[i].second);
   return ids;
 }
 
-std::vector<Planner::Connector> Planner::connectors(const Vec2& from, const Vec2& to,
-                                                    bool towardsGraph, double heading) const {
-  // towardsGraph: APF from `from` to each candidate node near it; otherwise from each
-  // candidate node near `to` to `to` itself (the improved APF lets that goal sit near a threat).
+std::vector<Planner::Connector> Planner::connectors(const Vec2& point, bool fromPoint,
+                                                    double heading) const {
+  // fromPoint: APF from the start to each nearby edge; otherwise from each edge near the goal
+  // to the goal itself (the improved APF lets that goal sit close to a threat).
   std::vector<Connector> out;
-  for (uint32_t node : nearestNodes(towardsGraph ? from : to)) {
-    const Vec2 a = towardsGraph ? from : roadmap_.nodes[node];
-    const Vec2 b = towardsGraph ? roadmap_.nodes[node] : to;
-    ApfResult apf = runApf(field_, params_.apf, a, b, towardsGraph ? heading : NAN);
+  for (uint32_t edge : nearestEdges(point)) {
+    const RoadmapEdge& e = roadmap_.edges[edge];
+    const Vec2 a = roadmap_.edgeStart(e), b = roadmap_.edgeEnd(e);
+    const Vec2 join = closestPointOnSegment(a, b, point);
+    ApfResult apf = fromPoint ? runApf(field_, params_.apf, point, join, heading)
+                              : runApf(field_, params_.apf, join, point, NAN);
     if (apf.status != ApfStatus::Reached) continue;
     CostParts cost = polylineCost(field_, apf.path, pieceLength_);
     if (cost.lethal) continue;
-    out.push_back({node, std::move(apf), cost});
+    const CostParts& whole = edgeCosts_[edge];
+    out.push_back({edge, join, std::move(apf), cost, edgePieceCost(field_, join, a, whole),
+                   edgePieceCost(field_, join, b, whole)});
   }
   return out;
 }
@@ -98,51 +115,94 @@ Plan Planner::plan(const Vec2& start, const Vec2& goal, double initialHeading) c
   }
 
   const double k = params_.k;
-  double bestTotal = std::numeric_limits<double>::infinity();
+  double bestTotal = kInf;
 
-  // Candidate 1: through the roadmap. One multi-source Dijkstra: every entry node starts with
-  // the weighted cost of its start connector; every exit node adds its goal connector's cost.
-  const std::vector<Connector> entries = connectors(start, goal, true, initialHeading);
-  const std::vector<Connector> exits = entries.empty() ? std::vector<Connector>{}
-                                                       : connectors(start, goal, false, NAN);
+  // Through the roadmap: one multi-source Dijkstra. Each entry connector seeds both ends of
+  // its edge with (connector + edge piece) cost; each exit connector adds (edge piece +
+  // connector) at both ends of its edge.
+  const std::vector<Connector> entries = connectors(start, true, initialHeading);
+  const std::vector<Connector> exits = entries.empty() ? std::vector<Connector>{} : connectors(goal, false, NAN);
   if (!exits.empty()) {
     std::vector<Source> sources;
-    for (const Connector& c : entries) sources.push_back({c.node, c.cost.weighted(k)});
-    std::vector<uint32_t> targets;
-    for (const Connector& c : exits) targets.push_back(c.node);
-    const std::vector<ShortestPath> routes = dijkstra(graph_, sources, targets);
-
-    size_t bestExit = SIZE_MAX;
-    for (size_t i = 0; i < exits.size(); ++i) {
-      if (routes[i].status != SearchStatus::Found) continue;
-      const double total = routes[i].cost + exits[i].cost.weighted(k);
-      if (total < bestTotal) {  // strict: ties keep the nearer (earlier) exit
-        bestTotal = total;
-        bestExit = i;
+    std::map<uint32_t, std::pair<double, size_t>> entryAt;  // node -> (label, entry index), first wins ties
+    for (size_t i = 0; i < entries.size(); ++i) {
+      const Connector& c = entries[i];
+      const RoadmapEdge& e = roadmap_.edges[c.edge];
+      for (const auto& [node, piece] : {std::pair{e.a, c.toA}, std::pair{e.b, c.toB}}) {
+        const double label = c.cost.weighted(k) + piece.weighted(k);
+        sources.push_back({node, label});
+        auto it = entryAt.find(node);
+        if (it == entryAt.end() || label < it->second.first) entryAt[node] = {label, i};
       }
     }
-    if (bestExit != SIZE_MAX) {
-      const ShortestPath& route = routes[bestExit];
-      const Connector* entry = nullptr;
-      for (const Connector& c : entries)
-        if (c.node == route.nodes.front()) entry = &c;
+    std::vector<uint32_t> targets;
+    for (const Connector& c : exits) {
+      targets.push_back(roadmap_.edges[c.edge].a);
+      targets.push_back(roadmap_.edges[c.edge].b);
+    }
+    std::sort(targets.begin(), targets.end());
+    targets.erase(std::unique(targets.begin(), targets.end()), targets.end());
+    const std::vector<ShortestPath> routes = dijkstra(graph_, sources, targets);
+    auto routeTo = [&](uint32_t node) -> const ShortestPath& {
+      return routes[std::lower_bound(targets.begin(), targets.end(), node) - targets.begin()];
+    };
 
-      PlanPart startPart{PlanPart::Kind::StartConnector, entry->apf.path, entry->cost};
-      PlanPart routePart{PlanPart::Kind::Route, {}, {}};
-      routePart.points.push_back(roadmap_.nodes[route.nodes.front()]);
-      for (size_t i = 0; i < route.edges.size(); ++i) {
-        routePart.points.push_back(roadmap_.nodes[route.nodes[i + 1]]);
-        routePart.cost += edgeCosts_[route.edges[i]];
+    // The best (entry, route, exit) combination; strict < keeps the first (nearest) on ties.
+    struct Choice {
+      size_t entry = SIZE_MAX, exit = SIZE_MAX;
+      const ShortestPath* route = nullptr;  // null: entry and exit share an edge, no graph search
+      bool exitViaA = false;
+    } best;
+    for (size_t j = 0; j < exits.size(); ++j) {
+      const Connector& x = exits[j];
+      const RoadmapEdge& e = roadmap_.edges[x.edge];
+      for (const auto& [node, piece, viaA] : {std::tuple{e.a, x.toA, true}, std::tuple{e.b, x.toB, false}}) {
+        const ShortestPath& r = routeTo(node);
+        if (r.status != SearchStatus::Found) continue;
+        const double total = r.cost + piece.weighted(k) + x.cost.weighted(k);
+        if (total < bestTotal) {
+          bestTotal = total;
+          best = {entryAt.at(r.nodes.front()).second, j, &r, viaA};
+        }
       }
-      PlanPart goalPart{PlanPart::Kind::GoalConnector, exits[bestExit].apf.path, exits[bestExit].cost};
-      plan.parts = {std::move(startPart), std::move(routePart), std::move(goalPart)};
-      plan.routeNodes = route.nodes;
-      plan.routeEdges = route.edges;
+      for (size_t i = 0; i < entries.size(); ++i) {  // along one shared edge, join to join
+        if (entries[i].edge != x.edge) continue;
+        const CostParts piece = edgePieceCost(field_, entries[i].join, x.join, edgeCosts_[x.edge]);
+        const double total = entries[i].cost.weighted(k) + piece.weighted(k) + x.cost.weighted(k);
+        if (total < bestTotal) {
+          bestTotal = total;
+          best = {i, j, nullptr, false};
+        }
+      }
+    }
+
+    if (best.exit != SIZE_MAX) {
+      const Connector& in = entries[best.entry];
+      const Connector& out = exits[best.exit];
+      PlanPart routePart{PlanPart::Kind::Route, {in.join}, {}};
+      if (best.route == nullptr) {
+        routePart.points.push_back(out.join);
+        routePart.cost = edgePieceCost(field_, in.join, out.join, edgeCosts_[out.edge]);
+      } else {
+        const ShortestPath& r = *best.route;
+        const RoadmapEdge& inEdge = roadmap_.edges[in.edge];
+        routePart.cost = r.nodes.front() == inEdge.a ? in.toA : in.toB;
+        for (size_t i = 0; i < r.nodes.size(); ++i) {
+          routePart.points.push_back(roadmap_.nodes[r.nodes[i]]);
+          if (i > 0) routePart.cost += edgeCosts_[r.edges[i - 1]];
+        }
+        routePart.cost += best.exitViaA ? out.toA : out.toB;
+        routePart.points.push_back(out.join);
+        plan.routeNodes = r.nodes;
+        plan.routeEdges = r.edges;
+      }
+      plan.parts = {PlanPart{PlanPart::Kind::StartConnector, in.apf.path, in.cost}, std::move(routePart),
+                    PlanPart{PlanPart::Kind::GoalConnector, out.apf.path, out.cost}};
     }
   }
 
-  // Candidate 2: one APF leg from start to goal, when allowed or when there is no roadmap.
-  if (params_.allowDirect || nodeUsable_.end() == std::find(nodeUsable_.begin(), nodeUsable_.end(), 1)) {
+  // One APF leg from start to goal: when allowed, or when there is no usable roadmap at all.
+  if (params_.allowDirect || safeEdgeCount_ == 0) {
     ApfResult apf = runApf(field_, params_.apf, start, goal, initialHeading);
     if (apf.status == ApfStatus::Reached) {
       const CostParts cost = polylineCost(field_, apf.path, pieceLength_);
@@ -157,9 +217,10 @@ Plan Planner::plan(const Vec2& start, const Vec2& goal, double initialHeading) c
 
   if (plan.parts.empty()) {
     plan.status = PlanStatus::NoSafePath;
-    plan.reason = entries.empty() ? "no connector from the start reaches the roadmap safely"
-                  : exits.empty() ? "no connector from the roadmap reaches the goal safely"
-                                  : "the roadmap has no safe route between the connectors";
+    plan.reason = safeEdgeCount_ == 0 ? "no safe direct connector from the start to the goal"
+                  : entries.empty()   ? "no connector from the start reaches the roadmap safely"
+                  : exits.empty()     ? "no connector from the roadmap reaches the goal safely"
+                                      : "the roadmap has no safe route between the connectors";
     return plan;
   }
 

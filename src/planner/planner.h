@@ -15,8 +15,9 @@ namespace uav::planner {
 struct PlannerParams {
   double k = 0.5;  ///< equation (4) weight in [0, 1]: 1 fears threats, 0 saves fuel
   ApfParams apf;
-  /// Roadmap nodes tried as entry (and as exit) points, nearest first. The chosen pair is the
-  /// one of least total cost: connector + route + connector, not merely the nearest node.
+  /// Roadmap edges tried as entry (and as exit) corridors, nearest first. Each is joined at its
+  /// point nearest the start (goal); the chosen pair is the one of least total cost:
+  /// connector + route + connector, not merely the nearest point.
   size_t connectorCandidates = 8;
   /// Arc length of the pieces a connector is costed in, km; 0 = the roadmap's mean edge
   /// length, so a connector is costed like the edges it competes with.
@@ -40,6 +41,8 @@ class Planner {
   /// The threats' convex hull (counter-clockwise), the "threat region" of NOTES.md.
   const Polyline& threatRegion() const { return hull_; }
   bool insideThreatRegion(const Vec2& p) const;
+  /// Arc length of the pieces a connector (or any flown polyline) is costed in, km.
+  double costPieceLength() const { return pieceLength_; }
 
   /// Changes k (combat intention): reweights the graph, keeps roadmap and edge cost parts.
   void setWeight(double k);
@@ -49,20 +52,23 @@ class Planner {
   Plan plan(const Vec2& start, const Vec2& goal, double initialHeading = NAN) const;
 
  private:
+  /// An APF connector that joins a point to roadmap edge `edge` at `join`.
   struct Connector {
-    uint32_t node;
+    uint32_t edge;
+    Vec2 join;
     ApfResult apf;
-    CostParts cost;
+    CostParts cost;   ///< of the APF leg alone
+    CostParts toA;    ///< of the edge piece from join to the edge's node a
+    CostParts toB;    ///< of the edge piece from join to node b
   };
-  std::vector<Connector> connectors(const Vec2& from, const Vec2& to, bool towardsGraph,
-                                    double heading) const;
-  std::vector<uint32_t> nearestNodes(const Vec2& p) const;
+  std::vector<Connector> connectors(const Vec2& point, bool fromPoint, double heading) const;
+  std::vector<uint32_t> nearestEdges(const Vec2& p) const;
 
   ThreatField field_;
   PlannerParams params_;
   VoronoiRoadmap roadmap_;
   std::vector<CostParts> edgeCosts_;
-  std::vector<char> nodeUsable_;  ///< node has at least one non-lethal edge
+  size_t safeEdgeCount_ = 0;
   Polyline hull_;
   double pieceLength_ = 100.0;
   Graph graph_{0, {}, {}};
