@@ -1,6 +1,7 @@
 # The uavsim program: argument parsing and wiring, no algorithms.
 add_executable(uavsim
   cmd_plan.cpp
+  cmd_run.cpp
   cmd_validate.cpp
   main.cpp
 )

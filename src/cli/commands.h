@@ -18,5 +18,6 @@ using Runner = std::function<int()>;
 
 Runner addPlanCommand(CLI::App& app);
 Runner addValidateCommand(CLI::App& app);
+Runner addRunCommand(CLI::App& app);
 
 }  // namespace uav::cli

@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   const std::vector<std::pair<std::string, uav::cli::Runner>> commands = {
       {"plan", uav::cli::addPlanCommand(app)},
       {"validate", uav::cli::addValidateCommand(app)},
+      {"run", uav::cli::addRunCommand(app)},
   };
 
   try {

@@ -1,0 +1,118 @@
+#include "sim/summary.h"
+
+#include <cstdio>
+
+#include "sim/atomic_file.h"
+#include "sim/json_report.h"
+
+namespace uav::sim {
+
+using nlohmann::json;
+
+namespace {
+
+constexpr double kRadToDeg = 180.0 / M_PI;
+
+json targetsJson(const World& w) {
+  json out = json::array();
+  for (size_t i = 0; i < w.targets().size(); ++i) {
+    const TargetState& t = w.targets()[i];
+    json j{{"id", w.scenario().targets[i].id},
+           {"hit", t.hit},
+           {"hit_time_s", t.hit ? json(t.hitTime) : json(nullptr)},
+           {"hit_position_km", t.hit ? pointJson(t.hitPosition) : json(nullptr)},
+           {"moves", t.nextMove},
+           {"moves_seen", t.movesSeen},
+           {"final_position_km", pointJson(t.position)}};
+    out.push_back(j);
+  }
+  return out;
+}
+
+json replansJson(const World& w) {
+  json out = json::array();
+  for (const Replan& r : w.recording().replans) {
+    json j{{"id", r.id},
+           {"time_s", r.time},
+           {"reason", std::string(toString(r.reason))},
+           {"target", w.scenario().targets[r.target].id},
+           {"kind", r.initialOfLeg ? "initial" : "replanned"},
+           {"status", std::string(toString(r.plan.status))},
+           {"k", r.plan.k},
+           {"from_km", pointJson(r.from)},
+           {"goal_km", pointJson(r.goal)},
+           {"planning_ms", r.planningMs}};
+    if (r.plan.found()) {
+      j["cost"] = costJson(r.plan.cost, r.plan.k);
+      j["length_km"] = r.plan.length();
+      j["route_edges"] = r.plan.routeEdges.size();
+    } else {
+      j["reason_text"] = r.plan.reason;
+    }
+    out.push_back(j);
+  }
+  return out;
+}
+
+}  // namespace
+
+json summaryJson(const World& w) {
+  const Recording& rec = w.recording();
+  json phases = json::object();
+  for (size_t i = 0; i < kPhaseNames.size(); ++i) phases[std::string(kPhaseNames[i]) + "_ms"] = w.phaseMs()[i];
+  json moves = json::array();
+  for (const TargetMoveRecord& m : rec.moves) {
+    moves.push_back({{"target", w.scenario().targets[m.target].id},
+                     {"time_s", m.time},
+                     {"from_km", pointJson(m.from)},
+                     {"to_km", pointJson(m.to)},
+                     {"seen", m.seen},
+                     {"seen_time_s", m.seen ? json(m.seenTime) : json(nullptr)}});
+  }
+  json events = json::array();
+  for (const EventRecord& e : rec.events) events.push_back({{"time_s", e.time}, {"what", e.description}});
+
+  const planner::CostParts& c = w.flownCost();
+  return json{
+      {"scenario", w.scenario().name},
+      {"outcome", std::string(toString(w.outcome()))},
+      {"outcome_reason", rec.outcomeReason},
+      {"sim_time_s", w.time()},
+      {"steps", w.steps()},
+      {"dt_s", w.scenario().sim.dt},
+      {"targets", targetsJson(w)},
+      {"replans", replansJson(w)},
+      {"target_moves", moves},
+      {"events", events},
+      {"track",
+       {{"length_km", w.distanceFlown()},
+        {"threat_cost", c.radar + c.sam},
+        {"radar_cost", c.radar},
+        {"sam_cost", c.sam},
+        {"min_radar_margin_km", w.minRadarMargin()},
+        {"max_turn_deg_per_km", w.maxTurnPerKm() * kRadToDeg}}},
+      {"roadmap_builds", w.roadmapBuilds()},
+      {"final_state_hash", std::to_string(w.stateHash())},
+      {"phase_ms", phases},
+  };
+}
+
+std::string trackCsv(const World& w) {
+  std::string out = "time_s,x_km,y_km,heading_deg,target,plan_id\n";
+  char line[160];
+  for (const TrackSample& s : w.recording().track) {
+    const std::string target = s.target >= 0 ? w.scenario().targets[s.target].id : "";
+    std::snprintf(line, sizeof line, "%.3f,%.6f,%.6f,%.4f,%s,%d\n", s.time, s.position.x(), s.position.y(),
+                  s.heading * kRadToDeg, target.c_str(), s.planId);
+    out += line;
+  }
+  return out;
+}
+
+void writeRunOutputs(const World& world, const std::string& dir) {
+  ensureDirectory(dir);
+  writeFileAtomically(dir + "/summary.json", summaryJson(world).dump(2) + "\n");
+  writeFileAtomically(dir + "/track.csv", trackCsv(world));
+}
+
+}  // namespace uav::sim

@@ -1,0 +1,308 @@
+#include "sim/world.h"
+
+#include <chrono>
+#include <cstring>
+#include <sstream>
+
+namespace uav::sim {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double msBetween(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double, std::milli>(b - a).count();
+}
+
+/// FNV-1a over the raw bits of values: equal states hash equal on every run of this binary.
+struct Fnv {
+  uint64_t h = 1469598103934665603ull;
+  void bytes(const void* p, size_t n) {
+    const auto* c = static_cast<const unsigned char*>(p);
+    for (size_t i = 0; i < n; ++i) h = (h ^ c[i]) * 1099511628211ull;
+  }
+  void num(double v) { bytes(&v, sizeof v); }
+  void num(int64_t v) { bytes(&v, sizeof v); }
+};
+
+std::string describe(const ThreatEvent& e) {
+  std::ostringstream o;
+  switch (e.kind) {
+    case ThreatEvent::Kind::AddRadar: o << "radar " << e.radar.id << " appears"; break;
+    case ThreatEvent::Kind::AddSam: o << "SAM site " << e.sam.id << " appears"; break;
+    case ThreatEvent::Kind::Remove: o << "threat " << e.threatId << " is removed"; break;
+    case ThreatEvent::Kind::SetWeight: o << "k changes to " << e.k; break;
+  }
+  return o.str();
+}
+
+}  // namespace
+
+std::string_view toString(ReplanReason r) {
+  switch (r) {
+    case ReplanReason::Initial: return "initial";
+    case ReplanReason::TargetMoved: return "target_moved";
+    case ReplanReason::TargetHit: return "target_hit";
+    case ReplanReason::WeightChanged: return "weight_changed";
+    case ReplanReason::ThreatChanged: return "threat_changed";
+  }
+  return "unknown";
+}
+
+std::string_view toString(Outcome o) {
+  switch (o) {
+    case Outcome::Running: return "running";
+    case Outcome::AllTargetsHit: return "all_targets_hit";
+    case Outcome::NoSafePath: return "no_safe_path";
+    case Outcome::TimeLimit: return "time_limit";
+  }
+  return "unknown";
+}
+
+World::World(Scenario scenario) : scenario_(std::move(scenario)) {
+  dt_ = scenario_.sim.dt;
+  limits_.maxTurnPerKm = scenario_.uav.maxTurnRad;
+  uav_.position = scenario_.uav.start;
+  uav_.heading = scenario_.uav.headingRad;  // NaN: set by the first plan
+  for (const TargetSpec& t : scenario_.targets) {
+    TargetState s;
+    s.position = s.known = t.position;
+    targets_.push_back(s);
+  }
+  rebuildPlanner(scenario_.threats);
+  current_ = chooseNextTarget();
+  pendingReplan_ = ReplanReason::Initial;
+  recording_.stateHashes.push_back(stateHash());
+}
+
+const Replan* World::activePlan() const {
+  return activePlanId_ < 0 ? nullptr : &recording_.replans[activePlanId_];
+}
+
+void World::rebuildPlanner(planner::ThreatField field) {
+  planner::PlannerParams params = scenario_.planner;
+  if (planner_) params.k = planner_->params().k;  // a k change outlives threat changes
+  planner_ = std::make_unique<planner::Planner>(std::move(field), params);
+  ++roadmapBuilds_;
+}
+
+void World::step() { step(dt_); }
+
+void World::step(double dt) {
+  if (done()) return;
+  auto timed = [this](Phase phase, auto&& body) {
+    const auto t0 = Clock::now();
+    body();
+    phaseMs_[static_cast<size_t>(phase)] += msBetween(t0, Clock::now());
+  };
+  timed(Phase::Events, [&] { applyEvents(); });
+  timed(Phase::Targets, [&] { moveTargets(); });
+  timed(Phase::Sensing, [&] { sense(); });
+  timed(Phase::Planning, [&] { planIfNeeded(); });
+  if (!done()) {  // no safe path: the UAV holds where it is, outside every kill zone
+    timed(Phase::Motion, [&] { flyUav(dt); });
+    time_ += dt;  // motion spans [t, t + dt]; hits and the sample are at its end
+    timed(Phase::Hits, [&] { detectHits(); });
+  }
+  timed(Phase::Recording, [&] { record(); });
+  ++steps_;
+  if (!done() && time_ >= scenario_.sim.timeLimit - 1e-9) {
+    finish(Outcome::TimeLimit, "the time limit of " + std::to_string(scenario_.sim.timeLimit) + " s was reached");
+  }
+}
+
+Outcome World::run() {
+  // A bound on the loop besides the time limit, so no input can hang the program.
+  const size_t maxSteps = static_cast<size_t>(scenario_.sim.timeLimit / dt_) + 2;
+  while (!done() && steps_ <= maxSteps) step();
+  if (!done()) finish(Outcome::TimeLimit, "step bound reached");
+  return outcome_;
+}
+
+void World::applyEvents() {
+  const std::vector<ThreatEvent>& events = scenario_.events;
+  bool threatsChanged = false;
+  planner::ThreatField field = planner_->field();
+  while (nextEvent_ < events.size() && events[nextEvent_].atTime <= time_ + 1e-9) {
+    const ThreatEvent& e = events[nextEvent_++];
+    recording_.events.push_back({time_, describe(e)});
+    switch (e.kind) {
+      case ThreatEvent::Kind::AddRadar: field.radars.push_back(e.radar); threatsChanged = true; break;
+      case ThreatEvent::Kind::AddSam: field.sams.push_back(e.sam); threatsChanged = true; break;
+      case ThreatEvent::Kind::Remove:
+        std::erase_if(field.radars, [&](const planner::Radar& r) { return r.id == e.threatId; });
+        std::erase_if(field.sams, [&](const planner::SamSite& s) { return s.id == e.threatId; });
+        threatsChanged = true;
+        break;
+      case ThreatEvent::Kind::SetWeight:
+        planner_->setWeight(e.k);
+        if (!pendingReplan_) pendingReplan_ = ReplanReason::WeightChanged;
+        break;
+    }
+  }
+  if (threatsChanged) {
+    rebuildPlanner(std::move(field));
+    if (!pendingReplan_ || *pendingReplan_ == ReplanReason::WeightChanged) pendingReplan_ = ReplanReason::ThreatChanged;
+  }
+}
+
+void World::moveTargets() {
+  for (size_t i = 0; i < targets_.size(); ++i) {
+    TargetState& t = targets_[i];
+    const std::vector<TargetMove>& moves = scenario_.targets[i].moves;
+    while (!t.hit && t.nextMove < moves.size() && moves[t.nextMove].atTime <= time_ + 1e-9) {
+      const TargetMove& m = moves[t.nextMove++];
+      const Vec2 to = m.to ? *m.to : Vec2(t.position + m.distance * Vec2(std::cos(m.directionRad), std::sin(m.directionRad)));
+      recording_.moves.push_back({static_cast<int>(i), time_, t.position, to, false, 0.0});
+      t.position = to;
+      t.unseenMove = true;
+    }
+  }
+}
+
+void World::sense() {
+  // Airborne detection sees a move when the UAV is within sensing range of where the target
+  // went, or of where it believed the target was (it finds the place empty).
+  const double range = scenario_.uav.sensingRange;
+  for (size_t i = 0; i < targets_.size(); ++i) {
+    TargetState& t = targets_[i];
+    if (!t.unseenMove) continue;
+    const double d = std::min((t.position - uav_.position).norm(), (t.known - uav_.position).norm());
+    if (d > range) continue;
+    t.unseenMove = false;
+    t.known = t.position;
+    for (TargetMoveRecord& m : recording_.moves) {
+      if (m.target == static_cast<int>(i) && !m.seen) {
+        m.seen = true;
+        m.seenTime = time_;
+        ++t.movesSeen;
+      }
+    }
+    if (static_cast<int>(i) == current_ && !pendingReplan_) pendingReplan_ = ReplanReason::TargetMoved;
+  }
+}
+
+void World::planIfNeeded() {
+  if (!pendingReplan_ || current_ < 0) return;
+  const ReplanReason reason = *pendingReplan_;
+  pendingReplan_.reset();
+  replan(reason);
+}
+
+int World::chooseNextTarget() {
+  int best = -1;
+  double bestCost = INFINITY;
+  for (size_t i = 0; i < targets_.size(); ++i) {
+    if (targets_[i].hit) continue;
+    if (scenario_.sim.order == TargetOrder::Scenario) return static_cast<int>(i);
+    const planner::Plan p = planner_->plan(uav_.position, targets_[i].known, uav_.heading);
+    if (p.found() && p.total < bestCost) {  // strict: ties keep the scenario order
+      bestCost = p.total;
+      best = static_cast<int>(i);
+    }
+  }
+  if (best < 0) {  // least_cost with nothing reachable: fall back to order, replan reports it
+    for (size_t i = 0; i < targets_.size(); ++i)
+      if (!targets_[i].hit) return static_cast<int>(i);
+  }
+  return best;
+}
+
+void World::replan(ReplanReason reason) {
+  // Try the current target, then every other remaining one in order, before giving up.
+  std::vector<int> order{current_};
+  for (size_t i = 0; i < targets_.size(); ++i)
+    if (!targets_[i].hit && static_cast<int>(i) != current_) order.push_back(static_cast<int>(i));
+
+  std::string failures;
+  for (int target : order) {
+    Replan r;
+    r.id = static_cast<int>(recording_.replans.size());
+    r.time = time_;
+    r.reason = reason;
+    r.target = target;
+    r.from = uav_.position;
+    r.goal = targets_[target].known;
+    const bool newLeg = target != current_ || !legStarted_;
+    r.initialOfLeg = newLeg;
+    const auto t0 = Clock::now();
+    r.plan = planner_->plan(uav_.position, r.goal, uav_.heading);
+    r.planningMs = msBetween(t0, Clock::now());
+    const bool found = r.plan.found();
+    if (!found) failures += (failures.empty() ? "" : "; ") + scenario_.targets[target].id + ": " + r.plan.reason;
+    recording_.replans.push_back(std::move(r));
+    if (!found) continue;
+
+    const Replan& ok = recording_.replans.back();
+    current_ = target;
+    legStarted_ = true;
+    activePlanId_ = ok.id;
+    follower_ = PathFollower(ok.plan.path);
+    if (std::isnan(uav_.heading) && ok.plan.path.size() >= 2) {
+      const Vec2 d = ok.plan.path[1] - ok.plan.path[0];
+      uav_.heading = std::atan2(d.y(), d.x());
+    }
+    return;
+  }
+  finish(Outcome::NoSafePath, "no safe path to any remaining target (" + failures + ")");
+}
+
+void World::flyUav(double dt) {
+  const double distance = scenario_.uav.speed * dt;
+  const planner::ThreatField& field = planner_->field();
+  const double piece = planner_->costPieceLength();
+  follower_.fly(uav_, distance, limits_, field,
+                [&](const FlightState& a, const FlightState& b, double turn, double ds) {
+                  distanceFlown_ += ds;
+                  planner::CostParts c = planner::segmentCost(field, a.position, b.position);
+                  c.sam *= ds / piece;  // a flown piece of `piece` km carries one SAM term
+                  flownCost_ += c;
+                  minRadarMargin_ = std::min(minRadarMargin_, field.radarMargin(a.position, b.position));
+                  if (ds > 1e-9) maxTurnPerKm_ = std::max(maxTurnPerKm_, std::abs(turn) / std::max(ds, 1.0));
+                });
+}
+
+void World::detectHits() {
+  if (current_ < 0) return;
+  TargetState& t = targets_[current_];
+  if ((t.position - uav_.position).norm() > scenario_.uav.hitRadius) return;
+  t.hit = true;
+  t.hitTime = time_;
+  t.hitPosition = uav_.position;
+  recording_.hits.push_back({current_, t.hitTime, uav_.position});
+  legStarted_ = false;
+  current_ = chooseNextTarget();
+  if (current_ < 0) {
+    finish(Outcome::AllTargetsHit, "all targets hit");
+  } else {
+    pendingReplan_ = ReplanReason::TargetHit;
+  }
+}
+
+void World::record() {
+  recording_.track.push_back({time_, uav_.position, uav_.heading, current_, activePlanId_});
+  recording_.stateHashes.push_back(stateHash());
+}
+
+void World::finish(Outcome o, std::string reason) {
+  outcome_ = o;
+  recording_.outcomeReason = std::move(reason);
+}
+
+uint64_t World::stateHash() const {
+  Fnv f;
+  f.num(time_);
+  f.num(uav_.position.x());
+  f.num(uav_.position.y());
+  f.num(uav_.heading);
+  f.num(static_cast<int64_t>(current_));
+  f.num(static_cast<int64_t>(activePlanId_));
+  f.num(static_cast<int64_t>(outcome_));
+  for (const TargetState& t : targets_) {
+    f.num(t.position.x());
+    f.num(t.position.y());
+    f.num(static_cast<int64_t>(t.hit));
+  }
+  return f.h;
+}
+
+}  // namespace uav::sim

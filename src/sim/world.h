@@ -1,0 +1,112 @@
+#pragma once
+/// The time-stepped world of the paper's section 4: targets move discretely, the UAV senses
+/// the moves and replans at once, flies its plan within its turn limit, hits the targets in
+/// turn; every step, replan and move is recorded.
+#include <array>
+#include <memory>
+#include <optional>
+
+#include "planner/planner.h"
+#include "sim/flight.h"
+#include "sim/recording.h"
+#include "sim/scenario.h"
+
+namespace uav::sim {
+
+/// A target as the world knows it now.
+struct TargetState {
+  Vec2 position{0.0, 0.0};          ///< km, current (true) position
+  Vec2 known{0.0, 0.0};             ///< km, where the UAV believes it is (its last seen position)
+  size_t nextMove = 0;    ///< index of the scenario move still to happen
+  bool hit = false;
+  double hitTime = 0.0;   ///< s
+  Vec2 hitPosition{0.0, 0.0};       ///< the UAV's position at the hit, km
+  int movesSeen = 0;
+  bool unseenMove = false;///< moved, and the UAV has not seen it yet
+};
+
+/// The named phases of a step, in the order they run.
+enum class Phase { Events, Targets, Sensing, Planning, Motion, Hits, Recording, Count };
+inline constexpr std::array<const char*, static_cast<size_t>(Phase::Count)> kPhaseNames = {
+    "events", "targets", "sensing", "planning", "motion", "hits", "recording"};
+
+class World {
+ public:
+  explicit World(Scenario scenario);
+
+  /// Advances one step of dt seconds (the scenario's sim.dt by default).
+  void step();
+  void step(double dt);
+  /// Steps until the run ends. Returns the outcome.
+  Outcome run();
+
+  bool done() const { return outcome_ != Outcome::Running; }
+  Outcome outcome() const { return outcome_; }
+  double time() const { return time_; }
+  size_t steps() const { return steps_; }
+  const Scenario& scenario() const { return scenario_; }
+  const FlightState& uav() const { return uav_; }
+  const std::vector<TargetState>& targets() const { return targets_; }
+  /// Index of the target being attacked; -1 when none is left.
+  int currentTarget() const { return current_; }
+  const planner::Planner& planner() const { return *planner_; }
+  const planner::ThreatField& threats() const { return planner_->field(); }
+  double k() const { return planner_->params().k; }
+  const Recording& recording() const { return recording_; }
+  /// The replan being flown, or null before the first.
+  const Replan* activePlan() const;
+  /// Distance flown, km; threat cost met along the flown track (paper's terms), km and -.
+  double distanceFlown() const { return distanceFlown_; }
+  const planner::CostParts& flownCost() const { return flownCost_; }
+  /// Smallest (distance to a radar - r0) along the flown track, km.
+  double minRadarMargin() const { return minRadarMargin_; }
+  /// Largest heading change per km flown, rad/km, over every sub-step.
+  double maxTurnPerKm() const { return maxTurnPerKm_; }
+  /// How many times the Voronoi roadmap was built (1 + one per threat change).
+  int roadmapBuilds() const { return roadmapBuilds_; }
+  /// Wall time spent in each phase so far, ms (not part of the deterministic state).
+  const std::array<double, static_cast<size_t>(Phase::Count)>& phaseMs() const { return phaseMs_; }
+  /// Hash of the deterministic state (positions, headings, targets, plan ids, time).
+  uint64_t stateHash() const;
+
+ private:
+  void applyEvents();
+  void moveTargets();
+  void sense();
+  void planIfNeeded();
+  void flyUav(double dt);
+  void detectHits();
+  void record();
+
+  void rebuildPlanner(planner::ThreatField field);
+  /// Plans to the current target; on failure tries the other remaining ones.
+  void replan(ReplanReason reason);
+  /// Chooses the next target to attack (scenario order or least cost); -1 when none left.
+  int chooseNextTarget();
+  void finish(Outcome o, std::string reason);
+
+  Scenario scenario_;
+  std::unique_ptr<planner::Planner> planner_;
+  FlightState uav_;
+  std::vector<TargetState> targets_;
+  int current_ = -1;
+  size_t nextEvent_ = 0;
+  std::optional<ReplanReason> pendingReplan_;
+  int activePlanId_ = -1;
+  PathFollower follower_;
+  FlightLimits limits_;
+  double time_ = 0.0;
+  double dt_ = 0.0;
+  size_t steps_ = 0;
+  Outcome outcome_ = Outcome::Running;
+  Recording recording_;
+  double distanceFlown_ = 0.0;
+  planner::CostParts flownCost_;
+  double minRadarMargin_ = INFINITY;
+  double maxTurnPerKm_ = 0.0;
+  int roadmapBuilds_ = 0;
+  bool legStarted_ = false;  ///< the current leg already has its initial plan
+  std::array<double, static_cast<size_t>(Phase::Count)> phaseMs_{};
+};
+
+}  // namespace uav::sim
