@@ -19,8 +19,6 @@ using VertexBase = CGAL::Triangulation_vertex_base_with_info_2<uint32_t, Kernel>
 using Tds = CGAL::Triangulation_data_structure_2<VertexBase>;
 using Delaunay = CGAL::Delaunay_triangulation_2<Kernel, Tds>;
 
-Vec2 toVec(const Kernel::Point_2& p) { return {CGAL::to_double(p.x()), CGAL::to_double(p.y())}; }
-
 /// A clipped Voronoi piece before node merging.
 struct RawEdge {
   Vec2 p, q;
@@ -31,7 +29,33 @@ struct RawEdge {
 void addClipped(const Rect& rect, const Vec2& origin, const Vec2& dir, double t0, double t1,
                 uint32_t ga, uint32_t gb, std::vector<RawEdge>& out) {
   if (!clipToRect(rect, origin, dir, t0, t1)) return;
-  out.push_back({origin + t0 * dir, origin + t1 * dir, std::min(ga, gb), std::max(ga, gb)});
+  // Rounding may leave a clip point a hair outside the border: put it back on it.
+  auto inside = [&](const Vec2& p) {
+    return Vec2(std::clamp(p.x(), rect.min.x(), rect.max.x()), std::clamp(p.y(), rect.min.y(), rect.max.y()));
+  };
+  out.push_back({inside(origin + t0 * dir), inside(origin + t1 * dir), std::min(ga, gb), std::max(ga, gb)});
+}
+
+/// Circumcentre of a finite face, from its generators sorted by threat index.
+Vec2 circumcentre(const ThreatField& field, Delaunay::Face_handle f) {
+  uint32_t g[3] = {f->vertex(0)->info(), f->vertex(1)->info(), f->vertex(2)->info()};
+  std::sort(g, g + 3);
+  const Vec2 a = field.threatPosition(g[0]), b = field.threatPosition(g[1]), c = field.threatPosition(g[2]);
+  const Vec2 ab = b - a, ac = c - a;
+  const double d = 2.0 * (ab.x() * ac.y() - ab.y() * ac.x());
+  const double ab2 = ab.squaredNorm(), ac2 = ac.squaredNorm();
+  return a + Vec2((ac.y() * ab2 - ab.y() * ac2) / d, (ab.x() * ac2 - ac.x() * ab2) / d);
+}
+
+/// The whole bisector line of a and b, clipped, parameterised from the point of the line nearest
+/// the field centre.
+void addBisectorLine(const Rect& rect, const Vec2& a, const Vec2& b, double big, uint32_t ga, uint32_t gb,
+                     std::vector<RawEdge>& out) {
+  const Vec2 mid = 0.5 * (a + b);
+  const Vec2 ab = b - a;
+  const Vec2 dir = Vec2(-ab.y(), ab.x()).normalized();
+  const Vec2 c = 0.5 * (rect.min + rect.max);
+  addClipped(rect, mid + (c - mid).dot(dir) * dir, dir, -big, big, ga, gb, out);
 }
 
 /// Merges points closer than eps into one node. Sorting by x then sweeping makes the node ids
@@ -81,32 +105,54 @@ VoronoiRoadmap VoronoiRoadmap::build(const ThreatField& field) {
   }
   if (dt.dimension() < 1) return map;  // 0 or 1 distinct generator: no bisector at all
 
+  // The duals are computed here from the generators themselves, each in a canonical order
+  // (lower threat index first), rather than with CGAL's dual(): which face CGAL reports an edge
+  // from, and in which vertex rotation, varies between runs, and the rounding of a
+  // circumcentre or a clip point must not.
   const double big = 4.0 * rect.diagonal() + 1.0;
+  auto site = [&](uint32_t g) { return field.threatPosition(g); };
   std::vector<RawEdge> raw;
-  for (auto e = dt.finite_edges_begin(); e != dt.finite_edges_end(); ++e) {
-    const auto face = e->first;
-    const int i = e->second;
-    const auto va = face->vertex(Delaunay::cw(i));
-    const auto vb = face->vertex(Delaunay::ccw(i));
-    const uint32_t ga = va->info(), gb = vb->info();
-    CGAL::Object dual = dt.dual(*e);
-    Kernel::Segment_2 seg;
-    Kernel::Ray_2 ray;
-    Kernel::Line_2 line;
-    if (CGAL::assign(seg, dual)) {
-      const Vec2 p = toVec(seg.source()), q = toVec(seg.target());
-      addClipped(rect, p, q - p, 0.0, 1.0, ga, gb, raw);
-    } else if (CGAL::assign(ray, dual)) {
-      const Vec2 p = toVec(ray.source());
-      const Vec2 d = toVec(ray.point(1)) - p;
-      addClipped(rect, p, d.normalized(), 0.0, big, ga, gb, raw);
-    } else if (CGAL::assign(line, dual)) {
-      const Vec2 p = toVec(line.point(0));
-      const Vec2 d = (toVec(line.point(1)) - p).normalized();
-      // Centre the parameter range on the point of the line nearest the field centre.
-      const Vec2 c = 0.5 * (rect.min + rect.max);
-      const Vec2 o = p + (c - p).dot(d) * d;
-      addClipped(rect, o, d, -big, big, ga, gb, raw);
+
+  if (dt.dimension() == 1) {
+    // All generators collinear: the bisectors of neighbours along the line, as full lines.
+    std::vector<uint32_t> gens;
+    for (auto v = dt.finite_vertices_begin(); v != dt.finite_vertices_end(); ++v) gens.push_back(v->info());
+    std::sort(gens.begin(), gens.end());
+    const Vec2 axis = (site(gens.back()) - site(gens.front())).normalized();
+    std::sort(gens.begin(), gens.end(), [&](uint32_t x, uint32_t y) {
+      return std::make_pair(site(x).dot(axis), x) < std::make_pair(site(y).dot(axis), y);
+    });
+    for (size_t i = 0; i + 1 < gens.size(); ++i) {
+      const uint32_t ga = std::min(gens[i], gens[i + 1]), gb = std::max(gens[i], gens[i + 1]);
+      addBisectorLine(rect, site(ga), site(gb), big, ga, gb, raw);
+    }
+  } else {
+    for (auto e = dt.finite_edges_begin(); e != dt.finite_edges_end(); ++e) {
+      const auto face = e->first;
+      const int i = e->second;
+      uint32_t ga = face->vertex(Delaunay::cw(i))->info(), gb = face->vertex(Delaunay::ccw(i))->info();
+      if (ga > gb) std::swap(ga, gb);
+      const auto other = face->neighbor(i);
+      const bool faceFinite = !dt.is_infinite(face), otherFinite = !dt.is_infinite(other);
+      if (faceFinite && otherFinite) {
+        Vec2 p = circumcentre(field, face), q = circumcentre(field, other);
+        if (std::tie(q.x(), q.y()) < std::tie(p.x(), p.y())) std::swap(p, q);
+        addClipped(rect, p, q - p, 0.0, 1.0, ga, gb, raw);
+      } else if (faceFinite || otherFinite) {
+        // A ray from the finite face's circumcentre, along the bisector, away from that
+        // face's third generator (the hull edge faces the infinite side).
+        const auto finite = faceFinite ? face : other;
+        const Vec2 origin = circumcentre(field, finite);
+        uint32_t third = 0;
+        for (int k = 0; k < 3; ++k) {
+          const uint32_t g = finite->vertex(k)->info();
+          if (g != ga && g != gb) third = g;
+        }
+        const Vec2 ab = site(gb) - site(ga);
+        Vec2 dir(-ab.y(), ab.x());
+        if (dir.dot(0.5 * (site(ga) + site(gb)) - site(third)) < 0.0) dir = -dir;
+        addClipped(rect, origin, dir.normalized(), 0.0, big, ga, gb, raw);
+      }
     }
   }
 

@@ -40,7 +40,19 @@ TEST(Planner, PaperScenarioPlanReachesTargetOneSafely) {
   expectSafePlan(planner, plan, sc.uav.start, goal);
   ASSERT_EQ(plan.parts.size(), 3u);
   EXPECT_EQ(plan.parts[0].kind, PlanPart::Kind::StartConnector);
-  EXPECT_GT(plan.routeEdges.size(), 1u) << "the route follows Voronoi edges";
+  const PlanPart& route = plan.parts[1];
+  EXPECT_EQ(route.kind, PlanPart::Kind::Route);
+  EXPECT_GT(route.cost.fuel, 100.0) << "the route follows Voronoi edges for a good part";
+  // Every piece of the route lies on a Voronoi edge: its midpoint is equidistant from that
+  // edge's two generators.
+  const VoronoiRoadmap& map = planner.roadmap();
+  for (size_t i = 1; i < route.points.size(); ++i) {
+    const Vec2 mid = 0.5 * (route.points[i - 1] + route.points[i]);
+    bool onEdge = false;
+    for (const RoadmapEdge& e : map.edges)
+      onEdge = onEdge || distancePointSegment(map.edgeStart(e), map.edgeEnd(e), mid) < 1e-6;
+    EXPECT_TRUE(onEdge) << "route piece " << i << " is off the roadmap";
+  }
 }
 
 TEST(Planner, EveryPlanKeepsClearOfKillZonesOnRandomFields) {
