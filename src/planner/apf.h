@@ -11,7 +11,7 @@ namespace uav::planner {
 /// Parameters of the improved APF. Defaults are tuned for the 4000 km battlefield (docs/planner.md).
 struct ApfParams {
   double xi = 1.0;            ///< attraction gain, equation (6)
-  double eta = 2.0e5;         ///< repulsion gain, equation (7)
+  double eta = 50.0;          ///< repulsion gain, equation (7)
   double rho0 = 150.0;        ///< influence distance beyond a threat's edge, km
   double n = 2.0;             ///< exponent of rho_g in the repulsion, > 0
   double step = 1.0;          ///< fixed step, km (the paper's 1 km)
