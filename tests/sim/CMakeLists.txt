@@ -1,3 +1,7 @@
 # Simulation tests: scenario loading and validation (more suites append below).
 uavsim_test(scenario_test unit scenario_test.cpp)
 target_link_libraries(scenario_test PRIVATE uavsim_sim)
+
+# The time-stepped world: replanning, hits, safety, determinism (label sim).
+uavsim_test(world_test sim world_test.cpp)
+target_link_libraries(world_test PRIVATE uavsim_sim)

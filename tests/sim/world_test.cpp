@@ -1,0 +1,227 @@
+#include "sim/world.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "sim/summary.h"
+
+namespace uav::sim {
+namespace {
+
+// Tests run from the source root (see tests/CMakeLists.txt).
+Scenario load(const std::string& name) { return loadScenario(name); }
+
+std::vector<const Replan*> replansWith(const World& w, ReplanReason reason) {
+  std::vector<const Replan*> out;
+  for (const Replan& r : w.recording().replans)
+    if (r.reason == reason) out.push_back(&r);
+  return out;
+}
+
+// Steps a world to its end, checking every step's flown segment against the threats in force
+// at that step (pop-ups included) and the heading change against the turn limit.
+void runChecked(World& w) {
+  const double limit = w.scenario().uav.maxTurnRad;
+  Vec2 prev = w.uav().position;
+  double prevHeading = w.uav().heading;
+  size_t guard = 0;
+  while (!w.done()) {
+    ASSERT_LT(++guard, 1000000u) << "the run does not end";
+    w.step();
+    const Vec2 now = w.uav().position;
+    EXPECT_GT(w.threats().radarMargin(prev, now), 0.0) << "entered a kill zone at t=" << w.time();
+    const double flown = (now - prev).norm();
+    if (!std::isnan(prevHeading) && flown > 0.0) {
+      // One step of dt = 4 s at 0.25 km/s is one 1 km sub-step: its heading change is bounded.
+      EXPECT_LE(std::abs(planner::wrapAngle(w.uav().heading - prevHeading)), limit * std::max(flown, 1.0) + 1e-9)
+          << "t=" << w.time();
+    }
+    prev = now;
+    prevHeading = w.uav().heading;
+  }
+}
+
+TEST(World, PaperScenarioHitsAllThreeTargetsWithAReplanForAMove) {
+  World w(load("scenarios/paper-fig4.json"));
+  runChecked(w);
+  EXPECT_EQ(w.outcome(), Outcome::AllTargetsHit) << w.recording().outcomeReason;
+  ASSERT_EQ(w.recording().hits.size(), 3u);
+  EXPECT_GE(replansWith(w, ReplanReason::TargetMoved).size(), 1u);
+  EXPECT_GT(w.minRadarMargin(), 0.0);
+  EXPECT_LE(w.maxTurnPerKm(), w.scenario().uav.maxTurnRad + 1e-12);
+  for (const TargetState& t : w.targets()) EXPECT_TRUE(t.hit);
+}
+
+TEST(World, ATargetMoveTriggersExactlyOneReplanTowardsTheNewPosition) {
+  World w(load("scenarios/paper-fig4.json"));
+  w.run();
+  const TargetMoveRecord& move = w.recording().moves.at(0);  // T1 moves while attacked
+  ASSERT_EQ(move.target, 0);
+  int replansForMove = 0;
+  for (const Replan* r : replansWith(w, ReplanReason::TargetMoved)) {
+    if (r->target != 0) continue;
+    ++replansForMove;
+    EXPECT_DOUBLE_EQ(r->time, move.time) << "the UAV sees the move at once";
+    EXPECT_EQ(r->goal, move.to);
+    EXPECT_FALSE(r->initialOfLeg) << "a replan is drawn red, not green";
+  }
+  EXPECT_EQ(replansForMove, 1);
+}
+
+TEST(World, AfterAHitTheNextPlanStartsAtTheHitPoint) {
+  World w(load("scenarios/paper-fig4.json"));
+  w.run();
+  const auto afterHits = replansWith(w, ReplanReason::TargetHit);
+  ASSERT_EQ(afterHits.size(), 2u);
+  for (size_t i = 0; i < afterHits.size(); ++i) {
+    const HitRecord& hit = w.recording().hits[i];
+    EXPECT_EQ(afterHits[i]->from, hit.position);
+    EXPECT_EQ(afterHits[i]->plan.path.front(), hit.position);
+    EXPECT_DOUBLE_EQ(afterHits[i]->time, hit.time);
+    EXPECT_TRUE(afterHits[i]->initialOfLeg);
+    EXPECT_LE((hit.position - w.targets()[hit.target].position).norm(), w.scenario().uav.hitRadius);
+  }
+}
+
+TEST(World, UnchangedThreatsReuseTheRoadmap) {
+  World paper(load("scenarios/paper-fig4.json"));
+  paper.run();
+  EXPECT_EQ(paper.roadmapBuilds(), 1);
+  World k(load("scenarios/k-change.json"));
+  k.run();
+  EXPECT_EQ(k.roadmapBuilds(), 1) << "a k change reweights, it does not rebuild";
+  World popup(load("scenarios/popup-threat.json"));
+  popup.run();
+  EXPECT_EQ(popup.roadmapBuilds(), 2);
+}
+
+TEST(World, APopUpThreatAcrossTheRouteMakesTheTrackLeaveItsOldLine) {
+  World w(load("scenarios/popup-threat.json"));
+  runChecked(w);
+  ASSERT_EQ(w.outcome(), Outcome::AllTargetsHit) << w.recording().outcomeReason;
+  const auto changed = replansWith(w, ReplanReason::ThreatChanged);
+  ASSERT_EQ(changed.size(), 1u);
+  const planner::Radar& popup = w.threats().radars.back();
+  ASSERT_EQ(popup.id, "P1");
+  // The old plan crossed the new kill zone; the flown track keeps out of it.
+  const Replan& old = w.recording().replans.front();
+  planner::ThreatField popupOnly;
+  popupOnly.radars = {popup};
+  EXPECT_LT(popupOnly.radarMargin(old.plan.path), 0.0);
+  double farthest = 0.0;
+  for (const TrackSample& s : w.recording().track) {
+    if (s.time < changed[0]->time) continue;
+    EXPECT_GT((s.position - popup.position).norm(), popup.killRadius);
+    double toOld = INFINITY;
+    for (size_t i = 1; i < old.plan.path.size(); ++i)
+      toOld = std::min(toOld, planner::distancePointSegment(old.plan.path[i - 1], old.plan.path[i], s.position));
+    farthest = std::max(farthest, toOld);
+  }
+  EXPECT_GT(farthest, 50.0) << "the track left the old line by a wide margin";
+}
+
+TEST(World, AKChangeReplansWithTheNewWeight) {
+  World w(load("scenarios/k-change.json"));
+  runChecked(w);
+  EXPECT_EQ(w.outcome(), Outcome::AllTargetsHit);
+  const auto changed = replansWith(w, ReplanReason::WeightChanged);
+  ASSERT_EQ(changed.size(), 1u);
+  EXPECT_DOUBLE_EQ(changed[0]->time, 600.0);
+  EXPECT_DOUBLE_EQ(changed[0]->plan.k, 0.95);
+  EXPECT_DOUBLE_EQ(w.k(), 0.95);
+  const planner::Plan& before = w.recording().replans.front().plan;
+  EXPECT_LT(changed[0]->plan.cost.threat(), before.cost.threat()) << "fearing threats, it meets less";
+}
+
+TEST(World, ATargetThatMovesTwiceIsSeenTwice) {
+  World w(load("scenarios/target-moves-twice.json"));
+  runChecked(w);
+  EXPECT_EQ(w.outcome(), Outcome::AllTargetsHit);
+  EXPECT_EQ(w.targets()[0].movesSeen, 2);
+  EXPECT_EQ(replansWith(w, ReplanReason::TargetMoved).size(), 2u);
+  // The first move happened beyond sensing range: it is seen later than it happened.
+  const TargetMoveRecord& first = w.recording().moves.at(0);
+  EXPECT_GT(first.seenTime, first.time);
+}
+
+TEST(World, AnImpossibleTargetEndsInNoSafePathNotAHang) {
+  World w(load("tests/sim/data/walled-target.json"));
+  runChecked(w);
+  EXPECT_EQ(w.outcome(), Outcome::NoSafePath);
+  EXPECT_FALSE(w.recording().outcomeReason.empty());
+  EXPECT_LE(w.steps(), 2u) << "it is known at the first plan";
+  EXPECT_FALSE(w.threats().inKillZone(w.uav().position));
+}
+
+TEST(World, TimeLimitEndsTheRun) {
+  Scenario sc = load("scenarios/paper-fig4.json");
+  sc.sim.timeLimit = 400.0;
+  World w(std::move(sc));
+  w.run();
+  EXPECT_EQ(w.outcome(), Outcome::TimeLimit);
+  EXPECT_EQ(w.steps(), 100u);
+}
+
+TEST(World, TwoRunsGiveTheSameStateHashAtEveryStep) {
+  World a(load("scenarios/paper-fig4.json")), b(load("scenarios/paper-fig4.json"));
+  a.run();
+  b.run();
+  ASSERT_EQ(a.recording().stateHashes.size(), b.recording().stateHashes.size());
+  EXPECT_EQ(a.recording().stateHashes, b.recording().stateHashes);
+  EXPECT_EQ(trackCsv(a), trackCsv(b));
+}
+
+// Masks the measured times (fields named *_ms) so summaries can be compared byte for byte.
+void maskTimings(nlohmann::json& j) {
+  if (j.is_object()) {
+    for (auto& [key, value] : j.items()) {
+      if (key.size() > 3 && key.compare(key.size() - 3, 3, "_ms") == 0) {
+        value = 0;
+      } else {
+        maskTimings(value);
+      }
+    }
+  } else if (j.is_array()) {
+    for (auto& v : j) maskTimings(v);
+  }
+}
+
+TEST(World, SummariesOfTwoRunsAreIdenticalWithTimingsMasked) {
+  World a(load("scenarios/popup-threat.json")), b(load("scenarios/popup-threat.json"));
+  a.run();
+  b.run();
+  nlohmann::json ja = summaryJson(a), jb = summaryJson(b);
+  maskTimings(ja);
+  maskTimings(jb);
+  EXPECT_EQ(ja.dump(), jb.dump());
+}
+
+TEST(RunOutputs, WritesWholeFilesIntoANewFolder) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "uavsim-run-outputs-test" / "nested";
+  std::filesystem::remove_all(dir.parent_path());
+  World w(load("scenarios/k-change.json"));
+  w.run();
+  writeRunOutputs(w, dir.string());
+  std::ifstream summary(dir / "summary.json");
+  const nlohmann::json j = nlohmann::json::parse(summary);
+  EXPECT_EQ(j.at("outcome"), "all_targets_hit");
+  EXPECT_EQ(j.at("steps"), w.steps());
+  EXPECT_EQ(j.at("targets").size(), 1u);
+  EXPECT_EQ(j.at("replans").at(1).at("reason"), "weight_changed");
+  EXPECT_GT(j.at("track").at("min_radar_margin_km").get<double>(), 0.0);
+  std::ifstream csv(dir / "track.csv");
+  std::string header;
+  std::getline(csv, header);
+  EXPECT_EQ(header, "time_s,x_km,y_km,heading_deg,target,plan_id");
+  size_t rows = 0;
+  for (std::string line; std::getline(csv, line);) ++rows;
+  EXPECT_EQ(rows, w.recording().track.size());
+  for (const auto& entry : std::filesystem::directory_iterator(dir))
+    EXPECT_NE(entry.path().extension(), ".tmp") << "no temporary file is left behind";
+  std::filesystem::remove_all(dir.parent_path());
+}
+
+}  // namespace
+}  // namespace uav::sim
