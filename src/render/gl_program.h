@@ -1,0 +1,56 @@
+#pragma once
+
+#include <cstddef>
+#include <string>
+
+#include "render/gl_api.h"
+
+namespace uav::render {
+
+/// A linked GLSL program owned by this object. Needs a current GL context for its lifetime.
+class GlProgram {
+ public:
+  /// Compiles and links; throws std::runtime_error with the GL info log on failure.
+  /// `name` only appears in error messages.
+  GlProgram(const std::string& name, const char* vertexSource, const char* fragmentSource);
+  ~GlProgram();
+  GlProgram(const GlProgram&) = delete;
+  GlProgram& operator=(const GlProgram&) = delete;
+
+  void use() const { glUseProgram(id_); }
+  GLuint id() const { return id_; }
+  /// Location of a uniform; throws when the program has no active uniform of that name.
+  GLint uniform(const char* uniformName) const;
+
+ private:
+  std::string name_;
+  GLuint id_ = 0;
+};
+
+/// A vertex array with one per-vertex unit quad (attribute 0, corners in [0,1]^2, drawn as a
+/// 4-vertex triangle strip) and one per-instance buffer whose layout the owner sets up.
+class InstancedQuad {
+ public:
+  InstancedQuad();
+  ~InstancedQuad();
+  InstancedQuad(const InstancedQuad&) = delete;
+  InstancedQuad& operator=(const InstancedQuad&) = delete;
+
+  /// Binds the vertex array and the instance buffer.
+  void bind() const;
+  /// Declares float attribute `location` of `components` floats at `offsetBytes` in an instance
+  /// record of `strideBytes`. Call with the quad bound.
+  void instanceAttribute(GLuint location, int components, int strideBytes, int offsetBytes) const;
+  /// Uploads `bytes` of instance records and draws `count` instances. Call with the quad bound.
+  void draw(const void* records, std::size_t bytes, int count);
+
+ private:
+  GLuint vao_ = 0;
+  GLuint quadVbo_ = 0;
+  GLuint instanceVbo_ = 0;
+};
+
+/// Throws std::runtime_error naming `where` if GL reports an error.
+void checkGl(const char* where);
+
+}  // namespace uav::render

@@ -1,0 +1,39 @@
+#pragma once
+
+#include <vector>
+
+#include "render/draw_items.h"
+#include "render/gl_program.h"
+
+namespace uav::render {
+
+/// Draws thick anti-aliased polylines. Each segment is a screen-space quad whose coverage comes
+/// from the distance to the segment (round joins and caps), with dashes and dots from the arc
+/// length. A batch is drawn in two steps so overlapping segments never blend twice:
+///   1. coverage: max-blend each segment's coverage into the framebuffer's alpha channel (used
+///      as scratch; the renderer outputs RGB only), inside the batch's bounds;
+///   2. composite: one quad over the bounds blends the batch colour by that coverage.
+/// Needs a current GL context.
+class LinePass {
+ public:
+  LinePass();
+  /// Draws `batches` in order over the bound framebuffer (viewport `viewportW` x `viewportH`
+  /// px), limited to `clip`. Leaves the scissor test enabled with `clip` as the box.
+  void draw(const std::vector<LineBatch>& batches, const PixelRect& clip, int viewportW,
+            int viewportH);
+
+ private:
+  GlProgram coverage_;
+  GlProgram composite_;
+  InstancedQuad segments_;
+  InstancedQuad bounds_;
+  GLint coverageViewport_ = -1;
+  GLint coverageWidth_ = -1;
+  GLint coveragePattern_ = -1;
+  GLint coverageAlpha_ = -1;
+  GLint coverageReach_ = -1;
+  GLint compositeViewport_ = -1;
+  GLint compositeColor_ = -1;
+};
+
+}  // namespace uav::render

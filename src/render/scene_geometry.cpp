@@ -1,0 +1,151 @@
+#include <algorithm>
+#include <cmath>
+
+#include "render/draw_items.h"
+
+namespace uav::render {
+namespace {
+
+// How far past a segment's ends its anti-aliased stroke can reach, px.
+float strokeReach(float widthPx) {
+  return 0.5f * std::max(widthPx, 1.8f) + 1.5f;
+}
+
+bool intersects(const PixelRect& a, float x0, float y0, float x1, float y1) {
+  return x1 >= a.x0 && x0 <= a.x1 && y1 >= a.y0 && y0 <= a.y1;
+}
+
+}  // namespace
+
+void dashPattern(LineStyle style, float widthPx, float& onPx, float& periodPx) {
+  const float w = std::max(widthPx, 1.0f);
+  switch (style) {
+    case LineStyle::Solid:
+      onPx = 0.0f;
+      periodPx = 0.0f;
+      return;
+    case LineStyle::Dashed:
+      onPx = 5.0f + 3.0f * w;
+      periodPx = onPx + 3.0f + 2.0f * w;
+      return;
+    case LineStyle::Dotted: {
+      const float radius = std::max(0.5f * widthPx, 0.9f);
+      onPx = 0.0f;
+      periodPx = std::max(4.0f * radius + 1.0f, 3.5f);
+      return;
+    }
+  }
+}
+
+void appendPolyline(LineBatch& batch, const std::vector<PixelPoint>& points,
+                    const PixelRect& clip) {
+  if (points.size() < 2) return;
+  double total = 0.0;
+  for (std::size_t i = 1; i < points.size(); ++i) {
+    total +=
+        std::hypot(double(points[i].x) - points[i - 1].x, double(points[i].y) - points[i - 1].y);
+  }
+  const float reach = strokeReach(batch.widthPx);
+  double s = 0.0;
+  for (std::size_t i = 1; i < points.size(); ++i) {
+    const PixelPoint a = points[i - 1];
+    const PixelPoint b = points[i];
+    const double length = std::hypot(double(b.x) - a.x, double(b.y) - a.y);
+    const float bx0 = std::min(a.x, b.x) - reach;
+    const float by0 = std::min(a.y, b.y) - reach;
+    const float bx1 = std::max(a.x, b.x) + reach;
+    const float by1 = std::max(a.y, b.y) + reach;
+    if (intersects(clip, bx0, by0, bx1, by1)) {
+      batch.segments.push_back(
+          SegmentInstance{a.x, a.y, b.x, b.y, static_cast<float>(s), static_cast<float>(total)});
+      batch.bounds.x0 = std::min(batch.bounds.x0, bx0);
+      batch.bounds.y0 = std::min(batch.bounds.y0, by0);
+      batch.bounds.x1 = std::max(batch.bounds.x1, bx1);
+      batch.bounds.y1 = std::max(batch.bounds.y1, by1);
+    }
+    s += length;
+  }
+}
+
+MarkerInstance markerInstance(PixelPoint at, MarkerShape shape, float sizePx, const Color& fill,
+                              const Color& stroke, float strokeWidthPx, double rotationRad) {
+  MarkerInstance m;
+  m.x = at.x;
+  m.y = at.y;
+  m.size = sizePx;
+  m.strokeWidth = strokeWidthPx;
+  m.rotation = static_cast<float>(rotationRad);
+  m.shape = static_cast<float>(static_cast<int>(shape));
+  m.fill = fill;
+  m.stroke = stroke;
+  return m;
+}
+
+SceneGeometry buildSceneGeometry(const Scene& scene, const PlotTransform& transform) {
+  SceneGeometry geometry;
+  const PixelRect& clip = transform.plotArea();
+  const double scale = transform.pxPerKm();
+
+  for (const Circle& c : scene.circles) {
+    const double radius = c.radiusKm * scale;
+    if (!(radius > 0.0) || !std::isfinite(radius)) continue;
+    if (c.fill.invisible() && (c.stroke.invisible() || c.strokeWidthPx <= 0.0f)) continue;
+    double x = 0.0;
+    double y = 0.0;
+    transform.toPixel(c.centreKm.x(), c.centreKm.y(), x, y);
+    const double reach = radius + c.strokeWidthPx + 2.0;
+    if (x + reach < clip.x0 || x - reach > clip.x1 || y + reach < clip.y0 || y - reach > clip.y1) {
+      continue;
+    }
+    CircleInstance instance;
+    instance.centreX = static_cast<float>(x);
+    instance.centreY = static_cast<float>(y);
+    instance.radius = static_cast<float>(radius);
+    instance.strokeWidth = c.stroke.invisible() ? 0.0f : std::max(c.strokeWidthPx, 0.0f);
+    instance.fill = c.fill;
+    instance.stroke = c.stroke;
+    if (c.dashedStroke)
+      dashPattern(LineStyle::Dashed, c.strokeWidthPx, instance.dashOn, instance.dashPeriod);
+    geometry.circles.push_back(instance);
+  }
+
+  std::vector<PixelPoint> pixels;
+  for (const Polyline& line : scene.polylines) {
+    if (line.pointsKm.size() < 2 || line.color.invisible() || !(line.widthPx > 0.0f)) continue;
+    if (geometry.lineBatches.empty() ||
+        !geometry.lineBatches.back().sameStroke(line.color, line.widthPx, line.style)) {
+      LineBatch batch;
+      batch.color = line.color;
+      batch.widthPx = line.widthPx;
+      batch.style = line.style;
+      geometry.lineBatches.push_back(std::move(batch));
+    }
+    pixels.clear();
+    for (const PointKm& p : line.pointsKm) {
+      double x = 0.0;
+      double y = 0.0;
+      transform.toPixel(p.x(), p.y(), x, y);
+      // Far-away points are clamped so float pixels stay exact near the plot; the segment
+      // direction survives because only points very far outside are moved.
+      constexpr double kFar = 1e6;
+      pixels.push_back(PixelPoint{static_cast<float>(std::clamp(x, -kFar, kFar)),
+                                  static_cast<float>(std::clamp(y, -kFar, kFar))});
+    }
+    appendPolyline(geometry.lineBatches.back(), pixels, clip);
+  }
+  std::erase_if(geometry.lineBatches, [](const LineBatch& b) { return b.segments.empty(); });
+
+  for (const Marker& m : scene.markers) {
+    const PixelPoint at = transform.toPixel(m.positionKm);
+    const float reach = m.sizePx + m.strokeWidthPx + 2.0f;
+    if (at.x + reach < clip.x0 || at.x - reach > clip.x1 || at.y + reach < clip.y0 ||
+        at.y - reach > clip.y1) {
+      continue;
+    }
+    geometry.markers.push_back(markerInstance(at, m.shape, m.sizePx, m.fill, m.stroke,
+                                              m.strokeWidthPx, m.headingRad.value_or(0.0)));
+  }
+  return geometry;
+}
+
+}  // namespace uav::render
