@@ -16,7 +16,7 @@ namespace uav::sim {
 // The threat gains used when neither the threat nor the planner section gives one. They set the
 // scale of threat cost against fuel cost; tune them here (docs/scenario-format.md quotes them).
 const double kDefaultRadarGainKm4 = 1.0e10;
-const double kDefaultSamGain = 100.0;
+const double kDefaultSamGain = 1000.0;
 
 namespace {
 
