@@ -71,8 +71,12 @@ struct SceneGeometry {
 /// Dash length and period (px) for a stroke of `widthPx`; period 0 for solid.
 void dashPattern(LineStyle style, float widthPx, float& onPx, float& periodPx);
 
-/// Appends a pixel-space polyline to `batch` (segments fully outside `clip` are dropped but still
-/// advance the dash phase).
+/// Points closer than this (px) to the chord that replaces them are dropped from polylines.
+inline constexpr double kSimplifyTolerancePx = 0.03;
+
+/// Appends a pixel-space polyline to `batch`: points within kSimplifyTolerancePx of a chord are
+/// merged into it (dense tracks draw the same pixels with far fewer segments), and segments
+/// wholly outside `clip` are dropped but still advance the dash phase.
 void appendPolyline(LineBatch& batch, const std::vector<PixelPoint>& points, const PixelRect& clip);
 
 /// A marker instance at pixel position `at`.

@@ -125,8 +125,10 @@ Image FigureRenderer::render(const Scene& scene) {
   glDisable(GL_DEPTH_TEST);
   glDisable(GL_CULL_FACE);
   glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-  glClearColor(scene.background.r, scene.background.g, scene.background.b, 1.0f);
+  // Alpha is the line pass's scratch channel: 0 everywhere, and nothing else writes it.
+  glClearColor(scene.background.r, scene.background.g, scene.background.b, 0.0f);
   glClear(GL_COLOR_BUFFER_BIT);
+  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_FALSE);
   setScissor(layout.plotArea, h);
   if (scene.axes.show && scene.axes.showGrid) {
     r.lines.draw({gridBatch(scene, layout)}, layout.plotArea, w, h);

@@ -67,21 +67,14 @@ void main() {
 }
 )";
 
-constexpr const char* kCompositeVertex = R"(#version 330 core
-layout(location = 0) in vec2 aCorner;
-layout(location = 1) in vec4 aRect;  // x0, y0, x1, y1 (px)
-uniform vec2 uViewport;
-void main() {
-  vec2 p = mix(aRect.xy, aRect.zw, aCorner);
-  gl_Position = vec4(p.x / uViewport.x * 2.0 - 1.0, 1.0 - p.y / uViewport.y * 2.0, 0.0, 1.0);
-}
-)";
-
-// Blended with (DST_ALPHA, ONE_MINUS_DST_ALPHA): colour * coverage + dst * (1 - coverage).
+// Drawn over the same quads as the coverage step, blended with (DST_ALPHA, ONE_MINUS_DST_ALPHA)
+// for colour and (ZERO, ZERO) for alpha: colour * coverage + dst * (1 - coverage), and the
+// coverage is reset to 0, so a pixel under several quads is blended once and alpha is 0 again
+// afterwards.
 constexpr const char* kCompositeFragment = R"(#version 330 core
 uniform vec3 uColor;
 out vec4 outColor;
-void main() { outColor = vec4(uColor, 1.0); }
+void main() { outColor = vec4(uColor, 0.0); }
 )";
 
 struct ScissorBox {
@@ -109,19 +102,18 @@ PixelRect intersect(const PixelRect& a, const PixelRect& b) {
 
 LinePass::LinePass()
     : coverage_("line coverage", kCoverageVertex, kCoverageFragment),
-      composite_("line composite", kCompositeVertex, kCompositeFragment) {
+      composite_("line composite", kCoverageVertex, kCompositeFragment) {
   coverageViewport_ = coverage_.uniform("uViewport");
+  coverageReach_ = coverage_.uniform("uReach");
   coverageWidth_ = coverage_.uniform("uWidth");
   coveragePattern_ = coverage_.uniform("uPattern");
   coverageAlpha_ = coverage_.uniform("uAlpha");
-  coverageReach_ = coverage_.uniform("uReach");
   compositeViewport_ = composite_.uniform("uViewport");
+  compositeReach_ = composite_.uniform("uReach");
   compositeColor_ = composite_.uniform("uColor");
   segments_.bind();
   segments_.instanceAttribute(1, 4, sizeof(SegmentInstance), 0);
   segments_.instanceAttribute(2, 2, sizeof(SegmentInstance), 4 * sizeof(float));
-  bounds_.bind();
-  bounds_.instanceAttribute(1, 4, 4 * sizeof(float), 0);
   glBindVertexArray(0);
 }
 
@@ -129,54 +121,48 @@ void LinePass::draw(const std::vector<LineBatch>& batches, const PixelRect& clip
                     int viewportH) {
   if (batches.empty()) return;
   const float viewport[2] = {static_cast<float>(viewportW), static_cast<float>(viewportH)};
+  const ScissorBox clipBox = toScissor(clip, viewportW, viewportH);
   glEnable(GL_BLEND);
   glEnable(GL_SCISSOR_TEST);
+  glScissor(clipBox.x, clipBox.y, clipBox.w, clipBox.h);
+  segments_.bind();
   for (const LineBatch& batch : batches) {
     const PixelRect area = intersect(batch.bounds, clip);
-    const ScissorBox box = toScissor(area, viewportW, viewportH);
-    if (box.w == 0 || box.h == 0 || batch.segments.empty()) continue;
-    glScissor(box.x, box.y, box.w, box.h);
-
-    // 1. Coverage into alpha, max-blended.
-    glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_TRUE);
-    glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
-    glClear(GL_COLOR_BUFFER_BIT);
-    glBlendEquation(GL_MAX);
+    if (batch.segments.empty() || area.x1 <= area.x0 || area.y1 <= area.y0) continue;
     float on = 0.0f;
     float period = 0.0f;
     dashPattern(batch.style, batch.widthPx, on, period);
     const float width = std::max(batch.widthPx, 1.0f);
     const float radius =
         batch.style == LineStyle::Dotted ? std::max(0.5f * batch.widthPx, 0.9f) : 0.5f * width;
+    const float reach = radius + 1.5f;
+    const auto bytes = batch.segments.size() * sizeof(SegmentInstance);
+    const int count = static_cast<int>(batch.segments.size());
+
+    // 1. Coverage into alpha (0 everywhere before), max-blended.
+    glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_TRUE);
+    glBlendEquation(GL_MAX);
     coverage_.use();
     glUniform2fv(coverageViewport_, 1, viewport);
-    glUniform1f(coverageReach_, radius + 1.5f);
+    glUniform1f(coverageReach_, reach);
     glUniform1f(coverageWidth_, 2.0f * radius);
     glUniform3f(coveragePattern_, on, period, batch.style == LineStyle::Dotted ? 1.0f : 0.0f);
     glUniform1f(coverageAlpha_, batch.color.a * std::min(batch.widthPx, 1.0f));
-    segments_.bind();
-    segments_.draw(batch.segments.data(), batch.segments.size() * sizeof(SegmentInstance),
-                   static_cast<int>(batch.segments.size()));
+    segments_.draw(batch.segments.data(), bytes, count);
 
-    // 2. Composite the colour by that coverage.
-    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_FALSE);
+    // 2. Composite the colour by that coverage over the same quads, resetting alpha to 0.
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     glBlendEquation(GL_FUNC_ADD);
-    glBlendFunc(GL_DST_ALPHA, GL_ONE_MINUS_DST_ALPHA);
+    glBlendFuncSeparate(GL_DST_ALPHA, GL_ONE_MINUS_DST_ALPHA, GL_ZERO, GL_ZERO);
     composite_.use();
     glUniform2fv(compositeViewport_, 1, viewport);
+    glUniform1f(compositeReach_, reach);
     glUniform3f(compositeColor_, batch.color.r, batch.color.g, batch.color.b);
-    // The whole scissor box, so no pixel the coverage step touched is left out.
-    const float rect[4] = {static_cast<float>(box.x), static_cast<float>(viewportH - box.y - box.h),
-                           static_cast<float>(box.x + box.w),
-                           static_cast<float>(viewportH - box.y)};
-    bounds_.bind();
-    bounds_.draw(rect, sizeof(rect), 1);
+    glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, count);  // same instance data
   }
-  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_FALSE);
   glBlendEquation(GL_FUNC_ADD);
   glBindVertexArray(0);
-  const ScissorBox box = toScissor(clip, viewportW, viewportH);
-  glScissor(box.x, box.y, box.w, box.h);
 }
 
 }  // namespace uav::render

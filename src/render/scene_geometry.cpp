@@ -15,6 +15,39 @@ bool intersects(const PixelRect& a, float x0, float y0, float x1, float y1) {
   return x1 >= a.x0 && x0 <= a.x1 && y1 >= a.y0 && y0 <= a.y1;
 }
 
+double distanceToSegment(const PixelPoint& p, const PixelPoint& a, const PixelPoint& b) {
+  const double abx = double(b.x) - a.x;
+  const double aby = double(b.y) - a.y;
+  const double apx = double(p.x) - a.x;
+  const double apy = double(p.y) - a.y;
+  const double ab2 = abx * abx + aby * aby;
+  const double t = ab2 > 0.0 ? std::clamp((apx * abx + apy * aby) / ab2, 0.0, 1.0) : 0.0;
+  return std::hypot(apx - t * abx, apy - t * aby);
+}
+
+// Indices of the points to keep so that every dropped point lies within `tolerancePx` of the
+// chord that replaces it. A dense track (thousands of sub-pixel segments) becomes a few hundred
+// segments that draw the same pixels. Runs are capped so the check stays cheap.
+std::vector<std::size_t> simplify(const std::vector<PixelPoint>& points, double tolerancePx) {
+  constexpr std::size_t kMaxRun = 64;
+  std::vector<std::size_t> keep;
+  const std::size_t n = points.size();
+  keep.push_back(0);
+  std::size_t anchor = 0;
+  for (std::size_t j = 2; j < n; ++j) {
+    bool fits = j - anchor <= kMaxRun;
+    for (std::size_t k = anchor + 1; fits && k < j; ++k) {
+      fits = distanceToSegment(points[k], points[anchor], points[j]) <= tolerancePx;
+    }
+    if (!fits) {
+      anchor = j - 1;
+      keep.push_back(anchor);
+    }
+  }
+  if (n > 1) keep.push_back(n - 1);
+  return keep;
+}
+
 }  // namespace
 
 void dashPattern(LineStyle style, float widthPx, float& onPx, float& periodPx) {
@@ -40,30 +73,29 @@ void dashPattern(LineStyle style, float widthPx, float& onPx, float& periodPx) {
 void appendPolyline(LineBatch& batch, const std::vector<PixelPoint>& points,
                     const PixelRect& clip) {
   if (points.size() < 2) return;
-  double total = 0.0;
+  // Arc length at every input point, so dashes keep their phase through the simplification.
+  std::vector<double> arc(points.size(), 0.0);
   for (std::size_t i = 1; i < points.size(); ++i) {
-    total +=
-        std::hypot(double(points[i].x) - points[i - 1].x, double(points[i].y) - points[i - 1].y);
+    arc[i] = arc[i - 1] + std::hypot(double(points[i].x) - points[i - 1].x,
+                                     double(points[i].y) - points[i - 1].y);
   }
+  const float total = static_cast<float>(arc.back());
   const float reach = strokeReach(batch.widthPx);
-  double s = 0.0;
-  for (std::size_t i = 1; i < points.size(); ++i) {
-    const PixelPoint a = points[i - 1];
-    const PixelPoint b = points[i];
-    const double length = std::hypot(double(b.x) - a.x, double(b.y) - a.y);
+  const std::vector<std::size_t> keep = simplify(points, kSimplifyTolerancePx);
+  for (std::size_t i = 1; i < keep.size(); ++i) {
+    const PixelPoint a = points[keep[i - 1]];
+    const PixelPoint b = points[keep[i]];
     const float bx0 = std::min(a.x, b.x) - reach;
     const float by0 = std::min(a.y, b.y) - reach;
     const float bx1 = std::max(a.x, b.x) + reach;
     const float by1 = std::max(a.y, b.y) + reach;
-    if (intersects(clip, bx0, by0, bx1, by1)) {
-      batch.segments.push_back(
-          SegmentInstance{a.x, a.y, b.x, b.y, static_cast<float>(s), static_cast<float>(total)});
-      batch.bounds.x0 = std::min(batch.bounds.x0, bx0);
-      batch.bounds.y0 = std::min(batch.bounds.y0, by0);
-      batch.bounds.x1 = std::max(batch.bounds.x1, bx1);
-      batch.bounds.y1 = std::max(batch.bounds.y1, by1);
-    }
-    s += length;
+    if (!intersects(clip, bx0, by0, bx1, by1)) continue;
+    batch.segments.push_back(
+        SegmentInstance{a.x, a.y, b.x, b.y, static_cast<float>(arc[keep[i - 1]]), total});
+    batch.bounds.x0 = std::min(batch.bounds.x0, bx0);
+    batch.bounds.y0 = std::min(batch.bounds.y0, by0);
+    batch.bounds.x1 = std::max(batch.bounds.x1, bx1);
+    batch.bounds.y1 = std::max(batch.bounds.y1, by1);
   }
 }
 
