@@ -3,6 +3,7 @@
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)  # also brings -lstb (stb_truetype)
+find_package(ZLIB REQUIRED)  # deflate for the PNG encoder (png_writer.cpp)
 
 # Dear ImGui's OpenGL3 renderer backend, compiled from Debian's libimgui-dev sources. ImGui 1.86
 # skips its own GLX-based loader when IMGUI_IMPL_OPENGL_LOADER_CUSTOM is defined and then
@@ -47,4 +48,4 @@ target_include_directories(uavsim_render PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_include_directories(uavsim_render PRIVATE /usr/include/imgui/backends)
 target_link_libraries(uavsim_render
   PUBLIC Eigen3::Eigen Threads::Threads
-  PRIVATE PkgConfig::IMGUI PkgConfig::OSMESA uavsim_options)
+  PRIVATE PkgConfig::IMGUI PkgConfig::OSMESA ZLIB::ZLIB uavsim_options)
