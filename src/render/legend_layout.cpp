@@ -23,6 +23,9 @@ LegendLayout layoutLegend(const Legend& legend, const PixelRect& plotArea, float
   }
   const float boxW = std::ceil(padX + sampleW + gap + maxText + padX);
   const float boxH = std::ceil(2.0f * padY + rowH * static_cast<float>(legend.entries.size()));
+  if (boxW > plotArea.width() - 2.0f * inset || boxH > plotArea.height() - 2.0f * inset) {
+    return LegendLayout{};  // does not fit inside the axes (a thumbnail): no legend
+  }
   const bool east =
       legend.position == LegendPosition::NorthEast || legend.position == LegendPosition::SouthEast;
   const bool north =

@@ -27,7 +27,8 @@ struct LegendLayout {
 using TextWidthFn = std::function<float(const std::string&)>;
 
 /// Places the legend inside the plot area's corner chosen by `legend.position`, sizing it to the
-/// widest label. `fontPx` is the body text line height.
+/// widest label. `fontPx` is the body text line height. Not visible when it has no entries or
+/// does not fit inside the plot area.
 LegendLayout layoutLegend(const Legend& legend, const PixelRect& plotArea, float fontPx,
                           const TextWidthFn& textWidth);
 

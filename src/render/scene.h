@@ -105,7 +105,8 @@ struct LegendEntry {
 /// Which corner of the plot area the legend box sits in (inside the axes).
 enum class LegendPosition { NorthEast, NorthWest, SouthEast, SouthWest };
 
-/// The legend box. Hidden when there are no entries.
+/// The legend box, inside the axes. Hidden when there are no entries, or when the box would not
+/// fit inside the plot area (tiny figures).
 struct Legend {
   std::vector<LegendEntry> entries;
   LegendPosition position = LegendPosition::NorthEast;
