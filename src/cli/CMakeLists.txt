@@ -1,8 +1,10 @@
 # The uavsim program: argument parsing and wiring, no algorithms.
 add_executable(uavsim
   cmd_plan.cpp
+  cmd_render.cpp
   cmd_run.cpp
   cmd_validate.cpp
   main.cpp
+  render_options.cpp
 )
-target_link_libraries(uavsim PRIVATE uavsim_sim uavsim_planner CLI11::CLI11 nlohmann_json::nlohmann_json uavsim_options)
+target_link_libraries(uavsim PRIVATE uavsim_figure uavsim_sim uavsim_planner CLI11::CLI11 nlohmann_json::nlohmann_json uavsim_options)

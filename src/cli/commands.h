@@ -19,5 +19,6 @@ using Runner = std::function<int()>;
 Runner addPlanCommand(CLI::App& app);
 Runner addValidateCommand(CLI::App& app);
 Runner addRunCommand(CLI::App& app);
+Runner addRenderCommand(CLI::App& app);
 
 }  // namespace uav::cli

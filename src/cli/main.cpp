@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
       {"plan", uav::cli::addPlanCommand(app)},
       {"validate", uav::cli::addValidateCommand(app)},
       {"run", uav::cli::addRunCommand(app)},
+      {"render", uav::cli::addRenderCommand(app)},
   };
 
   try {
@@ -34,6 +35,9 @@ int main(int argc, char** argv) {
       if (app.got_subcommand(name)) return run();
   } catch (const uav::sim::ScenarioError& e) {
     for (const std::string& p : e.problems()) std::cerr << p << "\n";
+    return uav::cli::kBadInput;
+  } catch (const CLI::Error& e) {  // an option whose value is checked after parsing
+    std::cerr << "uavsim: " << e.what() << "\n";
     return uav::cli::kBadInput;
   } catch (const std::exception& e) {
     std::cerr << "uavsim: error: " << e.what() << "\n";

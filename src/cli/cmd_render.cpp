@@ -1,0 +1,46 @@
+// `uavsim render SCENARIO --at T --out FILE.png`: one frame of the world at time T.
+#include <iostream>
+
+#include "cli/commands.h"
+#include "cli/render_options.h"
+#include "figure/mission_scene.h"
+#include "render/figure_renderer.h"
+#include "render/png_writer.h"
+#include "sim/scenario.h"
+#include "sim/world.h"
+
+namespace uav::cli {
+
+Runner addRenderCommand(CLI::App& app) {
+  auto* cmd = app.add_subcommand("render", "Render one frame of the mission at a time T into a PNG");
+  struct Options {
+    std::string scenario;
+    double at = 0.0;
+    std::string out;
+    DrawOptions draw;
+  };
+  auto opt = std::make_shared<Options>();
+  cmd->add_option("scenario", opt->scenario, "Scenario JSON file")->required();
+  cmd->add_option("--at", opt->at, "Simulated time, s (the run stops earlier if the mission ends)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--out", opt->out, "Output PNG file")->required();
+  addDrawOptions(*cmd, opt->draw);
+
+  return [opt]() {
+    int width = 0, height = 0;
+    figure::FigureOptions fig;
+    opt->draw.resolve(width, height, fig);
+    sim::World world(sim::loadScenario(opt->scenario));
+    while (!world.done() && world.time() < opt->at - 1e-9) world.step();
+    render::FigureRenderer renderer(width, height);
+    std::string error;
+    if (!render::writePng(opt->out, renderer.render(figure::missionScene(world, fig)), &error)) {
+      std::cerr << opt->out << ": " << error << "\n";
+      return int(kFailed);
+    }
+    std::cout << opt->out << ": " << world.scenario().name << " at t = " << world.time() << " s\n";
+    return int(kOk);
+  };
+}
+
+}  // namespace uav::cli

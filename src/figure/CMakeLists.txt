@@ -1,0 +1,8 @@
+# Mission figures: sim::World -> render::Scene, and the headless outputs of a run.
+add_library(uavsim_figure STATIC
+  layers.cpp
+  mission_scene.cpp
+  run_renderer.cpp
+)
+target_include_directories(uavsim_figure PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(uavsim_figure PUBLIC uavsim_sim uavsim_render PRIVATE uavsim_options)

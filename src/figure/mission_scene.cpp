@@ -1,0 +1,392 @@
+#include "figure/mission_scene.h"
+
+#include <algorithm>
+#include <array>
+#include <cstdio>
+
+#include "render/palette.h"
+
+namespace uav::figure {
+namespace {
+
+namespace pal = render::palette;
+using render::Color;
+using render::LegendEntry;
+using render::LineStyle;
+using render::MarkerShape;
+using render::PointKm;
+using sim::Vec2;
+
+std::string format(const char* fmt, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, fmt, v);
+  return buf;
+}
+
+/// Fills one Scene from the world, layer by layer, remembering what it drew for the legend.
+class SceneBuilder {
+ public:
+  SceneBuilder(const sim::World& w, const FigureOptions& o) : w_(w), o_(o) {
+    const planner::Rect& b = w.threats().battlefield;
+    scene_.view = {b.min.x(), b.min.y(), b.max.x(), b.max.y()};
+    scene_.axes.show = shown(Layer::Axes);
+  }
+
+  bool shown(Layer l) const { return !o_.hidden.count(l); }
+
+  void threats() {
+    const planner::ThreatField& f = w_.threats();
+    if (shown(Layer::Circles)) {
+      for (const planner::Radar& r : f.radars) {
+        if (r.killRadius <= 0.0) continue;
+        scene_.circles.push_back({r.position, r.killRadius, pal::killZoneFill, pal::killZoneStroke,
+                                  pal::killZoneStrokeWidthPx, false});
+        drewKillZone_ = true;
+      }
+      for (const planner::SamSite& s : f.sams) {
+        if (s.range <= 0.0) continue;
+        scene_.circles.push_back({s.position, s.range, pal::samFill, pal::samStroke, pal::killZoneStrokeWidthPx, true});
+        drewSamRange_ = true;
+      }
+    }
+    if (shown(Layer::Threats)) {
+      for (const planner::Radar& r : f.radars) {
+        marker(r.position, MarkerShape::Triangle, pal::radarMarkerSizePx, pal::radarMarkerFill, pal::radarMarkerStroke);
+        label(r.position, r.id, pal::radarMarkerStroke);
+        drewRadar_ = true;
+      }
+      for (const planner::SamSite& s : f.sams) {
+        marker(s.position, MarkerShape::Square, pal::samMarkerSizePx, pal::samMarkerFill, pal::samMarkerStroke);
+        label(s.position, s.id, pal::samMarkerStroke);
+        drewSam_ = true;
+      }
+    }
+  }
+
+  void roadmap() {
+    if (!shown(Layer::Voronoi)) return;
+    const planner::VoronoiRoadmap& map = w_.planner().roadmap();
+    // Lethal edges first, so safe corridors draw over them where they meet.
+    for (int pass = 0; pass < 2; ++pass) {
+      for (size_t i = 0; i < map.edges.size(); ++i) {
+        const bool lethal = w_.planner().edgeCosts()[i].lethal;
+        if (lethal != (pass == 0)) continue;
+        render::Polyline line;
+        line.pointsKm = {map.edgeStart(map.edges[i]), map.edgeEnd(map.edges[i])};
+        line.color = lethal ? pal::lethalVoronoiEdge : pal::voronoiEdge;
+        line.widthPx = lethal ? pal::lethalVoronoiEdgeWidthPx : pal::voronoiEdgeWidthPx;
+        line.style = lethal ? LineStyle::Dashed : LineStyle::Solid;
+        scene_.polylines.push_back(std::move(line));
+        (lethal ? drewLethalEdge_ : drewEdge_) = true;
+      }
+    }
+  }
+
+  /// The planned paths of the given replans, thin: green for a leg's initial plan, red after.
+  void planned(const std::vector<int>& ids) {
+    if (!shown(Layer::Planned)) return;
+    for (int id : ids) {
+      const sim::Replan& r = w_.recording().replans[id];
+      render::Polyline line;
+      line.pointsKm.assign(r.plan.path.begin(), r.plan.path.end());
+      line.color = r.initialOfLeg ? pal::initialTrack : pal::replannedTrack;
+      line.widthPx = pal::plannedWidthPx;
+      scene_.polylines.push_back(std::move(line));
+      (r.initialOfLeg ? drewInitial_ : drewReplanned_) = true;
+    }
+  }
+
+  /// The flown track while flying the given plans, thick, coloured like the plan being flown.
+  void flown(const std::vector<int>& ids, const Vec2& from) {
+    if (!shown(Layer::Flown)) return;
+    const auto& replans = w_.recording().replans;
+    Vec2 last = from;
+    int lastPlan = -1;
+    render::Polyline* run = nullptr;
+    for (const sim::TrackSample& s : w_.recording().track) {
+      const bool inLeg = std::find(ids.begin(), ids.end(), s.planId) != ids.end();
+      if (inLeg) {
+        if (s.planId != lastPlan || run == nullptr) {
+          render::Polyline line;
+          const bool initial = replans[s.planId].initialOfLeg;
+          line.color = initial ? pal::initialTrack : pal::replannedTrack;
+          line.widthPx = pal::flownWidthPx;
+          line.pointsKm.push_back(last);
+          scene_.polylines.push_back(std::move(line));
+          run = &scene_.polylines.back();
+          (initial ? drewInitial_ : drewReplanned_) = true;
+          lastPlan = s.planId;
+        }
+        run->pointsKm.push_back(s.position);
+      } else {
+        run = nullptr;
+        lastPlan = -1;
+      }
+      last = s.position;
+    }
+  }
+
+  /// Targets (red diamonds), their discrete moves (green dotted, old places faded), hits.
+  void targets(const std::vector<int>& which) {
+    const auto& moves = w_.recording().moves;
+    for (int t : which) {
+      if (shown(Layer::Moves)) {
+        for (const sim::TargetMoveRecord& m : moves) {
+          if (m.target != t) continue;
+          render::Polyline line;
+          line.pointsKm = {m.from, m.to};
+          line.color = pal::targetMove;
+          line.widthPx = pal::targetMoveWidthPx;
+          line.style = LineStyle::Dotted;
+          scene_.polylines.push_back(std::move(line));
+          marker(m.from, MarkerShape::Diamond, pal::targetSizePx, pal::fadedTargetFill, pal::fadedTargetStroke);
+          drewMove_ = true;
+        }
+      }
+      if (!shown(Layer::Targets)) continue;
+      const sim::TargetState& s = w_.targets()[t];
+      marker(s.position, MarkerShape::Diamond, pal::targetSizePx, pal::targetFill, pal::targetStroke);
+      drewTarget_ = true;
+      scene_.labels.push_back(targetLabel(s.position, w_.scenario().targets[t].id));
+      if (s.hit) {
+        marker(s.hitPosition, MarkerShape::Star, pal::hitMarkSizePx, pal::hitMarkFill, pal::hitMarkStroke);
+        drewHit_ = true;
+      }
+    }
+  }
+
+  void startPoint(const Vec2& p) {
+    if (!shown(Layer::Targets)) return;
+    marker(p, MarkerShape::Square, pal::startSizePx, pal::startFill, pal::startFill);
+    drewStart_ = true;
+  }
+
+  void uav() {
+    if (!shown(Layer::Uav) || std::isnan(w_.uav().heading)) return;
+    render::Marker m;
+    m.positionKm = w_.uav().position;
+    m.shape = MarkerShape::Aircraft;
+    m.sizePx = pal::uavSizePx;
+    m.fill = pal::uavFill;
+    m.stroke = pal::uavStroke;
+    m.headingRad = w_.uav().heading;
+    scene_.markers.push_back(m);
+    drewUav_ = true;
+  }
+
+  void title(const std::string& text) {
+    if (shown(Layer::Title)) scene_.title = o_.title.empty() ? text : o_.title;
+  }
+
+  void hud() {
+    scene_.hud.show = o_.hud;
+    if (!o_.hud) return;
+    auto row = [&](std::string k, std::string v) { scene_.hud.rows.push_back({std::move(k), std::move(v)}); };
+    row("time", format("%.0f s", w_.time()));
+    const int cur = w_.currentTarget();
+    int hits = 0;
+    for (const sim::TargetState& t : w_.targets()) hits += t.hit ? 1 : 0;
+    row("target", cur < 0 ? std::string("none left") : w_.scenario().targets[cur].id);
+    row("hits", std::to_string(hits) + " of " + std::to_string(w_.targets().size()));
+    row("k", format("%.2f", w_.k()));
+    int replanned = 0;
+    for (const sim::Replan& r : w_.recording().replans) replanned += (!r.initialOfLeg && r.plan.found()) ? 1 : 0;
+    row("replans", std::to_string(replanned));
+    if (const sim::Replan* p = w_.activePlan()) {
+      row("last plan", "#" + std::to_string(p->id) + " " + std::string(sim::toString(p->reason)));
+      if (o_.hudTimings) row("planning", format("%.2f ms", p->planningMs));
+    }
+    row("fuel", format("%.0f km", w_.distanceFlown()));
+    row("threat", format("%.1f", w_.flownCost().radar + w_.flownCost().sam));
+    if (w_.done()) row("outcome", std::string(sim::toString(w_.outcome())));
+  }
+
+  render::Scene take() {
+    if (shown(Layer::Legend)) legend();
+    return std::move(scene_);
+  }
+
+ private:
+  void marker(const Vec2& p, MarkerShape shape, float size, Color fill, Color stroke) {
+    render::Marker m;
+    m.positionKm = p;
+    m.shape = shape;
+    m.sizePx = size;
+    m.fill = fill;
+    m.stroke = stroke;
+    scene_.markers.push_back(m);
+  }
+
+  void label(const Vec2& p, const std::string& text, Color color) {
+    if (!shown(Layer::Labels)) return;
+    render::Label l;
+    l.anchorKm = p;
+    l.text = text;
+    l.offsetXPx = 6.0f;
+    l.offsetYPx = 3.0f;
+    l.color = color;
+    scene_.labels.push_back(std::move(l));
+  }
+
+  render::Label targetLabel(const Vec2& p, const std::string& id) const {
+    render::Label l;
+    l.anchorKm = p;
+    l.text = id;
+    l.offsetXPx = 8.0f;
+    l.offsetYPx = -4.0f;
+    l.vAlign = render::VAlign::Top;
+    l.color = pal::targetStroke;
+    return l;
+  }
+
+  void legend() {
+    std::vector<LegendEntry>& e = scene_.legend.entries;
+    auto line = [](Color c, float w, LineStyle s) { return render::LegendLine{c, w, s}; };
+    auto mark = [](MarkerShape s, float size, Color f, Color st) {
+      return render::LegendMarker{s, size, f, st, pal::markerStrokeWidthPx};
+    };
+    if (drewKillZone_ || drewRadar_)
+      e.push_back({"Radar, kill zone", drewKillZone_ ? std::optional(render::LegendPatch{pal::killZoneFill, pal::killZoneStroke}) : std::nullopt,
+                   std::nullopt, drewRadar_ ? std::optional(mark(MarkerShape::Triangle, pal::radarMarkerSizePx, pal::radarMarkerFill, pal::radarMarkerStroke)) : std::nullopt});
+    if (drewSamRange_ || drewSam_)
+      e.push_back({"SAM site, range", drewSamRange_ ? std::optional(render::LegendPatch{pal::samFill, pal::samStroke}) : std::nullopt,
+                   std::nullopt, drewSam_ ? std::optional(mark(MarkerShape::Square, pal::samMarkerSizePx, pal::samMarkerFill, pal::samMarkerStroke)) : std::nullopt});
+    if (drewEdge_) e.push_back({"Voronoi edge", std::nullopt, line(pal::voronoiEdge, 1.2f, LineStyle::Solid), std::nullopt});
+    if (drewLethalEdge_)
+      e.push_back({"Edge through a kill zone", std::nullopt, line(pal::lethalVoronoiEdge, 1.2f, LineStyle::Dashed), std::nullopt});
+    if (drewInitial_) e.push_back({"Initial track", std::nullopt, line(pal::initialTrack, pal::flownWidthPx, LineStyle::Solid), std::nullopt});
+    if (drewReplanned_)
+      e.push_back({"Replanned track", std::nullopt, line(pal::replannedTrack, pal::flownWidthPx, LineStyle::Solid), std::nullopt});
+    if (drewTarget_) e.push_back({"Target", std::nullopt, std::nullopt, mark(MarkerShape::Diamond, pal::targetSizePx, pal::targetFill, pal::targetStroke)});
+    if (drewMove_)
+      e.push_back({"Target move", std::nullopt, line(pal::targetMove, pal::targetMoveWidthPx, LineStyle::Dotted),
+                   mark(MarkerShape::Diamond, pal::targetSizePx, pal::fadedTargetFill, pal::fadedTargetStroke)});
+    if (drewHit_) e.push_back({"Hit", std::nullopt, std::nullopt, mark(MarkerShape::Star, pal::hitMarkSizePx, pal::hitMarkFill, pal::hitMarkStroke)});
+    if (drewStart_) e.push_back({"Start", std::nullopt, std::nullopt, mark(MarkerShape::Square, pal::startSizePx, pal::startFill, pal::startFill)});
+    if (drewUav_) e.push_back({"UAV", std::nullopt, std::nullopt, mark(MarkerShape::Aircraft, 16.0f, pal::uavFill, pal::uavStroke)});
+    scene_.legend.position = emptiestCorner();
+  }
+
+  /// The corner of the plot with the fewest drawn things under the legend box, so it hides
+  /// least. The HUD's corner (north-west) is taken when the HUD is shown.
+  render::LegendPosition emptiestCorner() const {
+    const render::ViewRect& v = scene_.view;
+    const double w = v.xMaxKm - v.xMinKm, h = v.yMaxKm - v.yMinKm;
+    // The box in px, as the renderer sizes it: body font 13 px at 512, 16 px at 1024 and up;
+    // rows of about 1.45 lines; a 40 px sample and text of about 0.55 em per character.
+    const int side = std::min(o_.widthPx, o_.heightPx);
+    const double font = side >= 1024 ? 16.0 : 13.0 + 3.0 * (side - 512) / 512.0;
+    size_t chars = 0;
+    for (const LegendEntry& e : scene_.legend.entries) chars = std::max(chars, e.label.size());
+    const double boxW = 56.0 + 0.55 * font * static_cast<double>(chars);
+    const double boxH = 12.0 + 1.45 * font * static_cast<double>(scene_.legend.entries.size());
+    const double kmPerPx = std::max(w / (0.85 * o_.widthPx), h / (0.85 * o_.heightPx));
+    const double bw = std::min(w, boxW * kmPerPx), bh = std::min(h, boxH * kmPerPx);
+
+    std::vector<render::LegendPosition> corners = {render::LegendPosition::NorthEast, render::LegendPosition::SouthEast,
+                                                   render::LegendPosition::SouthWest, render::LegendPosition::NorthWest};
+    if (o_.hud) corners.pop_back();
+    auto clutter = [&](render::LegendPosition c) {
+      const bool east = c == render::LegendPosition::NorthEast || c == render::LegendPosition::SouthEast;
+      const bool north = c == render::LegendPosition::NorthEast || c == render::LegendPosition::NorthWest;
+      const double x0 = east ? v.xMaxKm - bw : v.xMinKm, y0 = north ? v.yMaxKm - bh : v.yMinKm;
+      auto inBox = [&](const PointKm& p) { return p.x() >= x0 && p.x() <= x0 + bw && p.y() >= y0 && p.y() <= y0 + bh; };
+      double n = 0;
+      // Markers (targets, UAV, threats) matter most, then circles; lines by how much of them
+      // lies inside, measured at 20 km steps so dense tracks and long edges weigh alike.
+      for (const render::Marker& m : scene_.markers) {
+        const bool target = m.shape == MarkerShape::Diamond || m.shape == MarkerShape::Aircraft || m.shape == MarkerShape::Star;
+        n += inBox(m.positionKm) ? (target ? 40 : 10) : 0;  // never hide a target or the UAV
+      }
+      for (const render::Circle& cc : scene_.circles) n += inBox(cc.centreKm) ? 6 : 0;
+      for (const render::Polyline& l : scene_.polylines) {
+        const double weight = l.color == pal::voronoiEdge || l.color == pal::lethalVoronoiEdge ? 0.02 : 0.1;
+        for (size_t i = 1; i < l.pointsKm.size(); ++i) {
+          const PointKm a = l.pointsKm[i - 1], d = l.pointsKm[i] - a;
+          const int steps = std::max(1, static_cast<int>(d.norm() / 20.0));
+          for (int k = 0; k < steps; ++k) n += inBox(a + d * ((k + 0.5) / steps)) ? weight : 0;
+        }
+      }
+      return n;
+    };
+    render::LegendPosition best = corners[0];
+    double least = clutter(best);
+    for (size_t i = 1; i < corners.size(); ++i) {
+      const double n = clutter(corners[i]);
+      if (n < least) {  // strict: ties keep the earlier corner
+        least = n;
+        best = corners[i];
+      }
+    }
+    return best;
+  }
+
+  const sim::World& w_;
+  const FigureOptions& o_;
+  render::Scene scene_;
+  bool drewKillZone_ = false, drewSamRange_ = false, drewRadar_ = false, drewSam_ = false;
+  bool drewEdge_ = false, drewLethalEdge_ = false, drewInitial_ = false, drewReplanned_ = false;
+  bool drewTarget_ = false, drewMove_ = false, drewHit_ = false, drewStart_ = false, drewUav_ = false;
+};
+
+std::vector<int> allFoundReplans(const sim::World& w) {
+  std::vector<int> ids;
+  for (const sim::Replan& r : w.recording().replans)
+    if (r.plan.found()) ids.push_back(r.id);
+  return ids;
+}
+
+}  // namespace
+
+std::vector<Leg> missionLegs(const sim::World& world) {
+  std::vector<Leg> legs;
+  for (const sim::Replan& r : world.recording().replans) {
+    if (!r.plan.found()) continue;
+    if (r.initialOfLeg || legs.empty() || legs.back().target != r.target) {
+      legs.push_back({r.target, {}, r.time, world.time()});
+    }
+    legs.back().replans.push_back(r.id);
+  }
+  for (Leg& leg : legs) {
+    const sim::TargetState& t = world.targets()[leg.target];
+    if (t.hit) leg.endTime = t.hitTime;
+  }
+  return legs;
+}
+
+render::Scene missionScene(const sim::World& world, const FigureOptions& options) {
+  SceneBuilder b(world, options);
+  const std::vector<int> plans = allFoundReplans(world);
+  b.threats();
+  b.roadmap();
+  b.planned(plans);
+  b.flown(plans, world.scenario().uav.start);
+  std::vector<int> all(world.targets().size());
+  for (size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
+  b.targets(all);
+  b.startPoint(world.scenario().uav.start);
+  b.uav();
+  b.title(world.scenario().name + ": mission, t = " + format("%.0f s", world.time()));
+  b.hud();
+  return b.take();
+}
+
+render::Scene legScene(const sim::World& world, size_t legIndex, const FigureOptions& options) {
+  const std::vector<Leg> legs = missionLegs(world);
+  const Leg& leg = legs.at(legIndex);
+  const sim::Replan& first = world.recording().replans[leg.replans.front()];
+  SceneBuilder b(world, options);
+  b.threats();
+  b.roadmap();
+  b.planned(leg.replans);
+  b.flown(leg.replans, first.from);
+  b.targets({leg.target});
+  b.startPoint(first.from);
+  b.title(world.scenario().name + ": leg " + std::to_string(legIndex + 1) + ", attack on " +
+          world.scenario().targets[leg.target].id);
+  // No HUD: a leg figure is a still of a finished leg, like the paper's; the HUD describes the
+  // world now, which is after the leg.
+  return b.take();
+}
+
+}  // namespace uav::figure
