@@ -29,8 +29,8 @@ Runner addRenderCommand(CLI::App& app) {
   return [opt]() {
     int width = 0, height = 0;
     figure::FigureOptions fig;
-    opt->draw.resolve(width, height, fig);
     sim::World world(sim::loadScenario(opt->scenario));
+    opt->draw.resolve(world.scenario().render, width, height, fig);
     while (!world.done() && world.time() < opt->at - 1e-9) world.step();
     render::FigureRenderer renderer(width, height);
     std::string error;

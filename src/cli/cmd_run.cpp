@@ -47,8 +47,10 @@ Runner addRunCommand(CLI::App& app) {
   addDrawOptions(*cmd, opt->draw);
 
   return [opt]() {
+    // Validate everything before writing anything: a bad scenario or option leaves no folder.
+    sim::World world(sim::loadScenario(opt->scenario));
     figure::RunRenderOptions ro;
-    opt->draw.resolve(ro.width, ro.height, ro.figure);
+    opt->draw.resolve(world.scenario().render, ro.width, ro.height, ro.figure);
     if (!opt->video.empty()) {
       const std::string ext = opt->video.size() > 4 ? opt->video.substr(opt->video.size() - 4) : "";
       if (ext != ".mp4" && ext != ".gif") {
@@ -56,8 +58,6 @@ Runner addRunCommand(CLI::App& app) {
         return int(kBadInput);
       }
     }
-    // Validate everything before writing anything: a bad scenario leaves no half-made folder.
-    sim::World world(sim::loadScenario(opt->scenario));
     ro.figures = !opt->noFigures;
     ro.frames = opt->frames;
     ro.frameEvery = opt->frameEvery;

@@ -6,7 +6,7 @@
 namespace uav::cli {
 
 void addDrawOptions(CLI::App& cmd, DrawOptions& o) {
-  cmd.add_option("--size", o.size, "Image size WxH in pixels (16..8192 each; default 1024x1024)");
+  cmd.add_option("--size", o.size, "Image size WxH in pixels, 16..8192 each (default: the scenario's, 1024x1024)");
   cmd.add_flag("--no-hud", o.noHud, "Leave out the HUD panel");
   cmd.add_flag("--hud-timings", o.hudTimings,
                "Show measured planning times in the HUD (frames then differ between runs)");
@@ -16,10 +16,13 @@ void addDrawOptions(CLI::App& cmd, DrawOptions& o) {
   cmd.add_option("--title", o.title, "Figure title (default: scenario name and time)");
 }
 
-void DrawOptions::resolve(int& width, int& height, figure::FigureOptions& figure) const {
-  char x = 0;
+void DrawOptions::resolve(const sim::RenderSpec& defaults, int& width, int& height,
+                          figure::FigureOptions& figure) const {
+  char x = 'x';
   char rest = 0;
-  if (std::sscanf(size.c_str(), "%d%c%d%c", &width, &x, &height, &rest) != 3 || (x != 'x' && x != 'X') ||
+  width = defaults.width;
+  height = defaults.height;
+  if (!size.empty() && std::sscanf(size.c_str(), "%d%c%d%c", &width, &x, &height, &rest) != 3 || (x != 'x' && x != 'X') ||
       width < 16 || height < 16 || width > 8192 || height > 8192) {
     throw CLI::ValidationError("--size", "\"" + size + "\" is not WxH with each side in 16..8192, e.g. 1024x768");
   }
@@ -30,7 +33,7 @@ void DrawOptions::resolve(int& width, int& height, figure::FigureOptions& figure
   }
   figure.hud = !noHud;
   figure.hudTimings = hudTimings;
-  figure.title = title;
+  figure.title = title.empty() ? defaults.title : title;
   figure.widthPx = width;
   figure.heightPx = height;
 }

@@ -5,18 +5,20 @@
 #include <string>
 
 #include "figure/mission_scene.h"
+#include "sim/scenario.h"
 
 namespace uav::cli {
 
 struct DrawOptions {
-  std::string size = "1024x1024";  ///< WxH
+  std::string size;                ///< WxH; empty = the scenario's render size
   bool noHud = false;
   bool hudTimings = false;
   std::string hide;                ///< comma-separated layer names
   std::string title;
 
-  /// Parses size and layers; throws CLI::ValidationError naming the option on bad values.
-  void resolve(int& width, int& height, figure::FigureOptions& figure) const;
+  /// Parses size and layers, falling back on the scenario's render settings; throws
+  /// CLI::ValidationError naming the option on bad values.
+  void resolve(const sim::RenderSpec& defaults, int& width, int& height, figure::FigureOptions& figure) const;
 };
 
 /// Adds --size, --no-hud, --hud-timings, --hide and --title to cmd.
