@@ -15,21 +15,25 @@ bool intersects(const PixelRect& a, float x0, float y0, float x1, float y1) {
   return x1 >= a.x0 && x0 <= a.x1 && y1 >= a.y0 && y0 <= a.y1;
 }
 
-double distanceToSegment(const PixelPoint& p, const PixelPoint& a, const PixelPoint& b) {
+// Squared distance from p to segment ab, px^2.
+double distanceSquaredToSegment(const PixelPoint& p, const PixelPoint& a, const PixelPoint& b) {
   const double abx = double(b.x) - a.x;
   const double aby = double(b.y) - a.y;
   const double apx = double(p.x) - a.x;
   const double apy = double(p.y) - a.y;
   const double ab2 = abx * abx + aby * aby;
   const double t = ab2 > 0.0 ? std::clamp((apx * abx + apy * aby) / ab2, 0.0, 1.0) : 0.0;
-  return std::hypot(apx - t * abx, apy - t * aby);
+  const double dx = apx - t * abx;
+  const double dy = apy - t * aby;
+  return dx * dx + dy * dy;
 }
 
 // Indices of the points to keep so that every dropped point lies within `tolerancePx` of the
 // chord that replaces it. A dense track (thousands of sub-pixel segments) becomes a few hundred
-// segments that draw the same pixels. Runs are capped so the check stays cheap.
+// segments that draw the same pixels. Runs are capped so the check stays cheap (O(n * run)).
 std::vector<std::size_t> simplify(const std::vector<PixelPoint>& points, double tolerancePx) {
-  constexpr std::size_t kMaxRun = 64;
+  constexpr std::size_t kMaxRun = 32;
+  const double tolerance2 = tolerancePx * tolerancePx;
   std::vector<std::size_t> keep;
   const std::size_t n = points.size();
   keep.push_back(0);
@@ -37,7 +41,7 @@ std::vector<std::size_t> simplify(const std::vector<PixelPoint>& points, double 
   for (std::size_t j = 2; j < n; ++j) {
     bool fits = j - anchor <= kMaxRun;
     for (std::size_t k = anchor + 1; fits && k < j; ++k) {
-      fits = distanceToSegment(points[k], points[anchor], points[j]) <= tolerancePx;
+      fits = distanceSquaredToSegment(points[k], points[anchor], points[j]) <= tolerance2;
     }
     if (!fits) {
       anchor = j - 1;
@@ -76,8 +80,9 @@ void appendPolyline(LineBatch& batch, const std::vector<PixelPoint>& points,
   // Arc length at every input point, so dashes keep their phase through the simplification.
   std::vector<double> arc(points.size(), 0.0);
   for (std::size_t i = 1; i < points.size(); ++i) {
-    arc[i] = arc[i - 1] + std::hypot(double(points[i].x) - points[i - 1].x,
-                                     double(points[i].y) - points[i - 1].y);
+    const double dx = double(points[i].x) - points[i - 1].x;
+    const double dy = double(points[i].y) - points[i - 1].y;
+    arc[i] = arc[i - 1] + std::sqrt(dx * dx + dy * dy);
   }
   const float total = static_cast<float>(arc.back());
   const float reach = strokeReach(batch.widthPx);
