@@ -1,5 +1,6 @@
 #include "sim/world.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstring>
 #include <sstream>
@@ -116,6 +117,14 @@ Outcome World::run() {
   while (!done() && steps_ <= maxSteps) step();
   if (!done()) finish(Outcome::TimeLimit, "step bound reached");
   return outcome_;
+}
+
+void World::requestWeight(double k) {
+  if (done()) return;
+  k = std::clamp(k, 0.0, 1.0);
+  planner_->setWeight(k);
+  recording_.events.push_back({time_, "k changes to " + std::to_string(k) + " (operator)"});
+  if (!pendingReplan_) pendingReplan_ = ReplanReason::WeightChanged;
 }
 
 void World::applyEvents() {

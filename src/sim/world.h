@@ -40,6 +40,11 @@ class World {
   /// Steps until the run ends. Returns the outcome.
   Outcome run();
 
+  /// Changes k now, as a `set_k` event would (an operator's change of combat intention, e.g.
+  /// from a viewer's slider): the graph is reweighted and the UAV replans at the next step
+  /// with reason weight_changed. k is clamped to [0, 1].
+  void requestWeight(double k);
+
   bool done() const { return outcome_ != Outcome::Running; }
   Outcome outcome() const { return outcome_; }
   double time() const { return time_; }

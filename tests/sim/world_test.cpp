@@ -135,6 +135,23 @@ TEST(World, AKChangeReplansWithTheNewWeight) {
   EXPECT_LT(changed[0]->plan.cost.threat(), before.cost.threat()) << "fearing threats, it meets less";
 }
 
+TEST(World, AnOperatorKChangeReplansLikeAnEvent) {
+  Scenario sc = load("scenarios/k-change.json");
+  sc.events.clear();
+  World w(std::move(sc));
+  for (int i = 0; i < 150; ++i) w.step();  // t = 600 s, as the scenario's own event
+  w.requestWeight(0.95);
+  w.run();
+  const auto changed = replansWith(w, ReplanReason::WeightChanged);
+  ASSERT_EQ(changed.size(), 1u);
+  EXPECT_DOUBLE_EQ(changed[0]->time, 600.0);
+  EXPECT_DOUBLE_EQ(changed[0]->plan.k, 0.95);
+  // The same change as the scenario's set_k event at 600 s gives the same mission.
+  World scripted(load("scenarios/k-change.json"));
+  scripted.run();
+  EXPECT_EQ(trackCsv(w), trackCsv(scripted));
+}
+
 TEST(World, ATargetThatMovesTwiceIsSeenTwice) {
   World w(load("scenarios/target-moves-twice.json"));
   runChecked(w);
