@@ -7,7 +7,7 @@ packages=(
   build-essential cmake ninja-build ccache pkg-config
   libeigen3-dev libcgal-dev libgmp-dev libmpfr-dev libboost-dev
   nlohmann-json3-dev libcli11-dev
-  libgtest-dev libbenchmark-dev
+  libgtest-dev libbenchmark-dev libompl-dev
   libosmesa6-dev libgl-dev libimgui-dev libstb-dev fonts-dejavu-core
   libglfw3-dev ffmpeg zlib1g-dev
 )
