@@ -289,7 +289,7 @@ TEST(Scenario, RangesOfOtherFields) {
   EXPECT_PROBLEM(problems, "uav.sensing_range_km: 0 is out of range");
   EXPECT_PROBLEM(problems, "planner.radar_gain_km4: -1 is out of range, expected a number >= 0");
   EXPECT_PROBLEM(problems,
-                 "planner.connector_candidates: 0 is out of range, expected an integer >= 1");
+                 "planner.connector_candidates: 0 is out of range, expected an integer in [1, 64]");
   EXPECT_PROBLEM(problems, "planner.apf.xi: 0 is out of range");
   EXPECT_PROBLEM(problems, "planner.apf.eta: -0.5 is out of range");
   EXPECT_PROBLEM(problems, "planner.apf.step_km: 0 is out of range");
@@ -308,7 +308,7 @@ TEST(Scenario, IntegersMayBeWrittenAsWholeFloatsButNotFractions) {
   EXPECT_EQ(s.planner.apf.maxSteps, 20000u);
   const auto problems = problemsOf(patched(R"({"planner": {"connector_candidates": 2.5}})"));
   EXPECT_PROBLEM(problems,
-                 "planner.connector_candidates: 2.5 is not an integer, expected an integer >= 1");
+                 "planner.connector_candidates: 2.5 is not an integer, expected an integer in [1, 64]");
 }
 
 TEST(Scenario, SeveralProblemsAreAllReported) {
@@ -637,6 +637,39 @@ TEST(Scenario, ShippedScenariosLoad) {
 TEST(Scenario, MessagesAreDeterministic) {
   const std::string text = patched(R"({"zeta": 1, "alpha": 2, "planner": {"k": 5, "q": 1}})");
   EXPECT_EQ(problemsOf(text), problemsOf(text));
+}
+
+}  // namespace
+}  // namespace uav::sim
+
+namespace uav::sim {
+namespace {
+
+// Work bounds: values that would make a run overflow or take hours are errors, not hangs.
+TEST(ScenarioBounds, RejectsValuesThatWouldHangTheRun) {
+  const std::string base = R"({"name": "b", "battlefield": {"min_km": [0, 0], "max_km": [BFMAX, 1000]},
+    "uav": {"start_km": [10, 10], "speed_km_s": 0.25, "max_turn_deg_per_km": 60, "hit_radius_km": 2},
+    "targets": [{"id": "T1", "position_km": [900, 900]}], "sim": {"dt_s": DT, "time_limit_s": 1e5},
+    "planner": {"apf": {"max_steps": STEPS}}})";
+  auto make = [&](std::string bf, std::string dt, std::string steps) {
+    std::string s = base;
+    s.replace(s.find("BFMAX"), 5, bf);
+    s.replace(s.find("DT"), 2, dt);
+    s.replace(s.find("STEPS"), 5, steps);
+    return s;
+  };
+  EXPECT_NO_THROW(parseScenario(make("1000", "4", "20000"), "ok.json"));
+  auto problemOf = [&](const std::string& text) -> std::string {
+    try {
+      parseScenario(text, "b.json");
+    } catch (const ScenarioError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  EXPECT_NE(problemOf(make("1e9", "4", "20000")).find("b.json: battlefield: coordinates beyond"), std::string::npos);
+  EXPECT_NE(problemOf(make("1000", "0.001", "20000")).find("b.json: sim: time_limit_s / dt_s"), std::string::npos);
+  EXPECT_NE(problemOf(make("1000", "4", "1e9")).find("planner.apf.max_steps"), std::string::npos);
 }
 
 }  // namespace
