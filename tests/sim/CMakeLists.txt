@@ -5,3 +5,7 @@ target_link_libraries(scenario_test PRIVATE uavsim_sim)
 # The time-stepped world: replanning, hits, safety, determinism (label sim).
 uavsim_test(world_test sim world_test.cpp)
 target_link_libraries(world_test PRIVATE uavsim_sim)
+
+# Random missions: every run ends, safely, deterministically (label sim).
+uavsim_test(random_world_test sim random_world_test.cpp)
+target_link_libraries(random_world_test PRIVATE uavsim_sim)
