@@ -9,3 +9,7 @@ target_link_libraries(world_test PRIVATE uavsim_sim)
 # Random missions: every run ends, safely, deterministically (label sim).
 uavsim_test(random_world_test sim random_world_test.cpp)
 target_link_libraries(random_world_test PRIVATE uavsim_sim)
+
+# Mutated scenario files load or fail with named problems, never crash (label unit).
+uavsim_test(scenario_fuzz_test unit scenario_fuzz_test.cpp)
+target_link_libraries(scenario_fuzz_test PRIVATE uavsim_sim)
