@@ -6,6 +6,7 @@ add_library(uavsim_planner STATIC
   plan.cpp
   planner.cpp
   threat_field.cpp
+  threat_index.cpp
   threat_region.cpp
   voronoi_roadmap.cpp
 )

@@ -33,18 +33,33 @@ void addRepulsion(const ApfParams& prm, const Vec2& p, const Vec2& centre, doubl
 
 }  // namespace
 
-Vec2 apfForce(const ThreatField& field, const ApfParams& prm, const Vec2& p, const Vec2& goal) {
+Vec2 apfForce(const ThreatField& field, const ThreatIndex& index, const ApfParams& prm, const Vec2& p,
+              const Vec2& goal) {
   const Vec2 toGoal = goal - p;
   const double rhoG = toGoal.norm();
   if (rhoG <= 0.0) return Vec2::Zero();
   const Vec2 toGoalUnit = toGoal / rhoG;
   Vec2 force = prm.xi * toGoal;  // -grad of (6): xi * rho_g towards the goal
-  for (const Radar& r : field.radars) addRepulsion(prm, p, r.position, r.killRadius, toGoalUnit, rhoG, force);
-  for (const SamSite& s : field.sams) addRepulsion(prm, p, s.position, 0.0, toGoalUnit, rhoG, force);
+  index.forThreatsNear(
+      p,
+      [&](uint32_t i) {
+        const Radar& r = field.radars[i];
+        addRepulsion(prm, p, r.position, r.killRadius, toGoalUnit, rhoG, force);
+      },
+      [&](uint32_t j) { addRepulsion(prm, p, field.sams[j].position, 0.0, toGoalUnit, rhoG, force); });
   return force;
 }
 
+Vec2 apfForce(const ThreatField& field, const ApfParams& prm, const Vec2& p, const Vec2& goal) {
+  return apfForce(field, ThreatIndex(field, prm.rho0), prm, p, goal);
+}
+
 ApfResult runApf(const ThreatField& field, const ApfParams& prm, const Vec2& start,
+                 const Vec2& goal, double initialHeading) {
+  return runApf(field, ThreatIndex(field, prm.rho0), prm, start, goal, initialHeading);
+}
+
+ApfResult runApf(const ThreatField& field, const ThreatIndex& index, const ApfParams& prm, const Vec2& start,
                  const Vec2& goal, double initialHeading) {
   ApfResult res;
   res.path.push_back(start);
@@ -67,7 +82,7 @@ ApfResult runApf(const ThreatField& field, const ApfParams& prm, const Vec2& sta
                            (std::isnan(heading) || std::abs(wrapAngle(direct - heading)) <= prm.maxTurn);
     double want = direct;
     if (!canFinish) {
-      const Vec2 f = apfForce(field, prm, p, goal);
+      const Vec2 f = apfForce(field, index, prm, p, goal);
       want = std::atan2(f.y(), f.x());
     }
     if (std::isnan(heading)) {
@@ -78,7 +93,7 @@ ApfResult runApf(const ThreatField& field, const ApfParams& prm, const Vec2& sta
       heading = wrapAngle(heading + turn);
     }
     const Vec2 next = canFinish ? goal : Vec2(p + prm.step * Vec2(std::cos(heading), std::sin(heading)));
-    if (field.radarMargin(p, next) <= 0.0) {
+    if (index.lethal(p, next)) {
       res.status = ApfStatus::EnteredKillZone;
       return res;
     }

@@ -5,6 +5,7 @@
 
 #include "planner/geometry.h"
 #include "planner/threat_field.h"
+#include "planner/threat_index.h"
 
 namespace uav::planner {
 
@@ -41,11 +42,19 @@ struct ApfResult {
 /// rho is measured from the threat's edge (kill circle of a radar, the site of a SAM), so the
 /// repulsion grows without bound at the kill-zone border rather than at the radar's centre.
 Vec2 apfForce(const ThreatField& field, const ApfParams& params, const Vec2& p, const Vec2& goal);
+/// The same, visiting only the threats the index finds near p (identical result). The index
+/// must be of `field` with a reach of at least params.rho0.
+Vec2 apfForce(const ThreatField& field, const ThreatIndex& index, const ApfParams& params, const Vec2& p,
+              const Vec2& goal);
 
 /// Walks from start towards goal in fixed steps along the APF force, turning at most maxTurn
 /// per step from the current heading. initialHeading (rad) is the heading the UAV already has;
 /// NaN means free (the first step may point anywhere).
 ApfResult runApf(const ThreatField& field, const ApfParams& params, const Vec2& start,
+                 const Vec2& goal, double initialHeading);
+/// The same with a prebuilt index of `field` (reach >= params.rho0): the planner runs many walks
+/// through one field.
+ApfResult runApf(const ThreatField& field, const ThreatIndex& index, const ApfParams& params, const Vec2& start,
                  const Vec2& goal, double initialHeading);
 
 }  // namespace uav::planner

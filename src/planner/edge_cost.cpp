@@ -31,6 +31,11 @@ CostParts segmentCost(const ThreatField& field, const Vec2& a, const Vec2& b) {
 }
 
 CostParts polylineCost(const ThreatField& field, const Polyline& line, double pieceLength) {
+  return polylineCost(field, ThreatIndex(field, 0.0), line, pieceLength);
+}
+
+CostParts polylineCost(const ThreatField& field, const ThreatIndex& index, const Polyline& line,
+                       double pieceLength) {
   CostParts total;
   if (line.size() < 2) return total;
   const double length = polylineLength(line);
@@ -62,7 +67,7 @@ CostParts polylineCost(const ThreatField& field, const Polyline& line, double pi
   last.fuel = length - each * (pieces - 1);
   total += last;
   // The chords may cut corners of the flown steps: lethal is decided on every real step.
-  total.lethal = field.radarMargin(line) <= 0.0;
+  total.lethal = index.lethal(line);
   return total;
 }
 

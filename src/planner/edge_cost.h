@@ -4,6 +4,7 @@
 
 #include "planner/geometry.h"
 #include "planner/threat_field.h"
+#include "planner/threat_index.h"
 
 namespace uav::planner {
 
@@ -49,5 +50,7 @@ CostParts segmentCost(const ThreatField& field, const Vec2& a, const Vec2& b);
 /// with segmentCost. Used for the APF connectors, whose 1 km steps would otherwise each add a
 /// full SAM term (equation 2 does not scale with length). Lethal when any step is lethal.
 CostParts polylineCost(const ThreatField& field, const Polyline& line, double pieceLength);
+/// The same with a prebuilt index of `field` for the per-step kill-zone checks.
+CostParts polylineCost(const ThreatField& field, const ThreatIndex& index, const Polyline& line, double pieceLength);
 
 }  // namespace uav::planner

@@ -25,7 +25,10 @@ CostParts edgePieceCost(const ThreatField& field, const Vec2& from, const Vec2& 
 }  // namespace
 
 Planner::Planner(ThreatField field, PlannerParams params)
-    : field_(std::move(field)), params_(params), roadmap_(VoronoiRoadmap::build(field_)) {
+    : field_(std::move(field)),
+      params_(params),
+      roadmap_(VoronoiRoadmap::build(field_)),
+      index_(field_, params_.apf.rho0) {
   edgeCosts_.reserve(roadmap_.edges.size());
   double safeLength = 0.0;
   for (const RoadmapEdge& e : roadmap_.edges) {
@@ -86,10 +89,10 @@ std::vector<Planner::Connector> Planner::connectors(const Vec2& point, bool from
     const RoadmapEdge& e = roadmap_.edges[edge];
     const Vec2 a = roadmap_.edgeStart(e), b = roadmap_.edgeEnd(e);
     const Vec2 join = closestPointOnSegment(a, b, point);
-    ApfResult apf = fromPoint ? runApf(field_, params_.apf, point, join, heading)
-                              : runApf(field_, params_.apf, join, point, NAN);
+    ApfResult apf = fromPoint ? runApf(field_, index_, params_.apf, point, join, heading)
+                              : runApf(field_, index_, params_.apf, join, point, NAN);
     if (apf.status != ApfStatus::Reached) continue;
-    CostParts cost = polylineCost(field_, apf.path, pieceLength_);
+    CostParts cost = polylineCost(field_, index_, apf.path, pieceLength_);
     if (cost.lethal) continue;
     const CostParts& whole = edgeCosts_[edge];
     out.push_back({edge, join, std::move(apf), cost, edgePieceCost(field_, join, a, whole),
@@ -203,9 +206,9 @@ Plan Planner::plan(const Vec2& start, const Vec2& goal, double initialHeading) c
 
   // One APF leg from start to goal: when allowed, or when there is no usable roadmap at all.
   if (params_.allowDirect || safeEdgeCount_ == 0) {
-    ApfResult apf = runApf(field_, params_.apf, start, goal, initialHeading);
+    ApfResult apf = runApf(field_, index_, params_.apf, start, goal, initialHeading);
     if (apf.status == ApfStatus::Reached) {
-      const CostParts cost = polylineCost(field_, apf.path, pieceLength_);
+      const CostParts cost = polylineCost(field_, index_, apf.path, pieceLength_);
       if (!cost.lethal && cost.weighted(k) < bestTotal) {
         bestTotal = cost.weighted(k);
         plan.parts = {PlanPart{PlanPart::Kind::Direct, std::move(apf.path), cost}};

@@ -69,6 +69,7 @@ class Planner {
   VoronoiRoadmap roadmap_;
   std::vector<CostParts> edgeCosts_;
   size_t safeEdgeCount_ = 0;
+  ThreatIndex index_;  ///< of field_, reach rho0: the APF walks' force and kill-zone checks
   Polyline hull_;
   double pieceLength_ = 100.0;
   Graph graph_{0, {}, {}};

@@ -1,0 +1,94 @@
+#include "planner/threat_index.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace uav::planner {
+namespace {
+constexpr size_t kGridThreshold = 32;  // below this many threats, plain loops win
+constexpr size_t kMaxCells = 1 << 20;
+}  // namespace
+
+ThreatIndex::ThreatIndex(const ThreatField& field, double reach) : reach_(std::max(reach, 0.0)) {
+  for (const Radar& r : field.radars) {
+    radarPos_.push_back(r.position);
+    radarKill_.push_back(r.killRadius);
+    maxKill_ = std::max(maxKill_, r.killRadius);
+  }
+  samCount_ = field.sams.size();
+  const size_t n = field.threatCount();
+  useGrid_ = n >= kGridThreshold;
+  if (!useGrid_) return;
+
+  // The grid covers every threat's reach disc; a query point off it can reach no threat.
+  const double radius = reach_ + maxKill_;
+  Vec2 lo = field.threatPosition(0), hi = lo;
+  for (size_t i = 1; i < n; ++i) {
+    lo = lo.cwiseMin(field.threatPosition(i));
+    hi = hi.cwiseMax(field.threatPosition(i));
+  }
+  lo -= Vec2::Constant(radius + 1.0);
+  hi += Vec2::Constant(radius + 1.0);
+  const Vec2 extent = hi - lo;
+  cellSize_ = std::max({radius, 1.0, std::sqrt(extent.x() * extent.y() / static_cast<double>(kMaxCells))});
+  origin_ = lo;
+  nx_ = std::max(1, static_cast<int>(std::ceil(extent.x() / cellSize_)));
+  ny_ = std::max(1, static_cast<int>(std::ceil(extent.y() / cellSize_)));
+  cells_.assign(static_cast<size_t>(nx_) * ny_, Cell{});
+
+  auto insert = [&](const Vec2& c, double r, bool radar, uint32_t id) {
+    int x0, x1, y0, y1;
+    cellRange(c.x() - r, c.x() + r, 0, x0, x1);
+    cellRange(c.y() - r, c.y() + r, 1, y0, y1);
+    for (int y = y0; y <= y1; ++y)
+      for (int x = x0; x <= x1; ++x) {
+        Cell& cell = cells_[static_cast<size_t>(y) * nx_ + x];
+        (radar ? cell.radars : cell.sams).push_back(id);
+      }
+  };
+  // Inserted in index order, so every cell's lists are ascending.
+  for (uint32_t i = 0; i < field.radars.size(); ++i) insert(field.radars[i].position, reach_ + field.radars[i].killRadius, true, i);
+  for (uint32_t j = 0; j < field.sams.size(); ++j) insert(field.sams[j].position, reach_, false, j);
+}
+
+void ThreatIndex::cellRange(double lo, double hi, int axis, int& first, int& last) const {
+  const int n = axis == 0 ? nx_ : ny_;
+  const double o = axis == 0 ? origin_.x() : origin_.y();
+  first = std::clamp(static_cast<int>(std::floor((lo - o) / cellSize_)), 0, n - 1);
+  last = std::clamp(static_cast<int>(std::floor((hi - o) / cellSize_)), 0, n - 1);
+}
+
+size_t ThreatIndex::cellOf(const Vec2& p) const {
+  int x, x1, y, y1;
+  cellRange(p.x(), p.x(), 0, x, x1);
+  cellRange(p.y(), p.y(), 1, y, y1);
+  return static_cast<size_t>(y) * nx_ + x;
+}
+
+bool ThreatIndex::lethal(const Vec2& a, const Vec2& b) const {
+  auto hits = [&](uint32_t i) { return distancePointSegment(a, b, radarPos_[i]) - radarKill_[i] <= 0.0; };
+  if (!useGrid_) {
+    for (uint32_t i = 0; i < radarPos_.size(); ++i)
+      if (hits(i)) return true;
+    return false;
+  }
+  // Every point of the segment lies in a cell overlapping its bounding box, and every radar
+  // within r0 of that point is listed in that cell.
+  int x0, x1, y0, y1;
+  cellRange(std::min(a.x(), b.x()), std::max(a.x(), b.x()), 0, x0, x1);
+  cellRange(std::min(a.y(), b.y()), std::max(a.y(), b.y()), 1, y0, y1);
+  for (int y = y0; y <= y1; ++y)
+    for (int x = x0; x <= x1; ++x)
+      for (uint32_t i : cells_[static_cast<size_t>(y) * nx_ + x].radars)
+        if (hits(i)) return true;
+  return false;
+}
+
+bool ThreatIndex::lethal(const Polyline& line) const {
+  if (line.size() == 1) return lethal(line[0], line[0]);
+  for (size_t i = 1; i < line.size(); ++i)
+    if (lethal(line[i - 1], line[i])) return true;
+  return false;
+}
+
+}  // namespace uav::planner

@@ -1,0 +1,64 @@
+#pragma once
+/// A uniform grid over the threats of a field, so that the APF's force and the kill-zone checks
+/// of each 1 km step visit only the threats near the step, not all of them. Answers are exactly
+/// those of the plain loops over the field (same threats, same order of summation).
+#include <cstdint>
+#include <vector>
+
+#include "planner/threat_field.h"
+
+namespace uav::planner {
+
+class ThreatIndex {
+ public:
+  /// Indexes `field` (copying what it needs: the index stays valid when the field moves).
+  /// `reach` (km) is the largest distance beyond a threat's edge at which forThreatsNear must
+  /// still find it: the APF's rho0.
+  ThreatIndex(const ThreatField& field, double reach);
+
+  /// True when the segment [a, b] comes within r0 of some radar (touching counts): the same
+  /// answer as field().radarMargin(a, b) <= 0.
+  bool lethal(const Vec2& a, const Vec2& b) const;
+  /// True when any step of the polyline is lethal.
+  bool lethal(const Polyline& line) const;
+
+  /// Calls f(i) for each radar i whose kill circle lies within `reach` of p, then g(j) for each
+  /// SAM site j within `reach` of p, each in increasing index order.
+  template <typename RadarFn, typename SamFn>
+  void forThreatsNear(const Vec2& p, RadarFn&& f, SamFn&& g) const;
+
+ private:
+  struct Cell {
+    std::vector<uint32_t> radars;  ///< radars whose reach disc overlaps the cell, ascending
+    std::vector<uint32_t> sams;    ///< SAM sites whose reach disc overlaps the cell, ascending
+  };
+  /// Cell of a point, clamped to the grid (points off the grid use its border cells, whose lists
+  /// cover everything that reaches beyond the border).
+  size_t cellOf(const Vec2& p) const;
+  void cellRange(double lo, double hi, int axis, int& first, int& last) const;
+
+  std::vector<Vec2> radarPos_;
+  std::vector<double> radarKill_;
+  size_t samCount_ = 0;
+  double reach_;
+  double maxKill_ = 0.0;  ///< largest kill radius, km
+  Vec2 origin_{0.0, 0.0};
+  double cellSize_ = 1.0;
+  int nx_ = 1, ny_ = 1;
+  std::vector<Cell> cells_;
+  bool useGrid_ = false;  ///< few threats: plain loops are faster than the grid
+};
+
+template <typename RadarFn, typename SamFn>
+void ThreatIndex::forThreatsNear(const Vec2& p, RadarFn&& f, SamFn&& g) const {
+  if (!useGrid_) {
+    for (uint32_t i = 0; i < radarPos_.size(); ++i) f(i);
+    for (uint32_t j = 0; j < samCount_; ++j) g(j);
+    return;
+  }
+  const Cell& c = cells_[cellOf(p)];
+  for (uint32_t i : c.radars) f(i);
+  for (uint32_t j : c.sams) g(j);
+}
+
+}  // namespace uav::planner
