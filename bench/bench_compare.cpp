@@ -22,6 +22,11 @@ using uav::compare::PathMetrics;
 using uav::compare::Problem;
 using uav::planner::Planner;
 
+// kDoNotOptimizeNote: Google Benchmark 1.7.1's DoNotOptimize(T&) on a double that is read
+// afterwards can leave garbage in it with GCC (its "+m,r" asm constraint: google/benchmark#903,
+// GCC PR 92597); it did here (J_own came out as 4.6e-310). Only rvalues, which take the
+// input-only overload, are passed to it.
+
 /// One problem with its planner built once: the yardstick's piece length and the reference J.
 struct Case {
   Problem problem;
@@ -38,6 +43,8 @@ std::vector<Case>& cases() {
       problems.push_back({"paper-" + sc.targets[t].id, sc.threats, sc.planner, sc.uav.start, sc.targets[t].position});
     }
     for (uint64_t seed : {1, 2, 3}) problems.push_back(uav::compare::randomProblem(seed, 24, 6));
+    problems.push_back(uav::compare::randomProblem(4, 96, 24));  // four times as dense
+    problems.back().name = "dense4";
     std::vector<Case> out;
     for (Problem& p : problems) {
       Case c;
@@ -73,7 +80,7 @@ void BM_VoronoiPlan(benchmark::State& state, const Case* c) {
   uav::planner::Plan plan;
   for (auto _ : state) {
     plan = c->planner->plan(c->problem.start, c->problem.goal);
-    benchmark::DoNotOptimize(plan.total);
+    benchmark::DoNotOptimize(plan.path.size());  // an rvalue: see kDoNotOptimizeNote
   }
   report(state, *c, evaluate(*c, plan.path), plan.total, static_cast<double>(c->planner->roadmap().nodes.size()));
   state.counters["edges"] = static_cast<double>(c->planner->roadmap().edges.size());
@@ -86,7 +93,7 @@ void BM_VoronoiBuildAndPlan(benchmark::State& state, const Case* c) {
     const Planner p(c->problem.field, c->problem.params);
     plan = p.plan(c->problem.start, c->problem.goal);
     nodes = p.roadmap().nodes.size();
-    benchmark::DoNotOptimize(plan.total);
+    benchmark::DoNotOptimize(plan.path.size());  // an rvalue: see kDoNotOptimizeNote
   }
   report(state, *c, evaluate(*c, plan.path), plan.total, static_cast<double>(nodes));
 }
@@ -96,7 +103,7 @@ void BM_GridAStar(benchmark::State& state, const Case* c, double cellKm) {
   const uav::compare::GridOptions options{cellKm, c->pieceLength, true};
   for (auto _ : state) {
     r = uav::compare::planGrid(c->problem.field, c->problem.start, c->problem.goal, c->problem.params.k, options);
-    benchmark::DoNotOptimize(r.total);
+    benchmark::DoNotOptimize(r.path.size());
   }
   report(state, *c, evaluate(*c, r.path), r.total, static_cast<double>(r.expanded));
   state.counters["cells"] = static_cast<double>(r.cells);
@@ -105,7 +112,7 @@ void BM_GridAStar(benchmark::State& state, const Case* c, double cellKm) {
 void BM_Ompl(benchmark::State& state, const Case* c, uav::compare::OmplAlgorithm algorithm, double budget) {
   const uav::compare::OmplOptions options{algorithm, budget, c->pieceLength};
   int runs = 0, found = 0, withFirst = 0;
-  double sumJ = 0, sumFine = 0, sumOwn = 0, sumLen = 0, sumFirst = 0, sumVertices = 0;
+  double sumJ = 0, sumFine = 0, sumOwn = 0, sumLen = 0, sumFirst = 0, sumFirstJ = 0, sumVertices = 0;
   double bestJ = INFINITY, worstJ = 0, minMargin = INFINITY;
   for (auto _ : state) {
     const uav::compare::OmplResult r =
@@ -126,6 +133,7 @@ void BM_Ompl(benchmark::State& state, const Case* c, uav::compare::OmplAlgorithm
     if (!std::isnan(r.firstSolution)) {
       ++withFirst;
       sumFirst += r.firstSolution;
+      sumFirstJ += r.firstTotal;
     }
   }
   // Means over the runs that found a path; found is the fraction of runs that did.
@@ -139,7 +147,10 @@ void BM_Ompl(benchmark::State& state, const Case* c, uav::compare::OmplAlgorithm
   state.counters["len_km"] = found > 0 ? sumLen / found : 0;
   state.counters["margin_km"] = found > 0 ? minMargin : 0;  // the smallest over the runs
   state.counters["search"] = runs > 0 ? sumVertices / runs : 0;
-  state.counters["t_first_ms"] = withFirst > 0 ? 1e3 * sumFirst / withFirst : 0;
+  if (withFirst > 0) {  // PRM* reports no intermediate solutions
+    state.counters["t_first_ms"] = 1e3 * sumFirst / withFirst;
+    state.counters["J_own_first"] = sumFirstJ / withFirst;  // own J of the first solution
+  }
 }
 
 }  // namespace

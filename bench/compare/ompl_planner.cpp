@@ -144,8 +144,11 @@ OmplResult planOmpl(const ThreatField& field, const Vec2& start, const Vec2& goa
   Clock::time_point solveStart;
   bool first = true;
   ss.getProblemDefinition()->setIntermediateSolutionCallback(
-      [&](const ob::Planner*, const std::vector<const ob::State*>&, const ob::Cost) {
-        if (first) r.firstSolution = std::chrono::duration<double>(Clock::now() - solveStart).count();
+      [&](const ob::Planner*, const std::vector<const ob::State*>&, const ob::Cost cost) {
+        if (first) {
+          r.firstSolution = std::chrono::duration<double>(Clock::now() - solveStart).count();
+          r.firstTotal = cost.value();
+        }
         first = false;
       });
   solveStart = Clock::now();

@@ -31,6 +31,7 @@ struct OmplResult {
   double total = std::numeric_limits<double>::infinity();  ///< cost.weighted(k)
   double seconds = 0.0;        ///< wall time of setup + solve
   double firstSolution = NAN;  ///< s from the start of solve() to the first solution (NaN: none reported)
+  double firstTotal = NAN;     ///< own J (the objective's cost) of that first solution
   size_t vertices = 0;         ///< states in the planner's tree / roadmap at the end
 };
 
