@@ -43,8 +43,8 @@ void PathFollower::updateProgress(const Vec2& p) {
   segment_ = bestSeg;
 }
 
-double PathFollower::subStep(FlightState& s, double ds, const FlightLimits& lim,
-                             const planner::ThreatField& field) {
+PathFollower::SubStep PathFollower::subStep(FlightState& s, double ds, const FlightLimits& lim,
+                                            const planner::ThreatField& field) {
   const double total = cumulative_.back();
   const Vec2 end = path_.back();
   const double maxTurn = lim.maxTurnPerKm * ds;
@@ -53,12 +53,13 @@ double PathFollower::subStep(FlightState& s, double ds, const FlightLimits& lim,
   const Vec2 toEnd = end - s.position;
   if (toEnd.norm() <= ds + 1e-9 && total - progress_ <= lim.lookahead + ds) {
     const double turn = toEnd.norm() > 1e-12 ? wrapAngle(std::atan2(toEnd.y(), toEnd.x()) - s.heading) : 0.0;
-    if (std::abs(turn) <= maxTurn && field.radarMargin(s.position, end) > 0.0) {
+    // The turn limit is per km: a shorter last step allows a proportionally smaller turn.
+    if (std::abs(turn) <= lim.maxTurnPerKm * toEnd.norm() && field.radarMargin(s.position, end) > 0.0) {
       if (toEnd.norm() > 1e-12) s.heading = wrapAngle(s.heading + turn);
       s.position = end;
       progress_ = total;
       finished_ = true;
-      return toEnd.norm() > 1e-12 ? turn : 0.0;
+      return {toEnd.norm() > 1e-12 ? turn : 0.0, toEnd.norm()};
     }
   }
 
@@ -94,7 +95,7 @@ double PathFollower::subStep(FlightState& s, double ds, const FlightLimits& lim,
   s.heading = wrapAngle(s.heading + turn);
   s.position = next;
   updateProgress(next);
-  return turn;
+  return {turn, ds};
 }
 
 }  // namespace uav::sim

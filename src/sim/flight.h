@@ -29,8 +29,9 @@ class PathFollower {
   explicit PathFollower(Polyline path);
 
   /// Flies `distance` km from `state` (in sub-steps), never entering a radar's kill zone when a
-  /// safe heading within the turn limit exists. `onSubStep(prev, next, turn)` is called after
-  /// each sub-step with the heading change it made (rad), so callers can check and record.
+  /// safe heading within the turn limit exists. `onSubStep(prev, next, turn, km)` is called
+  /// after each sub-step with the heading change it made (rad) and the distance it flew (km), so
+  /// callers can check and record.
   template <typename OnSubStep>
   void fly(FlightState& state, double distance, const FlightLimits& limits,
            const planner::ThreatField& field, OnSubStep&& onSubStep);
@@ -42,8 +43,12 @@ class PathFollower {
   double progress() const { return progress_; }
 
  private:
-  /// One sub-step of length ds: returns the heading change applied.
-  double subStep(FlightState& s, double ds, const FlightLimits& lim, const planner::ThreatField& field);
+  struct SubStep {
+    double turn = 0.0;    ///< heading change, rad
+    double length = 0.0;  ///< km flown; the turn is within maxTurnPerKm * length
+  };
+  /// One sub-step of at most ds km.
+  SubStep subStep(FlightState& s, double ds, const FlightLimits& lim, const planner::ThreatField& field);
   void updateProgress(const Vec2& p);
   Vec2 pointAt(double arc) const;
 
@@ -60,8 +65,8 @@ void PathFollower::fly(FlightState& state, double distance, const FlightLimits& 
   while (distance > 1e-12 && !finished_) {
     const double ds = std::min(limits.subStep, distance);
     const FlightState before = state;
-    const double turn = subStep(state, ds, limits, field);
-    onSubStep(before, state, turn, ds);
+    const SubStep step = subStep(state, ds, limits, field);
+    onSubStep(before, state, step.turn, step.length);
     distance -= ds;
   }
 }

@@ -266,7 +266,8 @@ void World::flyUav(double dt) {
                   c.sam *= ds / piece;  // a flown piece of `piece` km carries one SAM term
                   flownCost_ += c;
                   minRadarMargin_ = std::min(minRadarMargin_, field.radarMargin(a.position, b.position));
-                  if (ds > 1e-9) maxTurnPerKm_ = std::max(maxTurnPerKm_, std::abs(turn) / std::max(ds, 1.0));
+                  // The turn rate of this sub-step, rad per km flown (the limit is per km).
+                  if (ds > 1e-9) maxTurnPerKm_ = std::max(maxTurnPerKm_, std::abs(turn) / ds);
                 });
 }
 

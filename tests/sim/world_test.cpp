@@ -52,6 +52,10 @@ TEST(World, PaperScenarioHitsAllThreeTargetsWithAReplanForAMove) {
   EXPECT_GT(w.minRadarMargin(), 0.0);
   EXPECT_LE(w.maxTurnPerKm(), w.scenario().uav.maxTurnRad + 1e-12);
   for (const TargetState& t : w.targets()) EXPECT_TRUE(t.hit);
+  // What the summary reports, as the done-when reads it.
+  const nlohmann::json track = summaryJson(w).at("track");
+  EXPECT_LE(track.at("max_turn_deg_per_km").get<double>(), 60.0);
+  EXPECT_GT(track.at("min_radar_margin_km").get<double>(), 0.0);
 }
 
 TEST(World, ATargetMoveTriggersExactlyOneReplanTowardsTheNewPosition) {
