@@ -172,7 +172,7 @@ int main(int argc, char** argv) {
       OmplAlgorithm algorithm;
       double budget;
       int iterations;
-    } runs[] = {{OmplAlgorithm::RRTstar, 0.05, 20}, {OmplAlgorithm::RRTstar, 0.2, 10},
+    } runs[] = {{OmplAlgorithm::RRTstar, 0.01, 20}, {OmplAlgorithm::RRTstar, 0.05, 20}, {OmplAlgorithm::RRTstar, 0.2, 10},
                 {OmplAlgorithm::RRTstar, 1.0, 5},   {OmplAlgorithm::PRMstar, 1.0, 5},
                 {OmplAlgorithm::BITstar, 1.0, 5}};
     for (const auto& r : runs) {
