@@ -110,11 +110,25 @@ PlotLayout FigureRenderer::layoutFor(const Scene& scene) const {
 }
 
 Image FigureRenderer::render(const Scene& scene) {
+  return renderFrame(scene, nullptr, nullptr);
+}
+
+Image FigureRenderer::render(const Scene& scene, const UiInput& input,
+                             const std::function<void()>& drawUi) {
+  return renderFrame(scene, &input, &drawUi);
+}
+
+Image FigureRenderer::renderFrame(const Scene& scene, const UiInput* input,
+                                  const std::function<void()>* drawUi) {
   Impl& r = *impl_;
   r.context->makeCurrent();
   const int w = r.context->width();
   const int h = r.context->height();
-  r.gui.beginFrame();
+  if (input != nullptr) {
+    r.gui.beginFrame(*input);
+  } else {
+    r.gui.beginFrame();
+  }
   const OverlayFonts fonts{r.gui.bodyFont(), r.gui.titleFont(), r.gui.bodyPx(), r.gui.titlePx()};
 
   const PlotLayout layout = layoutFor(scene);
@@ -150,6 +164,15 @@ Image FigureRenderer::render(const Scene& scene) {
   drawLegendBox(canvas, fonts, scene.legend, legend);
   drawTitle(canvas, fonts, scene.title, layout.plotArea);
   drawHud(fonts, scene.hud, layout.plotArea);
+  // The caller's widgets: windows after the HUD, so they are drawn over everything.
+  if (drawUi != nullptr && *drawUi) {
+    try {
+      (*drawUi)();
+    } catch (...) {
+      r.gui.endFrame();  // close the ImGui frame, so the renderer stays usable
+      throw;
+    }
+  }
   r.gui.endFrame();
 
   r.gui.renderCanvas();

@@ -1,11 +1,13 @@
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <string>
 
 #include "render/image.h"
 #include "render/plot_layout.h"
 #include "render/scene.h"
+#include "render/ui_input.h"
 
 namespace uav::render {
 
@@ -40,6 +42,15 @@ class FigureRenderer {
   /// Draws `scene` and returns the image (width() x height(), RGB8, rows top-down).
   Image render(const Scene& scene);
 
+  /// An interactive frame: draws `scene` exactly as render(scene) does, then lets `drawUi`
+  /// issue Dear ImGui calls (windows, widgets) inside the same ImGui frame, after the HUD, with
+  /// `input` (pointer in image px, buttons, wheel, keys, text, delta time) fed to ImGui. The
+  /// renderer's ImGui context is current while `drawUi` runs (and only then is it safe to call
+  /// ImGui); its windows are drawn over the figure. With an empty `drawUi` the pixels are those of
+  /// render(scene). ImGui keeps interaction state (window positions, collapsed state, the active
+  /// widget) from one interactive frame to the next; headless render() calls are unaffected by it.
+  Image render(const Scene& scene, const UiInput& input, const std::function<void()>& drawUi);
+
   /// Where render(scene) puts the world: the plot area (axes box, px) and the km -> px map.
   /// For callers that place things by pixel (tests, picking in a viewer).
   PlotLayout layoutFor(const Scene& scene) const;
@@ -52,6 +63,8 @@ class FigureRenderer {
   std::string glDescription() const;
 
  private:
+  Image renderFrame(const Scene& scene, const UiInput* input, const std::function<void()>* drawUi);
+
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

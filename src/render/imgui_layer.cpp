@@ -1,11 +1,14 @@
 #include "render/imgui_layer.h"
 
+#include "render/ui_input.h"
+
 #include <imgui.h>
 #include <imgui_impl_opengl3.h>
 
 #include <cfloat>
 #include <fstream>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 namespace uav::render {
@@ -89,6 +92,52 @@ void ImGuiLayer::beginFrame() {
   io.DisplayFramebufferScale = ImVec2(1.0f, 1.0f);
   io.DeltaTime = kFrameSeconds;
   io.MousePos = ImVec2(-FLT_MAX, -FLT_MAX);
+  // Nothing held from an interactive frame (these are all false already in a headless-only
+  // life, so headless frames are unchanged by this).
+  for (bool& b : io.MouseDown) b = false;
+  for (bool& k : io.KeysDown) k = false;
+  io.MouseWheel = 0.0f;
+  io.MouseWheelH = 0.0f;
+  io.KeyCtrl = io.KeyShift = io.KeyAlt = io.KeySuper = false;
+  io.InputQueueCharacters.resize(0);
+  ImGui_ImplOpenGL3_NewFrame();
+  ImGui::NewFrame();
+}
+
+void ImGuiLayer::beginFrame(const UiInput& input) {
+  ImGui::SetCurrentContext(context_);
+  ImGuiIO& io = ImGui::GetIO();
+  // ImGui 1.86 reads keys from io.KeysDown[io.KeyMap[key]]: our indices are UiKey's.
+  static constexpr std::pair<ImGuiKey_, UiKey> kKeyMap[] = {
+      {ImGuiKey_Tab, UiKey::Tab},           {ImGuiKey_LeftArrow, UiKey::LeftArrow},
+      {ImGuiKey_RightArrow, UiKey::RightArrow}, {ImGuiKey_UpArrow, UiKey::UpArrow},
+      {ImGuiKey_DownArrow, UiKey::DownArrow}, {ImGuiKey_PageUp, UiKey::PageUp},
+      {ImGuiKey_PageDown, UiKey::PageDown}, {ImGuiKey_Home, UiKey::Home},
+      {ImGuiKey_End, UiKey::End},           {ImGuiKey_Insert, UiKey::Insert},
+      {ImGuiKey_Delete, UiKey::Delete},     {ImGuiKey_Backspace, UiKey::Backspace},
+      {ImGuiKey_Space, UiKey::Space},       {ImGuiKey_Enter, UiKey::Enter},
+      {ImGuiKey_Escape, UiKey::Escape},     {ImGuiKey_KeyPadEnter, UiKey::KeypadEnter},
+      {ImGuiKey_A, UiKey::A},               {ImGuiKey_C, UiKey::C},
+      {ImGuiKey_V, UiKey::V},               {ImGuiKey_X, UiKey::X},
+      {ImGuiKey_Y, UiKey::Y},               {ImGuiKey_Z, UiKey::Z},
+  };
+  for (const auto& [imguiKey, key] : kKeyMap) io.KeyMap[imguiKey] = static_cast<int>(key);
+  for (bool& k : io.KeysDown) k = false;
+  for (std::size_t i = 0; i < kUiKeyCount; ++i) io.KeysDown[i] = input.keysDown[i];
+  io.KeyCtrl = input.ctrl;
+  io.KeyShift = input.shift;
+  io.KeyAlt = input.alt;
+  io.KeySuper = input.super;
+
+  io.DisplaySize = ImVec2(static_cast<float>(width_), static_cast<float>(height_));
+  io.DisplayFramebufferScale = ImVec2(1.0f, 1.0f);
+  io.DeltaTime = input.deltaSeconds > 0.0 ? static_cast<float>(input.deltaSeconds) : 1.0f / 60.0f;
+  io.MousePos = input.mouseInside ? ImVec2(input.mouseXPx, input.mouseYPx) : ImVec2(-FLT_MAX, -FLT_MAX);
+  for (int b = 0; b < 3; ++b) io.MouseDown[b] = input.mouseDown[static_cast<std::size_t>(b)];
+  io.MouseWheel = input.wheel;
+  io.MouseWheelH = 0.0f;
+  io.InputQueueCharacters.resize(0);
+  if (!input.text.empty()) io.AddInputCharactersUTF8(input.text.c_str());
   ImGui_ImplOpenGL3_NewFrame();
   ImGui::NewFrame();
 }

@@ -8,6 +8,8 @@ struct ImGuiContext;
 
 namespace uav::render {
 
+struct UiInput;
+
 /// Dear ImGui on an offscreen GL context, headless: the "platform" is a display size and a
 /// fixed delta time, the renderer is the OpenGL3 backend compiled from Debian's sources.
 /// Owns one ImGui context with the figure's fonts. The GL context must be current for the
@@ -22,8 +24,12 @@ class ImGuiLayer {
   ImGuiLayer(const ImGuiLayer&) = delete;
   ImGuiLayer& operator=(const ImGuiLayer&) = delete;
 
-  /// Starts a frame: display size, fixed delta time, no mouse.
+  /// Starts a frame: display size, fixed delta time, no mouse, no keys.
   void beginFrame();
+  /// Starts an interactive frame: display size, and the mouse, keys, text and delta time of
+  /// `input`. Windows drawn in it may react (hover, clicks, typing) and keep state between
+  /// interactive frames; a headless frame (beginFrame()) in between draws as if none had been.
+  void beginFrame(const UiInput& input);
   /// The list drawn under all windows: labels, axes, legend box, title go here.
   ImDrawList* canvas() const;
   /// Ends the frame (ImGui::Render). Call once after all drawing calls of the frame.
