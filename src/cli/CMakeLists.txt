@@ -4,7 +4,8 @@ add_executable(uavsim
   cmd_render.cpp
   cmd_run.cpp
   cmd_validate.cpp
+  cmd_view.cpp
   main.cpp
   render_options.cpp
 )
-target_link_libraries(uavsim PRIVATE uavsim_figure uavsim_sim uavsim_planner CLI11::CLI11 nlohmann_json::nlohmann_json uavsim_options)
+target_link_libraries(uavsim PRIVATE uavsim_viewer uavsim_figure uavsim_sim uavsim_planner CLI11::CLI11 nlohmann_json::nlohmann_json uavsim_options)

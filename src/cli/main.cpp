@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
       {"validate", uav::cli::addValidateCommand(app)},
       {"run", uav::cli::addRunCommand(app)},
       {"render", uav::cli::addRenderCommand(app)},
+      {"view", uav::cli::addViewCommand(app)},
   };
 
   try {
