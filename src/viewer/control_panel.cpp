@@ -53,6 +53,7 @@ void ControlPanel::draw(Viewer& viewer, const FrameStats& stats) {
   ImGui::PushStyleVar(ImGuiStyleVar_FramePadding, ImVec2(std::round(0.35f * em), std::round(0.15f * em)));
   ImGui::PushStyleVar(ImGuiStyleVar_ItemSpacing, ImVec2(std::round(0.45f * em), std::round(0.25f * em)));
   ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(std::round(0.3f * em), std::round(0.3f * em)));
+  ImGui::PushStyleVar(ImGuiStyleVar_WindowMinSize, ImVec2(1.0f, 1.0f));  // the tab is shorter than 32 px
   const ImGuiStyle& style = ImGui::GetStyle();
   // Pinned to the image's top-right corner, where the figure has only the end of its title
   // margin. Collapsed it is a small tab as wide as its header; open it is 17 em wide and as
@@ -73,7 +74,7 @@ void ControlPanel::draw(Viewer& viewer, const FrameStats& stats) {
            true};
   if (collapsed_) {
     ImGui::End();
-    ImGui::PopStyleVar(3);
+    ImGui::PopStyleVar(4);
     return;
   }
 
@@ -153,7 +154,7 @@ void ControlPanel::draw(Viewer& viewer, const FrameStats& stats) {
   ImGui::Separator();
   disabledWrapped("space play/pause, \xe2\x86\x92 step, r restart, s save, p panel, q quit");
   ImGui::End();
-  ImGui::PopStyleVar(3);
+  ImGui::PopStyleVar(4);
 }
 
 }  // namespace uav::viewer
