@@ -10,6 +10,7 @@ packages=(
   libgtest-dev libbenchmark-dev libompl-dev
   libosmesa6-dev libgl-dev libimgui-dev libstb-dev fonts-dejavu-core
   libglfw3-dev ffmpeg zlib1g-dev
+  libx11-dev xvfb xauth
 )
 
 missing=()
