@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
@@ -174,6 +175,28 @@ TEST(World, AnImpossibleTargetEndsInNoSafePathNotAHang) {
   EXPECT_FALSE(w.recording().outcomeReason.empty());
   EXPECT_LE(w.steps(), 2u) << "it is known at the first plan";
   EXPECT_FALSE(w.threats().inKillZone(w.uav().position));
+}
+
+TEST(World, LeastCostOrderAttacksTheCheapestTargetFirst) {
+  Scenario sc = load("scenarios/paper-fig4.json");
+  std::reverse(sc.targets.begin(), sc.targets.end());  // file order would start with T3
+  sc.sim.order = TargetOrder::LeastCost;
+  const planner::Planner planner(sc.threats, sc.planner);
+  int cheapest = -1;
+  double least = INFINITY;
+  for (size_t i = 0; i < sc.targets.size(); ++i) {
+    const double j = planner.plan(sc.uav.start, sc.targets[i].position, sc.uav.headingRad).total;
+    if (j < least) {
+      least = j;
+      cheapest = static_cast<int>(i);
+    }
+  }
+  ASSERT_NE(cheapest, 0) << "the test needs a cheapest target that is not first in the file";
+  World w(std::move(sc));
+  w.run();
+  EXPECT_EQ(w.outcome(), Outcome::AllTargetsHit);
+  EXPECT_EQ(w.recording().replans.front().target, cheapest);
+  EXPECT_EQ(w.recording().hits.front().target, cheapest);
 }
 
 TEST(World, TimeLimitEndsTheRun) {
