@@ -199,6 +199,34 @@ TEST(World, LeastCostOrderAttacksTheCheapestTargetFirst) {
   EXPECT_EQ(w.recording().hits.front().target, cheapest);
 }
 
+TEST(World, RemovingAndAddingThreatsRebuildsAndReplans) {
+  Scenario sc = load("scenarios/paper-fig4.json");
+  ThreatEvent removal;
+  removal.kind = ThreatEvent::Kind::Remove;
+  removal.atTime = 1000;
+  removal.threatId = "R1";
+  ThreatEvent sam;
+  sam.kind = ThreatEvent::Kind::AddSam;
+  sam.atTime = 2000;
+  sam.sam.id = "S9";
+  sam.sam.position = {400, 2600};
+  sam.sam.relativeHeight = 6;
+  sam.sam.gain = 1000;
+  sc.events = {removal, sam};
+  const size_t radars = sc.threats.radars.size(), sams = sc.threats.sams.size();
+  World w(std::move(sc));
+  w.run();
+  EXPECT_EQ(w.roadmapBuilds(), 3);
+  EXPECT_EQ(w.threats().radars.size(), radars - 1);
+  EXPECT_EQ(w.threats().sams.size(), sams + 1);
+  const auto changed = replansWith(w, ReplanReason::ThreatChanged);
+  ASSERT_EQ(changed.size(), 2u);
+  EXPECT_DOUBLE_EQ(changed[0]->time, 1000.0);
+  EXPECT_DOUBLE_EQ(changed[1]->time, 2000.0);
+  ASSERT_EQ(w.recording().events.size(), 2u);
+  EXPECT_EQ(w.recording().events[0].description, "threat R1 is removed");
+}
+
 TEST(World, TimeLimitEndsTheRun) {
   Scenario sc = load("scenarios/paper-fig4.json");
   sc.sim.timeLimit = 400.0;
