@@ -9,6 +9,7 @@ add_library(uavsim_viewer STATIC
   control_panel.cpp
   viewer.cpp
   viewer_app.cpp
+  input_queue.cpp
   x11_window.cpp
 )
 target_include_directories(uavsim_viewer PUBLIC ${PROJECT_SOURCE_DIR}/src)

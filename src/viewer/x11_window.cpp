@@ -1,5 +1,7 @@
 #include "viewer/x11_window.h"
 
+#include "viewer/input_queue.h"
+
 // Xlib stays inside this file: its headers define macros (None, Bool, Status, ...) that clash
 // with ordinary C++ names.
 #include <X11/XKBlib.h>
@@ -113,15 +115,8 @@ struct X11Window::Impl {
   XImage* image = nullptr;  ///< the last presented frame, for Expose
   std::string name;
 
-  // Input gathered since the last takeInput().
-  float mouseX = 0.0f, mouseY = 0.0f;
-  bool mouseInside = false;
-  std::array<bool, 3> buttonHeld{}, buttonPressed{};
-  float wheel = 0.0f;
-  std::array<bool, render::kUiKeyCount> keyHeld{}, keyPressed{};
-  std::vector<UiKey> keysPressed;
-  bool ctrl = false, shift = false, alt = false, super = false;
-  std::string text;
+  InputQueue input;
+  Modifiers mods;  ///< as of the last event
 
   ~Impl() {
     if (display == nullptr) return;
@@ -132,28 +127,31 @@ struct X11Window::Impl {
   }
 
   void modifiersFrom(unsigned int state) {
-    ctrl = (state & ControlMask) != 0;
-    shift = (state & ShiftMask) != 0;
-    alt = (state & Mod1Mask) != 0;
-    super = (state & Mod4Mask) != 0;
+    mods.ctrl = (state & ControlMask) != 0;
+    mods.shift = (state & ShiftMask) != 0;
+    mods.alt = (state & Mod1Mask) != 0;
+    mods.super = (state & Mod4Mask) != 0;
   }
 
   /// The event's state is from before the event: a modifier key's own press or release
-  /// changes it.
-  void modifierKey(KeySym sym, bool down) {
+  /// changes it. Returns whether `sym` is a modifier key.
+  bool modifierKey(KeySym sym, bool down) {
     switch (sym) {
-      case XK_Control_L: case XK_Control_R: ctrl = down; break;
-      case XK_Shift_L: case XK_Shift_R: shift = down; break;
-      case XK_Alt_L: case XK_Alt_R: case XK_Meta_L: case XK_Meta_R: alt = down; break;
-      case XK_Super_L: case XK_Super_R: super = down; break;
-      default: break;
+      case XK_Control_L: case XK_Control_R: mods.ctrl = down; return true;
+      case XK_Shift_L: case XK_Shift_R: mods.shift = down; return true;
+      case XK_Alt_L: case XK_Alt_R: case XK_Meta_L: case XK_Meta_R: mods.alt = down; return true;
+      case XK_Super_L: case XK_Super_R: mods.super = down; return true;
+      default: return false;
     }
   }
 
-  void releaseAll() {
-    buttonHeld.fill(false);
-    keyHeld.fill(false);
-    ctrl = shift = alt = super = false;
+  void push(InputEvent::Kind kind, float x = 0.0f, float y = 0.0f) {
+    InputEvent e;
+    e.kind = kind;
+    e.x = x;
+    e.y = y;
+    e.mods = mods;
+    input.push(std::move(e));
   }
 
   /// Converts RGB8 into the visual's pixel format, into `image` (re-made when the size changes).
@@ -309,37 +307,34 @@ void X11Window::pollEvents() {
         if (static_cast<Atom>(e.xclient.data.l[0]) == x.wmDelete) closeRequested_ = true;
         break;
       case MotionNotify:
-        x.mouseX = static_cast<float>(e.xmotion.x);
-        x.mouseY = static_cast<float>(e.xmotion.y);
-        x.mouseInside = true;
         x.modifiersFrom(e.xmotion.state);
+        x.push(InputEvent::Kind::Pointer, static_cast<float>(e.xmotion.x), static_cast<float>(e.xmotion.y));
         break;
       case EnterNotify:
+        x.push(InputEvent::Kind::Pointer, static_cast<float>(e.xcrossing.x), static_cast<float>(e.xcrossing.y));
+        break;
       case LeaveNotify:
-        x.mouseX = static_cast<float>(e.xcrossing.x);
-        x.mouseY = static_cast<float>(e.xcrossing.y);
-        x.mouseInside = e.type == EnterNotify;
+        x.push(InputEvent::Kind::Leave);
         break;
       case ButtonPress:
       case ButtonRelease: {
         const bool down = e.type == ButtonPress;
-        x.mouseX = static_cast<float>(e.xbutton.x);
-        x.mouseY = static_cast<float>(e.xbutton.y);
-        x.mouseInside = true;
         x.modifiersFrom(e.xbutton.state);
-        int index = -1;
+        InputEvent b;
+        b.x = static_cast<float>(e.xbutton.x);
+        b.y = static_cast<float>(e.xbutton.y);
+        b.down = down;
+        b.mods = x.mods;
         switch (e.xbutton.button) {
-          case Button1: index = 0; break;
-          case Button3: index = 1; break;
-          case Button2: index = 2; break;
-          case Button4: if (down) x.wheel += 1.0f; break;
-          case Button5: if (down) x.wheel -= 1.0f; break;
-          default: break;
+          case Button1: b.kind = InputEvent::Kind::Button; b.button = 0; break;
+          case Button3: b.kind = InputEvent::Kind::Button; b.button = 1; break;
+          case Button2: b.kind = InputEvent::Kind::Button; b.button = 2; break;
+          case Button4: b.kind = InputEvent::Kind::Wheel; b.wheel = down ? 1.0f : 0.0f; break;
+          case Button5: b.kind = InputEvent::Kind::Wheel; b.wheel = down ? -1.0f : 0.0f; break;
+          default: continue;
         }
-        if (index >= 0) {
-          x.buttonHeld[static_cast<size_t>(index)] = down;
-          if (down) x.buttonPressed[static_cast<size_t>(index)] = true;
-        }
+        if (b.kind == InputEvent::Kind::Wheel && !down) break;
+        x.input.push(std::move(b));
         break;
       }
       case KeyPress:
@@ -349,23 +344,36 @@ void X11Window::pollEvents() {
         char bytes[32];
         KeySym sym = NoSymbol;
         const int n = XLookupString(&e.xkey, bytes, sizeof bytes, &sym, nullptr);
-        x.modifierKey(sym, down);
+        if (x.modifierKey(sym, down)) {
+          x.push(InputEvent::Kind::Modifiers);
+          break;
+        }
         // Letters by their unshifted symbol, so Ctrl+Shift+Z is still Z.
         std::optional<UiKey> key = uiKeyFor(sym);
         if (!key) key = uiKeyFor(XLookupKeysym(&e.xkey, 0));
         if (key) {
-          const auto i = static_cast<size_t>(*key);
-          x.keyHeld[i] = down;
-          if (down) {
-            x.keyPressed[i] = true;
-            x.keysPressed.push_back(*key);
+          InputEvent k;
+          k.kind = InputEvent::Kind::Key;
+          k.key = *key;
+          k.down = down;
+          k.mods = x.mods;
+          x.input.push(std::move(k));
+        }
+        if (down && !x.mods.ctrl && !x.mods.alt) {
+          std::string typed = latin1ToUtf8(bytes, n);
+          if (!typed.empty()) {
+            InputEvent t;
+            t.kind = InputEvent::Kind::Text;
+            t.text = std::move(typed);
+            t.mods = x.mods;
+            x.input.push(std::move(t));
           }
         }
-        if (down && !x.ctrl && !x.alt) x.text += latin1ToUtf8(bytes, n);
         break;
       }
       case FocusOut:
-        x.releaseAll();
+        x.mods = {};
+        x.push(InputEvent::Kind::ReleaseAll);
         break;
       case MappingNotify:
         XRefreshKeyboardMapping(&e.xmapping);
@@ -416,27 +424,12 @@ render::Image X11Window::readBack(int width, int height) const {
 }
 
 render::UiInput X11Window::takeInput() {
-  Impl& x = *impl_;
-  render::UiInput in;
-  in.mouseXPx = x.mouseX;
-  in.mouseYPx = x.mouseY;
-  in.mouseInside = x.mouseInside;
-  for (size_t b = 0; b < 3; ++b) in.mouseDown[b] = x.buttonHeld[b] || x.buttonPressed[b];
-  for (size_t k = 0; k < render::kUiKeyCount; ++k) in.keysDown[k] = x.keyHeld[k] || x.keyPressed[k];
-  in.keysPressed = std::move(x.keysPressed);
-  in.wheel = x.wheel;
-  in.ctrl = x.ctrl;
-  in.shift = x.shift;
-  in.alt = x.alt;
-  in.super = x.super;
-  in.text = std::move(x.text);
-  x.buttonPressed.fill(false);
-  x.keyPressed.fill(false);
-  x.keysPressed.clear();
-  x.text.clear();
-  x.wheel = 0.0f;
   hadEvents_ = false;
-  return in;
+  return impl_->input.take();
+}
+
+bool X11Window::hadEvents() const {
+  return hadEvents_ || impl_->input.pending();
 }
 
 }  // namespace uav::viewer

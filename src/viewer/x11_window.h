@@ -49,16 +49,17 @@ class X11Window {
   /// top-left, as RGB8. Throws X11Error when the area cannot be read (off screen, unmapped).
   render::Image readBack(int width, int height) const;
 
-  /// The input gathered since the last call (pointer, buttons, wheel, keys, text); delta time
-  /// is left for the caller to fill. Held buttons and keys carry over to the next frame.
+  /// The next frame's input (pointer, buttons, wheel, keys, text) from the events received, at
+  /// most one change per key and button (InputQueue); delta time is left for the caller.
   render::UiInput takeInput();
 
   int width() const { return width_; }    ///< current window width, px (after resizes)
   int height() const { return height_; }  ///< current window height, px
   /// True once the window manager asked to close the window (WM_DELETE_WINDOW).
   bool closeRequested() const { return closeRequested_; }
-  /// True when an event (input, expose, resize) arrived since the last takeInput().
-  bool hadEvents() const { return hadEvents_; }
+  /// True when an event (input, expose, resize) arrived since the last takeInput(), or input
+  /// is still queued for the next frames.
+  bool hadEvents() const;
   /// Bits per channel of the visual: 8 for the usual 24-bit TrueColor, where a read-back
   /// equals the presented image exactly.
   int bitsPerChannel() const;
