@@ -78,23 +78,25 @@ void ControlPanel::draw(Viewer& viewer, const FrameStats& stats) {
     return;
   }
 
-  const sim::World& w = viewer.world();
   const float column = std::round(4.6f * em);
   const float labelRoom = std::round(2.8f * em);  // slider labels sit right of the sliders
 
-  // --- status ----------------------------------------------------------------------------
-  statusRow("time", fmt("%.0f s", w.time()) + fmt(" of %.0f s", viewer.scenario().sim.timeLimit), column);
-  statusRow("outcome", std::string(sim::toString(w.outcome())), column);
-  std::string replans = std::to_string(replanCount(w));
-  if (const sim::Replan* p = w.activePlan()) {
-    replans += ", last #" + std::to_string(p->id) + " " + std::string(sim::toString(p->reason));
-    statusRow("replans", replans, column);
-    statusRow("planning", fmt("%.2f ms", p->planningMs), column);
-  } else {
-    statusRow("replans", replans, column);
-  }
-  if (stats.frameMs > 0.0) {
-    statusRow("frame", fmt("%.1f ms", stats.frameMs) + fmt(", render %.1f", stats.renderMs), column);
+  {  // (a jump below replaces the world: no reference to it outlives this block)
+    const sim::World& w = viewer.world();
+    // --- status ----------------------------------------------------------------------------
+    statusRow("time", fmt("%.0f s", w.time()) + fmt(" of %.0f s", viewer.scenario().sim.timeLimit), column);
+    statusRow("outcome", std::string(sim::toString(w.outcome())), column);
+    std::string replans = std::to_string(replanCount(w));
+    if (const sim::Replan* p = w.activePlan()) {
+      replans += ", last #" + std::to_string(p->id) + " " + std::string(sim::toString(p->reason));
+      statusRow("replans", replans, column);
+      statusRow("planning", fmt("%.2f ms", p->planningMs), column);
+    } else {
+      statusRow("replans", replans, column);
+    }
+    if (stats.frameMs > 0.0) {
+      statusRow("frame", fmt("%.1f ms", stats.frameMs) + fmt(", render %.1f", stats.renderMs), column);
+    }
   }
   ImGui::Separator();
 
@@ -115,16 +117,14 @@ void ControlPanel::draw(Viewer& viewer, const FrameStats& stats) {
   }
   // Time: drag and release to jump there (a jump replays the run from t = 0).
   const float limit = static_cast<float>(viewer.scenario().sim.timeLimit);
+  // (Released: apply the dragged value first; otherwise show the world's.)
   ImGui::SliderFloat("time", &scrubTime_, 0.0f, limit, "%.0f s");
-  if (!ImGui::IsItemActive()) scrubTime_ = static_cast<float>(w.time());
-  if (ImGui::IsItemDeactivatedAfterEdit()) {
-    viewer.jumpTo(scrubTime_);
-    scrubTime_ = static_cast<float>(viewer.world().time());
-  }
+  if (ImGui::IsItemDeactivatedAfterEdit()) viewer.jumpTo(scrubTime_);
+  if (!ImGui::IsItemActive()) scrubTime_ = static_cast<float>(viewer.world().time());
   // k: applied on release, so one change is one weight_changed replan.
   ImGui::SliderFloat("k", &editK_, 0.0f, 1.0f, "%.2f");
-  if (!ImGui::IsItemActive()) editK_ = static_cast<float>(viewer.world().k());
   if (ImGui::IsItemDeactivatedAfterEdit()) viewer.setWeight(editK_);
+  if (!ImGui::IsItemActive()) editK_ = static_cast<float>(viewer.world().k());
   ImGui::PopItemWidth();
   const char* jumpLabel = "jump to";
   const float jumpButton = ImGui::CalcTextSize(jumpLabel).x + 2.0f * style.FramePadding.x;

@@ -45,15 +45,15 @@ ViewerResult runViewer(const ViewerLaunch& launch) {
   const std::function<void()> drawUi = [&] {
     if (panelShown) panel->draw(viewer, stats);
   };
-  // (Re)creates the renderer and the panel at a size. A new renderer is a new ImGui context, so
-  // the panel starts again at the top-right corner. ImGui lays out a new window in its first
-  // frame and draws it from the next: two frames are drawn and dropped, so the first frame
-  // shown (and a screenshot of it) already has the panel as it stays.
+  // (Re)creates the renderer at a size. A new renderer is a new ImGui context: the panel (kept,
+  // with its open/collapsed state) is laid out again in the top-right corner. ImGui lays out a
+  // new window in its first frame and draws it from the next: two frames are drawn and
+  // dropped, so the first frame shown (and a screenshot of it) already has the panel as it stays.
+  panel = std::make_unique<ControlPanel>(launch.panelCollapsed);
   auto startRenderer = [&](int w, int h) {
     renderer.reset();
     renderer = std::make_unique<render::FigureRenderer>(w, h);
     viewer.setFigureSize(w, h);
-    panel = std::make_unique<ControlPanel>(launch.panelCollapsed);
     const render::Scene scene = viewer.scene();
     for (int i = 0; i < 2; ++i) renderer->render(scene, render::UiInput{}, drawUi);
     panel->takeCommands();

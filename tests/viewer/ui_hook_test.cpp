@@ -216,5 +216,75 @@ TEST(ControlPanel, ButtonsQueueCommandsAndTheTimeFieldJumps) {
   EXPECT_EQ(got[0], Command::TogglePlay);
 }
 
+/// Clicks (press, release) at points down a column of the open panel, from `y0` (px; 0 = just
+/// below its header), until `changed()` says the click did something; returns that y, or -1.
+float clickDownTheColumn(render::FigureRenderer& r, const render::Scene& scene, const std::function<void()>& draw,
+                         const PanelRect& p, float x, const std::function<bool()>& changed, float y0 = 0.0f) {
+  for (float y = std::max(y0, p.y + 2.0f * r.fontPx()); y < p.y + p.height; y += 3) {
+    r.render(scene, mouseAt(x, y), draw);
+    r.render(scene, mouseAt(x, y, true), draw);
+    r.render(scene, mouseAt(x, y, false), draw);
+    if (changed()) return y;
+  }
+  return -1.0f;
+}
+
+TEST(ControlPanel, TheKSliderSetsTheDraggedValueAndReplans) {
+  Viewer v(paper(), [] {
+    ViewerOptions o;
+    o.playing = false;
+    return o;
+  }());
+  render::FigureRenderer r(640, 480);
+  ControlPanel panel(false);
+  FrameStats stats;
+  const std::function<void()> draw = [&] { panel.draw(v, stats); };
+  const render::Scene scene = v.scene();
+  for (int i = 0; i < 3; ++i) r.render(scene, render::UiInput{}, draw);
+  const PanelRect p = panel.rect();
+  const float x = p.x + 0.6f * p.width;  // near the right end of the sliders
+  // The time slider is above k: find it (a click there jumps), then go on below it.
+  const float timeRow = clickDownTheColumn(r, scene, draw, p, x, [&] { return v.world().time() > 0.0; });
+  ASSERT_GT(timeRow, 0.0f);
+  v.jumpTo(2000.0);
+  const double k0 = v.world().k();
+  const auto kChanged = [&] {
+    if (v.world().time() != 2000.0) v.jumpTo(2000.0);  // the time slider's lower rows (k kept)
+    return v.world().k() != k0;
+  };
+  ASSERT_GT(clickDownTheColumn(r, scene, draw, p, x, kChanged, timeRow + 3.0f), 0.0f);
+  EXPECT_GT(v.world().k(), 0.6);  // the clicked value, not the old one again
+  EXPECT_LT(v.world().k(), 1.0);
+  // Still shown as set a frame later (not snapped back), and replanned for at the next step.
+  r.render(scene, render::UiInput{}, draw);
+  const double k = v.world().k();
+  v.stepOnce();
+  EXPECT_EQ(v.world().recording().replans.back().reason, sim::ReplanReason::WeightChanged);
+  EXPECT_DOUBLE_EQ(v.world().k(), k);
+}
+
+TEST(ControlPanel, ReleasingTheTimeSliderJumpsThere) {
+  Viewer v(paper(), [] {
+    ViewerOptions o;
+    o.playing = false;
+    return o;
+  }());
+  render::FigureRenderer r(640, 480);
+  ControlPanel panel(false);
+  FrameStats stats;
+  const std::function<void()> draw = [&] { panel.draw(v, stats); };
+  const render::Scene scene = v.scene();
+  for (int i = 0; i < 3; ++i) r.render(scene, render::UiInput{}, draw);
+  const PanelRect p = panel.rect();
+  // The first slider is speed (no jump); the time slider is the first to move the world.
+  ASSERT_GT(clickDownTheColumn(r, scene, draw, p, p.x + 0.5f * p.width, [&] { return v.world().time() > 0.0; }), 0.0f);
+  const double t = v.world().time();
+  EXPECT_GT(t, 0.2 * paper().sim.timeLimit);  // about the middle of 0..time limit, or the end
+  // It is a jump: the same world as jumping there directly.
+  Viewer direct(paper());
+  direct.jumpTo(t);
+  EXPECT_EQ(v.world().stateHash(), direct.world().stateHash());
+}
+
 }  // namespace
 }  // namespace uav::viewer
