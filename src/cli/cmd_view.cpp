@@ -23,6 +23,7 @@ Runner addViewCommand(CLI::App& app) {
     bool noPanel = false;
     bool openPanel = false;
     std::string saveDir = ".";
+    double maxFps = 60.0;
   };
   auto opt = std::make_shared<Options>();
   cmd->add_option("scenario", opt->scenario, "Scenario JSON file")->required();
@@ -40,6 +41,7 @@ Runner addViewCommand(CLI::App& app) {
   cmd->add_flag("--open-panel", opt->openPanel,
                 "Start with the control panel open (default: collapsed to a small \"Controls\" tab, top right)");
   cmd->add_option("--save-dir", opt->saveDir, "Folder for PNGs saved with s or the panel (default .)");
+  cmd->add_option("--max-fps", opt->maxFps, "Upper bound of frames per second (default 60)")->check(CLI::Range(1.0, 1000.0));
 
   return [opt]() {
     viewer::ViewerLaunch launch;
@@ -53,6 +55,7 @@ Runner addViewCommand(CLI::App& app) {
     launch.screenshot = opt->screenshot;
     launch.panel = !opt->noPanel;
     launch.panelCollapsed = !opt->openPanel;
+    launch.fps = opt->maxFps;
     viewer::ViewerResult result;
     try {
       result = viewer::runViewer(launch);

@@ -12,3 +12,5 @@ target_link_libraries(viewer_x11_test PRIVATE uavsim_viewer)
 target_compile_definitions(viewer_x11_test PRIVATE UAVSIM_EXE="$<TARGET_FILE:uavsim>"
                            UAVSIM_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
 add_dependencies(viewer_x11_test uavsim)
+find_package(X11 REQUIRED)  # the tests act as a second X client (window manager, resizes)
+target_link_libraries(viewer_x11_test PRIVATE X11::X11)

@@ -16,12 +16,18 @@
 #include <regex>
 #include <sstream>
 #include <sys/wait.h>
+#include <thread>
+#include <chrono>
 
 #include "render/image_compare.h"
 #include "render/png_reader.h"
 #include "viewer/control_panel.h"
 #include "viewer/x11_window.h"
 #include "xvfb.h"
+
+// Last: Xlib's macros (None, Bool, Status) would clash with the headers above.
+#include <X11/Xlib.h>
+#include <X11/Xutil.h>
 
 namespace uav::viewer {
 namespace {
@@ -117,6 +123,86 @@ TEST_F(ViewerX11, WindowShowsAnImageExactly) {
   EXPECT_THROW(window.readBack(2000, 2000), X11Error);
 }
 
+/// Another X client, as a window manager or a user would be: finds a window by its title.
+class OtherClient {
+ public:
+  explicit OtherClient(const std::string& display) : d_(XOpenDisplay(display.c_str())) {}
+  ~OtherClient() {
+    if (d_ != nullptr) XCloseDisplay(d_);
+  }
+  Display* display() const { return d_; }
+  Window find(const std::string& title) const {
+    Window root = DefaultRootWindow(d_), parent = 0, *children = nullptr;
+    unsigned n = 0;
+    Window found = 0;
+    if (XQueryTree(d_, root, &root, &parent, &children, &n) == 0) return 0;
+    for (unsigned i = 0; i < n && found == 0; ++i) {
+      char* name = nullptr;
+      if (XFetchName(d_, children[i], &name) != 0 && name != nullptr) {
+        if (title == name) found = children[i];
+        XFree(name);
+      }
+    }
+    if (children != nullptr) XFree(children);
+    return found;
+  }
+
+ private:
+  Display* d_;
+};
+
+/// Polls `window` until `done()` or 5 s pass.
+template <class Done>
+bool pollUntil(X11Window& window, Done done) {
+  for (int i = 0; i < 500 && !done(); ++i) {
+    window.waitForEvents(0.01);
+    window.pollEvents();
+  }
+  return done();
+}
+
+TEST_F(ViewerX11, WindowManagerCloseAndResizeArrive) {
+  X11Window window("uavsim close test", 300, 200, display());
+  OtherClient other(display());
+  ASSERT_NE(other.display(), nullptr);
+  const Window w = other.find("uavsim close test");
+  ASSERT_NE(w, 0u);
+
+  XResizeWindow(other.display(), w, 420, 260);
+  XFlush(other.display());
+  EXPECT_TRUE(pollUntil(window, [&] { return window.width() == 420 && window.height() == 260; }))
+      << window.width() << "x" << window.height();
+  EXPECT_FALSE(window.closeRequested());
+
+  // WM_DELETE_WINDOW, as a window manager sends it when the close button is pressed.
+  XEvent e{};
+  e.xclient.type = ClientMessage;
+  e.xclient.window = w;
+  e.xclient.message_type = XInternAtom(other.display(), "WM_PROTOCOLS", False);
+  e.xclient.format = 32;
+  e.xclient.data.l[0] = static_cast<long>(XInternAtom(other.display(), "WM_DELETE_WINDOW", False));
+  e.xclient.data.l[1] = CurrentTime;
+  XSendEvent(other.display(), w, False, NoEventMask, &e);
+  XFlush(other.display());
+  EXPECT_TRUE(pollUntil(window, [&] { return window.closeRequested(); }));
+}
+
+TEST_F(ViewerX11, ExposeRepaintsTheLastImage) {
+  X11Window window("uavsim expose test", 200, 100, display());
+  const render::Image image = render::Image::filled(200, 100, 10, 200, 30);
+  window.present(image);
+  OtherClient other(display());
+  const Window w = other.find("uavsim expose test");
+  ASSERT_NE(w, 0u);
+  // Clearing with exposures = True paints the background (white) and sends Expose.
+  XClearArea(other.display(), w, 0, 0, 0, 0, True);
+  XFlush(other.display());
+  XSync(other.display(), False);
+  window.waitForEvents(1.0);
+  window.pollEvents();
+  EXPECT_TRUE(pollUntil(window, [&] { return window.readBack(200, 100) == image; }));
+}
+
 TEST_F(ViewerX11, ScreenshotWithoutPanelEqualsTheHeadlessRender) {
   const fs::path shot = tmp("view.png");
   const Run r = uavsim("DISPLAY=" + display(), "view scenarios/paper-fig4.json --play-to 6000 --size 640x480 "
@@ -200,6 +286,31 @@ TEST_F(ViewerX11, PlaysLiveForFramesThenExits) {
                                 shot.string());
   ASSERT_EQ(paused.status, 0) << paused.err;
   EXPECT_NE(paused.out.find("at t = 0 s"), std::string::npos) << paused.out;
+}
+
+TEST_F(ViewerX11, AResizedWindowShowsTheHeadlessRenderAtItsNewSize) {
+  const fs::path shot = tmp("view.png");
+  Run r;
+  // 180 frames at 60 per second: about 3 s in which to resize it.
+  std::thread viewer([&] {
+    r = uavsim("DISPLAY=" + display(), "view scenarios/paper-fig4.json --play-to 6000 --paused --size 640x480 "
+                                       "--no-panel --frames 180 --screenshot " + shot.string());
+  });
+  OtherClient other(display());
+  Window w = 0;
+  for (int i = 0; i < 300 && w == 0; ++i) {
+    w = other.find("uavsim view: paper-fig4");
+    if (w == 0) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  if (w != 0) {
+    XResizeWindow(other.display(), w, 500, 420);
+    XFlush(other.display());
+  }
+  viewer.join();
+  ASSERT_NE(w, 0u) << "the viewer's window never appeared";
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("500x420 px"), std::string::npos) << r.out;
+  EXPECT_TRUE(png(shot) == headless("scenarios/paper-fig4.json --at 6000 --size 500x420"));
 }
 
 TEST_F(ViewerX11, WithoutDisplayExitsTwoWithAMessage) {
