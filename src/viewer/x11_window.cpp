@@ -162,8 +162,12 @@ struct X11Window::Impl {
                            static_cast<unsigned>(rgb.width), static_cast<unsigned>(rgb.height), 32, 0);
       if (image == nullptr) throw X11Error("XCreateImage failed for the default visual");
       image->data = static_cast<char*>(std::malloc(static_cast<size_t>(image->bytes_per_line) * rgb.height));
-      if (image->data == nullptr) throw X11Error("out of memory for a " + std::to_string(rgb.width) + "x" +
-                                                 std::to_string(rgb.height) + " XImage");
+      if (image->data == nullptr) {
+        XDestroyImage(image);
+        image = nullptr;
+        throw X11Error("out of memory for a " + std::to_string(rgb.width) + "x" + std::to_string(rgb.height) +
+                       " XImage");
+      }
     }
     const bool native32 = image->bits_per_pixel == 32 &&
                           (image->byte_order == LSBFirst) == hostIsLittleEndian();
