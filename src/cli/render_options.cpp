@@ -22,8 +22,9 @@ void DrawOptions::resolve(const sim::RenderSpec& defaults, int& width, int& heig
   char rest = 0;
   width = defaults.width;
   height = defaults.height;
-  if (!size.empty() && std::sscanf(size.c_str(), "%d%c%d%c", &width, &x, &height, &rest) != 3 || (x != 'x' && x != 'X') ||
-      width < 16 || height < 16 || width > 8192 || height > 8192) {
+  const bool parsed = size.empty() || (std::sscanf(size.c_str(), "%d%c%d%c", &width, &x, &height, &rest) == 3 &&
+                                       (x == 'x' || x == 'X'));
+  if (!parsed || width < 16 || height < 16 || width > 8192 || height > 8192) {
     throw CLI::ValidationError("--size", "\"" + size + "\" is not WxH with each side in 16..8192, e.g. 1024x768");
   }
   try {

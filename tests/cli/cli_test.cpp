@@ -1,0 +1,128 @@
+// Runs the real program: what a user types, what it prints, what it leaves behind.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <filesystem>
+#include <functional>
+#include <vector>
+#include <fstream>
+
+#include "render/png_reader.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int status = -1;
+  std::string out;  ///< stdout and stderr together
+};
+
+Result run(const std::string& args) {
+  const std::string cmd = std::string(UAVSIM_EXE) + " " + args + " 2>&1";
+  Result r;
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return r;
+  char buf[4096];
+  for (size_t n; (n = fread(buf, 1, sizeof buf, p)) > 0;) r.out.append(buf, n);
+  const int raw = pclose(p);
+  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  return r;
+}
+
+fs::path scratch(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("uavsim-cli-test-" + name);
+  fs::remove_all(d);
+  return d;
+}
+
+// A copy of the paper scenario with one change, written to a scratch file.
+fs::path paperWith(const std::string& name, const std::function<void(nlohmann::json&)>& change) {
+  std::ifstream in("scenarios/paper-fig4.json");
+  nlohmann::json j = nlohmann::json::parse(in);
+  change(j);
+  const fs::path p = fs::temp_directory_path() / ("uavsim-cli-test-" + name + ".json");
+  std::ofstream(p) << j.dump(2);
+  return p;
+}
+
+TEST(Cli, ValidateReportsAnUnknownKeyAndABadKWithTheirFields) {
+  const fs::path bad = paperWith("bad", [](nlohmann::json& j) {
+    j["planner"]["k"] = 2;
+    j["uav"]["colour"] = "red";
+  });
+  const Result r = run("validate " + bad.string());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.out.find(bad.string() + ": planner.k: 2 is out of range"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find(bad.string() + ": uav.colour: unknown key"), std::string::npos) << r.out;
+  EXPECT_EQ(run("validate scenarios/paper-fig4.json").status, 0);
+}
+
+TEST(Cli, PlanJsonHasTheFieldsAndASafePlanFromStartToTarget) {
+  const Result r = run("plan scenarios/paper-fig4.json --json");
+  ASSERT_EQ(r.status, 0) << r.out;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j.at("status"), "found");
+  for (const char* key : {"fuel", "radar", "sam", "total"}) EXPECT_TRUE(j.at("cost").contains(key)) << key;
+  EXPECT_GT(j.at("length_km").get<double>(), 0.0);
+  EXPECT_EQ(j.at("path").front(), j.at("start_km"));
+  EXPECT_EQ(j.at("path").back(), j.at("goal_km"));
+  EXPECT_EQ(j.at("goal_km"), nlohmann::json::array({1650.0, 1950.0}));
+  EXPECT_GT(j.at("min_radar_margin_km").get<double>(), 0.0);
+  EXPECT_GT(j.at("voronoi").at("vertices").size(), 10u);
+  EXPECT_GT(j.at("voronoi").at("edges").size(), 10u);
+  EXPECT_GE(j.at("planning_ms").get<double>(), 0.0);
+}
+
+TEST(Cli, BadOptionsExitTwoAndWriteNothing) {
+  const fs::path out = scratch("bad-options");
+  const std::vector<std::string> cases = {"run scenarios/paper-fig4.json --out " + out.string() + " --size 10x",
+                                  "run scenarios/paper-fig4.json --out " + out.string() + " --hide clouds",
+                                  "run scenarios/paper-fig4.json --out " + out.string() + " --video x.avi",
+                                  "run scenarios/missing.json --out " + out.string(),
+                                  "plan scenarios/paper-fig4.json --k 2", "plan scenarios/paper-fig4.json --target 4",
+                                  "frobnicate"};
+  for (const std::string& args : cases) {
+    const Result r = run(args);
+    EXPECT_EQ(r.status, 2) << args << "\n" << r.out;
+    EXPECT_FALSE(r.out.empty()) << args;
+    EXPECT_FALSE(fs::exists(out)) << args << " left " << out;
+  }
+}
+
+TEST(Cli, RunWritesTheRecordAndTheFigures) {
+  const fs::path out = scratch("run") / "nested";
+  const Result r = run("run scenarios/k-change.json --out " + out.string() + " --size 320x240");
+  ASSERT_EQ(r.status, 0) << r.out;
+  for (const char* f : {"summary.json", "track.csv", "figure.png", "leg-1.png"}) EXPECT_TRUE(fs::exists(out / f)) << f;
+  const auto img = uav::render::readPng((out / "figure.png").string());
+  ASSERT_TRUE(img);
+  EXPECT_EQ(img->width, 320);
+  EXPECT_EQ(img->height, 240);
+  std::ifstream in(out / "summary.json");
+  EXPECT_EQ(nlohmann::json::parse(in).at("outcome"), "all_targets_hit");
+  fs::remove_all(out.parent_path());
+}
+
+TEST(Cli, RenderWritesOneFrameAtTheRequestedTime) {
+  const fs::path png = scratch("render.png");
+  const Result r = run("render scenarios/paper-fig4.json --at 3000 --size 400x300 --out " + png.string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("at t = 3000 s"), std::string::npos) << r.out;
+  const auto img = uav::render::readPng(png.string());
+  ASSERT_TRUE(img);
+  EXPECT_EQ(img->width, 400);
+  EXPECT_EQ(img->height, 300);
+  fs::remove(png);
+}
+
+TEST(Cli, NoSafePathExitsOne) {
+  const Result r = run("run tests/sim/data/walled-target.json --out " + scratch("walled").string() + " --no-figures");
+  EXPECT_EQ(r.status, 1) << r.out;
+  EXPECT_NE(r.out.find("no_safe_path"), std::string::npos) << r.out;
+}
+
+}  // namespace
