@@ -9,7 +9,7 @@ packages=(
   nlohmann-json3-dev libcli11-dev
   libgtest-dev libbenchmark-dev libompl-dev
   libosmesa6-dev libgl-dev libimgui-dev libstb-dev fonts-dejavu-core
-  libglfw3-dev ffmpeg zlib1g-dev
+  ffmpeg zlib1g-dev
   libx11-dev xvfb xauth
 )
 
