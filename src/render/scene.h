@@ -137,10 +137,11 @@ struct HudRow {
   std::string value;
 };
 
-/// Heads-up panel in the top-left corner of the plot area.
+/// Heads-up panel in a corner of the plot area (top-left unless the scene says otherwise).
 struct Hud {
   bool show = false;
   std::vector<HudRow> rows;
+  LegendPosition corner = LegendPosition::NorthWest;  ///< which corner of the plot it sits in
 };
 
 /// Everything one figure shows.
