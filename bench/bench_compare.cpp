@@ -38,9 +38,11 @@ struct Case {
 std::vector<Case>& cases() {
   static std::vector<Case> all = [] {
     std::vector<Problem> problems;
-    const uav::sim::Scenario sc = uav::sim::loadScenario(UAVSIM_SOURCE_DIR "/scenarios/paper-fig4.json");
+    const uav::sim::Scenario sc =
+        uav::sim::loadScenario(UAVSIM_SOURCE_DIR "/scenarios/paper-fig4.json");
     for (size_t t = 0; t < sc.targets.size(); ++t) {
-      problems.push_back({"paper-" + sc.targets[t].id, sc.threats, sc.planner, sc.uav.start, sc.targets[t].position});
+      problems.push_back({"paper-" + sc.targets[t].id, sc.threats, sc.planner, sc.uav.start,
+                          sc.targets[t].position});
     }
     for (uint64_t seed : {1, 2, 3}) problems.push_back(uav::compare::randomProblem(seed, 24, 6));
     problems.push_back(uav::compare::randomProblem(4, 96, 24));  // four times as dense
@@ -51,7 +53,9 @@ std::vector<Case>& cases() {
       c.planner = std::make_unique<Planner>(p.field, p.params);
       c.pieceLength = c.planner->costPieceLength();
       const auto plan = c.planner->plan(p.start, p.goal);
-      c.voronoiJ = uav::compare::evaluatePath(p.field, plan.path, p.start, p.goal, c.pieceLength, p.params.k).J;
+      c.voronoiJ =
+          uav::compare::evaluatePath(p.field, plan.path, p.start, p.goal, c.pieceLength, p.params.k)
+              .J;
       c.problem = std::move(p);
       out.push_back(std::move(c));
     }
@@ -61,11 +65,12 @@ std::vector<Case>& cases() {
 }
 
 PathMetrics evaluate(const Case& c, const uav::planner::Polyline& path) {
-  return uav::compare::evaluatePath(c.problem.field, path, c.problem.start, c.problem.goal, c.pieceLength,
-                                    c.problem.params.k);
+  return uav::compare::evaluatePath(c.problem.field, path, c.problem.start, c.problem.goal,
+                                    c.pieceLength, c.problem.params.k);
 }
 
-void report(benchmark::State& state, const Case& c, const PathMetrics& m, double ownJ, double searchNodes) {
+void report(benchmark::State& state, const Case& c, const PathMetrics& m, double ownJ,
+            double searchNodes) {
   state.counters["found"] = m.found ? 1 : 0;
   state.counters["J"] = m.found ? m.J : 0;
   state.counters["J_vs_vor"] = m.found ? m.J / c.voronoiJ : 0;
@@ -82,7 +87,8 @@ void BM_VoronoiPlan(benchmark::State& state, const Case* c) {
     plan = c->planner->plan(c->problem.start, c->problem.goal);
     benchmark::DoNotOptimize(plan.path.size());  // an rvalue: see kDoNotOptimizeNote
   }
-  report(state, *c, evaluate(*c, plan.path), plan.total, static_cast<double>(c->planner->roadmap().nodes.size()));
+  report(state, *c, evaluate(*c, plan.path), plan.total,
+         static_cast<double>(c->planner->roadmap().nodes.size()));
   state.counters["edges"] = static_cast<double>(c->planner->roadmap().edges.size());
 }
 
@@ -102,21 +108,24 @@ void BM_GridAStar(benchmark::State& state, const Case* c, double cellKm) {
   uav::compare::GridResult r;
   const uav::compare::GridOptions options{cellKm, c->pieceLength, true};
   for (auto _ : state) {
-    r = uav::compare::planGrid(c->problem.field, c->problem.start, c->problem.goal, c->problem.params.k, options);
+    r = uav::compare::planGrid(c->problem.field, c->problem.start, c->problem.goal,
+                               c->problem.params.k, options);
     benchmark::DoNotOptimize(r.path.size());
   }
   report(state, *c, evaluate(*c, r.path), r.total, static_cast<double>(r.expanded));
   state.counters["cells"] = static_cast<double>(r.cells);
 }
 
-void BM_Ompl(benchmark::State& state, const Case* c, uav::compare::OmplAlgorithm algorithm, double budget) {
+void BM_Ompl(benchmark::State& state, const Case* c, uav::compare::OmplAlgorithm algorithm,
+             double budget) {
   const uav::compare::OmplOptions options{algorithm, budget, c->pieceLength};
   int runs = 0, found = 0, withFirst = 0;
-  double sumJ = 0, sumFine = 0, sumOwn = 0, sumLen = 0, sumFirst = 0, sumFirstJ = 0, sumVertices = 0;
+  double sumJ = 0, sumFine = 0, sumOwn = 0, sumLen = 0, sumFirst = 0, sumFirstJ = 0,
+         sumVertices = 0;
   double bestJ = INFINITY, worstJ = 0, minMargin = INFINITY;
   for (auto _ : state) {
-    const uav::compare::OmplResult r =
-        uav::compare::planOmpl(c->problem.field, c->problem.start, c->problem.goal, c->problem.params.k, options);
+    const uav::compare::OmplResult r = uav::compare::planOmpl(
+        c->problem.field, c->problem.start, c->problem.goal, c->problem.params.k, options);
     state.SetIterationTime(r.seconds);
     ++runs;
     sumVertices += static_cast<double>(r.vertices);
@@ -159,12 +168,14 @@ int main(int argc, char** argv) {
   uav::compare::initOmpl(42);
   for (const Case& c : cases()) {
     const std::string& n = c.problem.name;
-    benchmark::RegisterBenchmark(("Voronoi_plan/" + n).c_str(), BM_VoronoiPlan, &c)->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("Voronoi_plan/" + n).c_str(), BM_VoronoiPlan, &c)
+        ->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark(("Voronoi_build+plan/" + n).c_str(), BM_VoronoiBuildAndPlan, &c)
         ->Unit(benchmark::kMillisecond);
     for (double cell : {50.0, 20.0, 10.0}) {
-      benchmark::RegisterBenchmark(("Grid_A*/" + std::to_string(static_cast<int>(cell)) + "km/" + n).c_str(),
-                                   BM_GridAStar, &c, cell)
+      benchmark::RegisterBenchmark(
+          ("Grid_A*/" + std::to_string(static_cast<int>(cell)) + "km/" + n).c_str(), BM_GridAStar,
+          &c, cell)
           ->Unit(benchmark::kMillisecond);
     }
     using uav::compare::OmplAlgorithm;
@@ -172,12 +183,13 @@ int main(int argc, char** argv) {
       OmplAlgorithm algorithm;
       double budget;
       int iterations;
-    } runs[] = {{OmplAlgorithm::RRTstar, 0.01, 20}, {OmplAlgorithm::RRTstar, 0.05, 20}, {OmplAlgorithm::RRTstar, 0.2, 10},
-                {OmplAlgorithm::RRTstar, 1.0, 5},   {OmplAlgorithm::PRMstar, 1.0, 5},
-                {OmplAlgorithm::BITstar, 1.0, 5}};
+    } runs[] = {{OmplAlgorithm::RRTstar, 0.01, 20}, {OmplAlgorithm::RRTstar, 0.05, 20},
+                {OmplAlgorithm::RRTstar, 0.2, 10},  {OmplAlgorithm::RRTstar, 1.0, 5},
+                {OmplAlgorithm::PRMstar, 1.0, 5},   {OmplAlgorithm::BITstar, 1.0, 5}};
     for (const auto& r : runs) {
       char name[96];
-      std::snprintf(name, sizeof name, "%s/%gs/%s", uav::compare::toString(r.algorithm), r.budget, n.c_str());
+      std::snprintf(name, sizeof name, "%s/%gs/%s", uav::compare::toString(r.algorithm), r.budget,
+                    n.c_str());
       benchmark::RegisterBenchmark(name, BM_Ompl, &c, r.algorithm, r.budget)
           ->UseManualTime()
           ->Iterations(r.iterations)

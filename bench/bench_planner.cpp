@@ -15,13 +15,16 @@ using uav::planner::ThreatField;
 using uav::planner::Vec2;
 
 const uav::sim::Scenario& paper() {
-  static const uav::sim::Scenario sc = uav::sim::loadScenario(UAVSIM_SOURCE_DIR "/scenarios/paper-fig4.json");
+  static const uav::sim::Scenario sc =
+      uav::sim::loadScenario(UAVSIM_SOURCE_DIR "/scenarios/paper-fig4.json");
   return sc;
 }
 
 ThreatField randomField(int radars, uint64_t seed) {
   std::mt19937_64 rng(seed);
-  auto u = [&](double lo, double hi) { return lo + (hi - lo) * (double(rng() >> 11) / 9007199254740992.0); };
+  auto u = [&](double lo, double hi) {
+    return lo + (hi - lo) * (double(rng() >> 11) / 9007199254740992.0);
+  };
   ThreatField f;
   f.battlefield = uav::planner::Rect{{0, 0}, {4000, 4000}};
   for (int i = 0; i < radars; ++i)
@@ -67,7 +70,11 @@ void BM_RandomFieldBuildAndPlan(benchmark::State& state) {
   }
   state.SetComplexityN(state.range(0));
 }
-BENCHMARK(BM_RandomFieldBuildAndPlan)->RangeMultiplier(4)->Range(16, 4096)->Unit(benchmark::kMillisecond)->Complexity();
+BENCHMARK(BM_RandomFieldBuildAndPlan)
+    ->RangeMultiplier(4)
+    ->Range(16, 4096)
+    ->Unit(benchmark::kMillisecond)
+    ->Complexity();
 
 }  // namespace
 

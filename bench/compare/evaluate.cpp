@@ -11,7 +11,8 @@ CostParts moveCost(const ThreatField& field, const Vec2& a, const Vec2& b, doubl
   return c;
 }
 
-CostParts fineCost(const ThreatField& field, const Polyline& path, double samPieceKm, double stepKm) {
+CostParts fineCost(const ThreatField& field, const Polyline& path, double samPieceKm,
+                   double stepKm) {
   CostParts total;
   for (size_t i = 1; i < path.size(); ++i) {
     const Vec2 a = path[i - 1], b = path[i];
@@ -35,8 +36,8 @@ PathMetrics evaluatePath(const ThreatField& field, const Polyline& path, const V
   m.length = planner::polylineLength(path);
   m.margin = field.radarMargin(path);
   const double tol = 1e-9 * field.battlefield.diagonal();
-  m.found = m.margin > 0.0 && (path.front() - start).norm() <= tol && (path.back() - goal).norm() <= tol &&
-            std::isfinite(m.J);
+  m.found = m.margin > 0.0 && (path.front() - start).norm() <= tol &&
+            (path.back() - goal).norm() <= tol && std::isfinite(m.J);
   return m;
 }
 

@@ -35,11 +35,15 @@ GridResult planGrid(const ThreatField& field, const Vec2& start, const Vec2& goa
                 box.min.y() + (static_cast<double>(c / nx) + 0.5) * r.cellHeight);
   };
   auto cellOf = [&](const Vec2& p) {
-    const int i = std::clamp(static_cast<int>(std::floor((p.x() - box.min.x()) / r.cellWidth)), 0, nx - 1);
-    const int j = std::clamp(static_cast<int>(std::floor((p.y() - box.min.y()) / r.cellHeight)), 0, ny - 1);
+    const int i =
+        std::clamp(static_cast<int>(std::floor((p.x() - box.min.x()) / r.cellWidth)), 0, nx - 1);
+    const int j =
+        std::clamp(static_cast<int>(std::floor((p.y() - box.min.y()) / r.cellHeight)), 0, ny - 1);
     return static_cast<uint32_t>(j * nx + i);
   };
-  auto cost = [&](const Vec2& a, const Vec2& b) { return moveCost(field, a, b, options.samPieceKm); };
+  auto cost = [&](const Vec2& a, const Vec2& b) {
+    return moveCost(field, a, b, options.samPieceKm);
+  };
 
   if (!box.contains(start) || !box.contains(goal)) {
     r.reason = "start or goal outside the battlefield";

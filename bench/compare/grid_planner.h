@@ -22,12 +22,12 @@ struct GridOptions {
 
 struct GridResult {
   bool found = false;
-  std::string reason;       ///< why not, when !found
-  Polyline path;            ///< start, cell centres, goal (km)
-  CostParts cost;           ///< the grid's own cost: sum of moveCost over the path's moves
+  std::string reason;  ///< why not, when !found
+  Polyline path;       ///< start, cell centres, goal (km)
+  CostParts cost;      ///< the grid's own cost: sum of moveCost over the path's moves
   double total = std::numeric_limits<double>::infinity();  ///< cost.weighted(k)
-  size_t expanded = 0;      ///< cells taken off the open list and closed: the search space used
-  size_t cells = 0;         ///< nx * ny: the search space offered
+  size_t expanded = 0;  ///< cells taken off the open list and closed: the search space used
+  size_t cells = 0;     ///< nx * ny: the search space offered
   int nx = 0, ny = 0;
   double cellWidth = 0.0, cellHeight = 0.0;  ///< km
 };

@@ -1,8 +1,5 @@
 #include "compare/ompl_planner.h"
 
-#include <chrono>
-#include <memory>
-
 #include <ompl/base/MotionValidator.h>
 #include <ompl/base/OptimizationObjective.h>
 #include <ompl/base/PlannerData.h>
@@ -14,6 +11,9 @@
 #include <ompl/geometric/planners/rrt/RRTstar.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
+
+#include <chrono>
+#include <memory>
 
 namespace uav::compare {
 namespace ob = ompl::base;
@@ -46,8 +46,12 @@ class KillZoneMotionValidator : public ob::MotionValidator {
     double tEnter = 1.0;
     for (const planner::Radar& r : field_.radars) {
       const Vec2 f = a - r.position;
-      const double A = d.squaredNorm(), B = 2.0 * f.dot(d), C = f.squaredNorm() - r.killRadius * r.killRadius;
-      if (C <= 0.0) { tEnter = 0.0; break; }
+      const double A = d.squaredNorm(), B = 2.0 * f.dot(d),
+                   C = f.squaredNorm() - r.killRadius * r.killRadius;
+      if (C <= 0.0) {
+        tEnter = 0.0;
+        break;
+      }
       const double disc = B * B - 4.0 * A * C;
       if (A <= 0.0 || disc < 0.0) continue;
       const double t = (-B - std::sqrt(disc)) / (2.0 * A);
@@ -66,7 +70,8 @@ class KillZoneMotionValidator : public ob::MotionValidator {
 /// The paper's J of a motion, with the SAM term scaled by length as for the grid.
 class PaperObjective : public ob::OptimizationObjective {
  public:
-  PaperObjective(const ob::SpaceInformationPtr& si, const ThreatField& field, double k, double samPieceKm)
+  PaperObjective(const ob::SpaceInformationPtr& si, const ThreatField& field, double k,
+                 double samPieceKm)
       : ob::OptimizationObjective(si), field_(field), k_(k), samPiece_(samPieceKm) {
     description_ = "paper J (fuel, radar, length-scaled SAM)";
     setCostThreshold(ob::Cost(0.0));  // never satisfied: anytime planners use the whole budget
@@ -92,9 +97,12 @@ class PaperObjective : public ob::OptimizationObjective {
 
 const char* toString(OmplAlgorithm a) {
   switch (a) {
-    case OmplAlgorithm::RRTstar: return "RRTstar";
-    case OmplAlgorithm::PRMstar: return "PRMstar";
-    case OmplAlgorithm::BITstar: return "BITstar";
+    case OmplAlgorithm::RRTstar:
+      return "RRTstar";
+    case OmplAlgorithm::PRMstar:
+      return "PRMstar";
+    case OmplAlgorithm::BITstar:
+      return "BITstar";
   }
   return "?";
 }
@@ -135,9 +143,15 @@ OmplResult planOmpl(const ThreatField& field, const Vec2& start, const Vec2& goa
   ss.setOptimizationObjective(std::make_shared<PaperObjective>(si, field, k, options.samPieceKm));
 
   switch (options.algorithm) {
-    case OmplAlgorithm::RRTstar: ss.setPlanner(std::make_shared<og::RRTstar>(si)); break;
-    case OmplAlgorithm::PRMstar: ss.setPlanner(std::make_shared<og::PRMstar>(si)); break;
-    case OmplAlgorithm::BITstar: ss.setPlanner(std::make_shared<og::BITstar>(si, "kBITstar")); break;
+    case OmplAlgorithm::RRTstar:
+      ss.setPlanner(std::make_shared<og::RRTstar>(si));
+      break;
+    case OmplAlgorithm::PRMstar:
+      ss.setPlanner(std::make_shared<og::PRMstar>(si));
+      break;
+    case OmplAlgorithm::BITstar:
+      ss.setPlanner(std::make_shared<og::BITstar>(si, "kBITstar"));
+      break;
   }
   ss.setup();
 
@@ -162,7 +176,8 @@ OmplResult planOmpl(const ThreatField& field, const Vec2& start, const Vec2& goa
 
   if (status == ob::PlannerStatus::EXACT_SOLUTION && ss.haveExactSolutionPath()) {
     for (const ob::State* s : ss.getSolutionPath().getStates()) r.path.push_back(toVec(s));
-    for (size_t i = 1; i < r.path.size(); ++i) r.cost += moveCost(field, r.path[i - 1], r.path[i], options.samPieceKm);
+    for (size_t i = 1; i < r.path.size(); ++i)
+      r.cost += moveCost(field, r.path[i - 1], r.path[i], options.samPieceKm);
     r.total = r.cost.weighted(k);
     r.found = !r.cost.lethal && r.path.size() >= 2;
   }

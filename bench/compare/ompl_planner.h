@@ -17,22 +17,23 @@ const char* toString(OmplAlgorithm a);
 
 struct OmplOptions {
   OmplAlgorithm algorithm = OmplAlgorithm::RRTstar;
-  double timeBudget = 0.2;     ///< s of wall time given to solve(); the planners are anytime
-  double samPieceKm = 100.0;   ///< as GridOptions::samPieceKm: the planner's costPieceLength()
+  double timeBudget = 0.2;    ///< s of wall time given to solve(); the planners are anytime
+  double samPieceKm = 100.0;  ///< as GridOptions::samPieceKm: the planner's costPieceLength()
   /// Every planner parameter is OMPL's default (RRT*: range 0.2 x the space's extent, goal
   /// bias 0.05, rewire factor 1.1, k-nearest, no pruning or informed sampling).
 };
 
 struct OmplResult {
-  bool found = false;          ///< an exact solution (OMPL's approximate ones do not count)
-  std::string status;          ///< OMPL's PlannerStatus as text
-  Polyline path;               ///< the solution path's states, start to goal (not simplified)
-  CostParts cost;              ///< own cost: sum of moveCost over the path's motions
+  bool found = false;  ///< an exact solution (OMPL's approximate ones do not count)
+  std::string status;  ///< OMPL's PlannerStatus as text
+  Polyline path;       ///< the solution path's states, start to goal (not simplified)
+  CostParts cost;      ///< own cost: sum of moveCost over the path's motions
   double total = std::numeric_limits<double>::infinity();  ///< cost.weighted(k)
-  double seconds = 0.0;        ///< wall time of setup + solve
-  double firstSolution = NAN;  ///< s from the start of solve() to the first solution (NaN: none reported)
-  double firstTotal = NAN;     ///< own J (the objective's cost) of that first solution
-  size_t vertices = 0;         ///< states in the planner's tree / roadmap at the end
+  double seconds = 0.0;                                    ///< wall time of setup + solve
+  double firstSolution =
+      NAN;  ///< s from the start of solve() to the first solution (NaN: none reported)
+  double firstTotal = NAN;  ///< own J (the objective's cost) of that first solution
+  size_t vertices = 0;      ///< states in the planner's tree / roadmap at the end
 };
 
 /// Silences OMPL's console (LOG_WARN: warnings and errors only) and seeds its global RNG.

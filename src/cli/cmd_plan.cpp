@@ -21,9 +21,12 @@ double msSince(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
-void printHuman(const sim::Scenario& sc, const sim::TargetSpec& target, const planner::Planner& planner,
-                const planner::Plan& plan, double roadmapMs, double planMs) {
-  auto where = [](bool inside) { return inside ? "inside the threat region" : "outside the threat region"; };
+void printHuman(const sim::Scenario& sc, const sim::TargetSpec& target,
+                const planner::Planner& planner, const planner::Plan& plan, double roadmapMs,
+                double planMs) {
+  auto where = [](bool inside) {
+    return inside ? "inside the threat region" : "outside the threat region";
+  };
   std::printf("scenario %s: plan to %s, k = %.2f: %s\n", sc.name.c_str(), target.id.c_str(), plan.k,
               std::string(toString(plan.status)).c_str());
   std::printf("  start (%.1f, %.1f) km, %s\n", sc.uav.start.x(), sc.uav.start.y(),
@@ -37,32 +40,35 @@ void printHuman(const sim::Scenario& sc, const sim::TargetSpec& target, const pl
     return;
   }
   for (const planner::PlanPart& part : plan.parts) {
-    std::printf("  %-16s %8.1f km  radar %10.3f  sam %10.3f\n", std::string(toString(part.kind)).c_str(),
-                part.cost.fuel, part.cost.radar, part.cost.sam);
+    std::printf("  %-16s %8.1f km  radar %10.3f  sam %10.3f\n",
+                std::string(toString(part.kind)).c_str(), part.cost.fuel, part.cost.radar,
+                part.cost.sam);
   }
-  std::printf("  cost: fuel %.1f km, radar %.3f, sam %.3f, total J %.3f\n", plan.cost.fuel, plan.cost.radar,
-              plan.cost.sam, plan.total);
-  std::printf("  %zu route edges, %zu path points, closest kill zone %.1f km away\n", plan.routeEdges.size(),
-              plan.path.size(), plan.minRadarMargin);
+  std::printf("  cost: fuel %.1f km, radar %.3f, sam %.3f, total J %.3f\n", plan.cost.fuel,
+              plan.cost.radar, plan.cost.sam, plan.total);
+  std::printf("  %zu route edges, %zu path points, closest kill zone %.1f km away\n",
+              plan.routeEdges.size(), plan.path.size(), plan.minRadarMargin);
   std::printf("  roadmap %.2f ms, planning %.2f ms\n", roadmapMs, planMs);
 }
 
 }  // namespace
 
 Runner addPlanCommand(CLI::App& app) {
-  auto* cmd = app.add_subcommand("plan", "Plan from the UAV's start to one target and print the plan");
+  auto* cmd =
+      app.add_subcommand("plan", "Plan from the UAV's start to one target and print the plan");
   auto opt = std::make_shared<PlanOptions>();
   cmd->add_option("scenario", opt->scenario, "Scenario JSON file")->required();
   cmd->add_option("--k", opt->k, "Threat/fuel weight k in [0, 1] (default: the scenario's)")
       ->check(CLI::Range(0.0, 1.0));
-  cmd->add_option("--target", opt->target, "Target number, 1-based (default 1)")->check(CLI::PositiveNumber);
+  cmd->add_option("--target", opt->target, "Target number, 1-based (default 1)")
+      ->check(CLI::PositiveNumber);
   cmd->add_flag("--json", opt->json, "Print one JSON object instead of text");
 
   return [opt]() {
     sim::Scenario sc = sim::loadScenario(opt->scenario);
     if (opt->target > static_cast<int>(sc.targets.size())) {
-      std::cerr << opt->scenario << ": targets: --target " << opt->target << " but the scenario has "
-                << sc.targets.size() << " target(s)\n";
+      std::cerr << opt->scenario << ": targets: --target " << opt->target
+                << " but the scenario has " << sc.targets.size() << " target(s)\n";
       return int(kBadInput);
     }
     if (opt->k) sc.planner.k = *opt->k;

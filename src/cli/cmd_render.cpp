@@ -12,7 +12,8 @@
 namespace uav::cli {
 
 Runner addRenderCommand(CLI::App& app) {
-  auto* cmd = app.add_subcommand("render", "Render one frame of the mission at a time T into a PNG");
+  auto* cmd =
+      app.add_subcommand("render", "Render one frame of the mission at a time T into a PNG");
   struct Options {
     std::string scenario;
     double at = 0.0;

@@ -31,19 +31,25 @@ struct RunOptions {
 }  // namespace
 
 Runner addRunCommand(CLI::App& app) {
-  auto* cmd = app.add_subcommand("run", "Run a scenario headlessly; write summary.json, track.csv and figures");
+  auto* cmd = app.add_subcommand(
+      "run", "Run a scenario headlessly; write summary.json, track.csv and figures");
   auto opt = std::make_shared<RunOptions>();
   cmd->add_option("scenario", opt->scenario, "Scenario JSON file")->required();
   cmd->add_option("--out", opt->out, "Output folder (created if missing)")->required();
   cmd->add_flag("--quiet", opt->quiet, "Print nothing on success");
-  cmd->add_flag("--no-figures", opt->noFigures, "Only summary.json and track.csv: no figure.png, leg-N.png");
+  cmd->add_flag("--no-figures", opt->noFigures,
+                "Only summary.json and track.csv: no figure.png, leg-N.png");
   cmd->add_flag("--frames", opt->frames, "Also write DIR/frames/frame-00000.png, ...");
-  cmd->add_option("--frame-every", opt->frameEvery, "Steps between frames (default 50)")->check(CLI::PositiveNumber);
-  cmd->add_option("--frame-interval", opt->frameInterval, "Simulated seconds between frames (replaces --frame-every)")
+  cmd->add_option("--frame-every", opt->frameEvery, "Steps between frames (default 50)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--frame-interval", opt->frameInterval,
+                  "Simulated seconds between frames (replaces --frame-every)")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--video", opt->video, "Stream frames to ffmpeg into FILE (.mp4 H.264 or .gif)");
-  cmd->add_option("--fps", opt->fps, "Video frames per second (default 30)")->check(CLI::Range(1, 240));
-  cmd->add_flag("--progress", opt->progress, "Progress line on stderr even when it is not a terminal");
+  cmd->add_option("--fps", opt->fps, "Video frames per second (default 30)")
+      ->check(CLI::Range(1, 240));
+  cmd->add_flag("--progress", opt->progress,
+                "Progress line on stderr even when it is not a terminal");
   addDrawOptions(*cmd, opt->draw);
 
   return [opt]() {
@@ -83,10 +89,12 @@ Runner addRunCommand(CLI::App& app) {
     if (!opt->quiet) {
       int hits = 0;
       for (const sim::TargetState& t : world.targets()) hits += t.hit ? 1 : 0;
-      std::cout << world.scenario().name << ": " << toString(world.outcome()) << " after " << world.time() << " s ("
-                << world.steps() << " steps), " << hits << "/" << world.targets().size() << " targets hit, "
-                << world.recording().replans.size() << " plans; wrote " << opt->out << "/summary.json, track.csv";
-      if (ro.figures) std::cout << ", figure.png, " << figure::missionLegs(world).size() << " leg figures";
+      std::cout << world.scenario().name << ": " << toString(world.outcome()) << " after "
+                << world.time() << " s (" << world.steps() << " steps), " << hits << "/"
+                << world.targets().size() << " targets hit, " << world.recording().replans.size()
+                << " plans; wrote " << opt->out << "/summary.json, track.csv";
+      if (ro.figures)
+        std::cout << ", figure.png, " << figure::missionLegs(world).size() << " leg figures";
       if (ro.frames) std::cout << ", " << frames << " frames";
       if (!ro.video.empty()) std::cout << ", " << ro.video << " (" << frames << " frames)";
       std::cout << "\n";

@@ -15,8 +15,9 @@ Runner addValidateCommand(CLI::App& app) {
     for (const std::string& file : *files) {
       try {
         const sim::Scenario sc = sim::loadScenario(file);
-        std::cout << file << ": ok (" << sc.threats.radars.size() << " radars, " << sc.threats.sams.size()
-                  << " SAM sites, " << sc.targets.size() << " targets, " << sc.events.size() << " events)\n";
+        std::cout << file << ": ok (" << sc.threats.radars.size() << " radars, "
+                  << sc.threats.sams.size() << " SAM sites, " << sc.targets.size() << " targets, "
+                  << sc.events.size() << " events)\n";
       } catch (const sim::ScenarioError& e) {
         for (const std::string& p : e.problems()) std::cerr << p << "\n";
         status = kBadInput;

@@ -10,8 +10,9 @@
 namespace uav::cli {
 
 Runner addViewCommand(CLI::App& app) {
-  auto* cmd = app.add_subcommand(
-      "view", "Play the mission live in a window (X11) with a control panel; the figure is the one `render` draws");
+  auto* cmd = app.add_subcommand("view",
+                                 "Play the mission live in a window (X11) with a control panel; "
+                                 "the figure is the one `render` draws");
   struct Options {
     std::string scenario;
     DrawOptions draw;
@@ -31,17 +32,23 @@ Runner addViewCommand(CLI::App& app) {
   cmd->add_option("--speed", opt->speed, "Simulated seconds per real second (default 1000)")
       ->check(CLI::Range(viewer::kMinSpeed, viewer::kMaxSpeed));
   cmd->add_flag("--paused", opt->paused, "Start paused (space plays)");
-  cmd->add_option("--play-to", opt->playTo, "Step the simulation to this time, s, before the first frame")
+  cmd->add_option("--play-to", opt->playTo,
+                  "Step the simulation to this time, s, before the first frame")
       ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--screenshot", opt->screenshot,
-                  "Read the window back from the X server after the first frame (or the last of --frames), "
-                  "write it to this PNG and exit");
-  cmd->add_option("--frames", opt->frames, "Exit after this many frames")->check(CLI::PositiveNumber);
+  cmd->add_option(
+      "--screenshot", opt->screenshot,
+      "Read the window back from the X server after the first frame (or the last of --frames), "
+      "write it to this PNG and exit");
+  cmd->add_option("--frames", opt->frames, "Exit after this many frames")
+      ->check(CLI::PositiveNumber);
   cmd->add_flag("--no-panel", opt->noPanel, "No control panel: the window shows the figure alone");
   cmd->add_flag("--open-panel", opt->openPanel,
-                "Start with the control panel open (default: collapsed to a small \"Controls\" tab, top right)");
-  cmd->add_option("--save-dir", opt->saveDir, "Folder for PNGs saved with s or the panel (default .)");
-  cmd->add_option("--max-fps", opt->maxFps, "Upper bound of frames per second (default 60)")->check(CLI::Range(1.0, 1000.0));
+                "Start with the control panel open (default: collapsed to a small \"Controls\" "
+                "tab, top right)");
+  cmd->add_option("--save-dir", opt->saveDir,
+                  "Folder for PNGs saved with s or the panel (default .)");
+  cmd->add_option("--max-fps", opt->maxFps, "Upper bound of frames per second (default 60)")
+      ->check(CLI::Range(1.0, 1000.0));
 
   return [opt]() {
     viewer::ViewerLaunch launch;
@@ -61,16 +68,17 @@ Runner addViewCommand(CLI::App& app) {
       result = viewer::runViewer(launch);
     } catch (const viewer::NoDisplayError& e) {
       std::cerr << "uavsim view: no X display available (" << e.what()
-                << "); run it under a virtual one, e.g. `xvfb-run -a uavsim view ...`, or write PNGs with "
+                << "); run it under a virtual one, e.g. `xvfb-run -a uavsim view ...`, or write "
+                   "PNGs with "
                    "`uavsim render`\n";
       return int(kBadInput);
     }
     if (result.screenshot) {
-      std::cout << *result.screenshot << ": " << launch.scenario.name << " at t = " << result.time << " s, "
-                << result.screenshotWidth << "x" << result.screenshotHeight << " px";
+      std::cout << *result.screenshot << ": " << launch.scenario.name << " at t = " << result.time
+                << " s, " << result.screenshotWidth << "x" << result.screenshotHeight << " px";
       if (result.panel.visible) {
-        std::cout << ", panel at " << result.panel.x << "," << result.panel.y << " size " << result.panel.width
-                  << "x" << result.panel.height;
+        std::cout << ", panel at " << result.panel.x << "," << result.panel.y << " size "
+                  << result.panel.width << "x" << result.panel.height;
       }
       std::cout << "\n";
     }

@@ -2,7 +2,6 @@
 // The subcommands of the uavsim program. Each registers its options on the CLI11 app and
 // returns the function that runs it; the function returns the process exit status.
 #include <CLI/CLI.hpp>
-
 #include <functional>
 
 namespace uav::cli {

@@ -6,12 +6,14 @@
 namespace uav::cli {
 
 void addDrawOptions(CLI::App& cmd, DrawOptions& o) {
-  cmd.add_option("--size", o.size, "Image size WxH in pixels, 16..8192 each (default: the scenario's, 1024x1024)");
+  cmd.add_option("--size", o.size,
+                 "Image size WxH in pixels, 16..8192 each (default: the scenario's, 1024x1024)");
   cmd.add_flag("--no-hud", o.noHud, "Leave out the HUD panel");
   cmd.add_flag("--hud-timings", o.hudTimings,
                "Show measured planning times in the HUD (frames then differ between runs)");
   std::string layers;
-  for (const auto& [layer, name] : figure::layerNames()) layers += (layers.empty() ? "" : ",") + name;
+  for (const auto& [layer, name] : figure::layerNames())
+    layers += (layers.empty() ? "" : ",") + name;
   cmd.add_option("--hide", o.hide, "Comma-separated layers to leave out: " + layers);
   cmd.add_option("--title", o.title, "Figure title (default: scenario name and time)");
 }
@@ -22,10 +24,12 @@ void DrawOptions::resolve(const sim::RenderSpec& defaults, int& width, int& heig
   char rest = 0;
   width = defaults.width;
   height = defaults.height;
-  const bool parsed = size.empty() || (std::sscanf(size.c_str(), "%d%c%d%c", &width, &x, &height, &rest) == 3 &&
-                                       (x == 'x' || x == 'X'));
+  const bool parsed =
+      size.empty() || (std::sscanf(size.c_str(), "%d%c%d%c", &width, &x, &height, &rest) == 3 &&
+                       (x == 'x' || x == 'X'));
   if (!parsed || width < 16 || height < 16 || width > 8192 || height > 8192) {
-    throw CLI::ValidationError("--size", "\"" + size + "\" is not WxH with each side in 16..8192, e.g. 1024x768");
+    throw CLI::ValidationError(
+        "--size", "\"" + size + "\" is not WxH with each side in 16..8192, e.g. 1024x768");
   }
   try {
     figure.hidden = figure::parseLayers(hide);

@@ -1,7 +1,6 @@
 #pragma once
 // Command-line options shared by the subcommands that draw (`run`, `render`).
 #include <CLI/CLI.hpp>
-
 #include <string>
 
 #include "figure/mission_scene.h"
@@ -10,15 +9,16 @@
 namespace uav::cli {
 
 struct DrawOptions {
-  std::string size;                ///< WxH; empty = the scenario's render size
+  std::string size;  ///< WxH; empty = the scenario's render size
   bool noHud = false;
   bool hudTimings = false;
-  std::string hide;                ///< comma-separated layer names
+  std::string hide;  ///< comma-separated layer names
   std::string title;
 
   /// Parses size and layers, falling back on the scenario's render settings; throws
   /// CLI::ValidationError naming the option on bad values.
-  void resolve(const sim::RenderSpec& defaults, int& width, int& height, figure::FigureOptions& figure) const;
+  void resolve(const sim::RenderSpec& defaults, int& width, int& height,
+               figure::FigureOptions& figure) const;
 };
 
 /// Adds --size, --no-hud, --hud-timings, --hide and --title to cmd.

@@ -6,7 +6,20 @@
 
 namespace uav::figure {
 
-enum class Layer { Voronoi, Circles, Planned, Flown, Targets, Moves, Uav, Threats, Labels, Legend, Title, Axes };
+enum class Layer {
+  Voronoi,
+  Circles,
+  Planned,
+  Flown,
+  Targets,
+  Moves,
+  Uav,
+  Threats,
+  Labels,
+  Legend,
+  Title,
+  Axes
+};
 
 /// Every layer with its command-line name, in drawing order.
 const std::vector<std::pair<Layer, std::string>>& layerNames();

@@ -45,18 +45,21 @@ class SceneBuilder {
       }
       for (const planner::SamSite& s : f.sams) {
         if (s.range <= 0.0) continue;
-        scene_.circles.push_back({s.position, s.range, pal::samFill, pal::samStroke, pal::killZoneStrokeWidthPx, true});
+        scene_.circles.push_back(
+            {s.position, s.range, pal::samFill, pal::samStroke, pal::killZoneStrokeWidthPx, true});
         drewSamRange_ = true;
       }
     }
     if (shown(Layer::Threats)) {
       for (const planner::Radar& r : f.radars) {
-        marker(r.position, MarkerShape::Triangle, pal::radarMarkerSizePx, pal::radarMarkerFill, pal::radarMarkerStroke);
+        marker(r.position, MarkerShape::Triangle, pal::radarMarkerSizePx, pal::radarMarkerFill,
+               pal::radarMarkerStroke);
         label(r.position, r.id, pal::radarMarkerStroke);
         drewRadar_ = true;
       }
       for (const planner::SamSite& s : f.sams) {
-        marker(s.position, MarkerShape::Square, pal::samMarkerSizePx, pal::samMarkerFill, pal::samMarkerStroke);
+        marker(s.position, MarkerShape::Square, pal::samMarkerSizePx, pal::samMarkerFill,
+               pal::samMarkerStroke);
         label(s.position, s.id, pal::samMarkerStroke);
         drewSam_ = true;
       }
@@ -139,17 +142,20 @@ class SceneBuilder {
           line.widthPx = pal::targetMoveWidthPx;
           line.style = LineStyle::Dotted;
           scene_.polylines.push_back(std::move(line));
-          marker(m.from, MarkerShape::Diamond, pal::targetSizePx, pal::fadedTargetFill, pal::fadedTargetStroke);
+          marker(m.from, MarkerShape::Diamond, pal::targetSizePx, pal::fadedTargetFill,
+                 pal::fadedTargetStroke);
           drewMove_ = true;
         }
       }
       if (!shown(Layer::Targets)) continue;
       const sim::TargetState& s = w_.targets()[t];
-      marker(s.position, MarkerShape::Diamond, pal::targetSizePx, pal::targetFill, pal::targetStroke);
+      marker(s.position, MarkerShape::Diamond, pal::targetSizePx, pal::targetFill,
+             pal::targetStroke);
       drewTarget_ = true;
       scene_.labels.push_back(targetLabel(s.position, w_.scenario().targets[t].id));
       if (s.hit) {
-        marker(s.hitPosition, MarkerShape::Star, pal::hitMarkSizePx, pal::hitMarkFill, pal::hitMarkStroke);
+        marker(s.hitPosition, MarkerShape::Star, pal::hitMarkSizePx, pal::hitMarkFill,
+               pal::hitMarkStroke);
         drewHit_ = true;
       }
     }
@@ -181,7 +187,9 @@ class SceneBuilder {
   void hud() {
     scene_.hud.show = o_.hud;
     if (!o_.hud) return;
-    auto row = [&](std::string k, std::string v) { scene_.hud.rows.push_back({std::move(k), std::move(v)}); };
+    auto row = [&](std::string k, std::string v) {
+      scene_.hud.rows.push_back({std::move(k), std::move(v)});
+    };
     row("time", format("%.0f s", w_.time()));
     const int cur = w_.currentTarget();
     int hits = 0;
@@ -190,7 +198,8 @@ class SceneBuilder {
     row("hits", std::to_string(hits) + " of " + std::to_string(w_.targets().size()));
     row("k", format("%.2f", w_.k()));
     int replanned = 0;
-    for (const sim::Replan& r : w_.recording().replans) replanned += (!r.initialOfLeg && r.plan.found()) ? 1 : 0;
+    for (const sim::Replan& r : w_.recording().replans)
+      replanned += (!r.initialOfLeg && r.plan.found()) ? 1 : 0;
     row("replans", std::to_string(replanned));
     if (const sim::Replan* p = w_.activePlan()) {
       row("last plan", "#" + std::to_string(p->id) + " " + std::string(sim::toString(p->reason)));
@@ -247,24 +256,53 @@ class SceneBuilder {
       return render::LegendMarker{s, size, f, st, pal::markerStrokeWidthPx};
     };
     if (drewKillZone_ || drewRadar_)
-      e.push_back({"Radar, kill zone", drewKillZone_ ? std::optional(render::LegendPatch{pal::killZoneFill, pal::killZoneStroke}) : std::nullopt,
-                   std::nullopt, drewRadar_ ? std::optional(mark(MarkerShape::Triangle, pal::radarMarkerSizePx, pal::radarMarkerFill, pal::radarMarkerStroke)) : std::nullopt});
+      e.push_back({"Radar, kill zone",
+                   drewKillZone_
+                       ? std::optional(render::LegendPatch{pal::killZoneFill, pal::killZoneStroke})
+                       : std::nullopt,
+                   std::nullopt,
+                   drewRadar_ ? std::optional(mark(MarkerShape::Triangle, pal::radarMarkerSizePx,
+                                                   pal::radarMarkerFill, pal::radarMarkerStroke))
+                              : std::nullopt});
     if (drewSamRange_ || drewSam_)
-      e.push_back({"SAM site, range", drewSamRange_ ? std::optional(render::LegendPatch{pal::samFill, pal::samStroke}) : std::nullopt,
-                   std::nullopt, drewSam_ ? std::optional(mark(MarkerShape::Square, pal::samMarkerSizePx, pal::samMarkerFill, pal::samMarkerStroke)) : std::nullopt});
-    if (drewEdge_) e.push_back({"Voronoi edge", std::nullopt, line(pal::voronoiEdge, 1.2f, LineStyle::Solid), std::nullopt});
+      e.push_back({"SAM site, range",
+                   drewSamRange_ ? std::optional(render::LegendPatch{pal::samFill, pal::samStroke})
+                                 : std::nullopt,
+                   std::nullopt,
+                   drewSam_ ? std::optional(mark(MarkerShape::Square, pal::samMarkerSizePx,
+                                                 pal::samMarkerFill, pal::samMarkerStroke))
+                            : std::nullopt});
+    if (drewEdge_)
+      e.push_back({"Voronoi edge", std::nullopt, line(pal::voronoiEdge, 1.2f, LineStyle::Solid),
+                   std::nullopt});
     if (drewLethalEdge_)
-      e.push_back({"Edge through a kill zone", std::nullopt, line(pal::lethalVoronoiEdge, 1.2f, LineStyle::Dashed), std::nullopt});
-    if (drewInitial_) e.push_back({"Initial track", std::nullopt, line(pal::initialTrack, pal::flownWidthPx, LineStyle::Solid), std::nullopt});
+      e.push_back({"Edge through a kill zone", std::nullopt,
+                   line(pal::lethalVoronoiEdge, 1.2f, LineStyle::Dashed), std::nullopt});
+    if (drewInitial_)
+      e.push_back({"Initial track", std::nullopt,
+                   line(pal::initialTrack, pal::flownWidthPx, LineStyle::Solid), std::nullopt});
     if (drewReplanned_)
-      e.push_back({"Replanned track", std::nullopt, line(pal::replannedTrack, pal::flownWidthPx, LineStyle::Solid), std::nullopt});
-    if (drewTarget_) e.push_back({"Target", std::nullopt, std::nullopt, mark(MarkerShape::Diamond, pal::targetSizePx, pal::targetFill, pal::targetStroke)});
+      e.push_back({"Replanned track", std::nullopt,
+                   line(pal::replannedTrack, pal::flownWidthPx, LineStyle::Solid), std::nullopt});
+    if (drewTarget_)
+      e.push_back(
+          {"Target", std::nullopt, std::nullopt,
+           mark(MarkerShape::Diamond, pal::targetSizePx, pal::targetFill, pal::targetStroke)});
     if (drewMove_)
-      e.push_back({"Target move", std::nullopt, line(pal::targetMove, pal::targetMoveWidthPx, LineStyle::Dotted),
-                   mark(MarkerShape::Diamond, pal::targetSizePx, pal::fadedTargetFill, pal::fadedTargetStroke)});
-    if (drewHit_) e.push_back({"Hit", std::nullopt, std::nullopt, mark(MarkerShape::Star, pal::hitMarkSizePx, pal::hitMarkFill, pal::hitMarkStroke)});
-    if (drewStart_) e.push_back({"Start", std::nullopt, std::nullopt, mark(MarkerShape::Square, pal::startSizePx, pal::startFill, pal::startFill)});
-    if (drewUav_) e.push_back({"UAV", std::nullopt, std::nullopt, mark(MarkerShape::Aircraft, 16.0f, pal::uavFill, pal::uavStroke)});
+      e.push_back({"Target move", std::nullopt,
+                   line(pal::targetMove, pal::targetMoveWidthPx, LineStyle::Dotted),
+                   mark(MarkerShape::Diamond, pal::targetSizePx, pal::fadedTargetFill,
+                        pal::fadedTargetStroke)});
+    if (drewHit_)
+      e.push_back(
+          {"Hit", std::nullopt, std::nullopt,
+           mark(MarkerShape::Star, pal::hitMarkSizePx, pal::hitMarkFill, pal::hitMarkStroke)});
+    if (drewStart_)
+      e.push_back({"Start", std::nullopt, std::nullopt,
+                   mark(MarkerShape::Square, pal::startSizePx, pal::startFill, pal::startFill)});
+    if (drewUav_)
+      e.push_back({"UAV", std::nullopt, std::nullopt,
+                   mark(MarkerShape::Aircraft, 16.0f, pal::uavFill, pal::uavStroke)});
   }
 
   /// Puts the legend and the HUD in the two corners of the plot where they hide least: every
@@ -272,13 +310,15 @@ class SceneBuilder {
   /// weigh most), ties going to the usual places (legend north-east, HUD north-west).
   void placeOverlays() {
     using render::LegendPosition;
-    const bool legend = !scene_.legend.entries.empty(), hud = scene_.hud.show && !scene_.hud.rows.empty();
+    const bool legend = !scene_.legend.entries.empty(),
+               hud = scene_.hud.show && !scene_.hud.rows.empty();
     if (!legend && !hud) return;
     // Box sizes in px as the renderer makes them: body font 13 px at 512, 16 px at 1024 and up.
     const int side = std::min(o_.widthPx, o_.heightPx);
     const double font = side >= 1024 ? 16.0 : 13.0 + 3.0 * std::max(0, side - 512) / 512.0;
     size_t legendChars = 0, keyChars = 0, valueChars = 0;
-    for (const LegendEntry& e : scene_.legend.entries) legendChars = std::max(legendChars, e.label.size());
+    for (const LegendEntry& e : scene_.legend.entries)
+      legendChars = std::max(legendChars, e.label.size());
     for (const render::HudRow& r : scene_.hud.rows) {
       keyChars = std::max(keyChars, r.key.size());
       valueChars = std::max(valueChars, r.value.size());
@@ -288,15 +328,18 @@ class SceneBuilder {
     const double hudW = 2.0 * font + 0.55 * font * static_cast<double>(keyChars + valueChars);
     const double hudH = 1.4 * font + 1.2 * font * static_cast<double>(scene_.hud.rows.size());
 
-    const std::array<LegendPosition, 4> legendOrder = {LegendPosition::NorthEast, LegendPosition::SouthEast,
-                                                       LegendPosition::SouthWest, LegendPosition::NorthWest};
-    const std::array<LegendPosition, 4> hudOrder = {LegendPosition::NorthWest, LegendPosition::NorthEast,
-                                                    LegendPosition::SouthWest, LegendPosition::SouthEast};
+    const std::array<LegendPosition, 4> legendOrder = {
+        LegendPosition::NorthEast, LegendPosition::SouthEast, LegendPosition::SouthWest,
+        LegendPosition::NorthWest};
+    const std::array<LegendPosition, 4> hudOrder = {
+        LegendPosition::NorthWest, LegendPosition::NorthEast, LegendPosition::SouthWest,
+        LegendPosition::SouthEast};
     double best = INFINITY;
     for (LegendPosition l : legendOrder) {
       for (LegendPosition h : hudOrder) {
         if (legend && hud && l == h) continue;
-        const double score = (legend ? clutter(l, legendW, legendH) : 0.0) + (hud ? clutter(h, hudW, hudH) : 0.0);
+        const double score =
+            (legend ? clutter(l, legendW, legendH) : 0.0) + (hud ? clutter(h, hudW, hudH) : 0.0);
         if (score < best) {  // strict: ties keep the earlier (usual) corners
           best = score;
           scene_.legend.position = l;
@@ -312,21 +355,27 @@ class SceneBuilder {
     const double w = v.xMaxKm - v.xMinKm, h = v.yMaxKm - v.yMinKm;
     const double kmPerPx = std::max(w / (0.85 * o_.widthPx), h / (0.85 * o_.heightPx));
     const double bw = std::min(w, boxW * kmPerPx), bh = std::min(h, boxH * kmPerPx);
-    const bool east = c == render::LegendPosition::NorthEast || c == render::LegendPosition::SouthEast;
-    const bool north = c == render::LegendPosition::NorthEast || c == render::LegendPosition::NorthWest;
+    const bool east =
+        c == render::LegendPosition::NorthEast || c == render::LegendPosition::SouthEast;
+    const bool north =
+        c == render::LegendPosition::NorthEast || c == render::LegendPosition::NorthWest;
     const double x0 = east ? v.xMaxKm - bw : v.xMinKm, y0 = north ? v.yMaxKm - bh : v.yMinKm;
-    auto inBox = [&](const PointKm& p) { return p.x() >= x0 && p.x() <= x0 + bw && p.y() >= y0 && p.y() <= y0 + bh; };
+    auto inBox = [&](const PointKm& p) {
+      return p.x() >= x0 && p.x() <= x0 + bw && p.y() >= y0 && p.y() <= y0 + bh;
+    };
     double n = 0;
     // Markers (targets and the UAV above all, then threats) matter most, then circles; lines by
     // how much of them lies inside, measured at 20 km steps so dense tracks and long edges weigh
     // alike.
     for (const render::Marker& m : scene_.markers) {
-      const bool key = m.shape == MarkerShape::Diamond || m.shape == MarkerShape::Aircraft || m.shape == MarkerShape::Star;
+      const bool key = m.shape == MarkerShape::Diamond || m.shape == MarkerShape::Aircraft ||
+                       m.shape == MarkerShape::Star;
       n += inBox(m.positionKm) ? (key ? 40 : 10) : 0;  // never hide a target or the UAV
     }
     for (const render::Circle& cc : scene_.circles) n += inBox(cc.centreKm) ? 6 : 0;
     for (const render::Polyline& l : scene_.polylines) {
-      const double weight = l.color == pal::voronoiEdge || l.color == pal::lethalVoronoiEdge ? 0.02 : 0.1;
+      const double weight =
+          l.color == pal::voronoiEdge || l.color == pal::lethalVoronoiEdge ? 0.02 : 0.1;
       for (size_t i = 1; i < l.pointsKm.size(); ++i) {
         const PointKm a = l.pointsKm[i - 1], d = l.pointsKm[i] - a;
         const int steps = std::max(1, static_cast<int>(d.norm() / 20.0));
@@ -341,7 +390,8 @@ class SceneBuilder {
   render::Scene scene_;
   bool drewKillZone_ = false, drewSamRange_ = false, drewRadar_ = false, drewSam_ = false;
   bool drewEdge_ = false, drewLethalEdge_ = false, drewInitial_ = false, drewReplanned_ = false;
-  bool drewTarget_ = false, drewMove_ = false, drewHit_ = false, drewStart_ = false, drewUav_ = false;
+  bool drewTarget_ = false, drewMove_ = false, drewHit_ = false, drewStart_ = false,
+       drewUav_ = false;
 };
 
 std::vector<int> allFoundReplans(const sim::World& w) {

@@ -9,7 +9,8 @@
 
 namespace uav::figure {
 
-RunRenderer::RunRenderer(const std::string& outDir, RunRenderOptions options, double timeLimit, double dt)
+RunRenderer::RunRenderer(const std::string& outDir, RunRenderOptions options, double timeLimit,
+                         double dt)
     : outDir_(outDir),
       options_(std::move(options)),
       timeLimit_(timeLimit),
@@ -23,7 +24,8 @@ RunRenderer::RunRenderer(const std::string& outDir, RunRenderOptions options, do
   if (!options_.video.empty()) {
     render::VideoOptions v;
     v.fps = options_.fps;
-    video_ = std::make_unique<render::VideoWriter>(options_.video, options_.width, options_.height, v);
+    video_ =
+        std::make_unique<render::VideoWriter>(options_.video, options_.width, options_.height, v);
   }
 }
 
@@ -32,14 +34,16 @@ RunRenderer::~RunRenderer() = default;
 bool RunRenderer::wantFrame(const sim::World& world) const {
   if (!options_.frames && !video_) return false;
   if (frames_ == 0) return true;
-  if (options_.frameInterval > 0.0) return world.time() >= lastFrameTime_ + options_.frameInterval - 1e-9;
+  if (options_.frameInterval > 0.0)
+    return world.time() >= lastFrameTime_ + options_.frameInterval - 1e-9;
   return world.steps() >= lastFrameStep_ + static_cast<size_t>(std::max(1, options_.frameEvery));
 }
 
 void RunRenderer::frame(const sim::World& world) {
   render::Image image = renderer_.render(missionScene(world, options_.figure));
   if (video_ && !video_->addFrame(image)) {
-    throw std::runtime_error(options_.video + ": ffmpeg stopped reading frames (" + video_->close().error + ")");
+    throw std::runtime_error(options_.video + ": ffmpeg stopped reading frames (" +
+                             video_->close().error + ")");
   }
   if (options_.frames) {
     char name[64];
@@ -56,8 +60,8 @@ void RunRenderer::progressLine(const sim::World& world, bool last) {
   // A terminal gets one line rewritten in place; a log gets a line every 25 frames.
   static const bool tty = isatty(STDERR_FILENO);
   if (!tty && !last && frames_ % 25 != 0) return;
-  std::fprintf(stderr, "%s%s: t = %.0f s, %zu frames%s", tty ? "\r" : "", world.scenario().name.c_str(),
-               world.time(), frames_, (last || !tty) ? "\n" : "");
+  std::fprintf(stderr, "%s%s: t = %.0f s, %zu frames%s", tty ? "\r" : "",
+               world.scenario().name.c_str(), world.time(), frames_, (last || !tty) ? "\n" : "");
   std::fflush(stderr);
 }
 

@@ -13,16 +13,16 @@
 namespace uav::figure {
 
 struct RunRenderOptions {
-  int width = 1024;                 ///< px
-  int height = 1024;                ///< px
-  FigureOptions figure;             ///< layers, HUD
-  bool figures = true;              ///< figure.png and leg-N.png at the end
-  bool frames = false;              ///< DIR/frames/frame-NNNNN.png
-  int frameEvery = 50;              ///< steps between frames (the first and last step always)
-  double frameInterval = 0.0;       ///< s between frames; > 0 replaces frameEvery
-  std::string video;                ///< .mp4 or .gif; empty = none
+  int width = 1024;            ///< px
+  int height = 1024;           ///< px
+  FigureOptions figure;        ///< layers, HUD
+  bool figures = true;         ///< figure.png and leg-N.png at the end
+  bool frames = false;         ///< DIR/frames/frame-NNNNN.png
+  int frameEvery = 50;         ///< steps between frames (the first and last step always)
+  double frameInterval = 0.0;  ///< s between frames; > 0 replaces frameEvery
+  std::string video;           ///< .mp4 or .gif; empty = none
   int fps = 30;
-  bool progress = false;            ///< a progress line on stderr
+  bool progress = false;  ///< a progress line on stderr
 };
 
 /// Watches a world being stepped and renders what the options ask for into an output folder.

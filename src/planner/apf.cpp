@@ -7,10 +7,14 @@ namespace uav::planner {
 
 std::string_view toString(ApfStatus s) {
   switch (s) {
-    case ApfStatus::Reached: return "reached";
-    case ApfStatus::LocalMinimum: return "local_minimum";
-    case ApfStatus::EnteredKillZone: return "entered_kill_zone";
-    case ApfStatus::StepLimit: return "step_limit";
+    case ApfStatus::Reached:
+      return "reached";
+    case ApfStatus::LocalMinimum:
+      return "local_minimum";
+    case ApfStatus::EnteredKillZone:
+      return "entered_kill_zone";
+    case ApfStatus::StepLimit:
+      return "step_limit";
   }
   return "unknown";
 }
@@ -26,15 +30,15 @@ void addRepulsion(const ApfParams& prm, const Vec2& p, const Vec2& centre, doubl
   if (rho > prm.rho0 || dc <= 0.0) return;
   const double inv = 1.0 / rho - 1.0 / prm.rho0;
   const double rhoGn = std::pow(rhoG, prm.n);
-  const double f1 = prm.eta * inv * rhoGn / (rho * rho);                          // (8)
+  const double f1 = prm.eta * inv * rhoGn / (rho * rho);                            // (8)
   const double f2 = 0.5 * prm.n * prm.eta * inv * inv * std::pow(rhoG, prm.n - 1);  // (9)
   force += f1 * (away / dc) + f2 * toGoalUnit;
 }
 
 }  // namespace
 
-Vec2 apfForce(const ThreatField& field, const ThreatIndex& index, const ApfParams& prm, const Vec2& p,
-              const Vec2& goal) {
+Vec2 apfForce(const ThreatField& field, const ThreatIndex& index, const ApfParams& prm,
+              const Vec2& p, const Vec2& goal) {
   const Vec2 toGoal = goal - p;
   const double rhoG = toGoal.norm();
   if (rhoG <= 0.0) return Vec2::Zero();
@@ -46,7 +50,9 @@ Vec2 apfForce(const ThreatField& field, const ThreatIndex& index, const ApfParam
         const Radar& r = field.radars[i];
         addRepulsion(prm, p, r.position, r.killRadius, toGoalUnit, rhoG, force);
       },
-      [&](uint32_t j) { addRepulsion(prm, p, field.sams[j].position, 0.0, toGoalUnit, rhoG, force); });
+      [&](uint32_t j) {
+        addRepulsion(prm, p, field.sams[j].position, 0.0, toGoalUnit, rhoG, force);
+      });
   return force;
 }
 
@@ -59,8 +65,8 @@ ApfResult runApf(const ThreatField& field, const ApfParams& prm, const Vec2& sta
   return runApf(field, ThreatIndex(field, prm.rho0), prm, start, goal, initialHeading);
 }
 
-ApfResult runApf(const ThreatField& field, const ThreatIndex& index, const ApfParams& prm, const Vec2& start,
-                 const Vec2& goal, double initialHeading) {
+ApfResult runApf(const ThreatField& field, const ThreatIndex& index, const ApfParams& prm,
+                 const Vec2& start, const Vec2& goal, double initialHeading) {
   ApfResult res;
   res.path.push_back(start);
   Vec2 p = start;
@@ -78,8 +84,9 @@ ApfResult runApf(const ThreatField& field, const ThreatIndex& index, const ApfPa
     // Near the goal, fly straight onto it when the turn allows; otherwise keep following the
     // field (a goal abeam at close range needs a wider turn first).
     const double direct = std::atan2(toGoal.y(), toGoal.x());
-    const bool canFinish = rhoG <= std::max(prm.goalTolerance, prm.step) &&
-                           (std::isnan(heading) || std::abs(wrapAngle(direct - heading)) <= prm.maxTurn);
+    const bool canFinish =
+        rhoG <= std::max(prm.goalTolerance, prm.step) &&
+        (std::isnan(heading) || std::abs(wrapAngle(direct - heading)) <= prm.maxTurn);
     double want = direct;
     if (!canFinish) {
       const Vec2 f = apfForce(field, index, prm, p, goal);
@@ -92,7 +99,8 @@ ApfResult runApf(const ThreatField& field, const ThreatIndex& index, const ApfPa
       res.maxTurn = std::max(res.maxTurn, std::abs(turn));
       heading = wrapAngle(heading + turn);
     }
-    const Vec2 next = canFinish ? goal : Vec2(p + prm.step * Vec2(std::cos(heading), std::sin(heading)));
+    const Vec2 next =
+        canFinish ? goal : Vec2(p + prm.step * Vec2(std::cos(heading), std::sin(heading)));
     if (index.lethal(p, next)) {
       res.status = ApfStatus::EnteredKillZone;
       return res;

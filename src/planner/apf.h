@@ -9,24 +9,25 @@
 
 namespace uav::planner {
 
-/// Parameters of the improved APF. Defaults are tuned for the 4000 km battlefield (docs/planner.md).
+/// Parameters of the improved APF. Defaults are tuned for the 4000 km battlefield
+/// (docs/planner.md).
 struct ApfParams {
-  double xi = 1.0;            ///< attraction gain, equation (6)
-  double eta = 50.0;          ///< repulsion gain, equation (7)
-  double rho0 = 150.0;        ///< influence distance beyond a threat's edge, km
-  double n = 2.0;             ///< exponent of rho_g in the repulsion, > 0
-  double step = 1.0;          ///< fixed step, km (the paper's 1 km)
-  double maxTurn = M_PI / 3;  ///< largest heading change per step, rad (the paper's 60 degrees)
-  double goalTolerance = 1.5; ///< arrival when this close to the goal, km
-  size_t maxSteps = 20000;    ///< hard bound on the walk
-  size_t stallWindow = 400;   ///< steps without getting closer to the goal that mean a local minimum
+  double xi = 1.0;             ///< attraction gain, equation (6)
+  double eta = 50.0;           ///< repulsion gain, equation (7)
+  double rho0 = 150.0;         ///< influence distance beyond a threat's edge, km
+  double n = 2.0;              ///< exponent of rho_g in the repulsion, > 0
+  double step = 1.0;           ///< fixed step, km (the paper's 1 km)
+  double maxTurn = M_PI / 3;   ///< largest heading change per step, rad (the paper's 60 degrees)
+  double goalTolerance = 1.5;  ///< arrival when this close to the goal, km
+  size_t maxSteps = 20000;     ///< hard bound on the walk
+  size_t stallWindow = 400;  ///< steps without getting closer to the goal that mean a local minimum
 };
 
 enum class ApfStatus {
-  Reached,        ///< within goalTolerance; the last point is the goal itself
-  LocalMinimum,   ///< no progress towards the goal for stallWindow steps (trap or oscillation)
-  EnteredKillZone,///< the next step would cross a radar's kill zone
-  StepLimit,      ///< maxSteps used up while still making progress
+  Reached,          ///< within goalTolerance; the last point is the goal itself
+  LocalMinimum,     ///< no progress towards the goal for stallWindow steps (trap or oscillation)
+  EnteredKillZone,  ///< the next step would cross a radar's kill zone
+  StepLimit,        ///< maxSteps used up while still making progress
 };
 
 std::string_view toString(ApfStatus s);
@@ -44,8 +45,8 @@ struct ApfResult {
 Vec2 apfForce(const ThreatField& field, const ApfParams& params, const Vec2& p, const Vec2& goal);
 /// The same, visiting only the threats the index finds near p (identical result). The index
 /// must be of `field` with a reach of at least params.rho0.
-Vec2 apfForce(const ThreatField& field, const ThreatIndex& index, const ApfParams& params, const Vec2& p,
-              const Vec2& goal);
+Vec2 apfForce(const ThreatField& field, const ThreatIndex& index, const ApfParams& params,
+              const Vec2& p, const Vec2& goal);
 
 /// Walks from start towards goal in fixed steps along the APF force, turning at most maxTurn
 /// per step from the current heading. initialHeading (rad) is the heading the UAV already has;
@@ -54,7 +55,7 @@ ApfResult runApf(const ThreatField& field, const ApfParams& params, const Vec2& 
                  const Vec2& goal, double initialHeading);
 /// The same with a prebuilt index of `field` (reach >= params.rho0): the planner runs many walks
 /// through one field.
-ApfResult runApf(const ThreatField& field, const ThreatIndex& index, const ApfParams& params, const Vec2& start,
-                 const Vec2& goal, double initialHeading);
+ApfResult runApf(const ThreatField& field, const ThreatIndex& index, const ApfParams& params,
+                 const Vec2& start, const Vec2& goal, double initialHeading);
 
 }  // namespace uav::planner

@@ -21,8 +21,9 @@ Graph::Graph(uint32_t nodeCount, const std::vector<std::pair<uint32_t, uint32_t>
   }
   offsets_.assign(nodeCount + 1, 0);
   for (uint32_t v = 0; v < nodeCount; ++v) {
-    std::sort(adj[v].begin(), adj[v].end(),
-              [](const Arc& x, const Arc& y) { return std::tie(x.to, x.edge) < std::tie(y.to, y.edge); });
+    std::sort(adj[v].begin(), adj[v].end(), [](const Arc& x, const Arc& y) {
+      return std::tie(x.to, x.edge) < std::tie(y.to, y.edge);
+    });
     offsets_[v + 1] = offsets_[v] + static_cast<uint32_t>(adj[v].size());
   }
   arcs_.reserve(offsets_.back());
@@ -34,7 +35,7 @@ std::vector<ShortestPath> dijkstra(const Graph& g, const std::vector<Source>& so
   const uint32_t n = g.nodeCount();
   constexpr double kInf = std::numeric_limits<double>::infinity();
   constexpr uint32_t kNone = std::numeric_limits<uint32_t>::max();
-  std::vector<double> label(n, kInf);       // T labels, made permanent (P) when settled
+  std::vector<double> label(n, kInf);  // T labels, made permanent (P) when settled
   std::vector<uint32_t> prevNode(n, kNone), prevEdge(n, kNone);
   std::vector<char> settled(n, 0);
 

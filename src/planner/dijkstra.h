@@ -11,8 +11,8 @@ class Graph {
  public:
   struct Arc {
     uint32_t to;
-    uint32_t edge;   ///< caller's edge id, reported back in the route
-    double weight;   ///< >= 0, finite
+    uint32_t edge;  ///< caller's edge id, reported back in the route
+    double weight;  ///< >= 0, finite
   };
 
   /// Builds from an edge list. Edges with a non-finite or negative weight are skipped.
@@ -35,9 +35,9 @@ enum class SearchStatus { Found, Unreachable };
 /// Result of a shortest-path search: a status, never a bare bool.
 struct ShortestPath {
   SearchStatus status = SearchStatus::Unreachable;
-  double cost = 0.0;                ///< sum of weights; meaningful only when Found
-  std::vector<uint32_t> nodes;      ///< from a source to the target, inclusive
-  std::vector<uint32_t> edges;      ///< edge ids along the route, nodes.size() - 1 of them
+  double cost = 0.0;            ///< sum of weights; meaningful only when Found
+  std::vector<uint32_t> nodes;  ///< from a source to the target, inclusive
+  std::vector<uint32_t> edges;  ///< edge ids along the route, nodes.size() - 1 of them
 };
 
 /// A source with an initial label: multi-source search lets the planner attach the APF

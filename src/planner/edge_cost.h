@@ -10,14 +10,12 @@ namespace uav::planner {
 
 /// The parts of a cost. Fuel is km; radar and SAM are the paper's dimensionless threat terms.
 struct CostParts {
-  double fuel = 0.0;   ///< J_fuel = L, km
-  double radar = 0.0;  ///< J_radar, equation (1) as NOTES.md reconstructs it
-  double sam = 0.0;    ///< J_missile, equation (2)
-  bool lethal = false; ///< the segment comes within r0 of a radar: J_radar = infinity
+  double fuel = 0.0;    ///< J_fuel = L, km
+  double radar = 0.0;   ///< J_radar, equation (1) as NOTES.md reconstructs it
+  double sam = 0.0;     ///< J_missile, equation (2)
+  bool lethal = false;  ///< the segment comes within r0 of a radar: J_radar = infinity
 
-  double threat() const {
-    return lethal ? std::numeric_limits<double>::infinity() : radar + sam;
-  }
+  double threat() const { return lethal ? std::numeric_limits<double>::infinity() : radar + sam; }
   /// Equation (4): J = k * J_threat + (1 - k) * J_fuel, k in [0, 1]. Infinite when lethal, for
   /// every k (k = 0 must not turn infinity * 0 into NaN and make a kill zone free).
   double weighted(double k) const {
@@ -51,6 +49,7 @@ CostParts segmentCost(const ThreatField& field, const Vec2& a, const Vec2& b);
 /// full SAM term (equation 2 does not scale with length). Lethal when any step is lethal.
 CostParts polylineCost(const ThreatField& field, const Polyline& line, double pieceLength);
 /// The same with a prebuilt index of `field` for the per-step kill-zone checks.
-CostParts polylineCost(const ThreatField& field, const ThreatIndex& index, const Polyline& line, double pieceLength);
+CostParts polylineCost(const ThreatField& field, const ThreatIndex& index, const Polyline& line,
+                       double pieceLength);
 
 }  // namespace uav::planner

@@ -1,7 +1,6 @@
 #pragma once
 /// Plane geometry shared by the planner: points in km, segments, the battlefield rectangle.
 #include <Eigen/Core>
-
 #include <algorithm>
 #include <cmath>
 #include <vector>

@@ -33,12 +33,12 @@ std::string_view toString(PlanPart::Kind k);
 
 struct Plan {
   PlanStatus status = PlanStatus::NoSafePath;
-  std::string reason;          ///< why, when not Found: for the user, not for parsing
-  double k = 0.5;              ///< the weight the plan was made with
-  std::vector<PlanPart> parts; ///< in flight order
-  Polyline path;               ///< all parts joined, from the start to the goal, km
-  CostParts cost;              ///< sum over the parts
-  double total = 0.0;          ///< J of equation (5): cost.weighted(k)
+  std::string reason;                ///< why, when not Found: for the user, not for parsing
+  double k = 0.5;                    ///< the weight the plan was made with
+  std::vector<PlanPart> parts;       ///< in flight order
+  Polyline path;                     ///< all parts joined, from the start to the goal, km
+  CostParts cost;                    ///< sum over the parts
+  double total = 0.0;                ///< J of equation (5): cost.weighted(k)
   std::vector<uint32_t> routeNodes;  ///< roadmap nodes along the route
   std::vector<uint32_t> routeEdges;  ///< roadmap edges along the route
   bool startInsideThreatRegion = false;

@@ -16,7 +16,8 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 /// the SAM term of equation (2) is a per-edge quantity that does not scale with length, so a
 /// piece carries the edge's SAM term in proportion to its length (two pieces sum to the edge,
 /// and a zero-length piece is free).
-CostParts edgePieceCost(const ThreatField& field, const Vec2& from, const Vec2& to, const CostParts& edge) {
+CostParts edgePieceCost(const ThreatField& field, const Vec2& from, const Vec2& to,
+                        const CostParts& edge) {
   CostParts c = segmentCost(field, from, to);
   c.sam = edge.fuel > 0.0 ? edge.sam * (c.fuel / edge.fuel) : 0.0;
   return c;
@@ -124,10 +125,12 @@ Plan Planner::plan(const Vec2& start, const Vec2& goal, double initialHeading) c
   // its edge with (connector + edge piece) cost; each exit connector adds (edge piece +
   // connector) at both ends of its edge.
   const std::vector<Connector> entries = connectors(start, true, initialHeading);
-  const std::vector<Connector> exits = entries.empty() ? std::vector<Connector>{} : connectors(goal, false, NAN);
+  const std::vector<Connector> exits =
+      entries.empty() ? std::vector<Connector>{} : connectors(goal, false, NAN);
   if (!exits.empty()) {
     std::vector<Source> sources;
-    std::map<uint32_t, std::pair<double, size_t>> entryAt;  // node -> (label, entry index), first wins ties
+    std::map<uint32_t, std::pair<double, size_t>>
+        entryAt;  // node -> (label, entry index), first wins ties
     for (size_t i = 0; i < entries.size(); ++i) {
       const Connector& c = entries[i];
       const RoadmapEdge& e = roadmap_.edges[c.edge];
@@ -159,7 +162,8 @@ Plan Planner::plan(const Vec2& start, const Vec2& goal, double initialHeading) c
     for (size_t j = 0; j < exits.size(); ++j) {
       const Connector& x = exits[j];
       const RoadmapEdge& e = roadmap_.edges[x.edge];
-      for (const auto& [node, piece, viaA] : {std::tuple{e.a, x.toA, true}, std::tuple{e.b, x.toB, false}}) {
+      for (const auto& [node, piece, viaA] :
+           {std::tuple{e.a, x.toA, true}, std::tuple{e.b, x.toB, false}}) {
         const ShortestPath& r = routeTo(node);
         if (r.status != SearchStatus::Found) continue;
         const double total = r.cost + piece.weighted(k) + x.cost.weighted(k);
@@ -199,7 +203,8 @@ Plan Planner::plan(const Vec2& start, const Vec2& goal, double initialHeading) c
         plan.routeNodes = r.nodes;
         plan.routeEdges = r.edges;
       }
-      plan.parts = {PlanPart{PlanPart::Kind::StartConnector, in.apf.path, in.cost}, std::move(routePart),
+      plan.parts = {PlanPart{PlanPart::Kind::StartConnector, in.apf.path, in.cost},
+                    std::move(routePart),
                     PlanPart{PlanPart::Kind::GoalConnector, out.apf.path, out.cost}};
     }
   }

@@ -57,9 +57,9 @@ class Planner {
     uint32_t edge;
     Vec2 join;
     ApfResult apf;
-    CostParts cost;   ///< of the APF leg alone
-    CostParts toA;    ///< of the edge piece from join to the edge's node a
-    CostParts toB;    ///< of the edge piece from join to node b
+    CostParts cost;  ///< of the APF leg alone
+    CostParts toA;   ///< of the edge piece from join to the edge's node a
+    CostParts toB;   ///< of the edge piece from join to node b
   };
   std::vector<Connector> connectors(const Vec2& point, bool fromPoint, double heading) const;
   std::vector<uint32_t> nearestEdges(const Vec2& p) const;

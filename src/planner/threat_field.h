@@ -10,18 +10,18 @@ namespace uav::planner {
 /// A radar. Inside its kill radius the UAV is detected and destroyed (paper section 3.1.1).
 struct Radar {
   std::string id;
-  Vec2 position{0.0, 0.0};   ///< km
-  double killRadius = 0.0;   ///< r0, km
-  double gain = 1.0;         ///< multiplies 1/d^4 in the radar cost, km^4
+  Vec2 position{0.0, 0.0};  ///< km
+  double killRadius = 0.0;  ///< r0, km
+  double gain = 1.0;        ///< multiplies 1/d^4 in the radar cost, km^4
 };
 
 /// A surface-to-air missile site (paper section 3.1.2).
 struct SamSite {
   std::string id;
-  Vec2 position{0.0, 0.0};     ///< km
-  double relativeHeight = 0.0; ///< dh, the UAV's height above the site, km
-  double gain = 1.0;           ///< K in equation (2), dimensionless
-  double range = 0.0;          ///< engagement range, km: drawn, and repels the APF connectors
+  Vec2 position{0.0, 0.0};      ///< km
+  double relativeHeight = 0.0;  ///< dh, the UAV's height above the site, km
+  double gain = 1.0;            ///< K in equation (2), dimensionless
+  double range = 0.0;           ///< engagement range, km: drawn, and repels the APF connectors
 };
 
 /// Radars and SAM sites in a battlefield rectangle. A plain value: the planner copies it.

@@ -30,7 +30,8 @@ ThreatIndex::ThreatIndex(const ThreatField& field, double reach) : reach_(std::m
   lo -= Vec2::Constant(radius + 1.0);
   hi += Vec2::Constant(radius + 1.0);
   const Vec2 extent = hi - lo;
-  cellSize_ = std::max({radius, 1.0, std::sqrt(extent.x() * extent.y() / static_cast<double>(kMaxCells))});
+  cellSize_ =
+      std::max({radius, 1.0, std::sqrt(extent.x() * extent.y() / static_cast<double>(kMaxCells))});
   origin_ = lo;
   nx_ = std::max(1, static_cast<int>(std::ceil(extent.x() / cellSize_)));
   ny_ = std::max(1, static_cast<int>(std::ceil(extent.y() / cellSize_)));
@@ -47,7 +48,8 @@ ThreatIndex::ThreatIndex(const ThreatField& field, double reach) : reach_(std::m
       }
   };
   // Inserted in index order, so every cell's lists are ascending.
-  for (uint32_t i = 0; i < field.radars.size(); ++i) insert(field.radars[i].position, reach_ + field.radars[i].killRadius, true, i);
+  for (uint32_t i = 0; i < field.radars.size(); ++i)
+    insert(field.radars[i].position, reach_ + field.radars[i].killRadius, true, i);
   for (uint32_t j = 0; j < field.sams.size(); ++j) insert(field.sams[j].position, reach_, false, j);
 }
 
@@ -66,7 +68,9 @@ size_t ThreatIndex::cellOf(const Vec2& p) const {
 }
 
 bool ThreatIndex::lethal(const Vec2& a, const Vec2& b) const {
-  auto hits = [&](uint32_t i) { return distancePointSegment(a, b, radarPos_[i]) - radarKill_[i] <= 0.0; };
+  auto hits = [&](uint32_t i) {
+    return distancePointSegment(a, b, radarPos_[i]) - radarKill_[i] <= 0.0;
+  };
   if (!useGrid_) {
     for (uint32_t i = 0; i < radarPos_.size(); ++i)
       if (hits(i)) return true;

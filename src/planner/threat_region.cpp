@@ -11,8 +11,9 @@ double cross(const Vec2& o, const Vec2& a, const Vec2& b) {
 }  // namespace
 
 Polyline convexHull(Polyline pts) {
-  std::sort(pts.begin(), pts.end(),
-            [](const Vec2& a, const Vec2& b) { return std::tie(a.x(), a.y()) < std::tie(b.x(), b.y()); });
+  std::sort(pts.begin(), pts.end(), [](const Vec2& a, const Vec2& b) {
+    return std::tie(a.x(), a.y()) < std::tie(b.x(), b.y());
+  });
   pts.erase(std::unique(pts.begin(), pts.end()), pts.end());
   if (pts.size() < 3) return pts;
   Polyline hull(2 * pts.size());

@@ -31,16 +31,19 @@ void addClipped(const Rect& rect, const Vec2& origin, const Vec2& dir, double t0
   if (!clipToRect(rect, origin, dir, t0, t1)) return;
   // Rounding may leave a clip point a hair outside the border: put it back on it.
   auto inside = [&](const Vec2& p) {
-    return Vec2(std::clamp(p.x(), rect.min.x(), rect.max.x()), std::clamp(p.y(), rect.min.y(), rect.max.y()));
+    return Vec2(std::clamp(p.x(), rect.min.x(), rect.max.x()),
+                std::clamp(p.y(), rect.min.y(), rect.max.y()));
   };
-  out.push_back({inside(origin + t0 * dir), inside(origin + t1 * dir), std::min(ga, gb), std::max(ga, gb)});
+  out.push_back(
+      {inside(origin + t0 * dir), inside(origin + t1 * dir), std::min(ga, gb), std::max(ga, gb)});
 }
 
 /// Circumcentre of a finite face, from its generators sorted by threat index.
 Vec2 circumcentre(const ThreatField& field, Delaunay::Face_handle f) {
   uint32_t g[3] = {f->vertex(0)->info(), f->vertex(1)->info(), f->vertex(2)->info()};
   std::sort(g, g + 3);
-  const Vec2 a = field.threatPosition(g[0]), b = field.threatPosition(g[1]), c = field.threatPosition(g[2]);
+  const Vec2 a = field.threatPosition(g[0]), b = field.threatPosition(g[1]),
+             c = field.threatPosition(g[2]);
   const Vec2 ab = b - a, ac = c - a;
   const double d = 2.0 * (ab.x() * ac.y() - ab.y() * ac.x());
   const double ab2 = ab.squaredNorm(), ac2 = ac.squaredNorm();
@@ -49,8 +52,8 @@ Vec2 circumcentre(const ThreatField& field, Delaunay::Face_handle f) {
 
 /// The whole bisector line of a and b, clipped, parameterised from the point of the line nearest
 /// the field centre.
-void addBisectorLine(const Rect& rect, const Vec2& a, const Vec2& b, double big, uint32_t ga, uint32_t gb,
-                     std::vector<RawEdge>& out) {
+void addBisectorLine(const Rect& rect, const Vec2& a, const Vec2& b, double big, uint32_t ga,
+                     uint32_t gb, std::vector<RawEdge>& out) {
   const Vec2 mid = 0.5 * (a + b);
   const Vec2 ab = b - a;
   const Vec2 dir = Vec2(-ab.y(), ab.x()).normalized();
@@ -116,7 +119,8 @@ VoronoiRoadmap VoronoiRoadmap::build(const ThreatField& field) {
   if (dt.dimension() == 1) {
     // All generators collinear: the bisectors of neighbours along the line, as full lines.
     std::vector<uint32_t> gens;
-    for (auto v = dt.finite_vertices_begin(); v != dt.finite_vertices_end(); ++v) gens.push_back(v->info());
+    for (auto v = dt.finite_vertices_begin(); v != dt.finite_vertices_end(); ++v)
+      gens.push_back(v->info());
     std::sort(gens.begin(), gens.end());
     const Vec2 axis = (site(gens.back()) - site(gens.front())).normalized();
     std::sort(gens.begin(), gens.end(), [&](uint32_t x, uint32_t y) {
@@ -130,7 +134,8 @@ VoronoiRoadmap VoronoiRoadmap::build(const ThreatField& field) {
     for (auto e = dt.finite_edges_begin(); e != dt.finite_edges_end(); ++e) {
       const auto face = e->first;
       const int i = e->second;
-      uint32_t ga = face->vertex(Delaunay::cw(i))->info(), gb = face->vertex(Delaunay::ccw(i))->info();
+      uint32_t ga = face->vertex(Delaunay::cw(i))->info(),
+               gb = face->vertex(Delaunay::ccw(i))->info();
       if (ga > gb) std::swap(ga, gb);
       const auto other = face->neighbor(i);
       const bool faceFinite = !dt.is_infinite(face), otherFinite = !dt.is_infinite(other);

@@ -1,7 +1,5 @@
 #include "render/imgui_layer.h"
 
-#include "render/ui_input.h"
-
 #include <imgui.h>
 #include <imgui_impl_opengl3.h>
 
@@ -10,6 +8,8 @@
 #include <stdexcept>
 #include <utility>
 #include <vector>
+
+#include "render/ui_input.h"
 
 namespace uav::render {
 namespace {
@@ -109,17 +109,28 @@ void ImGuiLayer::beginFrame(const UiInput& input) {
   ImGuiIO& io = ImGui::GetIO();
   // ImGui 1.86 reads keys from io.KeysDown[io.KeyMap[key]]: our indices are UiKey's.
   static constexpr std::pair<ImGuiKey_, UiKey> kKeyMap[] = {
-      {ImGuiKey_Tab, UiKey::Tab},           {ImGuiKey_LeftArrow, UiKey::LeftArrow},
-      {ImGuiKey_RightArrow, UiKey::RightArrow}, {ImGuiKey_UpArrow, UiKey::UpArrow},
-      {ImGuiKey_DownArrow, UiKey::DownArrow}, {ImGuiKey_PageUp, UiKey::PageUp},
-      {ImGuiKey_PageDown, UiKey::PageDown}, {ImGuiKey_Home, UiKey::Home},
-      {ImGuiKey_End, UiKey::End},           {ImGuiKey_Insert, UiKey::Insert},
-      {ImGuiKey_Delete, UiKey::Delete},     {ImGuiKey_Backspace, UiKey::Backspace},
-      {ImGuiKey_Space, UiKey::Space},       {ImGuiKey_Enter, UiKey::Enter},
-      {ImGuiKey_Escape, UiKey::Escape},     {ImGuiKey_KeyPadEnter, UiKey::KeypadEnter},
-      {ImGuiKey_A, UiKey::A},               {ImGuiKey_C, UiKey::C},
-      {ImGuiKey_V, UiKey::V},               {ImGuiKey_X, UiKey::X},
-      {ImGuiKey_Y, UiKey::Y},               {ImGuiKey_Z, UiKey::Z},
+      {ImGuiKey_Tab, UiKey::Tab},
+      {ImGuiKey_LeftArrow, UiKey::LeftArrow},
+      {ImGuiKey_RightArrow, UiKey::RightArrow},
+      {ImGuiKey_UpArrow, UiKey::UpArrow},
+      {ImGuiKey_DownArrow, UiKey::DownArrow},
+      {ImGuiKey_PageUp, UiKey::PageUp},
+      {ImGuiKey_PageDown, UiKey::PageDown},
+      {ImGuiKey_Home, UiKey::Home},
+      {ImGuiKey_End, UiKey::End},
+      {ImGuiKey_Insert, UiKey::Insert},
+      {ImGuiKey_Delete, UiKey::Delete},
+      {ImGuiKey_Backspace, UiKey::Backspace},
+      {ImGuiKey_Space, UiKey::Space},
+      {ImGuiKey_Enter, UiKey::Enter},
+      {ImGuiKey_Escape, UiKey::Escape},
+      {ImGuiKey_KeyPadEnter, UiKey::KeypadEnter},
+      {ImGuiKey_A, UiKey::A},
+      {ImGuiKey_C, UiKey::C},
+      {ImGuiKey_V, UiKey::V},
+      {ImGuiKey_X, UiKey::X},
+      {ImGuiKey_Y, UiKey::Y},
+      {ImGuiKey_Z, UiKey::Z},
   };
   for (const auto& [imguiKey, key] : kKeyMap) io.KeyMap[imguiKey] = static_cast<int>(key);
   for (bool& k : io.KeysDown) k = false;
@@ -132,7 +143,8 @@ void ImGuiLayer::beginFrame(const UiInput& input) {
   io.DisplaySize = ImVec2(static_cast<float>(width_), static_cast<float>(height_));
   io.DisplayFramebufferScale = ImVec2(1.0f, 1.0f);
   io.DeltaTime = input.deltaSeconds > 0.0 ? static_cast<float>(input.deltaSeconds) : 1.0f / 60.0f;
-  io.MousePos = input.mouseInside ? ImVec2(input.mouseXPx, input.mouseYPx) : ImVec2(-FLT_MAX, -FLT_MAX);
+  io.MousePos =
+      input.mouseInside ? ImVec2(input.mouseXPx, input.mouseYPx) : ImVec2(-FLT_MAX, -FLT_MAX);
   for (int b = 0; b < 3; ++b) io.MouseDown[b] = input.mouseDown[static_cast<std::size_t>(b)];
   io.MouseWheel = input.wheel;
   io.MouseWheelH = 0.0f;

@@ -207,10 +207,13 @@ void drawHud(const OverlayFonts& fonts, const Hud& hud, const PixelRect& plotAre
   ImGui::PushStyleColor(ImGuiCol_WindowBg, toImVec4(palette::hudFill));
   ImGui::PushStyleColor(ImGuiCol_Border, toImVec4(palette::hudBorder));
   ImGui::PushStyleColor(ImGuiCol_Text, toImVec4(palette::hudText));
-  const bool east = hud.corner == LegendPosition::NorthEast || hud.corner == LegendPosition::SouthEast;
-  const bool north = hud.corner == LegendPosition::NorthEast || hud.corner == LegendPosition::NorthWest;
-  ImGui::SetNextWindowPos(ImVec2(east ? std::round(plotArea.x1 - inset - size.x) : plotArea.x0 + inset,
-                                 north ? plotArea.y0 + inset : std::round(plotArea.y1 - inset - size.y)));
+  const bool east =
+      hud.corner == LegendPosition::NorthEast || hud.corner == LegendPosition::SouthEast;
+  const bool north =
+      hud.corner == LegendPosition::NorthEast || hud.corner == LegendPosition::NorthWest;
+  ImGui::SetNextWindowPos(
+      ImVec2(east ? std::round(plotArea.x1 - inset - size.x) : plotArea.x0 + inset,
+             north ? plotArea.y0 + inset : std::round(plotArea.y1 - inset - size.y)));
   ImGui::SetNextWindowSize(size);
   constexpr ImGuiWindowFlags flags =
       ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoInputs | ImGuiWindowFlags_NoMove |

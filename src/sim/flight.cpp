@@ -16,7 +16,8 @@ PathFollower::PathFollower(Polyline path) : path_(std::move(path)) {
 
 Vec2 PathFollower::pointAt(double arc) const {
   if (arc >= cumulative_.back()) return path_.back();
-  const size_t i = std::upper_bound(cumulative_.begin() + segment_, cumulative_.end(), arc) - cumulative_.begin();
+  const size_t i = std::upper_bound(cumulative_.begin() + segment_, cumulative_.end(), arc) -
+                   cumulative_.begin();
   const double len = cumulative_[i] - cumulative_[i - 1];
   const double t = len > 0.0 ? (arc - cumulative_[i - 1]) / len : 0.0;
   return path_[i - 1] + t * (path_[i] - path_[i - 1]);
@@ -52,9 +53,11 @@ PathFollower::SubStep PathFollower::subStep(FlightState& s, double ds, const Fli
   // Close to the end with the end ahead within the turn limit: land exactly on it.
   const Vec2 toEnd = end - s.position;
   if (toEnd.norm() <= ds + 1e-9 && total - progress_ <= lim.lookahead + ds) {
-    const double turn = toEnd.norm() > 1e-12 ? wrapAngle(std::atan2(toEnd.y(), toEnd.x()) - s.heading) : 0.0;
+    const double turn =
+        toEnd.norm() > 1e-12 ? wrapAngle(std::atan2(toEnd.y(), toEnd.x()) - s.heading) : 0.0;
     // The turn limit is per km: a shorter last step allows a proportionally smaller turn.
-    if (std::abs(turn) <= lim.maxTurnPerKm * toEnd.norm() && field.radarMargin(s.position, end) > 0.0) {
+    if (std::abs(turn) <= lim.maxTurnPerKm * toEnd.norm() &&
+        field.radarMargin(s.position, end) > 0.0) {
       if (toEnd.norm() > 1e-12) s.heading = wrapAngle(s.heading + turn);
       s.position = end;
       progress_ = total;
@@ -83,8 +86,9 @@ PathFollower::SubStep PathFollower::subStep(FlightState& s, double ds, const Fli
     for (int i = 0; i <= kTries; ++i) {
       const double t = -maxTurn + 2.0 * maxTurn * i / kTries;
       const double m = field.radarMargin(s.position, stepWith(t));
-      const bool better = (m > 0.0 && (bestMargin <= 0.0 || std::abs(t - wanted) < std::abs(turn - wanted))) ||
-                          (bestMargin <= 0.0 && m > bestMargin);
+      const bool better =
+          (m > 0.0 && (bestMargin <= 0.0 || std::abs(t - wanted) < std::abs(turn - wanted))) ||
+          (bestMargin <= 0.0 && m > bestMargin);
       if (better) {
         bestMargin = m;
         turn = t;

@@ -48,7 +48,8 @@ class PathFollower {
     double length = 0.0;  ///< km flown; the turn is within maxTurnPerKm * length
   };
   /// One sub-step of at most ds km.
-  SubStep subStep(FlightState& s, double ds, const FlightLimits& lim, const planner::ThreatField& field);
+  SubStep subStep(FlightState& s, double ds, const FlightLimits& lim,
+                  const planner::ThreatField& field);
   void updateProgress(const Vec2& p);
   Vec2 pointAt(double arc) const;
 

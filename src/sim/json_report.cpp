@@ -4,7 +4,9 @@ namespace uav::sim {
 
 using nlohmann::json;
 
-json pointJson(const planner::Vec2& p) { return json::array({p.x(), p.y()}); }
+json pointJson(const planner::Vec2& p) {
+  return json::array({p.x(), p.y()});
+}
 
 json costJson(const planner::CostParts& c, double k) {
   json j{{"fuel", c.fuel}, {"radar", c.radar}, {"sam", c.sam}};

@@ -16,39 +16,39 @@ std::string_view toString(ReplanReason r);
 
 /// One call of the planner during a run.
 struct Replan {
-  int id = 0;              ///< 0, 1, 2, ... in order; track samples refer to it
-  double time = 0.0;       ///< s
+  int id = 0;         ///< 0, 1, 2, ... in order; track samples refer to it
+  double time = 0.0;  ///< s
   ReplanReason reason = ReplanReason::Initial;
-  int target = -1;         ///< index into the scenario's targets
-  bool initialOfLeg = true;///< the first plan of a leg (drawn green), else a replan (red)
-  double planningMs = 0.0; ///< wall time of the planner call; excluded from determinism
-  Vec2 from{0.0, 0.0};     ///< km
-  Vec2 goal{0.0, 0.0};     ///< km
+  int target = -1;           ///< index into the scenario's targets
+  bool initialOfLeg = true;  ///< the first plan of a leg (drawn green), else a replan (red)
+  double planningMs = 0.0;   ///< wall time of the planner call; excluded from determinism
+  Vec2 from{0.0, 0.0};       ///< km
+  Vec2 goal{0.0, 0.0};       ///< km
   planner::Plan plan;
 };
 
 /// The UAV after one step.
 struct TrackSample {
-  double time = 0.0;   ///< s, at the end of the step
-  Vec2 position{0.0, 0.0};       ///< km
-  double heading = 0;  ///< rad
-  int target = -1;     ///< target being attacked, -1 when none is left
-  int planId = -1;     ///< the replan whose plan is being flown
+  double time = 0.0;        ///< s, at the end of the step
+  Vec2 position{0.0, 0.0};  ///< km
+  double heading = 0;       ///< rad
+  int target = -1;          ///< target being attacked, -1 when none is left
+  int planId = -1;          ///< the replan whose plan is being flown
 };
 
 /// A target's discrete move as it happened.
 struct TargetMoveRecord {
   int target = 0;
-  double time = 0.0;   ///< s
-  Vec2 from{0.0, 0.0}, to{0.0, 0.0};///< km
-  bool seen = false;   ///< the UAV saw it (within sensing range) and, if attacking, replanned
+  double time = 0.0;                  ///< s
+  Vec2 from{0.0, 0.0}, to{0.0, 0.0};  ///< km
+  bool seen = false;  ///< the UAV saw it (within sensing range) and, if attacking, replanned
   double seenTime = 0.0;
 };
 
 struct HitRecord {
   int target = 0;
-  double time = 0.0;   ///< s
-  Vec2 position{0.0, 0.0};       ///< the UAV's position at the hit, km
+  double time = 0.0;        ///< s
+  Vec2 position{0.0, 0.0};  ///< the UAV's position at the hit, km
 };
 
 /// A timed event as it was applied.
@@ -67,7 +67,7 @@ struct Recording {
   std::vector<HitRecord> hits;
   std::vector<EventRecord> events;
   std::vector<uint64_t> stateHashes;  ///< one per step, for determinism checks
-  std::string outcomeReason;           ///< why the run ended, for people
+  std::string outcomeReason;          ///< why the run ended, for people
 };
 
 }  // namespace uav::sim

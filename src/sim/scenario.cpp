@@ -130,9 +130,11 @@ void readBattlefield(ObjectReader& root, Draft& draft) {
   // Work bounds: beyond these the Voronoi clipping and the APF walks would overflow or run for
   // hours rather than fail, so a file cannot make the program hang.
   const double kMaxCoordinate = 1.0e6;  // km, 25 times the Earth's circumference
-  if (rect.min.cwiseAbs().maxCoeff() > kMaxCoordinate || rect.max.cwiseAbs().maxCoeff() > kMaxCoordinate) {
+  if (rect.min.cwiseAbs().maxCoeff() > kMaxCoordinate ||
+      rect.max.cwiseAbs().maxCoeff() > kMaxCoordinate) {
     root.problems().add(section->path(), "coordinates beyond +-1e6 km are not supported (min_km " +
-                                             formatPoint(rect.min) + ", max_km " + formatPoint(rect.max) + ")");
+                                             formatPoint(rect.min) + ", max_km " +
+                                             formatPoint(rect.max) + ")");
     return;
   }
   if (rect.max.x() <= rect.min.x() || rect.max.y() <= rect.min.y()) {
@@ -338,7 +340,8 @@ void readApf(ObjectReader& planner, planner::ApfParams& apf) {
     apf.goalTolerance = *v;
   }
   // At most 200000 steps a walk: 16 connector walks a plan stay well under a second.
-  if (auto v = section->integer("max_steps", kOptional, 1, 200000)) apf.maxSteps = static_cast<size_t>(*v);
+  if (auto v = section->integer("max_steps", kOptional, 1, 200000))
+    apf.maxSteps = static_cast<size_t>(*v);
   if (auto v = section->integer("stall_window", kOptional, 1)) {
     apf.stallWindow = static_cast<size_t>(*v);
   }
@@ -429,8 +432,10 @@ void readSim(ObjectReader& root, Draft& draft) {
   if (auto v = section->number("time_limit_s", kOptional, Range::above(0.0))) sim.timeLimit = *v;
   constexpr double kMaxSteps = 1.0e7;  // a bound on the run's length, so no file can make it hang
   if (sim.timeLimit / sim.dt > kMaxSteps) {
-    root.problems().add(section->path(), "time_limit_s / dt_s = " + json::formatNumber(sim.timeLimit / sim.dt) +
-                                             " steps; at most 1e7 steps are allowed (raise dt_s or lower time_limit_s)");
+    root.problems().add(
+        section->path(),
+        "time_limit_s / dt_s = " + json::formatNumber(sim.timeLimit / sim.dt) +
+            " steps; at most 1e7 steps are allowed (raise dt_s or lower time_limit_s)");
   }
   if (auto v = section->choice("target_order", kOptional, {"scenario", "least_cost"})) {
     sim.order = *v == "least_cost" ? TargetOrder::LeastCost : TargetOrder::Scenario;

@@ -24,34 +24,34 @@ struct UavSpec {
 
 /// One discrete move of a target: at a time, either to a point or a distance along a heading.
 struct TargetMove {
-  double atTime = 0.0;                 ///< s
-  std::optional<Vec2> to;              ///< km; set, or direction + distance
-  double directionRad = 0.0;           ///< heading of the move, rad (x axis = 0, ccw)
-  double distance = 0.0;               ///< km
+  double atTime = 0.0;        ///< s
+  std::optional<Vec2> to;     ///< km; set, or direction + distance
+  double directionRad = 0.0;  ///< heading of the move, rad (x axis = 0, ccw)
+  double distance = 0.0;      ///< km
 };
 
 struct TargetSpec {
   std::string id;
-  Vec2 position{0.0, 0.0};         ///< initial position, km
-  std::vector<TargetMove> moves;   ///< sorted by time
+  Vec2 position{0.0, 0.0};        ///< initial position, km
+  std::vector<TargetMove> moves;  ///< sorted by time
 };
 
 /// Timed events beyond target moves (issue 3 fills their effect in sim::World).
 struct ThreatEvent {
   enum class Kind { AddRadar, AddSam, Remove, SetWeight };
   Kind kind = Kind::SetWeight;
-  double atTime = 0.0;             ///< s
-  planner::Radar radar;            ///< AddRadar
-  planner::SamSite sam;            ///< AddSam
-  std::string threatId;            ///< Remove: id of a radar or SAM site
-  double k = 0.5;                  ///< SetWeight
+  double atTime = 0.0;   ///< s
+  planner::Radar radar;  ///< AddRadar
+  planner::SamSite sam;  ///< AddSam
+  std::string threatId;  ///< Remove: id of a radar or SAM site
+  double k = 0.5;        ///< SetWeight
 };
 
 enum class TargetOrder { Scenario, LeastCost };
 
 struct SimSpec {
-  double dt = 4.0;             ///< s per step
-  double timeLimit = 1.0e5;    ///< s
+  double dt = 4.0;           ///< s per step
+  double timeLimit = 1.0e5;  ///< s
   TargetOrder order = TargetOrder::Scenario;
 };
 
@@ -59,13 +59,13 @@ struct SimSpec {
 struct RenderSpec {
   int width = 1024;
   int height = 1024;
-  std::string title;           ///< empty = the scenario name
+  std::string title;  ///< empty = the scenario name
 };
 
 struct Scenario {
   std::string name;
   std::string description;
-  std::string sourcePath;      ///< the file it was loaded from, for messages
+  std::string sourcePath;  ///< the file it was loaded from, for messages
   planner::ThreatField threats;
   UavSpec uav;
   std::vector<TargetSpec> targets;

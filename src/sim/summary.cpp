@@ -59,7 +59,8 @@ json replansJson(const World& w) {
 json summaryJson(const World& w) {
   const Recording& rec = w.recording();
   json phases = json::object();
-  for (size_t i = 0; i < kPhaseNames.size(); ++i) phases[std::string(kPhaseNames[i]) + "_ms"] = w.phaseMs()[i];
+  for (size_t i = 0; i < kPhaseNames.size(); ++i)
+    phases[std::string(kPhaseNames[i]) + "_ms"] = w.phaseMs()[i];
   json moves = json::array();
   for (const TargetMoveRecord& m : rec.moves) {
     moves.push_back({{"target", w.scenario().targets[m.target].id},
@@ -70,7 +71,8 @@ json summaryJson(const World& w) {
                      {"seen_time_s", m.seen ? json(m.seenTime) : json(nullptr)}});
   }
   json events = json::array();
-  for (const EventRecord& e : rec.events) events.push_back({{"time_s", e.time}, {"what", e.description}});
+  for (const EventRecord& e : rec.events)
+    events.push_back({{"time_s", e.time}, {"what", e.description}});
 
   const planner::CostParts& c = w.flownCost();
   return json{
@@ -102,8 +104,8 @@ std::string trackCsv(const World& w) {
   char line[160];
   for (const TrackSample& s : w.recording().track) {
     const std::string target = s.target >= 0 ? w.scenario().targets[s.target].id : "";
-    std::snprintf(line, sizeof line, "%.3f,%.6f,%.6f,%.4f,%s,%d\n", s.time, s.position.x(), s.position.y(),
-                  s.heading * kRadToDeg, target.c_str(), s.planId);
+    std::snprintf(line, sizeof line, "%.3f,%.6f,%.6f,%.4f,%s,%d\n", s.time, s.position.x(),
+                  s.position.y(), s.heading * kRadToDeg, target.c_str(), s.planId);
     out += line;
   }
   return out;

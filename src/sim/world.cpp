@@ -28,10 +28,18 @@ struct Fnv {
 std::string describe(const ThreatEvent& e) {
   std::ostringstream o;
   switch (e.kind) {
-    case ThreatEvent::Kind::AddRadar: o << "radar " << e.radar.id << " appears"; break;
-    case ThreatEvent::Kind::AddSam: o << "SAM site " << e.sam.id << " appears"; break;
-    case ThreatEvent::Kind::Remove: o << "threat " << e.threatId << " is removed"; break;
-    case ThreatEvent::Kind::SetWeight: o << "k changes to " << e.k; break;
+    case ThreatEvent::Kind::AddRadar:
+      o << "radar " << e.radar.id << " appears";
+      break;
+    case ThreatEvent::Kind::AddSam:
+      o << "SAM site " << e.sam.id << " appears";
+      break;
+    case ThreatEvent::Kind::Remove:
+      o << "threat " << e.threatId << " is removed";
+      break;
+    case ThreatEvent::Kind::SetWeight:
+      o << "k changes to " << e.k;
+      break;
   }
   return o.str();
 }
@@ -40,21 +48,30 @@ std::string describe(const ThreatEvent& e) {
 
 std::string_view toString(ReplanReason r) {
   switch (r) {
-    case ReplanReason::Initial: return "initial";
-    case ReplanReason::TargetMoved: return "target_moved";
-    case ReplanReason::TargetHit: return "target_hit";
-    case ReplanReason::WeightChanged: return "weight_changed";
-    case ReplanReason::ThreatChanged: return "threat_changed";
+    case ReplanReason::Initial:
+      return "initial";
+    case ReplanReason::TargetMoved:
+      return "target_moved";
+    case ReplanReason::TargetHit:
+      return "target_hit";
+    case ReplanReason::WeightChanged:
+      return "weight_changed";
+    case ReplanReason::ThreatChanged:
+      return "threat_changed";
   }
   return "unknown";
 }
 
 std::string_view toString(Outcome o) {
   switch (o) {
-    case Outcome::Running: return "running";
-    case Outcome::AllTargetsHit: return "all_targets_hit";
-    case Outcome::NoSafePath: return "no_safe_path";
-    case Outcome::TimeLimit: return "time_limit";
+    case Outcome::Running:
+      return "running";
+    case Outcome::AllTargetsHit:
+      return "all_targets_hit";
+    case Outcome::NoSafePath:
+      return "no_safe_path";
+    case Outcome::TimeLimit:
+      return "time_limit";
   }
   return "unknown";
 }
@@ -86,7 +103,9 @@ void World::rebuildPlanner(planner::ThreatField field) {
   ++roadmapBuilds_;
 }
 
-void World::step() { step(dt_); }
+void World::step() {
+  step(dt_);
+}
 
 void World::step(double dt) {
   if (done()) return;
@@ -107,7 +126,8 @@ void World::step(double dt) {
   timed(Phase::Recording, [&] { record(); });
   ++steps_;
   if (!done() && time_ >= scenario_.sim.timeLimit - 1e-9) {
-    finish(Outcome::TimeLimit, "the time limit of " + std::to_string(scenario_.sim.timeLimit) + " s was reached");
+    finish(Outcome::TimeLimit,
+           "the time limit of " + std::to_string(scenario_.sim.timeLimit) + " s was reached");
   }
 }
 
@@ -135,8 +155,14 @@ void World::applyEvents() {
     const ThreatEvent& e = events[nextEvent_++];
     recording_.events.push_back({time_, describe(e)});
     switch (e.kind) {
-      case ThreatEvent::Kind::AddRadar: field.radars.push_back(e.radar); threatsChanged = true; break;
-      case ThreatEvent::Kind::AddSam: field.sams.push_back(e.sam); threatsChanged = true; break;
+      case ThreatEvent::Kind::AddRadar:
+        field.radars.push_back(e.radar);
+        threatsChanged = true;
+        break;
+      case ThreatEvent::Kind::AddSam:
+        field.sams.push_back(e.sam);
+        threatsChanged = true;
+        break;
       case ThreatEvent::Kind::Remove:
         std::erase_if(field.radars, [&](const planner::Radar& r) { return r.id == e.threatId; });
         std::erase_if(field.sams, [&](const planner::SamSite& s) { return s.id == e.threatId; });
@@ -150,7 +176,8 @@ void World::applyEvents() {
   }
   if (threatsChanged) {
     rebuildPlanner(std::move(field));
-    if (!pendingReplan_ || *pendingReplan_ == ReplanReason::WeightChanged) pendingReplan_ = ReplanReason::ThreatChanged;
+    if (!pendingReplan_ || *pendingReplan_ == ReplanReason::WeightChanged)
+      pendingReplan_ = ReplanReason::ThreatChanged;
   }
 }
 
@@ -160,7 +187,9 @@ void World::moveTargets() {
     const std::vector<TargetMove>& moves = scenario_.targets[i].moves;
     while (!t.hit && t.nextMove < moves.size() && moves[t.nextMove].atTime <= time_ + 1e-9) {
       const TargetMove& m = moves[t.nextMove++];
-      const Vec2 to = m.to ? *m.to : Vec2(t.position + m.distance * Vec2(std::cos(m.directionRad), std::sin(m.directionRad)));
+      const Vec2 to = m.to ? *m.to
+                           : Vec2(t.position + m.distance * Vec2(std::cos(m.directionRad),
+                                                                 std::sin(m.directionRad)));
       recording_.moves.push_back({static_cast<int>(i), time_, t.position, to, false, 0.0});
       t.position = to;
       t.unseenMove = true;
@@ -175,7 +204,8 @@ void World::sense() {
   for (size_t i = 0; i < targets_.size(); ++i) {
     TargetState& t = targets_[i];
     if (!t.unseenMove) continue;
-    const double d = std::min((t.position - uav_.position).norm(), (t.known - uav_.position).norm());
+    const double d =
+        std::min((t.position - uav_.position).norm(), (t.known - uav_.position).norm());
     if (d > range) continue;
     t.unseenMove = false;
     t.known = t.position;
@@ -186,7 +216,8 @@ void World::sense() {
         ++t.movesSeen;
       }
     }
-    if (static_cast<int>(i) == current_ && !pendingReplan_) pendingReplan_ = ReplanReason::TargetMoved;
+    if (static_cast<int>(i) == current_ && !pendingReplan_)
+      pendingReplan_ = ReplanReason::TargetMoved;
   }
 }
 
@@ -237,7 +268,9 @@ void World::replan(ReplanReason reason) {
     r.plan = planner_->plan(uav_.position, r.goal, uav_.heading);
     r.planningMs = msBetween(t0, Clock::now());
     const bool found = r.plan.found();
-    if (!found) failures += (failures.empty() ? "" : "; ") + scenario_.targets[target].id + ": " + r.plan.reason;
+    if (!found)
+      failures +=
+          (failures.empty() ? "" : "; ") + scenario_.targets[target].id + ": " + r.plan.reason;
     recording_.replans.push_back(std::move(r));
     if (!found) continue;
 
@@ -265,7 +298,8 @@ void World::flyUav(double dt) {
                   planner::CostParts c = planner::segmentCost(field, a.position, b.position);
                   c.sam *= ds / piece;  // a flown piece of `piece` km carries one SAM term
                   flownCost_ += c;
-                  minRadarMargin_ = std::min(minRadarMargin_, field.radarMargin(a.position, b.position));
+                  minRadarMargin_ =
+                      std::min(minRadarMargin_, field.radarMargin(a.position, b.position));
                   // The turn rate of this sub-step, rad per km flown (the limit is per km).
                   if (ds > 1e-9) maxTurnPerKm_ = std::max(maxTurnPerKm_, std::abs(turn) / ds);
                 });

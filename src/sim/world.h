@@ -15,14 +15,14 @@ namespace uav::sim {
 
 /// A target as the world knows it now.
 struct TargetState {
-  Vec2 position{0.0, 0.0};          ///< km, current (true) position
-  Vec2 known{0.0, 0.0};             ///< km, where the UAV believes it is (its last seen position)
-  size_t nextMove = 0;    ///< index of the scenario move still to happen
+  Vec2 position{0.0, 0.0};  ///< km, current (true) position
+  Vec2 known{0.0, 0.0};     ///< km, where the UAV believes it is (its last seen position)
+  size_t nextMove = 0;      ///< index of the scenario move still to happen
   bool hit = false;
-  double hitTime = 0.0;   ///< s
-  Vec2 hitPosition{0.0, 0.0};       ///< the UAV's position at the hit, km
+  double hitTime = 0.0;        ///< s
+  Vec2 hitPosition{0.0, 0.0};  ///< the UAV's position at the hit, km
   int movesSeen = 0;
-  bool unseenMove = false;///< moved, and the UAV has not seen it yet
+  bool unseenMove = false;  ///< moved, and the UAV has not seen it yet
 };
 
 /// The named phases of a step, in the order they run.

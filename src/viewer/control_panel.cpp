@@ -13,7 +13,8 @@ constexpr const char* kTitle = "Controls";
 
 int replanCount(const sim::World& w) {
   int n = 0;
-  for (const sim::Replan& r : w.recording().replans) n += (!r.initialOfLeg && r.plan.found()) ? 1 : 0;
+  for (const sim::Replan& r : w.recording().replans)
+    n += (!r.initialOfLeg && r.plan.found()) ? 1 : 0;
   return n;
 }
 
@@ -50,28 +51,35 @@ void ControlPanel::draw(Viewer& viewer, const FrameStats& stats) {
   const float em = ImGui::GetFontSize();
   const float margin = std::round(0.3f * em);
 
-  ImGui::PushStyleVar(ImGuiStyleVar_FramePadding, ImVec2(std::round(0.35f * em), std::round(0.15f * em)));
-  ImGui::PushStyleVar(ImGuiStyleVar_ItemSpacing, ImVec2(std::round(0.45f * em), std::round(0.25f * em)));
-  ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(std::round(0.3f * em), std::round(0.3f * em)));
-  ImGui::PushStyleVar(ImGuiStyleVar_WindowMinSize, ImVec2(1.0f, 1.0f));  // the tab is shorter than 32 px
+  ImGui::PushStyleVar(ImGuiStyleVar_FramePadding,
+                      ImVec2(std::round(0.35f * em), std::round(0.15f * em)));
+  ImGui::PushStyleVar(ImGuiStyleVar_ItemSpacing,
+                      ImVec2(std::round(0.45f * em), std::round(0.25f * em)));
+  ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding,
+                      ImVec2(std::round(0.3f * em), std::round(0.3f * em)));
+  ImGui::PushStyleVar(ImGuiStyleVar_WindowMinSize,
+                      ImVec2(1.0f, 1.0f));  // the tab is shorter than 32 px
   const ImGuiStyle& style = ImGui::GetStyle();
   // Pinned to the image's top-right corner, where the figure has only the end of its title
   // margin. Collapsed it is a small tab as wide as its header; open it is 17 em wide and as
   // tall as its contents (0 = auto-fit that axis). The header is a collapsing header rather
   // than ImGui's title bar, so one click anywhere on the tab opens or closes it.
-  const float collapsedWidth = std::ceil(ImGui::CalcTextSize(kTitle).x + em + 2.0f * style.FramePadding.x +
-                                         style.ItemInnerSpacing.x + 2.0f * style.WindowPadding.x + 0.5f * em);
+  const float collapsedWidth =
+      std::ceil(ImGui::CalcTextSize(kTitle).x + em + 2.0f * style.FramePadding.x +
+                style.ItemInnerSpacing.x + 2.0f * style.WindowPadding.x + 0.5f * em);
   const float width = collapsed_ ? collapsedWidth : std::round(17.0f * em);
-  ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x - margin, margin), ImGuiCond_Always, ImVec2(1.0f, 0.0f));
+  ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x - margin, margin), ImGuiCond_Always,
+                          ImVec2(1.0f, 0.0f));
   ImGui::SetNextWindowSize(ImVec2(width, 0.0f), ImGuiCond_Always);
   constexpr ImGuiWindowFlags flags = ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoResize |
                                      ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings |
-                                     ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoScrollbar;
+                                     ImGuiWindowFlags_NoFocusOnAppearing |
+                                     ImGuiWindowFlags_NoScrollbar;
   ImGui::Begin("##uavsim_controls", nullptr, flags);
   ImGui::SetNextItemOpen(!collapsed_, ImGuiCond_Once);
   collapsed_ = !ImGui::CollapsingHeader(kTitle);
-  rect_ = {ImGui::GetWindowPos().x, ImGui::GetWindowPos().y, ImGui::GetWindowSize().x, ImGui::GetWindowSize().y,
-           true};
+  rect_ = {ImGui::GetWindowPos().x, ImGui::GetWindowPos().y, ImGui::GetWindowSize().x,
+           ImGui::GetWindowSize().y, true};
   if (collapsed_) {
     ImGui::End();
     ImGui::PopStyleVar(4);
@@ -84,7 +92,8 @@ void ControlPanel::draw(Viewer& viewer, const FrameStats& stats) {
   {  // (a jump below replaces the world: no reference to it outlives this block)
     const sim::World& w = viewer.world();
     // --- status ----------------------------------------------------------------------------
-    statusRow("time", fmt("%.0f s", w.time()) + fmt(" of %.0f s", viewer.scenario().sim.timeLimit), column);
+    statusRow("time", fmt("%.0f s", w.time()) + fmt(" of %.0f s", viewer.scenario().sim.timeLimit),
+              column);
     statusRow("outcome", std::string(sim::toString(w.outcome())), column);
     std::string replans = std::to_string(replanCount(w));
     if (const sim::Replan* p = w.activePlan()) {
@@ -95,7 +104,8 @@ void ControlPanel::draw(Viewer& viewer, const FrameStats& stats) {
       statusRow("replans", replans, column);
     }
     if (stats.frameMs > 0.0) {
-      statusRow("frame", fmt("%.1f ms", stats.frameMs) + fmt(", render %.1f", stats.renderMs), column);
+      statusRow("frame", fmt("%.1f ms", stats.frameMs) + fmt(", render %.1f", stats.renderMs),
+                column);
     }
   }
   ImGui::Separator();
@@ -111,8 +121,8 @@ void ControlPanel::draw(Viewer& viewer, const FrameStats& stats) {
 
   ImGui::PushItemWidth(-labelRoom);
   float speed = static_cast<float>(viewer.speed());
-  if (ImGui::SliderFloat("speed", &speed, static_cast<float>(kMinSpeed), static_cast<float>(kMaxSpeed),
-                         "%.0f s/s", ImGuiSliderFlags_Logarithmic)) {
+  if (ImGui::SliderFloat("speed", &speed, static_cast<float>(kMinSpeed),
+                         static_cast<float>(kMaxSpeed), "%.0f s/s", ImGuiSliderFlags_Logarithmic)) {
     viewer.setSpeed(speed);
   }
   // Time: drag and release to jump there (a jump replays the run from t = 0).

@@ -45,7 +45,7 @@ class ControlPanel {
   bool wantsTextInput() const { return wantsTextInput_; }
 
  private:
-  bool collapsed_ = true;     ///< as of the last frame (the window is narrower when collapsed)
+  bool collapsed_ = true;  ///< as of the last frame (the window is narrower when collapsed)
   PanelRect rect_;
   bool wantsTextInput_ = false;
   std::vector<Command> commands_;

@@ -7,7 +7,8 @@ using render::UiKey;
 
 /// Letter keys matter only with Ctrl (shortcuts in text fields); typed, they are text.
 bool isLetter(UiKey k) {
-  return k == UiKey::A || k == UiKey::C || k == UiKey::V || k == UiKey::X || k == UiKey::Y || k == UiKey::Z;
+  return k == UiKey::A || k == UiKey::C || k == UiKey::V || k == UiKey::X || k == UiKey::Y ||
+         k == UiKey::Z;
 }
 
 }  // namespace

@@ -19,11 +19,24 @@ std::vector<Command> shortcutsFor(const render::UiInput& input) {
   }
   for (char c : input.text) {
     switch (c) {
-      case 'r': case 'R': out.push_back(Command::Restart); break;
-      case 's': case 'S': out.push_back(Command::SavePng); break;
-      case 'q': case 'Q': out.push_back(Command::Quit); break;
-      case 'p': case 'P': out.push_back(Command::TogglePanel); break;
-      default: break;
+      case 'r':
+      case 'R':
+        out.push_back(Command::Restart);
+        break;
+      case 's':
+      case 'S':
+        out.push_back(Command::SavePng);
+        break;
+      case 'q':
+      case 'Q':
+        out.push_back(Command::Quit);
+        break;
+      case 'p':
+      case 'P':
+        out.push_back(Command::TogglePanel);
+        break;
+      default:
+        break;
     }
   }
   return out;
@@ -150,14 +163,23 @@ std::optional<std::string> Viewer::savePng(render::FigureRenderer& renderer) {
 
 void Viewer::apply(Command command, render::FigureRenderer* renderer) {
   switch (command) {
-    case Command::TogglePlay: togglePlay(); break;
-    case Command::Step: stepOnce(); break;
-    case Command::Restart: restart(); break;
+    case Command::TogglePlay:
+      togglePlay();
+      break;
+    case Command::Step:
+      stepOnce();
+      break;
+    case Command::Restart:
+      restart();
+      break;
     case Command::SavePng:
       if (renderer != nullptr) savePng(*renderer);
       break;
-    case Command::Quit: quit_ = true; break;
-    case Command::TogglePanel: break;
+    case Command::Quit:
+      quit_ = true;
+      break;
+    case Command::TogglePanel:
+      break;
   }
 }
 

@@ -30,7 +30,8 @@ constexpr int kSettleFrames = 3;
 
 ViewerResult runViewer(const ViewerLaunch& launch) {
   // The window first: without a display nothing else is worth starting.
-  X11Window window("uavsim view: " + launch.scenario.name, launch.width, launch.height, launch.display);
+  X11Window window("uavsim view: " + launch.scenario.name, launch.width, launch.height,
+                   launch.display);
 
   ViewerOptions options = launch.viewer;
   options.figure.widthPx = launch.width;

@@ -13,14 +13,14 @@ namespace uav::viewer {
 /// What `uavsim view` asks for.
 struct ViewerLaunch {
   sim::Scenario scenario;
-  int width = 1024;            ///< window and figure width, px
-  int height = 1024;           ///< window and figure height, px
-  ViewerOptions viewer;        ///< speed, playing, layers, HUD, save folder
-  double playTo = -1.0;        ///< s: step to this time before the first frame; < 0: start at 0
-  int frames = 0;              ///< exit after this many presented frames; 0 = run until closed
-  std::string screenshot;      ///< PNG of the window read back from the X server after the
-                               ///< last frame (the first, unless `frames` says otherwise); then exit
-  bool panel = true;           ///< draw the control panel (false: the figure alone)
+  int width = 1024;        ///< window and figure width, px
+  int height = 1024;       ///< window and figure height, px
+  ViewerOptions viewer;    ///< speed, playing, layers, HUD, save folder
+  double playTo = -1.0;    ///< s: step to this time before the first frame; < 0: start at 0
+  int frames = 0;          ///< exit after this many presented frames; 0 = run until closed
+  std::string screenshot;  ///< PNG of the window read back from the X server after the
+                           ///< last frame (the first, unless `frames` says otherwise); then exit
+  bool panel = true;       ///< draw the control panel (false: the figure alone)
   bool panelCollapsed = true;  ///< start with the panel collapsed to its small title bar
   std::string display;         ///< X display name; empty = $DISPLAY
   double fps = 60.0;           ///< upper bound of presented frames per second

@@ -27,8 +27,8 @@ using render::UiKey;
 /// One colour channel of a TrueColor visual: where its bits sit in a pixel value.
 struct Channel {
   unsigned long mask = 0;
-  int shift = 0;      ///< position of the lowest bit
-  unsigned max = 0;   ///< largest channel value, e.g. 255 for 8 bits
+  int shift = 0;     ///< position of the lowest bit
+  unsigned max = 0;  ///< largest channel value, e.g. 255 for 8 bits
 
   explicit Channel(unsigned long m = 0) : mask(m) {
     if (m == 0) return;
@@ -59,29 +59,63 @@ int recordXError(Display*, XErrorEvent* e) {
 
 std::optional<UiKey> uiKeyFor(KeySym sym) {
   switch (sym) {
-    case XK_Tab: case XK_ISO_Left_Tab: return UiKey::Tab;
-    case XK_Left: case XK_KP_Left: return UiKey::LeftArrow;
-    case XK_Right: case XK_KP_Right: return UiKey::RightArrow;
-    case XK_Up: case XK_KP_Up: return UiKey::UpArrow;
-    case XK_Down: case XK_KP_Down: return UiKey::DownArrow;
-    case XK_Page_Up: case XK_KP_Page_Up: return UiKey::PageUp;
-    case XK_Page_Down: case XK_KP_Page_Down: return UiKey::PageDown;
-    case XK_Home: case XK_KP_Home: return UiKey::Home;
-    case XK_End: case XK_KP_End: return UiKey::End;
-    case XK_Insert: case XK_KP_Insert: return UiKey::Insert;
-    case XK_Delete: case XK_KP_Delete: return UiKey::Delete;
-    case XK_BackSpace: return UiKey::Backspace;
-    case XK_space: return UiKey::Space;
-    case XK_Return: return UiKey::Enter;
-    case XK_KP_Enter: return UiKey::KeypadEnter;
-    case XK_Escape: return UiKey::Escape;
-    case XK_a: return UiKey::A;
-    case XK_c: return UiKey::C;
-    case XK_v: return UiKey::V;
-    case XK_x: return UiKey::X;
-    case XK_y: return UiKey::Y;
-    case XK_z: return UiKey::Z;
-    default: return std::nullopt;
+    case XK_Tab:
+    case XK_ISO_Left_Tab:
+      return UiKey::Tab;
+    case XK_Left:
+    case XK_KP_Left:
+      return UiKey::LeftArrow;
+    case XK_Right:
+    case XK_KP_Right:
+      return UiKey::RightArrow;
+    case XK_Up:
+    case XK_KP_Up:
+      return UiKey::UpArrow;
+    case XK_Down:
+    case XK_KP_Down:
+      return UiKey::DownArrow;
+    case XK_Page_Up:
+    case XK_KP_Page_Up:
+      return UiKey::PageUp;
+    case XK_Page_Down:
+    case XK_KP_Page_Down:
+      return UiKey::PageDown;
+    case XK_Home:
+    case XK_KP_Home:
+      return UiKey::Home;
+    case XK_End:
+    case XK_KP_End:
+      return UiKey::End;
+    case XK_Insert:
+    case XK_KP_Insert:
+      return UiKey::Insert;
+    case XK_Delete:
+    case XK_KP_Delete:
+      return UiKey::Delete;
+    case XK_BackSpace:
+      return UiKey::Backspace;
+    case XK_space:
+      return UiKey::Space;
+    case XK_Return:
+      return UiKey::Enter;
+    case XK_KP_Enter:
+      return UiKey::KeypadEnter;
+    case XK_Escape:
+      return UiKey::Escape;
+    case XK_a:
+      return UiKey::A;
+    case XK_c:
+      return UiKey::C;
+    case XK_v:
+      return UiKey::V;
+    case XK_x:
+      return UiKey::X;
+    case XK_y:
+      return UiKey::Y;
+    case XK_z:
+      return UiKey::Z;
+    default:
+      return std::nullopt;
   }
 }
 
@@ -137,11 +171,26 @@ struct X11Window::Impl {
   /// changes it. Returns whether `sym` is a modifier key.
   bool modifierKey(KeySym sym, bool down) {
     switch (sym) {
-      case XK_Control_L: case XK_Control_R: mods.ctrl = down; return true;
-      case XK_Shift_L: case XK_Shift_R: mods.shift = down; return true;
-      case XK_Alt_L: case XK_Alt_R: case XK_Meta_L: case XK_Meta_R: mods.alt = down; return true;
-      case XK_Super_L: case XK_Super_R: mods.super = down; return true;
-      default: return false;
+      case XK_Control_L:
+      case XK_Control_R:
+        mods.ctrl = down;
+        return true;
+      case XK_Shift_L:
+      case XK_Shift_R:
+        mods.shift = down;
+        return true;
+      case XK_Alt_L:
+      case XK_Alt_R:
+      case XK_Meta_L:
+      case XK_Meta_R:
+        mods.alt = down;
+        return true;
+      case XK_Super_L:
+      case XK_Super_R:
+        mods.super = down;
+        return true;
+      default:
+        return false;
     }
   }
 
@@ -158,25 +207,29 @@ struct X11Window::Impl {
   void fill(const render::Image& rgb) {
     if (image == nullptr || image->width != rgb.width || image->height != rgb.height) {
       if (image != nullptr) XDestroyImage(image);
-      image = XCreateImage(display, visual, static_cast<unsigned>(depth), ZPixmap, 0, nullptr,
-                           static_cast<unsigned>(rgb.width), static_cast<unsigned>(rgb.height), 32, 0);
+      image =
+          XCreateImage(display, visual, static_cast<unsigned>(depth), ZPixmap, 0, nullptr,
+                       static_cast<unsigned>(rgb.width), static_cast<unsigned>(rgb.height), 32, 0);
       if (image == nullptr) throw X11Error("XCreateImage failed for the default visual");
-      image->data = static_cast<char*>(std::malloc(static_cast<size_t>(image->bytes_per_line) * rgb.height));
+      image->data =
+          static_cast<char*>(std::malloc(static_cast<size_t>(image->bytes_per_line) * rgb.height));
       if (image->data == nullptr) {
         XDestroyImage(image);
         image = nullptr;
-        throw X11Error("out of memory for a " + std::to_string(rgb.width) + "x" + std::to_string(rgb.height) +
-                       " XImage");
+        throw X11Error("out of memory for a " + std::to_string(rgb.width) + "x" +
+                       std::to_string(rgb.height) + " XImage");
       }
     }
-    const bool native32 = image->bits_per_pixel == 32 &&
-                          (image->byte_order == LSBFirst) == hostIsLittleEndian();
+    const bool native32 =
+        image->bits_per_pixel == 32 && (image->byte_order == LSBFirst) == hostIsLittleEndian();
     for (int y = 0; y < rgb.height; ++y) {
       const std::uint8_t* src = rgb.pixel(0, y);
       if (native32) {
-        auto* row = reinterpret_cast<std::uint32_t*>(image->data + static_cast<size_t>(y) * image->bytes_per_line);
+        auto* row = reinterpret_cast<std::uint32_t*>(image->data + static_cast<size_t>(y) *
+                                                                       image->bytes_per_line);
         for (int x = 0; x < rgb.width; ++x, src += 3) {
-          row[x] = static_cast<std::uint32_t>(red.encode(src[0]) | green.encode(src[1]) | blue.encode(src[2]));
+          row[x] = static_cast<std::uint32_t>(red.encode(src[0]) | green.encode(src[1]) |
+                                              blue.encode(src[2]));
         }
       } else {
         for (int x = 0; x < rgb.width; ++x, src += 3) {
@@ -214,7 +267,8 @@ X11Window::X11Window(const std::string& title, int width, int height, const std:
   if (info != nullptr) XFree(info);
   if (!trueColor) {
     throw X11Error("display \"" + x.name + "\": the default visual is not TrueColor (depth " +
-                   std::to_string(x.depth) + "); start the server with a 24-bit screen, e.g. "
+                   std::to_string(x.depth) +
+                   "); start the server with a 24-bit screen, e.g. "
                    "Xvfb :99 -screen 0 1280x1024x24");
   }
   x.red = Channel(x.visual->red_mask);
@@ -228,8 +282,8 @@ X11Window::X11Window(const std::string& title, int width, int height, const std:
   attributes.event_mask = ExposureMask | StructureNotifyMask | KeyPressMask | KeyReleaseMask |
                           ButtonPressMask | ButtonReleaseMask | PointerMotionMask |
                           EnterWindowMask | LeaveWindowMask | FocusChangeMask;
-  x.window = XCreateWindow(x.display, root, 0, 0, static_cast<unsigned>(width), static_cast<unsigned>(height),
-                           0, x.depth, InputOutput, x.visual,
+  x.window = XCreateWindow(x.display, root, 0, 0, static_cast<unsigned>(width),
+                           static_cast<unsigned>(height), 0, x.depth, InputOutput, x.visual,
                            CWBackPixel | CWBorderPixel | CWEventMask, &attributes);
   XStoreName(x.display, x.window, title.c_str());
   XClassHint classHint{};
@@ -312,10 +366,12 @@ void X11Window::pollEvents() {
         break;
       case MotionNotify:
         x.modifiersFrom(e.xmotion.state);
-        x.push(InputEvent::Kind::Pointer, static_cast<float>(e.xmotion.x), static_cast<float>(e.xmotion.y));
+        x.push(InputEvent::Kind::Pointer, static_cast<float>(e.xmotion.x),
+               static_cast<float>(e.xmotion.y));
         break;
       case EnterNotify:
-        x.push(InputEvent::Kind::Pointer, static_cast<float>(e.xcrossing.x), static_cast<float>(e.xcrossing.y));
+        x.push(InputEvent::Kind::Pointer, static_cast<float>(e.xcrossing.x),
+               static_cast<float>(e.xcrossing.y));
         break;
       case LeaveNotify:
         x.push(InputEvent::Kind::Leave);
@@ -330,12 +386,28 @@ void X11Window::pollEvents() {
         b.down = down;
         b.mods = x.mods;
         switch (e.xbutton.button) {
-          case Button1: b.kind = InputEvent::Kind::Button; b.button = 0; break;
-          case Button3: b.kind = InputEvent::Kind::Button; b.button = 1; break;
-          case Button2: b.kind = InputEvent::Kind::Button; b.button = 2; break;
-          case Button4: b.kind = InputEvent::Kind::Wheel; b.wheel = down ? 1.0f : 0.0f; break;
-          case Button5: b.kind = InputEvent::Kind::Wheel; b.wheel = down ? -1.0f : 0.0f; break;
-          default: continue;
+          case Button1:
+            b.kind = InputEvent::Kind::Button;
+            b.button = 0;
+            break;
+          case Button3:
+            b.kind = InputEvent::Kind::Button;
+            b.button = 1;
+            break;
+          case Button2:
+            b.kind = InputEvent::Kind::Button;
+            b.button = 2;
+            break;
+          case Button4:
+            b.kind = InputEvent::Kind::Wheel;
+            b.wheel = down ? 1.0f : 0.0f;
+            break;
+          case Button5:
+            b.kind = InputEvent::Kind::Wheel;
+            b.wheel = down ? -1.0f : 0.0f;
+            break;
+          default:
+            continue;
         }
         if (b.kind == InputEvent::Kind::Wheel && !down) break;
         x.input.push(std::move(b));
@@ -409,9 +481,9 @@ render::Image X11Window::readBack(int width, int height) const {
   XSetErrorHandler(previous);
   if (got == nullptr || lastXError != 0) {
     if (got != nullptr) XDestroyImage(got);
-    throw X11Error("display \"" + x.name + "\": XGetImage of the window's " + std::to_string(width) + "x" +
-                   std::to_string(height) + " px failed (X error " + std::to_string(lastXError) +
-                   "; is the window fully on screen?)");
+    throw X11Error("display \"" + x.name + "\": XGetImage of the window's " +
+                   std::to_string(width) + "x" + std::to_string(height) + " px failed (X error " +
+                   std::to_string(lastXError) + "; is the window fully on screen?)");
   }
   render::Image out = render::Image::filled(width, height, 0, 0, 0);
   for (int yy = 0; yy < height; ++yy) {

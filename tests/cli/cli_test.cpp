@@ -2,13 +2,12 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
-#include <nlohmann/json.hpp>
-
 #include <cstdio>
 #include <filesystem>
-#include <functional>
-#include <vector>
 #include <fstream>
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <vector>
 
 #include "render/png_reader.h"
 
@@ -56,7 +55,8 @@ TEST(Cli, ValidateReportsAnUnknownKeyAndABadKWithTheirFields) {
   });
   const Result r = run("validate " + bad.string());
   EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.out.find(bad.string() + ": planner.k: 2 is out of range"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find(bad.string() + ": planner.k: 2 is out of range"), std::string::npos)
+      << r.out;
   EXPECT_NE(r.out.find(bad.string() + ": uav.colour: unknown key"), std::string::npos) << r.out;
   EXPECT_EQ(run("validate scenarios/paper-fig4.json").status, 0);
 }
@@ -66,7 +66,8 @@ TEST(Cli, PlanJsonHasTheFieldsAndASafePlanFromStartToTarget) {
   ASSERT_EQ(r.status, 0) << r.out;
   const nlohmann::json j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j.at("status"), "found");
-  for (const char* key : {"fuel", "radar", "sam", "total"}) EXPECT_TRUE(j.at("cost").contains(key)) << key;
+  for (const char* key : {"fuel", "radar", "sam", "total"})
+    EXPECT_TRUE(j.at("cost").contains(key)) << key;
   EXPECT_GT(j.at("length_km").get<double>(), 0.0);
   EXPECT_EQ(j.at("path").front(), j.at("start_km"));
   EXPECT_EQ(j.at("path").back(), j.at("goal_km"));
@@ -79,12 +80,14 @@ TEST(Cli, PlanJsonHasTheFieldsAndASafePlanFromStartToTarget) {
 
 TEST(Cli, BadOptionsExitTwoAndWriteNothing) {
   const fs::path out = scratch("bad-options");
-  const std::vector<std::string> cases = {"run scenarios/paper-fig4.json --out " + out.string() + " --size 10x",
-                                  "run scenarios/paper-fig4.json --out " + out.string() + " --hide clouds",
-                                  "run scenarios/paper-fig4.json --out " + out.string() + " --video x.avi",
-                                  "run scenarios/missing.json --out " + out.string(),
-                                  "plan scenarios/paper-fig4.json --k 2", "plan scenarios/paper-fig4.json --target 4",
-                                  "frobnicate"};
+  const std::vector<std::string> cases = {
+      "run scenarios/paper-fig4.json --out " + out.string() + " --size 10x",
+      "run scenarios/paper-fig4.json --out " + out.string() + " --hide clouds",
+      "run scenarios/paper-fig4.json --out " + out.string() + " --video x.avi",
+      "run scenarios/missing.json --out " + out.string(),
+      "plan scenarios/paper-fig4.json --k 2",
+      "plan scenarios/paper-fig4.json --target 4",
+      "frobnicate"};
   for (const std::string& args : cases) {
     const Result r = run(args);
     EXPECT_EQ(r.status, 2) << args << "\n" << r.out;
@@ -97,7 +100,8 @@ TEST(Cli, RunWritesTheRecordAndTheFigures) {
   const fs::path out = scratch("run") / "nested";
   const Result r = run("run scenarios/k-change.json --out " + out.string() + " --size 320x240");
   ASSERT_EQ(r.status, 0) << r.out;
-  for (const char* f : {"summary.json", "track.csv", "figure.png", "leg-1.png"}) EXPECT_TRUE(fs::exists(out / f)) << f;
+  for (const char* f : {"summary.json", "track.csv", "figure.png", "leg-1.png"})
+    EXPECT_TRUE(fs::exists(out / f)) << f;
   const auto img = uav::render::readPng((out / "figure.png").string());
   ASSERT_TRUE(img);
   EXPECT_EQ(img->width, 320);
@@ -109,7 +113,8 @@ TEST(Cli, RunWritesTheRecordAndTheFigures) {
 
 TEST(Cli, RenderWritesOneFrameAtTheRequestedTime) {
   const fs::path png = scratch("render.png");
-  const Result r = run("render scenarios/paper-fig4.json --at 3000 --size 400x300 --out " + png.string());
+  const Result r =
+      run("render scenarios/paper-fig4.json --at 3000 --size 400x300 --out " + png.string());
   ASSERT_EQ(r.status, 0) << r.out;
   EXPECT_NE(r.out.find("at t = 3000 s"), std::string::npos) << r.out;
   const auto img = uav::render::readPng(png.string());
@@ -120,7 +125,8 @@ TEST(Cli, RenderWritesOneFrameAtTheRequestedTime) {
 }
 
 TEST(Cli, NoSafePathExitsOne) {
-  const Result r = run("run tests/sim/data/walled-target.json --out " + scratch("walled").string() + " --no-figures");
+  const Result r = run("run tests/sim/data/walled-target.json --out " + scratch("walled").string() +
+                       " --no-figures");
   EXPECT_EQ(r.status, 1) << r.out;
   EXPECT_NE(r.out.find("no_safe_path"), std::string::npos) << r.out;
 }

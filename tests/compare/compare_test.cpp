@@ -25,7 +25,8 @@ const sim::Scenario& paper() {
 }
 
 /// Every move of a baseline path keeps out of every kill zone, and the path joins start to goal.
-void expectSafePath(const ThreatField& field, const Polyline& path, const Vec2& start, const Vec2& goal) {
+void expectSafePath(const ThreatField& field, const Polyline& path, const Vec2& start,
+                    const Vec2& goal) {
   ASSERT_GE(path.size(), 2u);
   EXPECT_EQ(path.front(), start);
   EXPECT_EQ(path.back(), goal);
@@ -51,7 +52,8 @@ TEST(CompareGrid, AStarEqualsDijkstraOnRandomFields) {
         expectSafePath(p.field, a.path, p.start, p.goal);
         // The reported cost is the sum of the moves' costs.
         CostParts sum;
-        for (size_t i = 1; i < a.path.size(); ++i) sum += moveCost(p.field, a.path[i - 1], a.path[i], 40.0);
+        for (size_t i = 1; i < a.path.size(); ++i)
+          sum += moveCost(p.field, a.path[i - 1], a.path[i], 40.0);
         EXPECT_NEAR(sum.weighted(k), a.total, 1e-9 * a.total);
       }
     }
@@ -114,7 +116,9 @@ TEST(CompareEvaluator, CommonYardstickIsThePlannersRuleForFlownLegs) {
     ASSERT_TRUE(p.found()) << t.id;
     for (const planner::PlanPart& part : p.parts) {
       if (part.kind == planner::PlanPart::Kind::Route) continue;
-      const double e = planner::polylineCost(paper().threats, part.points, paperPlanner.costPieceLength()).weighted(p.k);
+      const double e =
+          planner::polylineCost(paper().threats, part.points, paperPlanner.costPieceLength())
+              .weighted(p.k);
       EXPECT_NEAR(e, part.cost.weighted(p.k), 1e-9 * e) << t.id;
     }
   }
@@ -150,21 +154,26 @@ TEST(CompareOmpl, SamplingPathsKeepOutOfKillZones) {
   const Vec2 start = paper().uav.start, goal = paper().targets[0].position;
   for (OmplAlgorithm a : {OmplAlgorithm::RRTstar, OmplAlgorithm::PRMstar, OmplAlgorithm::BITstar}) {
     SCOPED_TRACE(toString(a));
-    const OmplResult r = planOmpl(paper().threats, start, goal, 0.5, OmplOptions{a, 0.1, planner.costPieceLength()});
+    const OmplResult r =
+        planOmpl(paper().threats, start, goal, 0.5, OmplOptions{a, 0.1, planner.costPieceLength()});
     ASSERT_TRUE(r.found) << r.status;
     expectSafePath(paper().threats, r.path, start, goal);
     EXPECT_GT(r.vertices, 2u);
   }
   const Problem p = randomProblem(3, 10, 3, 1000.0);
-  const OmplResult r = planOmpl(p.field, p.start, p.goal, 0.5, OmplOptions{OmplAlgorithm::RRTstar, 0.1, 40.0});
+  const OmplResult r =
+      planOmpl(p.field, p.start, p.goal, 0.5, OmplOptions{OmplAlgorithm::RRTstar, 0.1, 40.0});
   ASSERT_TRUE(r.found) << r.status;
   expectSafePath(p.field, r.path, p.start, p.goal);
   CostParts sum;
-  for (size_t i = 1; i < r.path.size(); ++i) sum += moveCost(p.field, r.path[i - 1], r.path[i], 40.0);
+  for (size_t i = 1; i < r.path.size(); ++i)
+    sum += moveCost(p.field, r.path[i - 1], r.path[i], 40.0);
   EXPECT_NEAR(sum.weighted(0.5), r.total, 1e-9 * r.total);
 }
 #else
-TEST(CompareOmpl, SamplingPathsKeepOutOfKillZones) { GTEST_SKIP() << "built without OMPL"; }
+TEST(CompareOmpl, SamplingPathsKeepOutOfKillZones) {
+  GTEST_SKIP() << "built without OMPL";
+}
 #endif
 
 }  // namespace

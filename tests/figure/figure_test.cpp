@@ -36,7 +36,8 @@ std::string fileBytes(const std::filesystem::path& p) {
 
 size_t countPolylines(const render::Scene& s, render::Color color, float width) {
   size_t n = 0;
-  for (const render::Polyline& p : s.polylines) n += (p.color == color && p.widthPx == width) ? 1 : 0;
+  for (const render::Polyline& p : s.polylines)
+    n += (p.color == color && p.widthPx == width) ? 1 : 0;
   return n;
 }
 
@@ -50,8 +51,10 @@ TEST(MissionScene, HoldsEveryElementOfThePaperFigure) {
   EXPECT_EQ(countPolylines(s, pal::voronoiEdge, pal::voronoiEdgeWidthPx) +
                 countPolylines(s, pal::lethalVoronoiEdge, pal::lethalVoronoiEdgeWidthPx),
             w.planner().roadmap().edges.size());
-  EXPECT_GE(countPolylines(s, pal::initialTrack, pal::plannedWidthPx), 3u) << "one initial plan per leg";
-  EXPECT_GE(countPolylines(s, pal::replannedTrack, pal::plannedWidthPx), 3u) << "each target moved once";
+  EXPECT_GE(countPolylines(s, pal::initialTrack, pal::plannedWidthPx), 3u)
+      << "one initial plan per leg";
+  EXPECT_GE(countPolylines(s, pal::replannedTrack, pal::plannedWidthPx), 3u)
+      << "each target moved once";
   EXPECT_GE(countPolylines(s, pal::initialTrack, pal::flownWidthPx), 1u);
   EXPECT_GE(countPolylines(s, pal::replannedTrack, pal::flownWidthPx), 1u);
   EXPECT_EQ(countPolylines(s, pal::targetMove, pal::targetMoveWidthPx), w.recording().moves.size());
@@ -61,7 +64,8 @@ TEST(MissionScene, HoldsEveryElementOfThePaperFigure) {
     stars += m.shape == render::MarkerShape::Star ? 1 : 0;
     aircraft += m.shape == render::MarkerShape::Aircraft ? 1 : 0;
   }
-  EXPECT_EQ(diamonds, w.targets().size() + w.recording().moves.size()) << "targets and their old places";
+  EXPECT_EQ(diamonds, w.targets().size() + w.recording().moves.size())
+      << "targets and their old places";
   EXPECT_EQ(stars, 3u);
   EXPECT_EQ(aircraft, 1u);
   EXPECT_GE(s.legend.entries.size(), 8u);
@@ -139,7 +143,8 @@ TEST(MissionFigure, ReplannedTrackIsDrawnRedAlongItsPolyline) {
   const render::Image bare = renderer().render(missionScene(w, o));
   size_t stillRed = 0;
   for (const sim::TrackSample& ts : w.recording().track)
-    if (ts.planId == replanId && ts.time - std::floor(ts.time / 200) * 200 <= 1e-9) stillRed += reddish(bare, ts.position) ? 1 : 0;
+    if (ts.planId == replanId && ts.time - std::floor(ts.time / 200) * 200 <= 1e-9)
+      stillRed += reddish(bare, ts.position) ? 1 : 0;
   EXPECT_LE(stillRed, 1u) << "without the track layers the red is gone";
 }
 

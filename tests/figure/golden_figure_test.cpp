@@ -22,31 +22,38 @@ FigureOptions at512(bool hud) {
   return o;
 }
 
-FigureOptions noHud() { return at512(false); }
+FigureOptions noHud() {
+  return at512(false);
+}
 
 TEST(GoldenFigure, PaperAfterTargetOneMovedWithoutHud) {
   const sim::World w = testing::worldAt("scenarios/paper-fig4.json", 6000);
-  testing::expectMatchesGolden(renderer().render(missionScene(w, noHud())), "figure/paper-t6000.png");
+  testing::expectMatchesGolden(renderer().render(missionScene(w, noHud())),
+                               "figure/paper-t6000.png");
 }
 
 TEST(GoldenFigure, PaperAfterTargetOneMovedWithHud) {
   const sim::World w = testing::worldAt("scenarios/paper-fig4.json", 6000);
-  testing::expectMatchesGolden(renderer().render(missionScene(w, at512(true))), "figure/paper-t6000-hud.png");
+  testing::expectMatchesGolden(renderer().render(missionScene(w, at512(true))),
+                               "figure/paper-t6000-hud.png");
 }
 
 TEST(GoldenFigure, PaperWholeMission) {
   const sim::World w = testing::finishedWorld("scenarios/paper-fig4.json");
-  testing::expectMatchesGolden(renderer().render(missionScene(w, noHud())), "figure/paper-mission.png");
+  testing::expectMatchesGolden(renderer().render(missionScene(w, noHud())),
+                               "figure/paper-mission.png");
 }
 
 TEST(GoldenFigure, PaperLegTwo) {
   const sim::World w = testing::finishedWorld("scenarios/paper-fig4.json");
-  testing::expectMatchesGolden(renderer().render(legScene(w, 1, noHud())), "figure/paper-leg-2.png");
+  testing::expectMatchesGolden(renderer().render(legScene(w, 1, noHud())),
+                               "figure/paper-leg-2.png");
 }
 
 TEST(GoldenFigure, PopUpThreatAfterTheReplan) {
   const sim::World w = testing::worldAt("scenarios/popup-threat.json", 2000);
-  testing::expectMatchesGolden(renderer().render(missionScene(w, noHud())), "figure/popup-t2000.png");
+  testing::expectMatchesGolden(renderer().render(missionScene(w, noHud())),
+                               "figure/popup-t2000.png");
 }
 
 // The comparison must catch a missing Voronoi edge or a missing track, not only big changes.
@@ -62,11 +69,13 @@ TEST(GoldenFigure, RemovingAnEdgeOrATrackFailsTheComparison) {
   double longest = 0.0;
   for (size_t i = 0; i < full.polylines.size(); ++i) {
     const render::Polyline& p = full.polylines[i];
-    if (p.color == render::palette::voronoiEdge && (p.pointsKm[1] - p.pointsKm[0]).norm() > longest) {
+    if (p.color == render::palette::voronoiEdge &&
+        (p.pointsKm[1] - p.pointsKm[0]).norm() > longest) {
       longest = (p.pointsKm[1] - p.pointsKm[0]).norm();
       edge = i;
     }
-    if (p.color == render::palette::replannedTrack && p.widthPx == render::palette::flownWidthPx) track = i;
+    if (p.color == render::palette::replannedTrack && p.widthPx == render::palette::flownWidthPx)
+      track = i;
   }
   ASSERT_NE(edge, SIZE_MAX);
   ASSERT_NE(track, SIZE_MAX);
@@ -74,7 +83,8 @@ TEST(GoldenFigure, RemovingAnEdgeOrATrackFailsTheComparison) {
     render::Scene cut = full;
     cut.polylines.erase(cut.polylines.begin() + static_cast<long>(drop));
     const render::ImageComparison c = render::compareImages(renderer().render(cut), golden, 3);
-    EXPECT_FALSE(c.within(testing::GoldenTolerance{}.maxBadFraction, testing::GoldenTolerance{}.maxRms))
+    EXPECT_FALSE(
+        c.within(testing::GoldenTolerance{}.maxBadFraction, testing::GoldenTolerance{}.maxRms))
         << "dropping polyline " << drop << " passes: " << c.summary();
   }
 }

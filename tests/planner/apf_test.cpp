@@ -19,7 +19,8 @@ double measuredMaxTurn(const Polyline& path) {
   double worst = 0.0;
   for (size_t i = 2; i < path.size(); ++i) {
     const Vec2 a = path[i - 1] - path[i - 2], b = path[i] - path[i - 1];
-    worst = std::max(worst, std::abs(wrapAngle(std::atan2(b.y(), b.x()) - std::atan2(a.y(), a.x()))));
+    worst =
+        std::max(worst, std::abs(wrapAngle(std::atan2(b.y(), b.x()) - std::atan2(a.y(), a.x()))));
   }
   return worst;
 }
@@ -32,7 +33,8 @@ TEST(Apf, ReachesGoalInOpenField) {
   EXPECT_EQ(r.path.back(), Vec2(700, 500));
   // A straight line in open field: length within one step of the distance.
   EXPECT_LT(polylineLength(r.path), (Vec2(700, 500) - Vec2(100, 100)).norm() + p.step);
-  for (size_t i = 1; i + 1 < r.path.size(); ++i) EXPECT_NEAR((r.path[i] - r.path[i - 1]).norm(), p.step, 1e-9);
+  for (size_t i = 1; i + 1 < r.path.size(); ++i)
+    EXPECT_NEAR((r.path[i] - r.path[i - 1]).norm(), p.step, 1e-9);
 }
 
 TEST(Apf, RespectsTurnLimitOnEveryStep) {
@@ -75,7 +77,8 @@ TEST(Apf, ReportsLocalMinimumInATrap) {
   std::vector<Radar> cup;
   for (int i = -4; i <= 4; ++i) {
     const double a = i * 0.3;  // arc around (500, 500) facing -x
-    cup.push_back({"C" + std::to_string(i), {500 + 100 * std::cos(a), 500 + 100 * std::sin(a)}, 30, 1});
+    cup.push_back(
+        {"C" + std::to_string(i), {500 + 100 * std::cos(a), 500 + 100 * std::sin(a)}, 30, 1});
   }
   const ThreatField f = fieldWith(cup);
   const ApfResult r = runApf(f, ApfParams{}, {200, 500}, {800, 500}, NAN);

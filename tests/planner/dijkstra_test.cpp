@@ -75,7 +75,8 @@ TEST(Dijkstra, EqualsBruteForceOnRandomGraphs) {
       double sum = 0.0;
       for (size_t i = 0; i < sp.edges.size(); ++i) {
         auto [a, b] = sg.ends[sp.edges[i]];
-        EXPECT_TRUE((a == sp.nodes[i] && b == sp.nodes[i + 1]) || (b == sp.nodes[i] && a == sp.nodes[i + 1]));
+        EXPECT_TRUE((a == sp.nodes[i] && b == sp.nodes[i + 1]) ||
+                    (b == sp.nodes[i] && a == sp.nodes[i + 1]));
         sum += sg.weights[sp.edges[i]];
       }
       EXPECT_DOUBLE_EQ(sum, sp.cost);

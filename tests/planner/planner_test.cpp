@@ -74,8 +74,8 @@ TEST(Planner, EveryPlanKeepsClearOfKillZonesOnRandomFields) {
 }
 
 // As k rises the plan may trade length for safety, never the other way round.
-void expectMonotoneInK(const ThreatField& f, PlannerParams params, const Vec2& start, const Vec2& goal,
-                       double heading) {
+void expectMonotoneInK(const ThreatField& f, PlannerParams params, const Vec2& start,
+                       const Vec2& goal, double heading) {
   double lastThreat = INFINITY, lastLength = -INFINITY;
   // Equal-cost plans can differ only by rounding in the summation order: 1e-9 relative.
   for (int i = 0; i <= 10; ++i) {
@@ -146,7 +146,8 @@ TEST(Planner, GoalWalledInByKillZonesHasNoSafePath) {
   f.battlefield = Rect{{0, 0}, {1000, 1000}};
   for (int i = 0; i < 12; ++i) {
     const double a = i * M_PI / 6;
-    f.radars.push_back({"W" + std::to_string(i), {500 + 150 * std::cos(a), 500 + 150 * std::sin(a)}, 50, 1e9});
+    f.radars.push_back(
+        {"W" + std::to_string(i), {500 + 150 * std::cos(a), 500 + 150 * std::sin(a)}, 50, 1e9});
   }
   f.radars.push_back({"O1", {150, 150}, 30, 1e9});
   f.radars.push_back({"O2", {850, 150}, 30, 1e9});

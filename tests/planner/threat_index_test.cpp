@@ -15,7 +15,9 @@ TEST(ThreatIndex, LethalEqualsThePlainMarginOnRandomSegments) {
     const ThreatField f = testing::randomField(threats, threats, threats / 4, 4000.0, 10.0, 80.0);
     const ThreatIndex index(f, 150.0);
     std::mt19937_64 rng(threats);
-    auto u = [&](double lo, double hi) { return lo + (hi - lo) * (double(rng() >> 11) / 9007199254740992.0); };
+    auto u = [&](double lo, double hi) {
+      return lo + (hi - lo) * (double(rng() >> 11) / 9007199254740992.0);
+    };
     int lethal = 0;
     for (int i = 0; i < 20000; ++i) {
       const Vec2 a{u(-200, 4200), u(-200, 4200)};
@@ -35,7 +37,9 @@ TEST(ThreatIndex, ApfForceEqualsThePlainSumBitForBit) {
   ApfParams p;
   const ThreatIndex index(f, p.rho0);
   std::mt19937_64 rng(3);
-  auto u = [&](double lo, double hi) { return lo + (hi - lo) * (double(rng() >> 11) / 9007199254740992.0); };
+  auto u = [&](double lo, double hi) {
+    return lo + (hi - lo) * (double(rng() >> 11) / 9007199254740992.0);
+  };
   for (int i = 0; i < 5000; ++i) {
     const Vec2 q{u(0, 4000), u(0, 4000)}, goal{u(0, 4000), u(0, 4000)};
     // The plain sum over every threat, in index order, as equations (6)-(9) read.

@@ -1,9 +1,8 @@
-#include "planner/voronoi_roadmap.h"
-
 #include <gtest/gtest.h>
 
 #include <set>
 
+#include "planner/voronoi_roadmap.h"
 #include "random_field.h"
 
 namespace uav::planner {
@@ -61,7 +60,8 @@ TEST(VoronoiRoadmap, EdgesAreUniqueAndNodesShared) {
   int interiorDegree3 = 0;
   for (size_t i = 0; i < map.nodes.size(); ++i) {
     const Vec2& p = map.nodes[i];
-    const bool onBorder = p.x() <= 1e-6 || p.y() <= 1e-6 || p.x() >= 1000 - 1e-6 || p.y() >= 1000 - 1e-6;
+    const bool onBorder =
+        p.x() <= 1e-6 || p.y() <= 1e-6 || p.x() >= 1000 - 1e-6 || p.y() >= 1000 - 1e-6;
     if (onBorder) {
       EXPECT_EQ(degree[i], 1);
     } else {

@@ -15,7 +15,9 @@ namespace {
 class Draw {
  public:
   explicit Draw(uint64_t seed) : rng_(seed) {}
-  double uniform(double lo, double hi) { return lo + (hi - lo) * (static_cast<double>(rng_() >> 11) / 9007199254740992.0); }
+  double uniform(double lo, double hi) {
+    return lo + (hi - lo) * (static_cast<double>(rng_() >> 11) / 9007199254740992.0);
+  }
   int below(int n) { return static_cast<int>(rng_() % static_cast<uint64_t>(n)); }
 
  private:
@@ -31,8 +33,10 @@ Scenario randomScenario(uint64_t seed) {
   sc.threats.battlefield = planner::Rect{{0, 0}, {size, size}};
   const int radars = d.below(25);
   for (int i = 0; i < radars; ++i) {
-    sc.threats.radars.push_back({"R" + std::to_string(i), {d.uniform(0, size), d.uniform(0, size)},
-                                 d.uniform(0, 0.08 * size), d.uniform(1e6, 1e10)});
+    sc.threats.radars.push_back({"R" + std::to_string(i),
+                                 {d.uniform(0, size), d.uniform(0, size)},
+                                 d.uniform(0, 0.08 * size),
+                                 d.uniform(1e6, 1e10)});
   }
   for (int i = 0, n = d.below(6); i < n; ++i) {
     planner::SamSite s;
@@ -105,24 +109,33 @@ TEST(RandomWorld, EveryRunEndsSafelyWithinTheTurnLimit) {
       w.step();
       // A radar that pops up over the UAV leaves it no safe move: the run must end there.
       if (poppedUpOnUs || w.threats().inKillZone(prev)) continue;
-      EXPECT_GT(w.threats().radarMargin(prev, w.uav().position), 0.0) << "seed " << seed << " t=" << w.time();
+      EXPECT_GT(w.threats().radarMargin(prev, w.uav().position), 0.0)
+          << "seed " << seed << " t=" << w.time();
       prev = w.uav().position;
     }
     EXPECT_LE(w.maxTurnPerKm(), limit + 1e-9) << "seed " << seed;
     switch (w.outcome()) {
-      case Outcome::AllTargetsHit: ++hitAll; break;
-      case Outcome::NoSafePath: ++noPath; EXPECT_FALSE(w.recording().outcomeReason.empty()); break;
+      case Outcome::AllTargetsHit:
+        ++hitAll;
+        break;
+      case Outcome::NoSafePath:
+        ++noPath;
+        EXPECT_FALSE(w.recording().outcomeReason.empty());
+        break;
       case Outcome::TimeLimit:
         ++timeLimit;
         // A long mission, not a stuck UAV: it flew at its speed the whole time.
         EXPECT_GE(w.distanceFlown(), 0.9 * w.scenario().uav.speed * w.time()) << "seed " << seed;
         break;
-      case Outcome::Running: ADD_FAILURE() << "seed " << seed << " still running"; break;
+      case Outcome::Running:
+        ADD_FAILURE() << "seed " << seed << " still running";
+        break;
     }
   }
   // Most random missions are feasible; the others must say why they are not.
   EXPECT_GE(hitAll, 25) << "no safe path " << noPath << ", time limit " << timeLimit;
-  std::printf("random missions: %d all hit, %d no safe path, %d time limit\n", hitAll, noPath, timeLimit);
+  std::printf("random missions: %d all hit, %d no safe path, %d time limit\n", hitAll, noPath,
+              timeLimit);
 }
 
 TEST(RandomWorld, RunsAreDeterministic) {

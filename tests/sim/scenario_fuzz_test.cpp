@@ -3,9 +3,8 @@
 // A file that loads is then run for a few steps.
 #include <gtest/gtest.h>
 
-#include <nlohmann/json.hpp>
-
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <random>
 #include <sstream>
 
@@ -26,13 +25,27 @@ class Mutator {
     collect(j, nodes);
     Json& n = *nodes[rng_() % nodes.size()];
     switch (rng_() % 9) {
-      case 0: n = nullptr; break;
-      case 1: n = "text"; break;
-      case 2: n = -1e300; break;
-      case 3: n = 1e300; break;
-      case 4: n = Json::array({1, 2, 3}); break;
-      case 5: n = Json::object({{"unexpected", true}}); break;
-      case 6: n = 0; break;
+      case 0:
+        n = nullptr;
+        break;
+      case 1:
+        n = "text";
+        break;
+      case 2:
+        n = -1e300;
+        break;
+      case 3:
+        n = 1e300;
+        break;
+      case 4:
+        n = Json::array({1, 2, 3});
+        break;
+      case 5:
+        n = Json::object({{"unexpected", true}});
+        break;
+      case 6:
+        n = 0;
+        break;
       case 7:
         if (n.is_number()) n = n.get<double>() * -3.7;
         break;
@@ -54,7 +67,8 @@ class Mutator {
 
 TEST(ScenarioFuzz, MutatedFilesLoadOrFailCleanly) {
   int loaded = 0, rejected = 0;
-  for (const char* file : {"scenarios/paper-fig4.json", "scenarios/popup-threat.json", "scenarios/target-moves-twice.json"}) {
+  for (const char* file : {"scenarios/paper-fig4.json", "scenarios/popup-threat.json",
+                           "scenarios/target-moves-twice.json"}) {
     std::ifstream in(file);
     const Json original = Json::parse(in);
     for (uint64_t seed = 1; seed <= 150; ++seed) {
@@ -71,7 +85,8 @@ TEST(ScenarioFuzz, MutatedFilesLoadOrFailCleanly) {
         ASSERT_FALSE(e.problems().empty());
         for (const std::string& p : e.problems()) EXPECT_EQ(p.rfind("fuzz.json", 0), 0u) << p;
       } catch (const std::exception& e) {
-        ADD_FAILURE() << file << " seed " << seed << ": unexpected " << e.what() << "\n" << j.dump();
+        ADD_FAILURE() << file << " seed " << seed << ": unexpected " << e.what() << "\n"
+                      << j.dump();
       }
     }
   }

@@ -307,8 +307,9 @@ TEST(Scenario, IntegersMayBeWrittenAsWholeFloatsButNotFractions) {
       parseScenario(patched(R"({"planner": {"apf": {"max_steps": 2e4}}})"), "x.json");
   EXPECT_EQ(s.planner.apf.maxSteps, 20000u);
   const auto problems = problemsOf(patched(R"({"planner": {"connector_candidates": 2.5}})"));
-  EXPECT_PROBLEM(problems,
-                 "planner.connector_candidates: 2.5 is not an integer, expected an integer in [1, 64]");
+  EXPECT_PROBLEM(
+      problems,
+      "planner.connector_candidates: 2.5 is not an integer, expected an integer in [1, 64]");
 }
 
 TEST(Scenario, SeveralProblemsAreAllReported) {
@@ -647,7 +648,8 @@ namespace {
 
 // Work bounds: values that would make a run overflow or take hours are errors, not hangs.
 TEST(ScenarioBounds, RejectsValuesThatWouldHangTheRun) {
-  const std::string base = R"({"name": "b", "battlefield": {"min_km": [0, 0], "max_km": [BFMAX, 1000]},
+  const std::string base =
+      R"({"name": "b", "battlefield": {"min_km": [0, 0], "max_km": [BFMAX, 1000]},
     "uav": {"start_km": [10, 10], "speed_km_s": 0.25, "max_turn_deg_per_km": 60, "hit_radius_km": 2},
     "targets": [{"id": "T1", "position_km": [900, 900]}], "sim": {"dt_s": DT, "time_limit_s": 1e5},
     "planner": {"apf": {"max_steps": STEPS}}})";
@@ -667,8 +669,10 @@ TEST(ScenarioBounds, RejectsValuesThatWouldHangTheRun) {
     }
     return "";
   };
-  EXPECT_NE(problemOf(make("1e9", "4", "20000")).find("b.json: battlefield: coordinates beyond"), std::string::npos);
-  EXPECT_NE(problemOf(make("1000", "0.001", "20000")).find("b.json: sim: time_limit_s / dt_s"), std::string::npos);
+  EXPECT_NE(problemOf(make("1e9", "4", "20000")).find("b.json: battlefield: coordinates beyond"),
+            std::string::npos);
+  EXPECT_NE(problemOf(make("1000", "0.001", "20000")).find("b.json: sim: time_limit_s / dt_s"),
+            std::string::npos);
   EXPECT_NE(problemOf(make("1000", "4", "1e9")).find("planner.apf.max_steps"), std::string::npos);
 }
 

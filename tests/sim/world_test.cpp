@@ -12,7 +12,9 @@ namespace uav::sim {
 namespace {
 
 // Tests run from the source root (see tests/CMakeLists.txt).
-Scenario load(const std::string& name) { return loadScenario(name); }
+Scenario load(const std::string& name) {
+  return loadScenario(name);
+}
 
 std::vector<const Replan*> replansWith(const World& w, ReplanReason reason) {
   std::vector<const Replan*> out;
@@ -36,7 +38,8 @@ void runChecked(World& w) {
     const double flown = (now - prev).norm();
     if (!std::isnan(prevHeading) && flown > 0.0) {
       // One step of dt = 4 s at 0.25 km/s is one 1 km sub-step: its heading change is bounded.
-      EXPECT_LE(std::abs(planner::wrapAngle(w.uav().heading - prevHeading)), limit * std::max(flown, 1.0) + 1e-9)
+      EXPECT_LE(std::abs(planner::wrapAngle(w.uav().heading - prevHeading)),
+                limit * std::max(flown, 1.0) + 1e-9)
           << "t=" << w.time();
     }
     prev = now;
@@ -121,7 +124,8 @@ TEST(World, APopUpThreatAcrossTheRouteMakesTheTrackLeaveItsOldLine) {
     EXPECT_GT((s.position - popup.position).norm(), popup.killRadius);
     double toOld = INFINITY;
     for (size_t i = 1; i < old.plan.path.size(); ++i)
-      toOld = std::min(toOld, planner::distancePointSegment(old.plan.path[i - 1], old.plan.path[i], s.position));
+      toOld = std::min(
+          toOld, planner::distancePointSegment(old.plan.path[i - 1], old.plan.path[i], s.position));
     farthest = std::max(farthest, toOld);
   }
   EXPECT_GT(farthest, 50.0) << "the track left the old line by a wide margin";
@@ -137,7 +141,8 @@ TEST(World, AKChangeReplansWithTheNewWeight) {
   EXPECT_DOUBLE_EQ(changed[0]->plan.k, 0.95);
   EXPECT_DOUBLE_EQ(w.k(), 0.95);
   const planner::Plan& before = w.recording().replans.front().plan;
-  EXPECT_LT(changed[0]->plan.cost.threat(), before.cost.threat()) << "fearing threats, it meets less";
+  EXPECT_LT(changed[0]->plan.cost.threat(), before.cost.threat())
+      << "fearing threats, it meets less";
 }
 
 TEST(World, AnOperatorKChangeReplansLikeAnEvent) {
@@ -271,7 +276,8 @@ TEST(World, SummariesOfTwoRunsAreIdenticalWithTimingsMasked) {
 }
 
 TEST(RunOutputs, WritesWholeFilesIntoANewFolder) {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "uavsim-run-outputs-test" / "nested";
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / "uavsim-run-outputs-test" / "nested";
   std::filesystem::remove_all(dir.parent_path());
   World w(load("scenarios/k-change.json"));
   w.run();

@@ -1,7 +1,7 @@
 // InputQueue: events to one UiInput per frame, at most one change per key and button.
-#include <gtest/gtest.h>
-
 #include "viewer/input_queue.h"
+
+#include <gtest/gtest.h>
 
 namespace uav::viewer {
 namespace {

@@ -47,8 +47,8 @@ render::UiInput mouseAt(float x, float y, bool down = false) {
 }
 
 /// Pixels that differ between a and b lie inside r (grown by `slack` px); returns how many differ.
-size_t differingInside(const render::Image& a, const render::Image& b, const PanelRect& r, float slack,
-                       size_t* outside) {
+size_t differingInside(const render::Image& a, const render::Image& b, const PanelRect& r,
+                       float slack, size_t* outside) {
   size_t inside = 0;
   *outside = 0;
   for (int y = 0; y < a.height; ++y) {
@@ -128,7 +128,8 @@ TEST(RendererHook, TextAndKeysReachTextFields) {
   bool focus = true;
   const auto draw = [&] {
     ImGui::SetNextWindowPos(ImVec2(300, 200));
-    ImGui::Begin("typing", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize);
+    ImGui::Begin("typing", nullptr,
+                 ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize);
     if (focus) ImGui::SetKeyboardFocusHere();
     focus = false;
     ImGui::InputText("##field", buffer, sizeof buffer);
@@ -174,7 +175,8 @@ TEST(ControlPanel, IsDrawnOnlyInsideItsRectangleAndOpensWithAClick) {
   EXPECT_LT(small.y, 10.0f);
   EXPECT_LT(small.height, 30.0f);
   size_t outside = 0;
-  EXPECT_GT(differingInside(tab, headless, small, 1.0f, &outside), 0.3 * small.width * small.height);
+  EXPECT_GT(differingInside(tab, headless, small, 1.0f, &outside),
+            0.3 * small.width * small.height);
   EXPECT_EQ(outside, 0u);
 
   // Click the tab: the panel opens below it, wider and taller, still in the top-right corner.
@@ -218,8 +220,9 @@ TEST(ControlPanel, ButtonsQueueCommandsAndTheTimeFieldJumps) {
 
 /// Clicks (press, release) at points down a column of the open panel, from `y0` (px; 0 = just
 /// below its header), until `changed()` says the click did something; returns that y, or -1.
-float clickDownTheColumn(render::FigureRenderer& r, const render::Scene& scene, const std::function<void()>& draw,
-                         const PanelRect& p, float x, const std::function<bool()>& changed, float y0 = 0.0f) {
+float clickDownTheColumn(render::FigureRenderer& r, const render::Scene& scene,
+                         const std::function<void()>& draw, const PanelRect& p, float x,
+                         const std::function<bool()>& changed, float y0 = 0.0f) {
   for (float y = std::max(y0, p.y + 2.0f * r.fontPx()); y < p.y + p.height; y += 3) {
     r.render(scene, mouseAt(x, y), draw);
     r.render(scene, mouseAt(x, y, true), draw);
@@ -244,7 +247,8 @@ TEST(ControlPanel, TheKSliderSetsTheDraggedValueAndReplans) {
   const PanelRect p = panel.rect();
   const float x = p.x + 0.6f * p.width;  // near the right end of the sliders
   // The time slider is above k: find it (a click there jumps), then go on below it.
-  const float timeRow = clickDownTheColumn(r, scene, draw, p, x, [&] { return v.world().time() > 0.0; });
+  const float timeRow =
+      clickDownTheColumn(r, scene, draw, p, x, [&] { return v.world().time() > 0.0; });
   ASSERT_GT(timeRow, 0.0f);
   v.jumpTo(2000.0);
   const double k0 = v.world().k();
@@ -277,7 +281,9 @@ TEST(ControlPanel, ReleasingTheTimeSliderJumpsThere) {
   for (int i = 0; i < 3; ++i) r.render(scene, render::UiInput{}, draw);
   const PanelRect p = panel.rect();
   // The first slider is speed (no jump); the time slider is the first to move the world.
-  ASSERT_GT(clickDownTheColumn(r, scene, draw, p, p.x + 0.5f * p.width, [&] { return v.world().time() > 0.0; }), 0.0f);
+  ASSERT_GT(clickDownTheColumn(r, scene, draw, p, p.x + 0.5f * p.width,
+                               [&] { return v.world().time() > 0.0; }),
+            0.0f);
   const double t = v.world().time();
   EXPECT_GT(t, 0.2 * paper().sim.timeLimit);  // about the middle of 0..time limit, or the end
   // It is a jump: the same world as jumping there directly.

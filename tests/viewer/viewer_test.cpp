@@ -1,5 +1,7 @@
 // The viewer's state machine without a window: real-time stepping, speed, pause, step, restart,
 // jump to a time, the k slider, layers, HUD, key shortcuts, and save PNG (OSMesa only).
+#include "viewer/viewer.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,7 +11,6 @@
 #include "render/figure_renderer.h"
 #include "render/png_reader.h"
 #include "sim/scenario.h"
-#include "viewer/viewer.h"
 
 namespace uav::viewer {
 namespace {

@@ -5,8 +5,10 @@
 // Exact comparisons hold because Xvfb's screen is 24-bit TrueColor: 8 bits per channel, so the
 // RGB8 image goes into the window and comes back from XGetImage unchanged (X11Window checks it).
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -15,9 +17,7 @@
 #include <memory>
 #include <regex>
 #include <sstream>
-#include <sys/wait.h>
 #include <thread>
-#include <chrono>
 
 #include "render/image_compare.h"
 #include "render/png_reader.h"
@@ -42,7 +42,8 @@ class ViewerX11 : public ::testing::Test {
   static const std::string& display() { return xvfb_->display(); }
 
   static fs::path tmp(const std::string& name) {
-    const fs::path dir = fs::path(UAVSIM_TEST_TMP) / ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    const fs::path dir =
+        fs::path(UAVSIM_TEST_TMP) / ::testing::UnitTest::GetInstance()->current_test_info()->name();
     fs::create_directories(dir);
     return dir / name;
   }
@@ -56,8 +57,8 @@ class ViewerX11 : public ::testing::Test {
   /// Runs `uavsim ARGS` with `env` in front (e.g. "DISPLAY=:3"), at most 120 s.
   static Run uavsim(const std::string& env, const std::string& args) {
     const fs::path out = tmp("stdout.txt"), err = tmp("stderr.txt");
-    const std::string cmd = env + " timeout 120 " + UAVSIM_EXE + " " + args + " >" + out.string() + " 2>" +
-                            err.string();
+    const std::string cmd = env + " timeout 120 " + UAVSIM_EXE + " " + args + " >" + out.string() +
+                            " 2>" + err.string();
     Run r;
     const int raw = std::system(cmd.c_str());
     r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
@@ -95,7 +96,8 @@ std::unique_ptr<testing::Xvfb> ViewerX11::xvfb_;
 PanelRect panelFrom(const std::string& out) {
   std::smatch m;
   PanelRect r;
-  if (std::regex_search(out, m, std::regex(R"(panel at ([0-9.]+),([0-9.]+) size ([0-9.]+)x([0-9.]+))"))) {
+  if (std::regex_search(out, m,
+                        std::regex(R"(panel at ([0-9.]+),([0-9.]+) size ([0-9.]+)x([0-9.]+))"))) {
     r = {std::stof(m[1]), std::stof(m[2]), std::stof(m[3]), std::stof(m[4]), true};
   }
   return r;
@@ -205,8 +207,10 @@ TEST_F(ViewerX11, ExposeRepaintsTheLastImage) {
 
 TEST_F(ViewerX11, ScreenshotWithoutPanelEqualsTheHeadlessRender) {
   const fs::path shot = tmp("view.png");
-  const Run r = uavsim("DISPLAY=" + display(), "view scenarios/paper-fig4.json --play-to 6000 --size 640x480 "
-                                               "--no-panel --screenshot " + shot.string());
+  const Run r = uavsim("DISPLAY=" + display(),
+                       "view scenarios/paper-fig4.json --play-to 6000 --size 640x480 "
+                       "--no-panel --screenshot " +
+                           shot.string());
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.out.find("at t = 6000 s, 640x480 px"), std::string::npos) << r.out;
   const render::Image viewed = png(shot);
@@ -220,14 +224,16 @@ TEST_F(ViewerX11, ScreenshotWithoutPanelEqualsTheHeadlessRender) {
 TEST_F(ViewerX11, ScreenshotWithLayersHiddenEqualsTheHeadlessRender) {
   const fs::path shot = tmp("view.png");
   const std::string draw = "--size 500x400 --hide voronoi,legend --no-hud";
-  const Run r = uavsim("DISPLAY=" + display(),
-                       "view scenarios/k-change.json --play-to 3000 --no-panel " + draw + " --screenshot " + shot.string());
+  const Run r =
+      uavsim("DISPLAY=" + display(), "view scenarios/k-change.json --play-to 3000 --no-panel " +
+                                         draw + " --screenshot " + shot.string());
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_TRUE(png(shot) == headless("scenarios/k-change.json --at 3000 " + draw));
 }
 
 /// The panel's pixels differ from the headless image inside its rectangle only.
-void expectPanelOnlyInside(const render::Image& viewed, const render::Image& expected, const PanelRect& p) {
+void expectPanelOnlyInside(const render::Image& viewed, const render::Image& expected,
+                           const PanelRect& p) {
   ASSERT_TRUE(viewed.width == expected.width && viewed.height == expected.height);
   ASSERT_TRUE(p.visible);
   size_t inside = 0, outside = 0;
@@ -235,7 +241,8 @@ void expectPanelOnlyInside(const render::Image& viewed, const render::Image& exp
     for (int x = 0; x < viewed.width; ++x) {
       if (std::memcmp(viewed.pixel(x, y), expected.pixel(x, y), 3) == 0) continue;
       // One pixel of slack for the anti-aliased border.
-      const bool in = x >= p.x - 1 && x < p.x + p.width + 1 && y >= p.y - 1 && y < p.y + p.height + 1;
+      const bool in =
+          x >= p.x - 1 && x < p.x + p.width + 1 && y >= p.y - 1 && y < p.y + p.height + 1;
       ++(in ? inside : outside);
     }
   }
@@ -245,8 +252,10 @@ void expectPanelOnlyInside(const render::Image& viewed, const render::Image& exp
 
 TEST_F(ViewerX11, OpenPanelChangesOnlyItsRectangle) {
   const fs::path shot = tmp("view.png");
-  const Run r = uavsim("DISPLAY=" + display(), "view scenarios/paper-fig4.json --play-to 6000 --size 640x480 "
-                                               "--open-panel --screenshot " + shot.string());
+  const Run r = uavsim("DISPLAY=" + display(),
+                       "view scenarios/paper-fig4.json --play-to 6000 --size 640x480 "
+                       "--open-panel --screenshot " +
+                           shot.string());
   ASSERT_EQ(r.status, 0) << r.err;
   const PanelRect p = panelFrom(r.out);
   ASSERT_TRUE(p.visible) << r.out;
@@ -256,34 +265,41 @@ TEST_F(ViewerX11, OpenPanelChangesOnlyItsRectangle) {
   EXPECT_LT(p.width * p.height, 0.35f * 640 * 480);
   EXPECT_NEAR(p.x + p.width, 640.0f, 10.0f);
   EXPECT_LT(p.y, 10.0f);
-  expectPanelOnlyInside(png(shot), headless("scenarios/paper-fig4.json --at 6000 --size 640x480"), p);
+  expectPanelOnlyInside(png(shot), headless("scenarios/paper-fig4.json --at 6000 --size 640x480"),
+                        p);
 }
 
 TEST_F(ViewerX11, CollapsedPanelIsASmallTab) {
   const fs::path shot = tmp("view.png");
-  const Run r = uavsim("DISPLAY=" + display(), "view scenarios/paper-fig4.json --play-to 6000 --size 640x480 "
-                                               "--screenshot " + shot.string());
+  const Run r = uavsim("DISPLAY=" + display(),
+                       "view scenarios/paper-fig4.json --play-to 6000 --size 640x480 "
+                       "--screenshot " +
+                           shot.string());
   ASSERT_EQ(r.status, 0) << r.err;
   const PanelRect p = panelFrom(r.out);
   ASSERT_TRUE(p.visible) << r.out;
   EXPECT_LT(p.width, 120.0f);
   EXPECT_LT(p.height, 30.0f);
-  expectPanelOnlyInside(png(shot), headless("scenarios/paper-fig4.json --at 6000 --size 640x480"), p);
+  expectPanelOnlyInside(png(shot), headless("scenarios/paper-fig4.json --at 6000 --size 640x480"),
+                        p);
 }
 
 TEST_F(ViewerX11, PlaysLiveForFramesThenExits) {
   const fs::path shot = tmp("view.png");
-  const Run r = uavsim("DISPLAY=" + display(), "view scenarios/paper-fig4.json --size 320x240 --speed 5000 "
-                                               "--frames 20 --screenshot " + shot.string());
+  const Run r = uavsim("DISPLAY=" + display(),
+                       "view scenarios/paper-fig4.json --size 320x240 --speed 5000 "
+                       "--frames 20 --screenshot " +
+                           shot.string());
   ASSERT_EQ(r.status, 0) << r.err;
   std::smatch m;
   ASSERT_TRUE(std::regex_search(r.out, m, std::regex(R"(at t = ([0-9.]+) s)"))) << r.out;
   EXPECT_GT(std::stod(m[1]), 0.0);  // the world moved while the frames were shown
   EXPECT_EQ(png(shot).width, 320);
   // Paused, the same frame count leaves the world where it started.
-  const Run paused = uavsim("DISPLAY=" + display(),
-                            "view scenarios/paper-fig4.json --size 320x240 --paused --frames 5 --screenshot " +
-                                shot.string());
+  const Run paused =
+      uavsim("DISPLAY=" + display(),
+             "view scenarios/paper-fig4.json --size 320x240 --paused --frames 5 --screenshot " +
+                 shot.string());
   ASSERT_EQ(paused.status, 0) << paused.err;
   EXPECT_NE(paused.out.find("at t = 0 s"), std::string::npos) << paused.out;
 }
@@ -293,8 +309,10 @@ TEST_F(ViewerX11, AResizedWindowShowsTheHeadlessRenderAtItsNewSize) {
   Run r;
   // 180 frames at 60 per second: about 3 s in which to resize it.
   std::thread viewer([&] {
-    r = uavsim("DISPLAY=" + display(), "view scenarios/paper-fig4.json --play-to 6000 --paused --size 640x480 "
-                                       "--no-panel --frames 180 --screenshot " + shot.string());
+    r = uavsim("DISPLAY=" + display(),
+               "view scenarios/paper-fig4.json --play-to 6000 --paused --size 640x480 "
+               "--no-panel --frames 180 --screenshot " +
+                   shot.string());
   });
   OtherClient other(display());
   Window w = 0;
@@ -329,8 +347,12 @@ TEST_F(ViewerX11, WithoutDisplayExitsTwoWithAMessage) {
 }
 
 TEST_F(ViewerX11, BadOptionsExitTwo) {
-  EXPECT_EQ(uavsim("DISPLAY=" + display(), "view scenarios/paper-fig4.json --size 10x10 --frames 1").status, 2);
-  EXPECT_EQ(uavsim("DISPLAY=" + display(), "view scenarios/paper-fig4.json --speed 1 --frames 1").status, 2);
+  EXPECT_EQ(uavsim("DISPLAY=" + display(), "view scenarios/paper-fig4.json --size 10x10 --frames 1")
+                .status,
+            2);
+  EXPECT_EQ(
+      uavsim("DISPLAY=" + display(), "view scenarios/paper-fig4.json --speed 1 --frames 1").status,
+      2);
   EXPECT_EQ(uavsim("DISPLAY=" + display(), "view scenarios/missing.json --frames 1").status, 2);
 }
 

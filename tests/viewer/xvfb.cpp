@@ -26,8 +26,8 @@ Xvfb::Xvfb() {
       dup2(devnull, STDERR_FILENO);
     }
     const std::string fd = std::to_string(fds[1]);
-    execlp("Xvfb", "Xvfb", "-displayfd", fd.c_str(), "-screen", "0", "1280x1024x24", "-nolisten", "tcp",
-           "-noreset", static_cast<char*>(nullptr));
+    execlp("Xvfb", "Xvfb", "-displayfd", fd.c_str(), "-screen", "0", "1280x1024x24", "-nolisten",
+           "tcp", "-noreset", static_cast<char*>(nullptr));
     _exit(127);
   }
   close(fds[1]);
@@ -35,7 +35,8 @@ Xvfb::Xvfb() {
   std::string number;
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
   while (number.empty() || number.back() != '\n') {
-    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
+        deadline - std::chrono::steady_clock::now());
     pollfd p{fds[0], POLLIN, 0};
     if (left.count() <= 0 || poll(&p, 1, static_cast<int>(left.count())) <= 0) break;
     char c = 0;
@@ -51,9 +52,10 @@ Xvfb::Xvfb() {
       waitpid(pid_, &status, 0);
     }
     pid_ = -1;
-    throw std::runtime_error(exited && WIFEXITED(status) && WEXITSTATUS(status) == 127
-                                 ? "Xvfb not found: install Debian package xvfb (scripts/install-deps.sh)"
-                                 : "Xvfb did not report a display within 20 s");
+    throw std::runtime_error(
+        exited && WIFEXITED(status) && WEXITSTATUS(status) == 127
+            ? "Xvfb not found: install Debian package xvfb (scripts/install-deps.sh)"
+            : "Xvfb did not report a display within 20 s");
   }
   number.pop_back();
   display_ = ":" + number;

@@ -1,7 +1,8 @@
 #pragma once
 // A private X server for tests: Xvfb on a free display number, started and stopped by the test.
-#include <string>
 #include <sys/types.h>
+
+#include <string>
 
 namespace uav::testing {
 
