@@ -3,6 +3,7 @@ add_executable(uavsim
   cmd_plan.cpp
   cmd_render.cpp
   cmd_run.cpp
+  cmd_sweep.cpp
   cmd_validate.cpp
   cmd_view.cpp
   main.cpp

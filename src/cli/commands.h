@@ -19,6 +19,7 @@ Runner addPlanCommand(CLI::App& app);
 Runner addValidateCommand(CLI::App& app);
 Runner addRunCommand(CLI::App& app);
 Runner addRenderCommand(CLI::App& app);
+Runner addSweepCommand(CLI::App& app);
 Runner addViewCommand(CLI::App& app);
 
 }  // namespace uav::cli

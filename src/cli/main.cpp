@@ -13,9 +13,9 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "uavsim 0.1.0");
 
   const std::vector<std::pair<std::string, uav::cli::Runner>> commands = {
-      {"plan", uav::cli::addPlanCommand(app)}, {"validate", uav::cli::addValidateCommand(app)},
-      {"run", uav::cli::addRunCommand(app)},   {"render", uav::cli::addRenderCommand(app)},
-      {"view", uav::cli::addViewCommand(app)},
+      {"plan", uav::cli::addPlanCommand(app)},   {"validate", uav::cli::addValidateCommand(app)},
+      {"run", uav::cli::addRunCommand(app)},     {"render", uav::cli::addRenderCommand(app)},
+      {"sweep", uav::cli::addSweepCommand(app)}, {"view", uav::cli::addViewCommand(app)},
   };
 
   try {

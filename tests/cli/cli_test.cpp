@@ -124,6 +124,22 @@ TEST(Cli, RenderWritesOneFrameAtTheRequestedTime) {
   fs::remove(png);
 }
 
+TEST(Cli, SweepShowsLengthRisingAndThreatFallingWithK) {
+  const Result r = run("sweep scenarios/paper-fig4.json --steps 6 --json");
+  ASSERT_EQ(r.status, 0) << r.out;
+  const nlohmann::json plans = nlohmann::json::parse(r.out).at("plans");
+  ASSERT_EQ(plans.size(), 6u);
+  for (size_t i = 1; i < plans.size(); ++i) {
+    EXPECT_GE(plans[i].at("length_km").get<double>(),
+              plans[i - 1].at("length_km").get<double>() * (1 - 1e-9));
+    EXPECT_LE(plans[i].at("cost").at("threat").get<double>(),
+              plans[i - 1].at("cost").at("threat").get<double>() * (1 + 1e-9));
+  }
+  EXPECT_DOUBLE_EQ(plans.back().at("k").get<double>(), 1.0);
+  EXPECT_GT(plans.back().at("length_km").get<double>(),
+            plans.front().at("length_km").get<double>());
+}
+
 TEST(Cli, NoSafePathExitsOne) {
   const Result r = run("run tests/sim/data/walled-target.json --out " + scratch("walled").string() +
                        " --no-figures");

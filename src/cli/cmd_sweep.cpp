@@ -1,0 +1,73 @@
+// `uavsim sweep SCENARIO`: the plan to one target for k from 0 to 1, as a table or JSON: how the
+// decision maker's weight trades fuel against threat (equation 4) on this scenario.
+#include <cstdio>
+#include <iostream>
+
+#include "cli/commands.h"
+#include "sim/json_report.h"
+#include "sim/scenario.h"
+
+namespace uav::cli {
+
+Runner addSweepCommand(CLI::App& app) {
+  auto* cmd = app.add_subcommand(
+      "sweep", "Plan to one target for k = 0 .. 1 and tabulate length and threat");
+  struct Options {
+    std::string scenario;
+    int target = 1;
+    int steps = 11;
+    bool json = false;
+  };
+  auto opt = std::make_shared<Options>();
+  cmd->add_option("scenario", opt->scenario, "Scenario JSON file")->required();
+  cmd->add_option("--target", opt->target, "Target number, 1-based (default 1)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--steps", opt->steps, "Values of k, evenly from 0 to 1 (default 11)")
+      ->check(CLI::Range(2, 1001));
+  cmd->add_flag("--json", opt->json, "Print one JSON object instead of a table");
+
+  return [opt]() {
+    const sim::Scenario sc = sim::loadScenario(opt->scenario);
+    if (opt->target > static_cast<int>(sc.targets.size())) {
+      std::cerr << opt->scenario << ": targets: --target " << opt->target
+                << " but the scenario has " << sc.targets.size() << " target(s)\n";
+      return int(kBadInput);
+    }
+    const sim::TargetSpec& target = sc.targets[opt->target - 1];
+    planner::Planner planner(sc.threats, sc.planner);  // one roadmap; k only reweights it
+    nlohmann::json rows = nlohmann::json::array();
+    if (!opt->json) {
+      std::printf("scenario %s: plans from (%.0f, %.0f) to %s for k = 0 .. 1\n", sc.name.c_str(),
+                  sc.uav.start.x(), sc.uav.start.y(), target.id.c_str());
+      std::printf("%6s %12s %12s %12s %12s %12s %12s\n", "k", "length_km", "on_graph_km", "radar",
+                  "sam", "threat", "J");
+    }
+    bool allFound = true;
+    for (int i = 0; i < opt->steps; ++i) {
+      const double k = static_cast<double>(i) / (opt->steps - 1);
+      planner.setWeight(k);
+      const planner::Plan plan = planner.plan(sc.uav.start, target.position, sc.uav.headingRad);
+      allFound = allFound && plan.found();
+      if (opt->json) {
+        rows.push_back(sim::planJson(plan, false));
+      } else if (plan.found()) {
+        double onGraph = 0.0;  // along Voronoi edges, the rest being APF connectors
+        for (const planner::PlanPart& part : plan.parts)
+          if (part.kind == planner::PlanPart::Kind::Route) onGraph += part.cost.fuel;
+        std::printf("%6.2f %12.1f %12.1f %12.2f %12.2f %12.2f %12.2f\n", k, plan.length(), onGraph,
+                    plan.cost.radar, plan.cost.sam, plan.cost.threat(), plan.total);
+      } else {
+        std::printf("%6.2f %s: %s\n", k, std::string(toString(plan.status)).c_str(),
+                    plan.reason.c_str());
+      }
+    }
+    if (opt->json) {
+      std::cout
+          << nlohmann::json{{"scenario", sc.name}, {"target", target.id}, {"plans", rows}}.dump(2)
+          << "\n";
+    }
+    return int(allFound ? kOk : kFailed);
+  };
+}
+
+}  // namespace uav::cli
