@@ -76,16 +76,9 @@ CirclePass::CirclePass() : program_("circle", kVertex, kFragment) {
 }
 
 void CirclePass::draw(const std::vector<CircleInstance>& circles, int viewportW, int viewportH) {
-  if (circles.empty()) return;
-  program_.use();
-  glUniform2f(viewportUniform_, static_cast<float>(viewportW), static_cast<float>(viewportH));
-  glEnable(GL_BLEND);
-  glBlendEquation(GL_FUNC_ADD);
-  glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-  quad_.bind();
-  quad_.draw(circles.data(), circles.size() * sizeof(CircleInstance),
-             static_cast<int>(circles.size()));
-  glBindVertexArray(0);
+  drawInstancesOver(program_, viewportUniform_, quad_, circles.data(),
+                    circles.size() * sizeof(CircleInstance), static_cast<int>(circles.size()),
+                    viewportW, viewportH);
 }
 
 }  // namespace uav::render

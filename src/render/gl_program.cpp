@@ -111,6 +111,20 @@ void InstancedQuad::draw(const void* records, std::size_t bytes, int count) {
   glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, count);
 }
 
+void drawInstancesOver(const GlProgram& program, GLint viewportUniform, InstancedQuad& quad,
+                       const void* records, std::size_t bytes, int count, int viewportW,
+                       int viewportH) {
+  if (count <= 0) return;
+  program.use();
+  glUniform2f(viewportUniform, static_cast<float>(viewportW), static_cast<float>(viewportH));
+  glEnable(GL_BLEND);
+  glBlendEquation(GL_FUNC_ADD);
+  glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  quad.bind();
+  quad.draw(records, bytes, count);
+  glBindVertexArray(0);
+}
+
 void checkGl(const char* where) {
   if (const GLenum error = glGetError(); error != GL_NO_ERROR) {
     char code[16];

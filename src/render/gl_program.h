@@ -50,6 +50,13 @@ class InstancedQuad {
   GLuint instanceVbo_ = 0;
 };
 
+/// Draws `count` instance records of `bytes` with `program` (whose `viewportUniform` is a vec2 of
+/// the viewport size, px), blending premultiplied colours over what is drawn already: the one
+/// draw of the circle and the marker passes.
+void drawInstancesOver(const GlProgram& program, GLint viewportUniform, InstancedQuad& quad,
+                       const void* records, std::size_t bytes, int count, int viewportW,
+                       int viewportH);
+
 /// Throws std::runtime_error naming `where` if GL reports an error.
 void checkGl(const char* where);
 

@@ -155,16 +155,9 @@ MarkerPass::MarkerPass() : program_("marker", kVertex, kFragment) {
 }
 
 void MarkerPass::draw(const std::vector<MarkerInstance>& markers, int viewportW, int viewportH) {
-  if (markers.empty()) return;
-  program_.use();
-  glUniform2f(viewportUniform_, static_cast<float>(viewportW), static_cast<float>(viewportH));
-  glEnable(GL_BLEND);
-  glBlendEquation(GL_FUNC_ADD);
-  glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-  quad_.bind();
-  quad_.draw(markers.data(), markers.size() * sizeof(MarkerInstance),
-             static_cast<int>(markers.size()));
-  glBindVertexArray(0);
+  drawInstancesOver(program_, viewportUniform_, quad_, markers.data(),
+                    markers.size() * sizeof(MarkerInstance), static_cast<int>(markers.size()),
+                    viewportW, viewportH);
 }
 
 }  // namespace uav::render
