@@ -92,7 +92,7 @@ Runner addRunCommand(CLI::App& app) {
       std::cout << world.scenario().name << ": " << toString(world.outcome()) << " after "
                 << world.time() << " s (" << world.steps() << " steps), " << hits << "/"
                 << world.targets().size() << " targets hit, " << world.recording().replans.size()
-                << " plans; wrote " << opt->out << "/summary.json, track.csv";
+                << " plans; wrote " << opt->out << "/summary.json, track.csv, plans.json";
       if (ro.figures)
         std::cout << ", figure.png, " << figure::missionLegs(world).size() << " leg figures";
       if (ro.frames) std::cout << ", " << frames << " frames";

@@ -111,10 +111,25 @@ std::string trackCsv(const World& w) {
   return out;
 }
 
+json plansJson(const World& w) {
+  json plans = json::array();
+  for (const Replan& r : w.recording().replans) {
+    json j = planJson(r.plan, true);
+    j["id"] = r.id;
+    j["time_s"] = r.time;
+    j["reason"] = std::string(toString(r.reason));
+    j["target"] = w.scenario().targets[r.target].id;
+    j["kind"] = r.initialOfLeg ? "initial" : "replanned";
+    plans.push_back(std::move(j));
+  }
+  return json{{"scenario", w.scenario().name}, {"plans", plans}, {"final_roadmap", roadmapJson(w.planner())}};
+}
+
 void writeRunOutputs(const World& world, const std::string& dir) {
   ensureDirectory(dir);
   writeFileAtomically(dir + "/summary.json", summaryJson(world).dump(2) + "\n");
   writeFileAtomically(dir + "/track.csv", trackCsv(world));
+  writeFileAtomically(dir + "/plans.json", plansJson(world).dump() + "\n");
 }
 
 }  // namespace uav::sim

@@ -296,6 +296,14 @@ TEST(RunOutputs, WritesWholeFilesIntoANewFolder) {
   size_t rows = 0;
   for (std::string line; std::getline(csv, line);) ++rows;
   EXPECT_EQ(rows, w.recording().track.size());
+  std::ifstream plansFile(dir / "plans.json");
+  const nlohmann::json plans = nlohmann::json::parse(plansFile);
+  ASSERT_EQ(plans.at("plans").size(), w.recording().replans.size());
+  const nlohmann::json& first = plans.at("plans").at(0);
+  EXPECT_EQ(first.at("reason"), "initial");
+  EXPECT_EQ(first.at("path").front(), nlohmann::json::array({w.scenario().uav.start.x(), w.scenario().uav.start.y()}));
+  EXPECT_EQ(plans.at("plans").at(1).at("kind"), "replanned");
+  EXPECT_EQ(plans.at("final_roadmap").at("edges").size(), w.planner().roadmap().edges.size());
   for (const auto& entry : std::filesystem::directory_iterator(dir))
     EXPECT_NE(entry.path().extension(), ".tmp") << "no temporary file is left behind";
   std::filesystem::remove_all(dir.parent_path());
