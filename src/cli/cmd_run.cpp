@@ -1,5 +1,5 @@
 // `uavsim run SCENARIO --out DIR`: runs the mission headlessly and writes its record and
-// figures (summary.json, track.csv, figure.png, leg-N.png; frames and video on request).
+// figures (summary.json, track.csv, plans.json, figure.png, leg-N.png; frames and video on request).
 #include <unistd.h>
 
 #include <iostream>
