@@ -2,6 +2,7 @@
 add_library(uavsim_figure STATIC
   layers.cpp
   mission_scene.cpp
+  overlay_placement.cpp
   run_renderer.cpp
 )
 target_include_directories(uavsim_figure PUBLIC ${PROJECT_SOURCE_DIR}/src)

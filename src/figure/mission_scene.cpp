@@ -4,6 +4,7 @@
 #include <array>
 #include <cstdio>
 
+#include "figure/overlay_placement.h"
 #include "render/palette.h"
 
 namespace uav::figure {
@@ -212,7 +213,7 @@ class SceneBuilder {
 
   render::Scene take() {
     if (shown(Layer::Legend)) legend();
-    placeOverlays();
+    placeOverlays(scene_, o_.widthPx, o_.heightPx);
     return std::move(scene_);
   }
 
@@ -303,86 +304,6 @@ class SceneBuilder {
     if (drewUav_)
       e.push_back({"UAV", std::nullopt, std::nullopt,
                    mark(MarkerShape::Aircraft, 16.0f, pal::uavFill, pal::uavStroke)});
-  }
-
-  /// Puts the legend and the HUD in the two corners of the plot where they hide least: every
-  /// pair of distinct corners is scored by what lies under the two boxes (targets and the UAV
-  /// weigh most), ties going to the usual places (legend north-east, HUD north-west).
-  void placeOverlays() {
-    using render::LegendPosition;
-    const bool legend = !scene_.legend.entries.empty(),
-               hud = scene_.hud.show && !scene_.hud.rows.empty();
-    if (!legend && !hud) return;
-    // Box sizes in px as the renderer makes them: body font 13 px at 512, 16 px at 1024 and up.
-    const int side = std::min(o_.widthPx, o_.heightPx);
-    const double font = side >= 1024 ? 16.0 : 13.0 + 3.0 * std::max(0, side - 512) / 512.0;
-    size_t legendChars = 0, keyChars = 0, valueChars = 0;
-    for (const LegendEntry& e : scene_.legend.entries)
-      legendChars = std::max(legendChars, e.label.size());
-    for (const render::HudRow& r : scene_.hud.rows) {
-      keyChars = std::max(keyChars, r.key.size());
-      valueChars = std::max(valueChars, r.value.size());
-    }
-    const double legendW = 56.0 + 0.55 * font * static_cast<double>(legendChars);
-    const double legendH = 12.0 + 1.45 * font * static_cast<double>(scene_.legend.entries.size());
-    const double hudW = 2.0 * font + 0.55 * font * static_cast<double>(keyChars + valueChars);
-    const double hudH = 1.4 * font + 1.2 * font * static_cast<double>(scene_.hud.rows.size());
-
-    const std::array<LegendPosition, 4> legendOrder = {
-        LegendPosition::NorthEast, LegendPosition::SouthEast, LegendPosition::SouthWest,
-        LegendPosition::NorthWest};
-    const std::array<LegendPosition, 4> hudOrder = {
-        LegendPosition::NorthWest, LegendPosition::NorthEast, LegendPosition::SouthWest,
-        LegendPosition::SouthEast};
-    double best = INFINITY;
-    for (LegendPosition l : legendOrder) {
-      for (LegendPosition h : hudOrder) {
-        if (legend && hud && l == h) continue;
-        const double score =
-            (legend ? clutter(l, legendW, legendH) : 0.0) + (hud ? clutter(h, hudW, hudH) : 0.0);
-        if (score < best) {  // strict: ties keep the earlier (usual) corners
-          best = score;
-          scene_.legend.position = l;
-          scene_.hud.corner = h;
-        }
-      }
-    }
-  }
-
-  /// What lies under a box of boxW x boxH px in a corner of the plot.
-  double clutter(render::LegendPosition c, double boxW, double boxH) const {
-    const render::ViewRect& v = scene_.view;
-    const double w = v.xMaxKm - v.xMinKm, h = v.yMaxKm - v.yMinKm;
-    const double kmPerPx = std::max(w / (0.85 * o_.widthPx), h / (0.85 * o_.heightPx));
-    const double bw = std::min(w, boxW * kmPerPx), bh = std::min(h, boxH * kmPerPx);
-    const bool east =
-        c == render::LegendPosition::NorthEast || c == render::LegendPosition::SouthEast;
-    const bool north =
-        c == render::LegendPosition::NorthEast || c == render::LegendPosition::NorthWest;
-    const double x0 = east ? v.xMaxKm - bw : v.xMinKm, y0 = north ? v.yMaxKm - bh : v.yMinKm;
-    auto inBox = [&](const PointKm& p) {
-      return p.x() >= x0 && p.x() <= x0 + bw && p.y() >= y0 && p.y() <= y0 + bh;
-    };
-    double n = 0;
-    // Markers (targets and the UAV above all, then threats) matter most, then circles; lines by
-    // how much of them lies inside, measured at 20 km steps so dense tracks and long edges weigh
-    // alike.
-    for (const render::Marker& m : scene_.markers) {
-      const bool key = m.shape == MarkerShape::Diamond || m.shape == MarkerShape::Aircraft ||
-                       m.shape == MarkerShape::Star;
-      n += inBox(m.positionKm) ? (key ? 40 : 10) : 0;  // never hide a target or the UAV
-    }
-    for (const render::Circle& cc : scene_.circles) n += inBox(cc.centreKm) ? 6 : 0;
-    for (const render::Polyline& l : scene_.polylines) {
-      const double weight =
-          l.color == pal::voronoiEdge || l.color == pal::lethalVoronoiEdge ? 0.02 : 0.1;
-      for (size_t i = 1; i < l.pointsKm.size(); ++i) {
-        const PointKm a = l.pointsKm[i - 1], d = l.pointsKm[i] - a;
-        const int steps = std::max(1, static_cast<int>(d.norm() / 20.0));
-        for (int k = 0; k < steps; ++k) n += inBox(a + d * ((k + 0.5) / steps)) ? weight : 0;
-      }
-    }
-    return n;
   }
 
   const sim::World& w_;

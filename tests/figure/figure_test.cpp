@@ -7,6 +7,7 @@
 #include <iterator>
 
 #include "figure/mission_scene.h"
+#include "figure/overlay_placement.h"
 #include "figure/run_renderer.h"
 #include "mission_fixture.h"
 #include "render/figure_renderer.h"
@@ -86,6 +87,42 @@ TEST(MissionScene, HiddenLayersAreLeftOut) {
   EXPECT_TRUE(s.legend.entries.empty());
   EXPECT_FALSE(s.hud.show);
   EXPECT_THROW(parseLayers("voronoi,clouds"), std::invalid_argument);
+}
+
+render::Scene overlaysOnly() {
+  render::Scene s;
+  s.view = {0, 0, 1000, 1000};
+  for (const char* label : {"Target", "Initial track", "Replanned track"})
+    s.legend.entries.push_back({label, {}, {}, {}});
+  s.hud.show = true;
+  s.hud.rows = {{"time", "100 s"}, {"k", "0.50"}, {"target", "T1"}};
+  return s;
+}
+
+render::Marker markerAt(double x, double y, render::MarkerShape shape) {
+  render::Marker m;
+  m.positionKm = {x, y};
+  m.shape = shape;
+  return m;
+}
+
+TEST(OverlayPlacement, UsualCornersWhenNothingIsInTheWay) {
+  render::Scene s = overlaysOnly();
+  placeOverlays(s, 1024, 1024);
+  EXPECT_EQ(s.legend.position, render::LegendPosition::NorthEast);
+  EXPECT_EQ(s.hud.corner, render::LegendPosition::NorthWest);
+}
+
+TEST(OverlayPlacement, NeitherBoxHidesATargetOrTheUav) {
+  render::Scene s = overlaysOnly();
+  s.markers.push_back(markerAt(960, 960, render::MarkerShape::Diamond));  // a target north-east
+  s.markers.push_back(markerAt(40, 960, render::MarkerShape::Aircraft));  // the UAV north-west
+  placeOverlays(s, 1024, 1024);
+  EXPECT_NE(s.legend.position, render::LegendPosition::NorthEast);
+  EXPECT_NE(s.legend.position, render::LegendPosition::NorthWest);
+  EXPECT_NE(s.hud.corner, render::LegendPosition::NorthEast);
+  EXPECT_NE(s.hud.corner, render::LegendPosition::NorthWest);
+  EXPECT_NE(s.legend.position, s.hud.corner);
 }
 
 TEST(MissionScene, LegsFollowTheTargetsInOrder) {
