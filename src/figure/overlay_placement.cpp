@@ -31,8 +31,7 @@ double clutter(const render::Scene& scene, int widthPx, int heightPx, render::Le
   };
   double n = 0;
   // Markers (targets and the UAV above all, then threats) matter most, then circles; lines by
-  // how much of them lies inside, measured at 20 km steps so dense tracks and long edges weigh
-  // alike.
+  // how much of them lies inside.
   for (const render::Marker& m : scene.markers) {
     const bool key = m.shape == MarkerShape::Diamond || m.shape == MarkerShape::Aircraft ||
                      m.shape == MarkerShape::Star;
@@ -40,12 +39,20 @@ double clutter(const render::Scene& scene, int widthPx, int heightPx, render::Le
   }
   for (const render::Circle& cc : scene.circles) n += inBox(cc.centreKm) ? 6 : 0;
   for (const render::Polyline& l : scene.polylines) {
+    // Tracks and moves are the figure's story: a 20 km piece of one weighs like a tenth of a
+    // threat marker; a piece of Voronoi edge a tenth of that.
     const double weight =
-        l.color == pal::voronoiEdge || l.color == pal::lethalVoronoiEdge ? 0.02 : 0.1;
+        l.color == pal::voronoiEdge || l.color == pal::lethalVoronoiEdge ? 0.1 : 1.0;
+    // A sample every 20 km of arc length, however densely the line is drawn (a flown track has
+    // a vertex per km), so a line weighs by its length inside the box.
+    constexpr double kSpacingKm = 20.0;
+    double toNext = 0.5 * kSpacingKm;
     for (size_t i = 1; i < l.pointsKm.size(); ++i) {
       const PointKm a = l.pointsKm[i - 1], d = l.pointsKm[i] - a;
-      const int steps = std::max(1, static_cast<int>(d.norm() / 20.0));
-      for (int k = 0; k < steps; ++k) n += inBox(a + d * ((k + 0.5) / steps)) ? weight : 0;
+      const double len = d.norm();
+      double at = toNext;
+      for (; at < len; at += kSpacingKm) n += inBox(a + d * (at / len)) ? weight : 0;
+      toNext = at - len;
     }
   }
   return n;

@@ -62,8 +62,12 @@ TEST(GoldenFigure, PopUpThreatAfterTheReplan) {
 // any anti-aliasing difference of that size must.
 TEST(GoldenFigure, RemovingAnEdgeOrATrackFailsTheComparison) {
   const sim::World w = testing::worldAt("scenarios/paper-fig4.json", 6000);
-  const render::Scene full = missionScene(w, noHud());
-  const render::Image golden = renderer().render(full);  // equals the golden (test above)
+  // Without the legend: an edge that runs under the legend box is hidden by it, whatever the
+  // tolerance (the legend is placed where it hides least, which may be over the longest edge).
+  FigureOptions options = noHud();
+  options.hidden = {Layer::Legend};
+  const render::Scene full = missionScene(w, options);
+  const render::Image golden = renderer().render(full);
 
   size_t edge = SIZE_MAX, track = SIZE_MAX;
   double longest = 0.0;
