@@ -29,19 +29,24 @@ json targetsJson(const World& w) {
   return out;
 }
 
+/// Which planner call a replan was: the fields summary.json and plans.json share.
+void addReplanIdentity(const World& w, const Replan& r, json& j) {
+  j["id"] = r.id;
+  j["time_s"] = r.time;
+  j["reason"] = std::string(toString(r.reason));
+  j["target"] = w.scenario().targets[r.target].id;
+  j["kind"] = r.initialOfLeg ? "initial" : "replanned";
+}
+
 json replansJson(const World& w) {
   json out = json::array();
   for (const Replan& r : w.recording().replans) {
-    json j{{"id", r.id},
-           {"time_s", r.time},
-           {"reason", std::string(toString(r.reason))},
-           {"target", w.scenario().targets[r.target].id},
-           {"kind", r.initialOfLeg ? "initial" : "replanned"},
-           {"status", std::string(toString(r.plan.status))},
+    json j{{"status", std::string(toString(r.plan.status))},
            {"k", r.plan.k},
            {"from_km", pointJson(r.from)},
            {"goal_km", pointJson(r.goal)},
            {"planning_ms", r.planningMs}};
+    addReplanIdentity(w, r, j);
     if (r.plan.found()) {
       j["cost"] = costJson(r.plan.cost, r.plan.k);
       j["length_km"] = r.plan.length();
@@ -115,14 +120,12 @@ json plansJson(const World& w) {
   json plans = json::array();
   for (const Replan& r : w.recording().replans) {
     json j = planJson(r.plan, true);
-    j["id"] = r.id;
-    j["time_s"] = r.time;
-    j["reason"] = std::string(toString(r.reason));
-    j["target"] = w.scenario().targets[r.target].id;
-    j["kind"] = r.initialOfLeg ? "initial" : "replanned";
+    addReplanIdentity(w, r, j);
     plans.push_back(std::move(j));
   }
-  return json{{"scenario", w.scenario().name}, {"plans", plans}, {"final_roadmap", roadmapJson(w.planner())}};
+  return json{{"scenario", w.scenario().name},
+              {"plans", plans},
+              {"final_roadmap", roadmapJson(w.planner())}};
 }
 
 void writeRunOutputs(const World& world, const std::string& dir) {
