@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "cli/commands.h"
+#include "cli/target_option.h"
 #include "sim/json_report.h"
 #include "sim/scenario.h"
 
@@ -66,13 +67,8 @@ Runner addPlanCommand(CLI::App& app) {
 
   return [opt]() {
     sim::Scenario sc = sim::loadScenario(opt->scenario);
-    if (opt->target > static_cast<int>(sc.targets.size())) {
-      std::cerr << opt->scenario << ": targets: --target " << opt->target
-                << " but the scenario has " << sc.targets.size() << " target(s)\n";
-      return int(kBadInput);
-    }
     if (opt->k) sc.planner.k = *opt->k;
-    const sim::TargetSpec& target = sc.targets[opt->target - 1];
+    const sim::TargetSpec& target = targetOption(sc, opt->scenario, opt->target);
 
     auto t0 = std::chrono::steady_clock::now();
     const planner::Planner planner(sc.threats, sc.planner);

@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "cli/commands.h"
+#include "cli/target_option.h"
 #include "sim/json_report.h"
 #include "sim/scenario.h"
 
@@ -28,12 +29,7 @@ Runner addSweepCommand(CLI::App& app) {
 
   return [opt]() {
     const sim::Scenario sc = sim::loadScenario(opt->scenario);
-    if (opt->target > static_cast<int>(sc.targets.size())) {
-      std::cerr << opt->scenario << ": targets: --target " << opt->target
-                << " but the scenario has " << sc.targets.size() << " target(s)\n";
-      return int(kBadInput);
-    }
-    const sim::TargetSpec& target = sc.targets[opt->target - 1];
+    const sim::TargetSpec& target = targetOption(sc, opt->scenario, opt->target);
     planner::Planner planner(sc.threats, sc.planner);  // one roadmap; k only reweights it
     nlohmann::json rows = nlohmann::json::array();
     if (!opt->json) {
