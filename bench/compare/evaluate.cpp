@@ -5,28 +5,6 @@
 
 namespace uav::compare {
 
-CostParts moveCost(const ThreatField& field, const Vec2& a, const Vec2& b, double samPieceKm) {
-  CostParts c = planner::segmentCost(field, a, b);
-  c.sam *= c.fuel / samPieceKm;
-  return c;
-}
-
-CostParts fineCost(const ThreatField& field, const Polyline& path, double samPieceKm,
-                   double stepKm) {
-  CostParts total;
-  for (size_t i = 1; i < path.size(); ++i) {
-    const Vec2 a = path[i - 1], b = path[i];
-    const double len = (b - a).norm();
-    const int n = std::max(1, static_cast<int>(std::ceil(len / stepKm)));
-    for (int j = 0; j < n; ++j) {
-      const Vec2 p = a + (b - a) * (static_cast<double>(j) / n);
-      const Vec2 q = j + 1 == n ? b : Vec2(a + (b - a) * (static_cast<double>(j + 1) / n));
-      total += moveCost(field, p, q, samPieceKm);
-    }
-  }
-  return total;
-}
-
 PathMetrics evaluatePath(const ThreatField& field, const Polyline& path, const Vec2& start,
                          const Vec2& goal, double pieceLength, double k) {
   PathMetrics m;

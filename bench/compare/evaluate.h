@@ -1,6 +1,7 @@
 #pragma once
 /// The yardsticks every method of the comparison is judged by (docs/comparison.md).
 #include "planner/edge_cost.h"
+#include "planner/fine_cost.h"
 #include "planner/geometry.h"
 #include "planner/threat_field.h"
 
@@ -11,21 +12,9 @@ using planner::Polyline;
 using planner::ThreatField;
 using planner::Vec2;
 
-/// Cost of flying the straight move [a, b] as the baselines see it: fuel and radar exactly as
-/// segmentCost gives them, the SAM term of equation (2) scaled by (|ab| / samPieceKm). Equation
-/// (2) is one sum per segment whatever its length, so without the scaling a path cut into many
-/// short moves would pay many SAM terms; scaled, a move carries its share of a segment of
-/// samPieceKm, the length the planner costs its connectors and edge pieces in
-/// (Planner::costPieceLength()). Lethal (weighted() infinite) when the move comes within r0 of
-/// a radar.
-CostParts moveCost(const ThreatField& field, const Vec2& a, const Vec2& b, double samPieceKm);
-
-/// The same cost summed over a polyline whose segments are each cut into ceil(L / stepKm)
-/// equal moves: a fine-grained reading of the paper's cost (its three-point rule converges on
-/// the radar integral as the moves shrink). A second yardstick, independent of how a method
-/// cut its own path.
-CostParts fineCost(const ThreatField& field, const Polyline& path, double samPieceKm,
-                   double stepKm = 1.0);
+// The yardstick itself (moveCost, fineCost) is the planner's: planner/fine_cost.h.
+using planner::fineCost;
+using planner::moveCost;
 
 /// What is reported for every path.
 struct PathMetrics {

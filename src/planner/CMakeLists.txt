@@ -1,10 +1,23 @@
-# The planning library: geometry in, plan out. CGAL is confined to voronoi_roadmap.cpp.
+# The planning library: geometry in, plan out. CGAL is confined to voronoi_roadmap.cpp and
+# power_diagram.cpp.
 add_library(uavsim_planner STATIC
   apf.cpp
+  corridor_graph.cpp
+  corridor_routes.cpp
+  detour.cpp
   dijkstra.cpp
   edge_cost.cpp
+  fine_cost.cpp
+  homotopy.cpp
+  lead_in.cpp
+  method.cpp
+  paper_method.cpp
+  path_optimizer.cpp
   plan.cpp
   planner.cpp
+  power_diagram.cpp
+  refined_method.cpp
+  threat_density.cpp
   threat_field.cpp
   threat_index.cpp
   threat_region.cpp

@@ -2,6 +2,7 @@
 /// What the planner returns: a status, the flown polyline and its cost, part by part.
 #include <cmath>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -9,6 +10,7 @@
 #include "planner/apf.h"
 #include "planner/edge_cost.h"
 #include "planner/geometry.h"
+#include "planner/method.h"
 
 namespace uav::planner {
 
@@ -21,32 +23,47 @@ enum class PlanStatus {
 
 std::string_view toString(PlanStatus s);
 
-/// One part of a plan: an APF connector or the Dijkstra route along Voronoi edges.
+/// One part of a plan: an APF connector, the Dijkstra route along Voronoi edges, a direct leg,
+/// or the whole path of a method that does not cut it into parts.
 struct PlanPart {
-  enum class Kind { StartConnector, Route, GoalConnector, Direct };
+  enum class Kind { StartConnector, Route, GoalConnector, Direct, Path };
   Kind kind = Kind::Route;
   Polyline points;  ///< km; consecutive parts share their joint point
-  CostParts cost;
+  CostParts cost;   ///< as the method costs it
+  /// The yardstick of every method: pieces of at most 1 km (fine_cost.h); set by addFineCost.
+  std::optional<CostParts> costFine;
 };
 
 std::string_view toString(PlanPart::Kind k);
 
 struct Plan {
+  Method method = Method::Paper;  ///< which method made it
   PlanStatus status = PlanStatus::NoSafePath;
   std::string reason;                ///< why, when not Found: for the user, not for parsing
   double k = 0.5;                    ///< the weight the plan was made with
   std::vector<PlanPart> parts;       ///< in flight order
   Polyline path;                     ///< all parts joined, from the start to the goal, km
   CostParts cost;                    ///< sum over the parts
+  std::optional<CostParts> costFine; ///< sum of the parts' fine costs; set by addFineCost
   double total = 0.0;                ///< J of equation (5): cost.weighted(k)
   std::vector<uint32_t> routeNodes;  ///< roadmap nodes along the route
   std::vector<uint32_t> routeEdges;  ///< roadmap edges along the route
   bool startInsideThreatRegion = false;
   bool goalInsideThreatRegion = false;
-  double minRadarMargin = INFINITY;  ///< smallest distance from the path to a radar minus r0, km
+  double minRadarMargin = INFINITY;  ///< clearMargin of the path, km
 
   bool found() const { return status == PlanStatus::Found; }
   double length() const { return cost.fuel; }
 };
+
+/// Smallest (distance to a radar - r0) along the path, km, not counting a start or goal that lies
+/// on a kill circle (within 1e-9 of the field's diagonal) when the path leaves or reaches it
+/// from outside: planning from and to such points is allowed.
+double clearMargin(const ThreatField& field, const Polyline& path);
+
+/// Completes a plan whose parts are set: joins them into `path` (shared joints once), sums
+/// `cost`, sets `total` = cost.weighted(plan.k) and `minRadarMargin`, and the status: Found when
+/// the path keeps outside every kill zone, else NoSafePath with an internal reason.
+void finishPlan(const ThreatField& field, Plan& plan);
 
 }  // namespace uav::planner

@@ -1,18 +1,47 @@
 #pragma once
-/// The paper's planner: APF connector + Dijkstra over the weighted Voronoi roadmap + APF
-/// connector. Geometry in, plan out; knows nothing of time, files or rendering.
+/// The planner: one threat field's shared parts (Voronoi roadmap, edge costs, threat index,
+/// corridor graph) and the seam that asks a planning method for a plan. Geometry in, plan out;
+/// knows nothing of time, files or rendering.
+#include <memory>
+#include <mutex>
 #include <vector>
 
 #include "planner/apf.h"
 #include "planner/dijkstra.h"
 #include "planner/edge_cost.h"
+#include "planner/method.h"
 #include "planner/plan.h"
 #include "planner/threat_field.h"
 #include "planner/voronoi_roadmap.h"
 
 namespace uav::planner {
 
+class CorridorGraph;
+
+/// The refined method's settings (docs/planner.md, "The refined method").
+struct RefinedParams {
+  /// Corridor routes (each in its own homotopy class) refined per plan; the cheapest after
+  /// refinement wins. 1 refines only the corridor graph's cheapest route.
+  size_t candidates = 4;
+  /// Portal points on every free stretch of a power-diagram edge, at most (at least 1).
+  size_t portalPoints = 3;
+};
+
+/// The grid baseline's settings.
+struct GridParams {
+  double cellKm = 20.0;  ///< wanted cell size, km (the grid tiles the battlefield exactly)
+};
+
+/// OMPL RRT*'s settings. An iteration budget and a seed instead of a time budget, so that the
+/// same request gives the same path on every run (docs/planner.md, "Baselines as methods").
+struct RrtStarParams {
+  size_t iterations = 4000;  ///< calls of the planner's main loop
+  uint32_t seed = 1;         ///< of the sampler and the planner's own RNG
+  double rangeKm = 0.0;      ///< longest motion, km; 0 = OMPL's default (0.2 x the field's extent)
+};
+
 struct PlannerParams {
+  Method method = Method::Paper;
   double k = 0.5;  ///< equation (4) weight in [0, 1]: 1 fears threats, 0 saves fuel
   ApfParams apf;
   /// Roadmap edges tried as entry (and as exit) corridors, nearest first. Each is joined at its
@@ -25,6 +54,9 @@ struct PlannerParams {
   /// Also consider one APF leg straight from start to goal. Off by default: the paper always
   /// routes along the Voronoi edges; with no roadmap edges at all it is used regardless.
   bool allowDirect = false;
+  RefinedParams refined;
+  GridParams grid;
+  RrtStarParams rrtstar;
 };
 
 /// Holds the roadmap and its per-edge cost parts for one threat field, so a change of k or
@@ -32,38 +64,41 @@ struct PlannerParams {
 class Planner {
  public:
   Planner(ThreatField field, PlannerParams params);
+  ~Planner();
+  Planner(const Planner&) = delete;
+  Planner& operator=(const Planner&) = delete;
 
   const ThreatField& field() const { return field_; }
   const PlannerParams& params() const { return params_; }
   const VoronoiRoadmap& roadmap() const { return roadmap_; }
   /// Cost parts of roadmap edge i (lethal edges included, flagged).
   const std::vector<CostParts>& edgeCosts() const { return edgeCosts_; }
+  /// Roadmap edges that keep outside every kill zone.
+  size_t safeEdgeCount() const { return safeEdgeCount_; }
+  /// The roadmap weighted with the current k (lethal edges left out).
+  const Graph& graph() const { return graph_; }
+  /// Of field(), reach rho0: the APF walks' force and the kill-zone checks.
+  const ThreatIndex& threatIndex() const { return index_; }
   /// The threats' convex hull (counter-clockwise), the "threat region" of NOTES.md.
   const Polyline& threatRegion() const { return hull_; }
   bool insideThreatRegion(const Vec2& p) const;
-  /// Arc length of the pieces a connector (or any flown polyline) is costed in, km.
+  /// Arc length of the pieces a connector (or any flown polyline) is costed in, km. Also the
+  /// SAM share of the fine yardstick (fine_cost.h).
   double costPieceLength() const { return pieceLength_; }
+  /// The corridor graph over the power diagram of the kill discs (corridor_graph.h), built on
+  /// first use: the refined method's search space and every method's completeness fallback.
+  const CorridorGraph& corridors() const;
 
   /// Changes k (combat intention): reweights the graph, keeps roadmap and edge cost parts.
   void setWeight(double k);
 
-  /// Plans from start to goal. initialHeading (rad) is the UAV's heading at the start, which
-  /// the first connector must respect; NaN leaves it free.
+  /// Plans from start to goal with params().method. initialHeading (rad) is the UAV's heading
+  /// at the start, which the first connector must respect; NaN leaves it free.
   Plan plan(const Vec2& start, const Vec2& goal, double initialHeading = NAN) const;
+  /// The same with a chosen method (`uavsim compare` plans one leg with each).
+  Plan plan(Method method, const Vec2& start, const Vec2& goal, double initialHeading) const;
 
  private:
-  /// An APF connector that joins a point to roadmap edge `edge` at `join`.
-  struct Connector {
-    uint32_t edge;
-    Vec2 join;
-    ApfResult apf;
-    CostParts cost;  ///< of the APF leg alone
-    CostParts toA;   ///< of the edge piece from join to the edge's node a
-    CostParts toB;   ///< of the edge piece from join to node b
-  };
-  std::vector<Connector> connectors(const Vec2& point, bool fromPoint, double heading) const;
-  std::vector<uint32_t> nearestEdges(const Vec2& p) const;
-
   ThreatField field_;
   PlannerParams params_;
   VoronoiRoadmap roadmap_;
@@ -73,6 +108,8 @@ class Planner {
   Polyline hull_;
   double pieceLength_ = 100.0;
   Graph graph_{0, {}, {}};
+  mutable std::once_flag corridorsOnce_;
+  mutable std::unique_ptr<CorridorGraph> corridors_;
 };
 
 }  // namespace uav::planner

@@ -49,6 +49,10 @@ class ThreatIndex {
   bool useGrid_ = false;  ///< few threats: plain loops are faster than the grid
 };
 
+/// True when every point of `path` lies in `battlefield` (to 1e-9 of its diagonal) and no
+/// segment comes within r0 of a radar: a path that may be flown.
+bool flyable(const Rect& battlefield, const ThreatIndex& index, const Polyline& path);
+
 template <typename RadarFn, typename SamFn>
 void ThreatIndex::forThreatsNear(const Vec2& p, RadarFn&& f, SamFn&& g) const {
   if (!useGrid_) {

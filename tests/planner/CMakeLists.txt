@@ -1,8 +1,13 @@
 uavsim_test(planner_test unit
   apf_test.cpp
+  corridor_graph_test.cpp
   dijkstra_test.cpp
   edge_cost_test.cpp
+  geometry_helpers_test.cpp
   planner_test.cpp
+  power_diagram_test.cpp
+  refined_method_test.cpp
+  threat_density_test.cpp
   threat_index_test.cpp
   voronoi_test.cpp
 )

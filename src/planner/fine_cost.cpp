@@ -1,0 +1,40 @@
+#include "planner/fine_cost.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace uav::planner {
+
+CostParts moveCost(const ThreatField& field, const Vec2& a, const Vec2& b, double samPieceKm) {
+  CostParts c = segmentCost(field, a, b);
+  c.sam *= c.fuel / samPieceKm;
+  return c;
+}
+
+CostParts fineCost(const ThreatField& field, const Polyline& path, double samPieceKm,
+                   double stepKm) {
+  CostParts total;
+  for (size_t i = 1; i < path.size(); ++i) {
+    const Vec2 a = path[i - 1], b = path[i];
+    const double len = (b - a).norm();
+    const int n = std::max(1, static_cast<int>(std::ceil(len / stepKm)));
+    for (int j = 0; j < n; ++j) {
+      const Vec2 p = a + (b - a) * (static_cast<double>(j) / n);
+      const Vec2 q = j + 1 == n ? b : Vec2(a + (b - a) * (static_cast<double>(j + 1) / n));
+      total += moveCost(field, p, q, samPieceKm);
+    }
+  }
+  return total;
+}
+
+void addFineCost(const ThreatField& field, double samPieceKm, Plan& plan) {
+  if (!plan.found()) return;
+  CostParts sum;
+  for (PlanPart& part : plan.parts) {
+    part.costFine = fineCost(field, part.points, samPieceKm);
+    sum += *part.costFine;
+  }
+  plan.costFine = sum;
+}
+
+}  // namespace uav::planner

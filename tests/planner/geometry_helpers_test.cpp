@@ -1,0 +1,78 @@
+// The refined method's small geometric pieces: detours past a disc, homotopy classes, lead-ins.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "planner/detour.h"
+#include "planner/homotopy.h"
+#include "planner/lead_in.h"
+
+namespace uav::planner {
+namespace {
+
+double minDistance(const Polyline& p, const Vec2& c) {
+  double d = INFINITY;
+  for (size_t i = 1; i < p.size(); ++i) d = std::min(d, distancePointSegment(p[i - 1], p[i], c));
+  return d;
+}
+
+TEST(Detour, StraightWhenClearOnThatSideAndTangentArcTangentOtherwise) {
+  const Vec2 c(0, 0);
+  const double r = 10;
+  // The segment from (-30, 20) to (30, 20) passes the disc with the disc on its right.
+  auto right = detourPath({-30, 20}, {30, 20}, c, r, false, 0.1);
+  ASSERT_TRUE(right);
+  EXPECT_EQ(right->size(), 2u);
+  // Kept on the left instead, the path goes round underneath.
+  auto left = detourPath({-30, 20}, {30, 20}, c, r, true, 0.1);
+  ASSERT_TRUE(left);
+  EXPECT_GT(left->size(), 3u);
+  EXPECT_GE(minDistance(*left, c), r - 1e-9) << "the circumscribed arc never cuts the disc";
+  for (const Vec2& p : *left) EXPECT_LT(p.y(), 20.0 + 1e-9);
+
+  // Straight through the middle: both sides wrap, and both lengths equal the analytic
+  // tangent-arc-tangent length (2 sqrt(d^2 - r^2) + r * arc) up to the polygon's excess.
+  for (bool side : {true, false}) {
+    auto w = detourPath({-30, 0}, {30, 0}, c, r, side, 0.05);
+    ASSERT_TRUE(w);
+    const double tangent = std::sqrt(30.0 * 30.0 - r * r);
+    const double arc = r * (M_PI - 2.0 * std::acos(r / 30.0));
+    const double exact = 2.0 * tangent + arc;
+    EXPECT_GE(polylineLength(*w), exact - 1e-9);
+    EXPECT_LE(polylineLength(*w), exact * 1.001);
+    EXPECT_GE(minDistance(*w, c), r - 1e-9);
+  }
+  EXPECT_FALSE(detourPath({1, 0}, {30, 0}, c, r, true, 0.1)) << "a start inside the circle";
+}
+
+TEST(Homotopy, TwoWaysRoundARadarAreTwoClassesAndOneWayIsOne) {
+  const HomotopyChecker check({{0, 0}, {100, 0}});
+  const Polyline below{{-50, 0}, {0, -20}, {50, 0}};
+  const Polyline below2{{-50, 0}, {-10, -40}, {10, -30}, {50, 0}};
+  const Polyline above{{-50, 0}, {0, 20}, {50, 0}};
+  EXPECT_TRUE(check.sameClass(below, below2));
+  EXPECT_FALSE(check.sameClass(below, above));
+  EXPECT_EQ(windingNumber({{-1, -1}, {1, -1}, {1, 1}, {-1, 1}}, {0, 0}), 1);
+  EXPECT_EQ(windingNumber({{-1, -1}, {-1, 1}, {1, 1}, {1, -1}}, {0, 0}), -1);
+  EXPECT_EQ(windingNumber({{2, 2}, {3, 2}, {3, 3}}, {0, 0}), 0);
+}
+
+TEST(LeadIn, StartsAlongTheHeadingTurnsWithinTheLimitAndJoinsThePath) {
+  const Polyline path{{0, 0}, {100, 0}};
+  const double turn = M_PI / 3.0;  // rad per km
+  for (double heading : {M_PI / 2, M_PI, -2.5, 0.3}) {
+    const Polyline p = withLeadIn(path, heading, turn, [](const Polyline&) { return true; });
+    ASSERT_GE(p.size(), 3u);
+    EXPECT_EQ(p.front(), path.front());
+    EXPECT_EQ(p.back(), path.back());
+    const Vec2 d = p[1] - p[0];
+    EXPECT_NEAR(wrapAngle(std::atan2(d.y(), d.x()) - heading), 0.0, 1e-9)
+        << "the first step follows the UAV's heading";
+    EXPECT_LE(maxTurnPerKm(p), turn) << "heading " << heading;
+  }
+  EXPECT_EQ(withLeadIn(path, 0.0, turn, [](const Polyline&) { return true; }), path);
+  EXPECT_EQ(withLeadIn(path, NAN, turn, [](const Polyline&) { return true; }), path);
+}
+
+}  // namespace
+}  // namespace uav::planner
