@@ -17,6 +17,7 @@ add_library(uavsim_planner STATIC
   planner.cpp
   power_diagram.cpp
   refined_method.cpp
+  roadmap_border.cpp
   threat_density.cpp
   threat_field.cpp
   threat_index.cpp

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "planner/corridor_graph.h"
+#include "planner/plan.h"
 
 namespace uav::planner {
 namespace {
@@ -99,25 +100,7 @@ struct CorridorGraph::Search {
 };
 
 Polyline CorridorGraph::leaveCircle(const Vec2& p) const {
-  double best = kInf;
-  const Radar* nearest = nullptr;
-  for (const Radar& r : field_.radars) {
-    const double m = (p - r.position).norm() - r.killRadius;
-    if (m < best) {
-      best = m;
-      nearest = &r;
-    }
-  }
-  if (nearest == nullptr || best >= 2.0 * clearance_) return {};
-  const Vec2 away = p - nearest->position;
-  const double d = away.norm();
-  if (d <= 0.0) return {};
-  const Vec2 out = nearest->position + (nearest->killRadius + 2.0 * clearance_) * (away / d);
-  // The radial step touches the circle only at p itself; the rest must be clear of every disc.
-  if (index_.lethal(p + 1e-3 * (out - p), out)) return {};
-  for (const Radar& r : field_.radars)
-    if (&r != nearest && (p - r.position).norm() <= r.killRadius) return {};
-  return {p, out};
+  return leaveKillCircle(field_, p, clearance_);
 }
 
 std::vector<CorridorGraph::Link> CorridorGraph::links(const Vec2& p, int32_t cell,

@@ -40,6 +40,31 @@ double clearMargin(const ThreatField& field, const Polyline& path) {
   return margin;
 }
 
+Polyline leaveKillCircle(const ThreatField& field, const Vec2& p, double clearance) {
+  double best = INFINITY;
+  const Radar* nearest = nullptr;
+  for (const Radar& r : field.radars) {
+    const double m = (p - r.position).norm() - r.killRadius;
+    if (m < best) {
+      best = m;
+      nearest = &r;
+    }
+  }
+  const double tol = 1e-9 * std::max(1.0, field.battlefield.diagonal());
+  if (nearest == nullptr || best >= 2.0 * clearance || best < -tol) return {};
+  const Vec2 away = p - nearest->position;
+  const double d = away.norm();
+  if (d <= 0.0) return {};
+  const Vec2 out = nearest->position + (nearest->killRadius + 2.0 * clearance) * (away / d);
+  // The radial step touches the circle only at p itself; the rest must be clear of every disc.
+  for (const Radar& r : field.radars) {
+    if (&r == nearest) continue;
+    if ((p - r.position).norm() <= r.killRadius) return {};
+    if (distancePointSegment(p, out, r.position) <= r.killRadius) return {};
+  }
+  return {p, out};
+}
+
 void finishPlan(const ThreatField& field, Plan& plan) {
   plan.cost = CostParts{};
   plan.path.clear();
@@ -50,8 +75,17 @@ void finishPlan(const ThreatField& field, Plan& plan) {
   }
   plan.total = plan.cost.weighted(plan.k);
   plan.minRadarMargin = clearMargin(field, plan.path);
-  plan.status = plan.minRadarMargin > 0.0 ? PlanStatus::Found : PlanStatus::NoSafePath;
-  if (!plan.found()) plan.reason = "internal: the joined path touches a kill zone";
+  // The APF knows nothing of the battlefield's border: a walk may leave the field, and a plan
+  // that does is no plan (the completeness fallbacks then find one inside).
+  const Rect& r = field.battlefield;
+  const double tol = 1e-9 * std::max(1.0, r.diagonal());
+  const bool inside = std::all_of(plan.path.begin(), plan.path.end(), [&](const Vec2& p) {
+    return p.x() >= r.min.x() - tol && p.x() <= r.max.x() + tol && p.y() >= r.min.y() - tol &&
+           p.y() <= r.max.y() + tol;
+  });
+  plan.status = plan.minRadarMargin > 0.0 && inside ? PlanStatus::Found : PlanStatus::NoSafePath;
+  if (!inside) plan.reason = "the path leaves the battlefield";
+  else if (!plan.found()) plan.reason = "internal: the joined path touches a kill zone";
 }
 
 std::string_view toString(PlanPart::Kind k) {

@@ -40,6 +40,9 @@ struct Plan {
   Method method = Method::Paper;  ///< which method made it
   PlanStatus status = PlanStatus::NoSafePath;
   std::string reason;                ///< why, when not Found: for the user, not for parsing
+  /// Empty, or which completeness fallback made the plan when the method's own way found none
+  /// ("completed_roadmap", "corridor_graph"; docs/planner.md); `reason` then says why.
+  std::string fallback;
   double k = 0.5;                    ///< the weight the plan was made with
   std::vector<PlanPart> parts;       ///< in flight order
   Polyline path;                     ///< all parts joined, from the start to the goal, km
@@ -61,9 +64,15 @@ struct Plan {
 /// from outside: planning from and to such points is allowed.
 double clearMargin(const ThreatField& field, const Polyline& path);
 
+/// For a point on a kill circle (within `clearance` of it, outside): the radial step out of it,
+/// {p, p moved out along the radius to 2 x clearance from the circle}, when that step is clear
+/// of every other kill zone. Empty when p is well clear of every circle (or inside one).
+Polyline leaveKillCircle(const ThreatField& field, const Vec2& p, double clearance);
+
 /// Completes a plan whose parts are set: joins them into `path` (shared joints once), sums
 /// `cost`, sets `total` = cost.weighted(plan.k) and `minRadarMargin`, and the status: Found when
-/// the path keeps outside every kill zone, else NoSafePath with an internal reason.
+/// the path keeps outside every kill zone and inside the battlefield, else NoSafePath with the
+/// reason.
 void finishPlan(const ThreatField& field, Plan& plan);
 
 }  // namespace uav::planner

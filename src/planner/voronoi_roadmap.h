@@ -29,6 +29,12 @@ struct VoronoiRoadmap {
   /// Handles 0, 1 and 2 threats, all-collinear threats and duplicates (fewer or no edges).
   static VoronoiRoadmap build(const ThreatField& field);
 
+  /// This roadmap completed by the battlefield's border where cells meet it: the four corners
+  /// become nodes, and the border between consecutive border nodes becomes edges (generators
+  /// UINT32_MAX), after the Voronoi edges. Node and edge ids of this roadmap are kept.
+  /// (roadmap_border.cpp)
+  VoronoiRoadmap withBorder(const Rect& battlefield) const;
+
   Vec2 edgeStart(const RoadmapEdge& e) const { return nodes[e.a]; }
   Vec2 edgeEnd(const RoadmapEdge& e) const { return nodes[e.b]; }
 };

@@ -1,0 +1,147 @@
+// Completeness, for both methods: whenever a safe path exists inside the battlefield, one is
+// found; no_safe_path only when there is none, with a reason that names what blocks. The cases
+// of issue 7's "Why" list each have a test here.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <random>
+
+#include "free_space_grid.h"
+#include "planner/paper_method.h"
+#include "planner/planner.h"
+#include "random_field.h"
+
+namespace uav::planner {
+namespace {
+
+Plan planWith(Method m, const ThreatField& f, const Vec2& s, const Vec2& g, double k = 0.5) {
+  PlannerParams p;
+  p.method = m;
+  p.k = k;
+  return Planner(f, p).plan(s, g);
+}
+
+void expectSafe(const ThreatField& f, const Plan& plan, const Vec2& s, const Vec2& g,
+                const std::string& what) {
+  ASSERT_TRUE(plan.found()) << what << ": " << plan.reason;
+  ASSERT_GE(plan.path.size(), 2u);
+  EXPECT_EQ(plan.path.front(), s) << what;
+  EXPECT_EQ(plan.path.back(), g) << what;
+  EXPECT_GT(clearMargin(f, plan.path), 0.0) << what;
+  for (const Vec2& p : plan.path) EXPECT_TRUE(f.battlefield.contains(p)) << what;
+}
+
+// 200 seeded fields, from sparse (kill discs of 5 % of the field's area in all) to past the
+// percolation of the discs (160 %: they overlap into walls and enclose many points): wherever the
+// comparison's 5 km grid finds a safe way, both methods find one; where neither finds one the
+// corridor graph says what encloses the point.
+TEST(Completeness, BothMethodsFindAWayWheneverTheFiveKmGridDoes) {
+  const double size = 4000.0;
+  int grid = 0, enclosed = 0, paperFallbacks = 0;
+  for (int i = 0; i < 200; ++i) {
+    const int radars = 10 + (i % 10) * 25;
+    const double coverage = 0.05 + 1.55 * ((i / 10) % 20) / 19.0;  // sum of disc areas / field
+    const double r = std::sqrt(coverage * size * size / (radars * M_PI));
+    ThreatField f = testing::randomField(1000 + i, radars, radars / 8, size, 0.6 * r, 1.4 * r);
+    for (Radar& rd : f.radars) rd.gain = 1e10 * std::pow(rd.killRadius / 120.0, 4);
+    std::mt19937_64 rng(i);
+    const Vec2 s = testing::randomFreePoint(f, rng), g = testing::randomFreePoint(f, rng);
+    const bool gridFinds = testing::gridConnects(f, s, g, 5.0);
+    const Plan paper = planWith(Method::Paper, f, s, g);
+    const Plan refined = planWith(Method::Refined, f, s, g);
+    const std::string what = "field " + std::to_string(i);
+    if (gridFinds) {
+      ++grid;
+      expectSafe(f, paper, s, g, what + " (paper)");
+      expectSafe(f, refined, s, g, what + " (refined)");
+    }
+    if (paper.found()) expectSafe(f, paper, s, g, what + " (paper)");
+    if (refined.found()) expectSafe(f, refined, s, g, what + " (refined)");
+    // Both end in the same complete graph: they agree on whether a way exists.
+    EXPECT_EQ(paper.found(), refined.found()) << what;
+    if (!paper.fallback.empty()) ++paperFallbacks;
+    if (!refined.found()) {
+      ++enclosed;
+      EXPECT_EQ(refined.status, PlanStatus::NoSafePath);
+      EXPECT_NE(refined.reason.find("is enclosed by the kill zones of"), std::string::npos)
+          << what << ": " << refined.reason;
+      EXPECT_EQ(paper.reason, refined.reason) << what;
+    }
+  }
+  EXPECT_GE(grid, 100);
+  EXPECT_GE(enclosed, 30) << "dense fields enclose many points";
+  std::printf("%d of 200 joined by the grid, %d enclosed, %d paper plans by a fallback\n", grid,
+              enclosed, paperFallbacks);
+  EXPECT_GE(paperFallbacks, 1) << "the paper's own pipeline fails somewhere and is completed";
+}
+
+// Three radars in a column whose kill zones overlap: the only ways run along the battlefield's
+// top and bottom border, where the Voronoi roadmap has no edge and the APF leg stalls.
+TEST(Completeness, APassageAlongTheBorderIsFoundByBothMethods) {
+  ThreatField f;
+  f.battlefield = Rect{{0, 0}, {4000, 4000}};
+  f.radars = {{"R1", {2000, 1000}, 720, 1e10}, {"R2", {2000, 2000}, 720, 1e10},
+              {"R3", {2000, 3000}, 720, 1e10}};
+  const Vec2 s{400, 2000}, g{3600, 2000};
+  const Plan pipeline = [&] {
+    const Planner planner(f, PlannerParams{});
+    return planPaperPipeline(planner, s, g, NAN);
+  }();
+  EXPECT_FALSE(pipeline.found()) << "the paper's own pipeline finds no way here";
+  for (Method m : {Method::Paper, Method::Refined}) {
+    const Plan plan = planWith(m, f, s, g);
+    expectSafe(f, plan, s, g, std::string(toString(m)));
+    double top = 0.0;
+    for (const Vec2& p : plan.path) top = std::max(top, std::abs(p.y() - 2000.0));
+    EXPECT_GT(top, 1700.0) << "the way runs past the column's end, near the border";
+  }
+}
+
+TEST(Completeness, AStartOrTargetExactlyOnAKillCircleIsPlannedFromAndTo) {
+  ThreatField f;
+  f.battlefield = Rect{{0, 0}, {4000, 4000}};
+  f.radars = {{"R1", {1500, 1500}, 200, 1e10}, {"R2", {2600, 2700}, 150, 1e10}};
+  const Vec2 onR1 = Vec2(1500, 1500) + 200.0 * Vec2(-0.6, -0.8);
+  const Vec2 onR2 = Vec2(2600, 2700) + 150.0 * Vec2(0.0, 1.0);
+  for (Method m : {Method::Paper, Method::Refined}) {
+    expectSafe(f, planWith(m, f, onR1, {3500, 3500}), onR1, {3500, 3500}, "start on R1");
+    expectSafe(f, planWith(m, f, {200, 200}, onR2), {200, 200}, onR2, "target on R2");
+    expectSafe(f, planWith(m, f, onR1, onR2), onR1, onR2, "both on circles");
+  }
+}
+
+// Fields 1 km and 2,000,000 km across, their threats scaled with them (the paper's 1 km APF step
+// does not fit the first; its step bound runs out in the second).
+TEST(Completeness, FieldsFromOneKmToTwoMillionKmAcross) {
+  for (double size : {1.0, 2.0e6}) {
+    const double scale = size / 4000.0;
+    ThreatField f = testing::randomField(7, 14, 3, size, 80.0 * scale, 200.0 * scale);
+    for (Radar& r : f.radars) r.gain = 1e10 * std::pow(scale, 4);
+    for (SamSite& m : f.sams) m.range *= scale / 4.0;
+    const Vec2 s = Vec2(0.02, 0.03) * size, g = Vec2(0.97, 0.96) * size;
+    ASSERT_GT(f.radarMargin(s), 0.0);
+    ASSERT_GT(f.radarMargin(g), 0.0);
+    for (Method m : {Method::Paper, Method::Refined})
+      expectSafe(f, planWith(m, f, s, g), s, g, std::to_string(size) + " km, " + std::string(toString(m)));
+  }
+}
+
+TEST(Completeness, NoSafePathOnlyWhenThereIsNoneAndTheReasonSaysWhatBlocks) {
+  ThreatField f;
+  f.battlefield = Rect{{0, 0}, {4000, 4000}};
+  for (int i = 0; i < 8; ++i) {
+    const double a = i * M_PI / 4;
+    f.radars.push_back({"R" + std::to_string(i + 1), Vec2(2500, 2500) + 600.0 * Vec2(std::cos(a), std::sin(a)), 300.0, 1e10});
+  }
+  ASSERT_FALSE(testing::gridConnects(f, {300, 300}, {2500, 2500}, 5.0));
+  for (Method m : {Method::Paper, Method::Refined}) {
+    const Plan plan = planWith(m, f, {300, 300}, {2500, 2500});
+    EXPECT_EQ(plan.status, PlanStatus::NoSafePath) << toString(m);
+    EXPECT_NE(plan.reason.find("the goal is enclosed by the kill zones of R1, R2, R3, R4, R5, R6, R7, R8"),
+              std::string::npos)
+        << plan.reason;
+  }
+}
+
+}  // namespace
+}  // namespace uav::planner
