@@ -37,6 +37,7 @@ find_package(CGAL REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(ompl REQUIRED)
 
 add_subdirectory(src/planner)
 add_subdirectory(src/sim)

@@ -11,8 +11,8 @@
 
 #include "compare/evaluate.h"
 #include "compare/fields.h"
-#include "compare/grid_planner.h"
-#include "compare/ompl_planner.h"
+#include "planner/grid_search.h"
+#include "planner/ompl_search.h"
 #include "planner/planner.h"
 #include "sim/scenario.h"
 
@@ -105,10 +105,10 @@ void BM_VoronoiBuildAndPlan(benchmark::State& state, const Case* c) {
 }
 
 void BM_GridAStar(benchmark::State& state, const Case* c, double cellKm) {
-  uav::compare::GridResult r;
-  const uav::compare::GridOptions options{cellKm, c->pieceLength, true};
+  uav::planner::GridResult r;
+  const uav::planner::GridOptions options{cellKm, c->pieceLength, true};
   for (auto _ : state) {
-    r = uav::compare::planGrid(c->problem.field, c->problem.start, c->problem.goal,
+    r = uav::planner::planGrid(c->problem.field, c->problem.start, c->problem.goal,
                                c->problem.params.k, options);
     benchmark::DoNotOptimize(r.path.size());
   }
@@ -116,15 +116,15 @@ void BM_GridAStar(benchmark::State& state, const Case* c, double cellKm) {
   state.counters["cells"] = static_cast<double>(r.cells);
 }
 
-void BM_Ompl(benchmark::State& state, const Case* c, uav::compare::OmplAlgorithm algorithm,
+void BM_Ompl(benchmark::State& state, const Case* c, uav::planner::OmplAlgorithm algorithm,
              double budget) {
-  const uav::compare::OmplOptions options{algorithm, budget, c->pieceLength};
+  const uav::planner::OmplOptions options{algorithm, budget, c->pieceLength};
   int runs = 0, found = 0, withFirst = 0;
   double sumJ = 0, sumFine = 0, sumOwn = 0, sumLen = 0, sumFirst = 0, sumFirstJ = 0,
          sumVertices = 0;
   double bestJ = INFINITY, worstJ = 0, minMargin = INFINITY;
   for (auto _ : state) {
-    const uav::compare::OmplResult r = uav::compare::planOmpl(
+    const uav::planner::OmplResult r = uav::planner::planOmpl(
         c->problem.field, c->problem.start, c->problem.goal, c->problem.params.k, options);
     state.SetIterationTime(r.seconds);
     ++runs;
@@ -165,7 +165,7 @@ void BM_Ompl(benchmark::State& state, const Case* c, uav::compare::OmplAlgorithm
 }  // namespace
 
 int main(int argc, char** argv) {
-  uav::compare::initOmpl(42);
+  uav::planner::initOmpl(42);
   for (const Case& c : cases()) {
     const std::string& n = c.problem.name;
     benchmark::RegisterBenchmark(("Voronoi_plan/" + n).c_str(), BM_VoronoiPlan, &c)
@@ -178,7 +178,7 @@ int main(int argc, char** argv) {
           &c, cell)
           ->Unit(benchmark::kMillisecond);
     }
-    using uav::compare::OmplAlgorithm;
+    using uav::planner::OmplAlgorithm;
     const struct {
       OmplAlgorithm algorithm;
       double budget;
@@ -188,7 +188,7 @@ int main(int argc, char** argv) {
                 {OmplAlgorithm::PRMstar, 1.0, 5},   {OmplAlgorithm::BITstar, 1.0, 5}};
     for (const auto& r : runs) {
       char name[96];
-      std::snprintf(name, sizeof name, "%s/%gs/%s", uav::compare::toString(r.algorithm), r.budget,
+      std::snprintf(name, sizeof name, "%s/%gs/%s", uav::planner::toString(r.algorithm), r.budget,
                     n.c_str());
       benchmark::RegisterBenchmark(name, BM_Ompl, &c, r.algorithm, r.budget)
           ->UseManualTime()

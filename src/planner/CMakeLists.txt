@@ -1,16 +1,19 @@
 # The planning library: geometry in, plan out. CGAL is confined to voronoi_roadmap.cpp and
-# power_diagram.cpp.
+# power_diagram.cpp, OMPL to ompl_search.cpp.
 add_library(uavsim_planner STATIC
   apf.cpp
+  baseline_methods.cpp
   corridor_graph.cpp
   corridor_routes.cpp
   detour.cpp
   dijkstra.cpp
   edge_cost.cpp
   fine_cost.cpp
+  grid_search.cpp
   homotopy.cpp
   lead_in.cpp
   method.cpp
+  ompl_search.cpp
   paper_method.cpp
   path_optimizer.cpp
   plan.cpp
@@ -26,3 +29,10 @@ add_library(uavsim_planner STATIC
 )
 target_include_directories(uavsim_planner PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(uavsim_planner PUBLIC Eigen3::Eigen PRIVATE CGAL::CGAL uavsim_options)
+# Debian's omplConfig.cmake provides variables, no target, and also lists
+# libboost_filesystem.so, which libompl-dev does not pull in; libompl.so carries its own
+# dependencies, so it is linked alone.
+set(uavsim_ompl_libs ${OMPL_LIBRARIES})
+list(FILTER uavsim_ompl_libs INCLUDE REGEX "libompl")
+target_include_directories(uavsim_planner SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
+target_link_libraries(uavsim_planner PRIVATE ${uavsim_ompl_libs})

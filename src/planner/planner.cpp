@@ -1,7 +1,6 @@
 #include "planner/planner.h"
 
-#include <stdexcept>
-
+#include "planner/baseline_methods.h"
 #include "planner/corridor_graph.h"
 #include "planner/paper_method.h"
 #include "planner/refined_method.h"
@@ -73,9 +72,12 @@ Plan Planner::plan(Method method, const Vec2& start, const Vec2& goal,
     case Method::Refined:
       plan = planRefined(*this, start, goal, initialHeading);
       break;
-    default:
-      throw std::logic_error("planning method " + std::string(toString(method)) +
-                             " is not built yet");
+    case Method::Grid:
+      plan = planGridMethod(*this, start, goal);
+      break;
+    case Method::RrtStar:
+      plan = planRrtStarMethod(*this, start, goal);
+      break;
   }
   plan.method = method;
   plan.k = params_.k;

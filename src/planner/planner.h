@@ -35,7 +35,7 @@ struct GridParams {
 /// OMPL RRT*'s settings. An iteration budget and a seed instead of a time budget, so that the
 /// same request gives the same path on every run (docs/planner.md, "Baselines as methods").
 struct RrtStarParams {
-  size_t iterations = 4000;  ///< calls of the planner's main loop
+  size_t iterations = 2000;  ///< calls of the planner's main loop (about 0.2 s on the paper field)
   uint32_t seed = 1;         ///< of the sampler and the planner's own RNG
   double rangeKm = 0.0;      ///< longest motion, km; 0 = OMPL's default (0.2 x the field's extent)
 };

@@ -1,16 +1,5 @@
-# The comparison baselines (bench/compare): grid A* always, the OMPL parts when OMPL is found.
-set(compare_dir ${PROJECT_SOURCE_DIR}/bench/compare)
-uavsim_test(compare_test unit compare_test.cpp ${compare_dir}/evaluate.cpp ${compare_dir}/grid_planner.cpp)
+# The comparison's yardsticks and baselines (bench/compare, src/planner/grid_search, ompl_search).
+uavsim_test(compare_test unit compare_test.cpp ${PROJECT_SOURCE_DIR}/bench/compare/evaluate.cpp)
 target_include_directories(compare_test PRIVATE ${PROJECT_SOURCE_DIR}/bench)
 target_link_libraries(compare_test PRIVATE uavsim_planner uavsim_sim)
 target_compile_definitions(compare_test PRIVATE UAVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-find_package(ompl QUIET)
-if(OMPL_FOUND)
-  # libompl.so alone: see bench/CMakeLists.txt (Debian's config names a missing boost .so).
-  set(uavsim_ompl_libs ${OMPL_LIBRARIES})
-  list(FILTER uavsim_ompl_libs INCLUDE REGEX "libompl")
-  target_sources(compare_test PRIVATE ${compare_dir}/ompl_planner.cpp)
-  target_include_directories(compare_test SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
-  target_link_libraries(compare_test PRIVATE ${uavsim_ompl_libs})
-  target_compile_definitions(compare_test PRIVATE UAVSIM_HAVE_OMPL=1)
-endif()

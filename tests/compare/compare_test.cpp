@@ -7,16 +7,22 @@
 
 #include "compare/evaluate.h"
 #include "compare/fields.h"
-#include "compare/grid_planner.h"
+#include "planner/grid_search.h"
+#include "planner/ompl_search.h"
 #include "planner/planner.h"
 #include "sim/scenario.h"
-#ifdef UAVSIM_HAVE_OMPL
-#include "compare/ompl_planner.h"
-#endif
 
 namespace uav::compare {
 namespace {
 
+using planner::GridOptions;
+using planner::GridResult;
+using planner::initOmpl;
+using planner::OmplAlgorithm;
+using planner::OmplOptions;
+using planner::OmplResult;
+using planner::planGrid;
+using planner::planOmpl;
 using planner::Planner;
 
 const sim::Scenario& paper() {
@@ -147,7 +153,6 @@ TEST(CompareEvaluator, CommonYardstickOnPaperRoutesDiffersFromPlanTotal) {
   }
 }
 
-#ifdef UAVSIM_HAVE_OMPL
 TEST(CompareOmpl, SamplingPathsKeepOutOfKillZones) {
   initOmpl(7);
   const Planner planner(paper().threats, paper().planner);
@@ -170,11 +175,6 @@ TEST(CompareOmpl, SamplingPathsKeepOutOfKillZones) {
     sum += moveCost(p.field, r.path[i - 1], r.path[i], 40.0);
   EXPECT_NEAR(sum.weighted(0.5), r.total, 1e-9 * r.total);
 }
-#else
-TEST(CompareOmpl, SamplingPathsKeepOutOfKillZones) {
-  GTEST_SKIP() << "built without OMPL";
-}
-#endif
 
 }  // namespace
 }  // namespace uav::compare

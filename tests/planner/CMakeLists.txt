@@ -1,5 +1,6 @@
 uavsim_test(planner_test unit
   apf_test.cpp
+  baseline_methods_test.cpp
   completeness_test.cpp
   corridor_graph_test.cpp
   dijkstra_test.cpp

@@ -1,4 +1,4 @@
-#include "compare/ompl_planner.h"
+#include "planner/ompl_search.h"
 
 #include <ompl/base/MotionValidator.h>
 #include <ompl/base/OptimizationObjective.h>
@@ -14,8 +14,12 @@
 
 #include <chrono>
 #include <memory>
+#include <mutex>
 
-namespace uav::compare {
+#include "planner/fine_cost.h"
+#include "planner/threat_index.h"
+
+namespace uav::planner {
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
 namespace {
@@ -25,14 +29,15 @@ Vec2 toVec(const ob::State* s) {
   return {r->values[0], r->values[1]};
 }
 
-/// Exact motion check: the segment keeps outside every kill zone.
+/// Exact motion check: the segment keeps outside every kill zone (ThreatIndex::lethal, the same
+/// answer as the distance to every radar).
 class KillZoneMotionValidator : public ob::MotionValidator {
  public:
   KillZoneMotionValidator(const ob::SpaceInformationPtr& si, const ThreatField& field)
-      : ob::MotionValidator(si), field_(field) {}
+      : ob::MotionValidator(si), field_(field), index_(field, 0.0) {}
 
   bool checkMotion(const ob::State* s1, const ob::State* s2) const override {
-    const bool ok = si_->isValid(s2) && field_.radarMargin(toVec(s1), toVec(s2)) > 0.0;
+    const bool ok = si_->isValid(s2) && !index_.lethal(toVec(s1), toVec(s2));
     ok ? ++valid_ : ++invalid_;
     return ok;
   }
@@ -44,7 +49,7 @@ class KillZoneMotionValidator : public ob::MotionValidator {
     const Vec2 a = toVec(s1), d = toVec(s2) - a;
     const double len = d.norm();
     double tEnter = 1.0;
-    for (const planner::Radar& r : field_.radars) {
+    for (const Radar& r : field_.radars) {
       const Vec2 f = a - r.position;
       const double A = d.squaredNorm(), B = 2.0 * f.dot(d),
                    C = f.squaredNorm() - r.killRadius * r.killRadius;
@@ -65,6 +70,23 @@ class KillZoneMotionValidator : public ob::MotionValidator {
 
  private:
   const ThreatField& field_;
+  ThreatIndex index_;
+};
+
+/// A uniform sampler drawing from its own RNG with a fixed seed, not from OMPL's global stream.
+class SeededSampler : public ob::RealVectorStateSampler {
+ public:
+  SeededSampler(const ob::StateSpace* space, uint32_t seed) : ob::RealVectorStateSampler(space) {
+    rng_.setLocalSeed(seed);
+  }
+};
+
+/// RRT* whose own RNG (the goal bias) is seeded too.
+class SeededRRTstar : public og::RRTstar {
+ public:
+  SeededRRTstar(const ob::SpaceInformationPtr& si, uint32_t seed) : og::RRTstar(si) {
+    rng_.setLocalSeed(seed ^ 0x9e3779b9u);
+  }
 };
 
 /// The paper's J of a motion, with the SAM term scaled by length as for the grid.
@@ -112,11 +134,21 @@ void initOmpl(std::uint32_t seed) {
   ompl::RNG::setSeed(seed);
 }
 
+namespace {
+/// OMPL's console quiet once per process (it prints a line per solve at its default level).
+void quietOmpl() {
+  static std::once_flag once;
+  std::call_once(once, [] { ompl::msg::setLogLevel(ompl::msg::LOG_WARN); });
+}
+}  // namespace
+
 OmplResult planOmpl(const ThreatField& field, const Vec2& start, const Vec2& goal, double k,
                     const OmplOptions& options) {
   using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();
   OmplResult r;
+  quietOmpl();
+  const bool seeded = options.iterations > 0;
 
   auto space = std::make_shared<ob::RealVectorStateSpace>(2);
   ob::RealVectorBounds bounds(2);
@@ -125,6 +157,12 @@ OmplResult planOmpl(const ThreatField& field, const Vec2& start, const Vec2& goa
   bounds.setLow(1, field.battlefield.min.y());
   bounds.setHigh(1, field.battlefield.max.y());
   space->setBounds(bounds);
+  if (seeded) {
+    const uint32_t seed = options.seed;
+    space->setStateSamplerAllocator([seed](const ob::StateSpace* sp) -> ob::StateSamplerPtr {
+      return std::make_shared<SeededSampler>(sp, seed);
+    });
+  }
 
   og::SimpleSetup ss(space);
   const ob::SpaceInformationPtr si = ss.getSpaceInformation();
@@ -143,9 +181,13 @@ OmplResult planOmpl(const ThreatField& field, const Vec2& start, const Vec2& goa
   ss.setOptimizationObjective(std::make_shared<PaperObjective>(si, field, k, options.samPieceKm));
 
   switch (options.algorithm) {
-    case OmplAlgorithm::RRTstar:
-      ss.setPlanner(std::make_shared<og::RRTstar>(si));
+    case OmplAlgorithm::RRTstar: {
+      auto rrt = seeded ? std::make_shared<SeededRRTstar>(si, options.seed)
+                        : std::make_shared<og::RRTstar>(si);
+      if (options.rangeKm > 0.0) rrt->setRange(options.rangeKm);
+      ss.setPlanner(rrt);
       break;
+    }
     case OmplAlgorithm::PRMstar:
       ss.setPlanner(std::make_shared<og::PRMstar>(si));
       break;
@@ -166,7 +208,11 @@ OmplResult planOmpl(const ThreatField& field, const Vec2& start, const Vec2& goa
         first = false;
       });
   solveStart = Clock::now();
-  const ob::PlannerStatus status = ss.solve(options.timeBudget);
+  size_t iterations = 0;
+  const ob::PlannerStatus status =
+      seeded ? ss.solve(ob::PlannerTerminationCondition(
+                   [&iterations, &options] { return iterations++ >= options.iterations; }))
+             : ss.solve(options.timeBudget);
   r.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
   r.status = status.asString();
 
@@ -184,4 +230,4 @@ OmplResult planOmpl(const ThreatField& field, const Vec2& start, const Vec2& goa
   return r;
 }
 
-}  // namespace uav::compare
+}  // namespace uav::planner

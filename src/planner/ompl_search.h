@@ -1,15 +1,18 @@
 #pragma once
-/// Baseline 2: OMPL's asymptotically optimal sampling planners (RRT*, PRM*, BIT*) in the plane,
-/// with the paper's cost as the optimisation objective (docs/comparison.md). Needs libompl-dev.
+/// OMPL's asymptotically optimal sampling planners (RRT*, PRM*, BIT*) in the plane, with the
+/// paper's cost as the optimisation objective: the comparison's second baseline
+/// (docs/comparison.md), and (RRT*) the planning method "rrtstar". OMPL stays behind this header.
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
 #include <string>
 
-#include "compare/evaluate.h"
+#include "planner/edge_cost.h"
+#include "planner/geometry.h"
+#include "planner/threat_field.h"
 
-namespace uav::compare {
+namespace uav::planner {
 
 enum class OmplAlgorithm { RRTstar, PRMstar, BITstar };
 
@@ -19,6 +22,12 @@ struct OmplOptions {
   OmplAlgorithm algorithm = OmplAlgorithm::RRTstar;
   double timeBudget = 0.2;    ///< s of wall time given to solve(); the planners are anytime
   double samPieceKm = 100.0;  ///< as GridOptions::samPieceKm: the planner's costPieceLength()
+  /// When > 0, the budget is this many iterations of the planner's loop instead of a time, and
+  /// the sampler and the planner draw from RNGs seeded with `seed` (RRT* only): the same
+  /// request then gives the same path on every run, whatever else the process planned before.
+  size_t iterations = 0;
+  uint32_t seed = 1;
+  double rangeKm = 0.0;  ///< RRT*'s longest motion, km; 0 = OMPL's default
   /// Every planner parameter is OMPL's default (RRT*: range 0.2 x the space's extent, goal
   /// bias 0.05, rewire factor 1.1, k-nearest, no pruning or informed sampling).
 };
@@ -49,4 +58,4 @@ void initOmpl(std::uint32_t seed);
 OmplResult planOmpl(const ThreatField& field, const Vec2& start, const Vec2& goal, double k,
                     const OmplOptions& options);
 
-}  // namespace uav::compare
+}  // namespace uav::planner

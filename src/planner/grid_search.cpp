@@ -1,4 +1,6 @@
-#include "compare/grid_planner.h"
+#include "planner/grid_search.h"
+
+#include "planner/fine_cost.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +8,7 @@
 #include <queue>
 #include <vector>
 
-namespace uav::compare {
+namespace uav::planner {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -22,7 +24,7 @@ struct Open {
 GridResult planGrid(const ThreatField& field, const Vec2& start, const Vec2& goal, double k,
                     const GridOptions& options) {
   GridResult r;
-  const planner::Rect& box = field.battlefield;
+  const Rect& box = field.battlefield;
   r.nx = std::max(1, static_cast<int>(std::lround(box.width() / options.cellKm)));
   r.ny = std::max(1, static_cast<int>(std::lround(box.height() / options.cellKm)));
   r.cellWidth = box.width() / r.nx;
@@ -129,4 +131,4 @@ GridResult planGrid(const ThreatField& field, const Vec2& start, const Vec2& goa
   return r;
 }
 
-}  // namespace uav::compare
+}  // namespace uav::planner

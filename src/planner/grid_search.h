@@ -1,13 +1,15 @@
 #pragma once
-/// Baseline 1: A* on an 8-connected grid over the battlefield, with the paper's cost
-/// (docs/comparison.md). Not part of uavsim; only for the comparison benchmark and its tests.
+/// A* on an 8-connected grid over the battlefield with the paper's cost: the comparison's first
+/// baseline (docs/comparison.md), and the planning method "grid".
 #include <cstddef>
 #include <limits>
 #include <string>
 
-#include "compare/evaluate.h"
+#include "planner/edge_cost.h"
+#include "planner/geometry.h"
+#include "planner/threat_field.h"
 
-namespace uav::compare {
+namespace uav::planner {
 
 struct GridOptions {
   /// Wanted cell size, km. The field is cut into nx = round(width / cellKm) columns and
@@ -42,4 +44,4 @@ struct GridResult {
 GridResult planGrid(const ThreatField& field, const Vec2& start, const Vec2& goal, double k,
                     const GridOptions& options);
 
-}  // namespace uav::compare
+}  // namespace uav::planner

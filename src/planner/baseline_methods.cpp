@@ -1,0 +1,75 @@
+#include "planner/baseline_methods.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "planner/grid_search.h"
+#include "planner/ompl_search.h"
+#include "planner/planner.h"
+
+namespace uav::planner {
+namespace {
+
+/// The statuses every method shares before it searches: an end inside a kill zone.
+bool endsInKillZone(const ThreatField& f, const Vec2& start, const Vec2& goal, Plan& plan) {
+  const double tol = 1e-9 * std::max(1.0, f.battlefield.diagonal());
+  if (f.radarMargin(start) < -tol) {
+    plan.status = PlanStatus::StartInKillZone;
+    plan.reason = "the start lies inside a radar's kill zone";
+    return true;
+  }
+  if (f.radarMargin(goal) < -tol) {
+    plan.status = PlanStatus::GoalInKillZone;
+    plan.reason = "the goal lies inside a radar's kill zone";
+    return true;
+  }
+  return false;
+}
+
+Plan wholePath(const Planner& planner, Polyline path, const CostParts& cost) {
+  Plan plan;
+  plan.k = planner.params().k;
+  plan.parts = {PlanPart{PlanPart::Kind::Path, std::move(path), cost, std::nullopt}};
+  finishPlan(planner.field(), plan);
+  return plan;
+}
+
+}  // namespace
+
+Plan planGridMethod(const Planner& planner, const Vec2& start, const Vec2& goal) {
+  Plan plan;
+  plan.k = planner.params().k;
+  if (endsInKillZone(planner.field(), start, goal, plan)) return plan;
+  const GridOptions options{planner.params().grid.cellKm, planner.costPieceLength(), true};
+  GridResult r = planGrid(planner.field(), start, goal, plan.k, options);
+  if (!r.found) {
+    plan.status = PlanStatus::NoSafePath;
+    plan.reason = "grid A* (" + std::to_string(r.nx) + " x " + std::to_string(r.ny) +
+                  " cells): " + r.reason;
+    return plan;
+  }
+  return wholePath(planner, std::move(r.path), r.cost);
+}
+
+Plan planRrtStarMethod(const Planner& planner, const Vec2& start, const Vec2& goal) {
+  Plan plan;
+  plan.k = planner.params().k;
+  if (endsInKillZone(planner.field(), start, goal, plan)) return plan;
+  const RrtStarParams& p = planner.params().rrtstar;
+  OmplOptions options;
+  options.algorithm = OmplAlgorithm::RRTstar;
+  options.samPieceKm = planner.costPieceLength();
+  options.iterations = std::max<size_t>(p.iterations, 1);
+  options.seed = p.seed;
+  options.rangeKm = p.rangeKm;
+  OmplResult r = planOmpl(planner.field(), start, goal, plan.k, options);
+  if (!r.found) {
+    plan.status = PlanStatus::NoSafePath;
+    plan.reason = "RRT* found no exact solution in " + std::to_string(options.iterations) +
+                  " iterations (OMPL: " + r.status + "); raise planner.rrtstar.iterations";
+    return plan;
+  }
+  return wholePath(planner, std::move(r.path), r.cost);
+}
+
+}  // namespace uav::planner
