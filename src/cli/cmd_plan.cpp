@@ -4,7 +4,9 @@
 #include <iostream>
 
 #include "cli/commands.h"
+#include "cli/method_option.h"
 #include "cli/target_option.h"
+#include "planner/fine_cost.h"
 #include "sim/json_report.h"
 #include "sim/scenario.h"
 
@@ -13,6 +15,7 @@ namespace {
 
 struct PlanOptions {
   std::string scenario;
+  std::string method;
   std::optional<double> k;
   int target = 1;
   bool json = false;
@@ -28,7 +31,8 @@ void printHuman(const sim::Scenario& sc, const sim::TargetSpec& target,
   auto where = [](bool inside) {
     return inside ? "inside the threat region" : "outside the threat region";
   };
-  std::printf("scenario %s: plan to %s, k = %.2f: %s\n", sc.name.c_str(), target.id.c_str(), plan.k,
+  std::printf("scenario %s: %s plan to %s, k = %.2f: %s\n", sc.name.c_str(),
+              std::string(toString(plan.method)).c_str(), target.id.c_str(), plan.k,
               std::string(toString(plan.status)).c_str());
   std::printf("  start (%.1f, %.1f) km, %s\n", sc.uav.start.x(), sc.uav.start.y(),
               where(plan.startInsideThreatRegion));
@@ -47,6 +51,13 @@ void printHuman(const sim::Scenario& sc, const sim::TargetSpec& target,
   }
   std::printf("  cost: fuel %.1f km, radar %.3f, sam %.3f, total J %.3f\n", plan.cost.fuel,
               plan.cost.radar, plan.cost.sam, plan.total);
+  if (plan.costFine) {
+    std::printf("  cost_fine (pieces of at most 1 km): radar %.3f, sam %.3f, J_fine %.3f\n",
+                plan.costFine->radar, plan.costFine->sam, plan.costFine->weighted(plan.k));
+  }
+  if (!plan.fallback.empty()) {
+    std::printf("  made by the %s fallback (%s)\n", plan.fallback.c_str(), plan.reason.c_str());
+  }
   std::printf("  %zu route edges, %zu path points, closest kill zone %.1f km away\n",
               plan.routeEdges.size(), plan.path.size(), plan.minRadarMargin);
   std::printf("  roadmap %.2f ms, planning %.2f ms\n", roadmapMs, planMs);
@@ -64,18 +75,21 @@ Runner addPlanCommand(CLI::App& app) {
   cmd->add_option("--target", opt->target, "Target number, 1-based (default 1)")
       ->check(CLI::PositiveNumber);
   cmd->add_flag("--json", opt->json, "Print one JSON object instead of text");
+  addMethodOption(*cmd, opt->method);
 
   return [opt]() {
     sim::Scenario sc = sim::loadScenario(opt->scenario);
     if (opt->k) sc.planner.k = *opt->k;
+    applyMethod(opt->method, sc);
     const sim::TargetSpec& target = targetOption(sc, opt->scenario, opt->target);
 
     auto t0 = std::chrono::steady_clock::now();
     const planner::Planner planner(sc.threats, sc.planner);
     const double roadmapMs = msSince(t0);
     t0 = std::chrono::steady_clock::now();
-    const planner::Plan plan = planner.plan(sc.uav.start, target.position, sc.uav.headingRad);
+    planner::Plan plan = planner.plan(sc.uav.start, target.position, sc.uav.headingRad);
     const double planMs = msSince(t0);
+    planner::addFineCost(planner.field(), planner.costPieceLength(), plan);  // not timed
 
     if (opt->json) {
       nlohmann::json j = sim::planJson(plan, true);

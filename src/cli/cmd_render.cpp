@@ -2,6 +2,7 @@
 #include <iostream>
 
 #include "cli/commands.h"
+#include "cli/method_option.h"
 #include "cli/render_options.h"
 #include "figure/mission_scene.h"
 #include "render/figure_renderer.h"
@@ -19,6 +20,7 @@ Runner addRenderCommand(CLI::App& app) {
     double at = 0.0;
     std::string out;
     DrawOptions draw;
+    std::string method;
   };
   auto opt = std::make_shared<Options>();
   cmd->add_option("scenario", opt->scenario, "Scenario JSON file")->required();
@@ -26,11 +28,14 @@ Runner addRenderCommand(CLI::App& app) {
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--out", opt->out, "Output PNG file")->required();
   addDrawOptions(*cmd, opt->draw);
+  addMethodOption(*cmd, opt->method);
 
   return [opt]() {
     int width = 0, height = 0;
     figure::FigureOptions fig;
-    sim::World world(sim::loadScenario(opt->scenario));
+    sim::Scenario scenario = sim::loadScenario(opt->scenario);
+    applyMethod(opt->method, scenario);
+    sim::World world(std::move(scenario));
     opt->draw.resolve(world.scenario().render, width, height, fig);
     while (!world.done() && world.time() < opt->at - 1e-9) world.step();
     render::FigureRenderer renderer(width, height);

@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "cli/commands.h"
+#include "cli/method_option.h"
 #include "cli/render_options.h"
 #include "figure/run_renderer.h"
 #include "sim/scenario.h"
@@ -26,6 +27,7 @@ struct RunOptions {
   int fps = 30;
   bool progress = false;
   DrawOptions draw;
+  std::string method;
 };
 
 }  // namespace
@@ -51,10 +53,13 @@ Runner addRunCommand(CLI::App& app) {
   cmd->add_flag("--progress", opt->progress,
                 "Progress line on stderr even when it is not a terminal");
   addDrawOptions(*cmd, opt->draw);
+  addMethodOption(*cmd, opt->method);
 
   return [opt]() {
     // Validate everything before writing anything: a bad scenario or option leaves no folder.
-    sim::World world(sim::loadScenario(opt->scenario));
+    sim::Scenario scenario = sim::loadScenario(opt->scenario);
+    applyMethod(opt->method, scenario);
+    sim::World world(std::move(scenario));
     figure::RunRenderOptions ro;
     opt->draw.resolve(world.scenario().render, ro.width, ro.height, ro.figure);
     if (!opt->video.empty()) {

@@ -2,6 +2,7 @@
 #include <iostream>
 
 #include "cli/commands.h"
+#include "cli/method_option.h"
 #include "cli/render_options.h"
 #include "sim/scenario.h"
 #include "viewer/viewer_app.h"
@@ -25,10 +26,12 @@ Runner addViewCommand(CLI::App& app) {
     bool openPanel = false;
     std::string saveDir = ".";
     double maxFps = 60.0;
+    std::string method;
   };
   auto opt = std::make_shared<Options>();
   cmd->add_option("scenario", opt->scenario, "Scenario JSON file")->required();
   addDrawOptions(*cmd, opt->draw);
+  addMethodOption(*cmd, opt->method);
   cmd->add_option("--speed", opt->speed, "Simulated seconds per real second (default 1000)")
       ->check(CLI::Range(viewer::kMinSpeed, viewer::kMaxSpeed));
   cmd->add_flag("--paused", opt->paused, "Start paused (space plays)");
@@ -53,6 +56,7 @@ Runner addViewCommand(CLI::App& app) {
   return [opt]() {
     viewer::ViewerLaunch launch;
     launch.scenario = sim::loadScenario(opt->scenario);
+    applyMethod(opt->method, launch.scenario);
     opt->draw.resolve(launch.scenario.render, launch.width, launch.height, launch.viewer.figure);
     launch.viewer.speed = opt->speed;
     launch.viewer.playing = !opt->paused;

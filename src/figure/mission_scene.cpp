@@ -181,8 +181,14 @@ class SceneBuilder {
     drewUav_ = true;
   }
 
-  void title(const std::string& text) {
-    if (shown(Layer::Title)) scene_.title = o_.title.empty() ? text : o_.title;
+  /// "NAME: WHAT", with the method named when it is not the paper's ("NAME (refined): WHAT").
+  void title(const std::string& what) {
+    if (!shown(Layer::Title)) return;
+    const planner::Method m = w_.scenario().planner.method;
+    const std::string name =
+        w_.scenario().name +
+        (m == planner::Method::Paper ? "" : " (" + std::string(planner::toString(m)) + ")");
+    scene_.title = o_.title.empty() ? name + ": " + what : o_.title;
   }
 
   void hud() {
@@ -197,6 +203,9 @@ class SceneBuilder {
     for (const sim::TargetState& t : w_.targets()) hits += t.hit ? 1 : 0;
     row("target", cur < 0 ? std::string("none left") : w_.scenario().targets[cur].id);
     row("hits", std::to_string(hits) + " of " + std::to_string(w_.targets().size()));
+    // The method is named for the others only: the paper's figures stay as they were.
+    if (w_.scenario().planner.method != planner::Method::Paper)
+      row("method", std::string(planner::toString(w_.scenario().planner.method)));
     row("k", format("%.2f", w_.k()));
     int replanned = 0;
     for (const sim::Replan& r : w_.recording().replans)
@@ -352,7 +361,7 @@ render::Scene missionScene(const sim::World& world, const FigureOptions& options
   b.targets(all);
   b.startPoint(world.scenario().uav.start);
   b.uav();
-  b.title(world.scenario().name + ": mission, t = " + format("%.0f s", world.time()));
+  b.title("mission, t = " + format("%.0f s", world.time()));
   b.hud();
   return b.take();
 }
@@ -368,7 +377,7 @@ render::Scene legScene(const sim::World& world, size_t legIndex, const FigureOpt
   b.flown(leg.replans, first.from);
   b.targets({leg.target});
   b.startPoint(first.from);
-  b.title(world.scenario().name + ": leg " + std::to_string(legIndex + 1) + ", attack on " +
+  b.title("leg " + std::to_string(legIndex + 1) + ", attack on " +
           world.scenario().targets[leg.target].id);
   // No HUD: a leg figure is a still of a finished leg, like the paper's; the HUD describes the
   // world now, which is after the leg.

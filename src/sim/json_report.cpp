@@ -17,20 +17,26 @@ json costJson(const planner::CostParts& c, double k) {
 }
 
 json planJson(const planner::Plan& plan, bool withPath) {
-  json j{{"status", std::string(toString(plan.status))}, {"k", plan.k}};
+  json j{{"method", std::string(toString(plan.method))},
+         {"status", std::string(toString(plan.status))},
+         {"k", plan.k}};
   if (!plan.reason.empty()) j["reason"] = plan.reason;
+  if (!plan.fallback.empty()) j["fallback"] = plan.fallback;
   j["start_inside_threat_region"] = plan.startInsideThreatRegion;
   j["goal_inside_threat_region"] = plan.goalInsideThreatRegion;
   if (!plan.found()) return j;
   j["cost"] = costJson(plan.cost, plan.k);
+  if (plan.costFine) j["cost_fine"] = costJson(*plan.costFine, plan.k);
   j["length_km"] = plan.length();
   j["min_radar_margin_km"] = plan.minRadarMargin;
   json parts = json::array();
   for (const planner::PlanPart& part : plan.parts) {
-    parts.push_back({{"kind", std::string(toString(part.kind))},
-                     {"length_km", part.cost.fuel},
-                     {"points", part.points.size()},
-                     {"cost", costJson(part.cost, plan.k)}});
+    json p{{"kind", std::string(toString(part.kind))},
+           {"length_km", part.cost.fuel},
+           {"points", part.points.size()},
+           {"cost", costJson(part.cost, plan.k)}};
+    if (part.costFine) p["cost_fine"] = costJson(*part.costFine, plan.k);
+    parts.push_back(std::move(p));
   }
   j["parts"] = parts;
   j["route_nodes"] = plan.routeNodes;

@@ -348,10 +348,37 @@ void readApf(ObjectReader& planner, planner::ApfParams& apf) {
   section->finish();
 }
 
+/// The settings of the methods other than the paper's: planner.refined, .grid and .rrtstar.
+void readMethodSettings(ObjectReader& planner, planner::PlannerParams& params) {
+  if (auto refined = planner.object("refined", kOptional)) {
+    if (auto v = refined->integer("candidates", kOptional, 1, 16))
+      params.refined.candidates = static_cast<size_t>(*v);
+    if (auto v = refined->integer("portal_points", kOptional, 1, 9))
+      params.refined.portalPoints = static_cast<size_t>(*v);
+    refined->finish();
+  }
+  if (auto grid = planner.object("grid", kOptional)) {
+    if (auto v = grid->number("cell_km", kOptional, Range::above(0.0))) params.grid.cellKm = *v;
+    grid->finish();
+  }
+  if (auto rrt = planner.object("rrtstar", kOptional)) {
+    // At most 10^6 iterations: about a minute a plan on the paper field; no file can make the
+    // program hang on it.
+    if (auto v = rrt->integer("iterations", kOptional, 1, 1000000))
+      params.rrtstar.iterations = static_cast<size_t>(*v);
+    if (auto v = rrt->integer("seed", kOptional, 0, 4294967295LL))
+      params.rrtstar.seed = static_cast<uint32_t>(*v);
+    if (auto v = rrt->number("range_km", kOptional, Range::atLeast(0.0))) params.rrtstar.rangeKm = *v;
+    rrt->finish();
+  }
+}
+
 void readPlanner(ObjectReader& root, Draft& draft) {
   auto section = root.object("planner", kOptional);
   planner::PlannerParams& params = draft.scenario.planner;
   if (section) {
+    if (auto v = section->choice("method", kOptional, planner::methodNames()))
+      params.method = *planner::parseMethod(*v);
     if (auto v = section->number("k", kOptional, Range::closed(0.0, 1.0))) params.k = *v;
     if (auto v = section->number("radar_gain_km4", kOptional, Range::atLeast(0.0))) {
       draft.radarGain = *v;
@@ -365,6 +392,7 @@ void readPlanner(ObjectReader& root, Draft& draft) {
     }
     if (auto v = section->boolean("allow_direct", kOptional)) params.allowDirect = *v;
     readApf(*section, params.apf);
+    readMethodSettings(*section, params);
     section->finish();
   }
   // The connectors are flown by the UAV: no sharper per step than it can turn over one step.
@@ -520,6 +548,23 @@ void checkPositions(const Draft& draft, Problems& problems) {
   }
 }
 
+/// The grid method's cells must fit in memory and time: at most 4e6 of the battlefield.
+void checkGridCells(const Draft& draft, Problems& problems) {
+  if (!draft.battlefieldOk) return;
+  const planner::Rect& r = draft.scenario.threats.battlefield;
+  const double cell = draft.scenario.planner.grid.cellKm;
+  const double cells = std::max(1.0, std::round(r.width() / cell)) *
+                       std::max(1.0, std::round(r.height() / cell));
+  constexpr double kMaxCells = 4.0e6;
+  if (cells > kMaxCells) {
+    const double least = std::sqrt(r.width() * r.height() / kMaxCells);
+    problems.add("planner.grid.cell_km",
+                 json::formatNumber(cell) + " km cuts the battlefield into " +
+                     json::formatNumber(cells) + " cells; at most 4e6 are allowed (raise it to " +
+                     json::formatNumber(std::ceil(least * 1000.0) / 1000.0) + " km or more)");
+  }
+}
+
 /// Radar and SAM ids share one name space; target ids have their own.
 void checkIds(const Draft& draft, Problems& problems) {
   std::map<std::string, std::string> threatIds;  // id -> path of its first use
@@ -638,6 +683,7 @@ Scenario parseScenario(const std::string& jsonText, const std::string& sourceNam
 
   applyDefaultGains(draft);
   checkPositions(draft, problems);
+  checkGridCells(draft, problems);
   checkIds(draft, problems);
   checkKillZones(draft, problems);
   const std::vector<const EventDraft*> timeline = checkEventTimeline(draft, problems);

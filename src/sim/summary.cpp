@@ -41,7 +41,8 @@ void addReplanIdentity(const World& w, const Replan& r, json& j) {
 json replansJson(const World& w) {
   json out = json::array();
   for (const Replan& r : w.recording().replans) {
-    json j{{"status", std::string(toString(r.plan.status))},
+    json j{{"method", std::string(toString(r.plan.method))},
+           {"status", std::string(toString(r.plan.status))},
            {"k", r.plan.k},
            {"from_km", pointJson(r.from)},
            {"goal_km", pointJson(r.goal)},
@@ -49,6 +50,8 @@ json replansJson(const World& w) {
     addReplanIdentity(w, r, j);
     if (r.plan.found()) {
       j["cost"] = costJson(r.plan.cost, r.plan.k);
+      if (r.plan.costFine) j["cost_fine"] = costJson(*r.plan.costFine, r.plan.k);
+      if (!r.plan.fallback.empty()) j["fallback"] = r.plan.fallback;
       j["length_km"] = r.plan.length();
       j["route_edges"] = r.plan.routeEdges.size();
     } else {
@@ -82,6 +85,7 @@ json summaryJson(const World& w) {
   const planner::CostParts& c = w.flownCost();
   return json{
       {"scenario", w.scenario().name},
+      {"method", std::string(toString(w.scenario().planner.method))},
       {"outcome", std::string(toString(w.outcome()))},
       {"outcome_reason", rec.outcomeReason},
       {"sim_time_s", w.time()},
@@ -97,7 +101,10 @@ json summaryJson(const World& w) {
         {"radar_cost", c.radar},
         {"sam_cost", c.sam},
         {"min_radar_margin_km", w.minRadarMargin()},
-        {"max_turn_deg_per_km", w.maxTurnPerKm() * kRadToDeg}}},
+        {"max_turn_deg_per_km", w.maxTurnPerKm() * kRadToDeg},
+        // The flown track on the comparison's yardstick: costed move by move (each sub-step of
+        // at most 1 km), J at the k in force at the end of the run.
+        {"cost_fine", costJson(c, w.k())}}},
       {"roadmap_builds", w.roadmapBuilds()},
       {"final_state_hash", std::to_string(w.stateHash())},
       {"phase_ms", phases},

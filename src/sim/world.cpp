@@ -5,6 +5,8 @@
 #include <cstring>
 #include <sstream>
 
+#include "planner/fine_cost.h"
+
 namespace uav::sim {
 namespace {
 
@@ -267,6 +269,8 @@ void World::replan(ReplanReason reason) {
     const auto t0 = Clock::now();
     r.plan = planner_->plan(uav_.position, r.goal, uav_.heading);
     r.planningMs = msBetween(t0, Clock::now());
+    // The yardstick every method is judged by, outside the planning time.
+    planner::addFineCost(planner_->field(), planner_->costPieceLength(), r.plan);
     const bool found = r.plan.found();
     if (!found)
       failures +=

@@ -147,4 +147,98 @@ TEST(Cli, NoSafePathExitsOne) {
   EXPECT_NE(r.out.find("no_safe_path"), std::string::npos) << r.out;
 }
 
+// Every method answers `plan --json` on every scenario, with the one yardstick (cost_fine) beside
+// its own cost; the refined method's own cost is that yardstick to 0.1 %.
+TEST(Cli, EveryMethodPlansEveryScenarioAndReportsTheFineCost) {
+  for (const auto& entry : fs::directory_iterator("scenarios")) {
+    const std::string file = entry.path().string();
+    for (const char* method : {"paper", "refined", "grid", "rrtstar"}) {
+      const Result r = run("plan " + file + " --json --method " + method);
+      ASSERT_EQ(r.status, 0) << file << " " << method << ": " << r.out;
+      const nlohmann::json j = nlohmann::json::parse(r.out);
+      EXPECT_EQ(j["method"], method);
+      EXPECT_EQ(j["status"], "found");
+      ASSERT_TRUE(j.contains("cost_fine")) << file << " " << method;
+      const double fine = j["cost_fine"]["total"], own = j["cost"]["total"];
+      EXPECT_GT(fine, 0.0);
+      double partsFine = 0.0;
+      for (const auto& part : j["parts"]) partsFine += part["cost_fine"]["total"].get<double>();
+      EXPECT_NEAR(partsFine, fine, 1e-9 * fine) << "the parts' fine costs sum to the plan's";
+      if (std::string(method) == "refined") {
+        EXPECT_NEAR(own, fine, 1e-3 * fine) << file;
+      }
+    }
+  }
+}
+
+TEST(Cli, TheRefinedMethodIsCheaperThanThePaperOnTheYardstick) {
+  for (int target = 1; target <= 3; ++target) {
+    double fine[2];
+    int i = 0;
+    for (const char* method : {"paper", "refined"}) {
+      const Result r = run("plan scenarios/paper-fig4.json --json --target " +
+                           std::to_string(target) + " --method " + method);
+      ASSERT_EQ(r.status, 0) << r.out;
+      fine[i++] = nlohmann::json::parse(r.out)["cost_fine"]["total"];
+    }
+    EXPECT_LT(fine[1], 0.97 * fine[0]) << "target " << target;
+  }
+}
+
+TEST(Cli, MethodOptionAndKeysAreCheckedWithTheirNames) {
+  const Result bad = run("plan scenarios/paper-fig4.json --method rrt");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.out.find("--method: rrt not in {paper,refined,grid,rrtstar}"), std::string::npos)
+      << bad.out;
+  for (const char* cmd : {"run", "render", "sweep", "view"})
+    EXPECT_EQ(run(std::string(cmd) + " scenarios/paper-fig4.json --method nope --out /tmp/x").status, 2)
+        << cmd;
+  const fs::path file = paperWith("methods", [](nlohmann::json& j) {
+    j["planner"]["method"] = "astar";
+    j["planner"]["grid"] = {{"cell_km", 0.001}};
+    j["planner"]["rrtstar"] = {{"iterations", 0}};
+  });
+  const Result r = run("validate " + file.string());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.out.find("planner.method: \"astar\" is not allowed, expected one of \"paper\", "
+                       "\"refined\", \"grid\", \"rrtstar\""),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("planner.grid.cell_km: 0.001 km cuts the battlefield into"), std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("planner.rrtstar.iterations: 0 is out of range"), std::string::npos) << r.out;
+}
+
+// The world flies a refined plan as it flies a paper plan; the summary names the method and
+// gives the flown track on the yardstick; two runs give the same summary.
+TEST(Cli, ARefinedMissionIsFlownRecordedAndRepeatable) {
+  const fs::path a = scratch("refined-a"), b = scratch("refined-b");
+  for (const fs::path& d : {a, b}) {
+    const Result r = run("run scenarios/paper-fig4.json --method refined --no-figures --quiet --out " +
+                         d.string());
+    ASSERT_EQ(r.status, 0) << r.out;
+  }
+  auto load = [](const fs::path& d) {
+    std::ifstream in(d / "summary.json");
+    nlohmann::json j = nlohmann::json::parse(in);
+    j.erase("phase_ms");
+    for (auto& r : j["replans"]) r.erase("planning_ms");
+    return j;
+  };
+  const nlohmann::json s = load(a);
+  EXPECT_EQ(s["method"], "refined");
+  EXPECT_EQ(s["outcome"], "all_targets_hit");
+  EXPECT_GT(s["track"]["min_radar_margin_km"].get<double>(), 0.0);
+  EXPECT_LE(s["track"]["max_turn_deg_per_km"].get<double>(), 60.0 + 1e-9);
+  EXPECT_NEAR(s["track"]["cost_fine"]["fuel"].get<double>(), s["track"]["length_km"].get<double>(), 1e-6);
+  for (const auto& r : s["replans"]) {
+    EXPECT_EQ(r["method"], "refined");
+    EXPECT_TRUE(r.contains("cost_fine"));
+  }
+  EXPECT_EQ(s, load(b));
+  std::ifstream ta(a / "track.csv"), tb(b / "track.csv");
+  EXPECT_EQ(std::string(std::istreambuf_iterator<char>(ta), {}),
+            std::string(std::istreambuf_iterator<char>(tb), {}));
+}
+
 }  // namespace
