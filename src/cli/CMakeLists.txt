@@ -1,5 +1,6 @@
 # The uavsim program: argument parsing and wiring, no algorithms.
 add_executable(uavsim
+  cmd_compare.cpp
   cmd_plan.cpp
   cmd_render.cpp
   cmd_run.cpp

@@ -21,5 +21,6 @@ Runner addRunCommand(CLI::App& app);
 Runner addRenderCommand(CLI::App& app);
 Runner addSweepCommand(CLI::App& app);
 Runner addViewCommand(CLI::App& app);
+Runner addCompareCommand(CLI::App& app);
 
 }  // namespace uav::cli

@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
       {"plan", uav::cli::addPlanCommand(app)},   {"validate", uav::cli::addValidateCommand(app)},
       {"run", uav::cli::addRunCommand(app)},     {"render", uav::cli::addRenderCommand(app)},
       {"sweep", uav::cli::addSweepCommand(app)}, {"view", uav::cli::addViewCommand(app)},
+      {"compare", uav::cli::addCompareCommand(app)},
   };
 
   try {

@@ -1,5 +1,7 @@
 # Mission figures: sim::World -> render::Scene, and the headless outputs of a run.
 add_library(uavsim_figure STATIC
+  compare_scene.cpp
+  field_layers.cpp
   layers.cpp
   mission_scene.cpp
   overlay_placement.cpp

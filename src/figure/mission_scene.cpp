@@ -4,6 +4,7 @@
 #include <array>
 #include <cstdio>
 
+#include "figure/field_layers.h"
 #include "figure/overlay_placement.h"
 #include "render/palette.h"
 
@@ -35,56 +36,9 @@ class SceneBuilder {
 
   bool shown(Layer l) const { return !o_.hidden.count(l); }
 
-  void threats() {
-    const planner::ThreatField& f = w_.threats();
-    if (shown(Layer::Circles)) {
-      for (const planner::Radar& r : f.radars) {
-        if (r.killRadius <= 0.0) continue;
-        scene_.circles.push_back({r.position, r.killRadius, pal::killZoneFill, pal::killZoneStroke,
-                                  pal::killZoneStrokeWidthPx, false});
-        drewKillZone_ = true;
-      }
-      for (const planner::SamSite& s : f.sams) {
-        if (s.range <= 0.0) continue;
-        scene_.circles.push_back(
-            {s.position, s.range, pal::samFill, pal::samStroke, pal::killZoneStrokeWidthPx, true});
-        drewSamRange_ = true;
-      }
-    }
-    if (shown(Layer::Threats)) {
-      for (const planner::Radar& r : f.radars) {
-        marker(r.position, MarkerShape::Triangle, pal::radarMarkerSizePx, pal::radarMarkerFill,
-               pal::radarMarkerStroke);
-        label(r.position, r.id, pal::radarMarkerStroke);
-        drewRadar_ = true;
-      }
-      for (const planner::SamSite& s : f.sams) {
-        marker(s.position, MarkerShape::Square, pal::samMarkerSizePx, pal::samMarkerFill,
-               pal::samMarkerStroke);
-        label(s.position, s.id, pal::samMarkerStroke);
-        drewSam_ = true;
-      }
-    }
-  }
+  void threats() { drawThreats(w_.threats(), o_.hidden, scene_, field_); }
 
-  void roadmap() {
-    if (!shown(Layer::Voronoi)) return;
-    const planner::VoronoiRoadmap& map = w_.planner().roadmap();
-    // Lethal edges first, so safe corridors draw over them where they meet.
-    for (int pass = 0; pass < 2; ++pass) {
-      for (size_t i = 0; i < map.edges.size(); ++i) {
-        const bool lethal = w_.planner().edgeCosts()[i].lethal;
-        if (lethal != (pass == 0)) continue;
-        render::Polyline line;
-        line.pointsKm = {map.edgeStart(map.edges[i]), map.edgeEnd(map.edges[i])};
-        line.color = lethal ? pal::lethalVoronoiEdge : pal::voronoiEdge;
-        line.widthPx = lethal ? pal::lethalVoronoiEdgeWidthPx : pal::voronoiEdgeWidthPx;
-        line.style = lethal ? LineStyle::Dashed : LineStyle::Solid;
-        scene_.polylines.push_back(std::move(line));
-        (lethal ? drewLethalEdge_ : drewEdge_) = true;
-      }
-    }
-  }
+  void roadmap() { drawRoadmap(w_.planner(), o_.hidden, scene_, field_); }
 
   /// The planned paths of the given replans, thin: green for a leg's initial plan, red after.
   void planned(const std::vector<int>& ids) {
@@ -237,17 +191,6 @@ class SceneBuilder {
     scene_.markers.push_back(m);
   }
 
-  void label(const Vec2& p, const std::string& text, Color color) {
-    if (!shown(Layer::Labels)) return;
-    render::Label l;
-    l.anchorKm = p;
-    l.text = text;
-    l.offsetXPx = 6.0f;
-    l.offsetYPx = 3.0f;
-    l.color = color;
-    scene_.labels.push_back(std::move(l));
-  }
-
   render::Label targetLabel(const Vec2& p, const std::string& id) const {
     render::Label l;
     l.anchorKm = p;
@@ -265,29 +208,7 @@ class SceneBuilder {
     auto mark = [](MarkerShape s, float size, Color f, Color st) {
       return render::LegendMarker{s, size, f, st, pal::markerStrokeWidthPx};
     };
-    if (drewKillZone_ || drewRadar_)
-      e.push_back({"Radar, kill zone",
-                   drewKillZone_
-                       ? std::optional(render::LegendPatch{pal::killZoneFill, pal::killZoneStroke})
-                       : std::nullopt,
-                   std::nullopt,
-                   drewRadar_ ? std::optional(mark(MarkerShape::Triangle, pal::radarMarkerSizePx,
-                                                   pal::radarMarkerFill, pal::radarMarkerStroke))
-                              : std::nullopt});
-    if (drewSamRange_ || drewSam_)
-      e.push_back({"SAM site, range",
-                   drewSamRange_ ? std::optional(render::LegendPatch{pal::samFill, pal::samStroke})
-                                 : std::nullopt,
-                   std::nullopt,
-                   drewSam_ ? std::optional(mark(MarkerShape::Square, pal::samMarkerSizePx,
-                                                 pal::samMarkerFill, pal::samMarkerStroke))
-                            : std::nullopt});
-    if (drewEdge_)
-      e.push_back({"Voronoi edge", std::nullopt, line(pal::voronoiEdge, 1.2f, LineStyle::Solid),
-                   std::nullopt});
-    if (drewLethalEdge_)
-      e.push_back({"Edge through a kill zone", std::nullopt,
-                   line(pal::lethalVoronoiEdge, 1.2f, LineStyle::Dashed), std::nullopt});
+    addFieldLegend(field_, e);
     if (drewInitial_)
       e.push_back({"Initial track", std::nullopt,
                    line(pal::initialTrack, pal::flownWidthPx, LineStyle::Solid), std::nullopt});
@@ -318,8 +239,8 @@ class SceneBuilder {
   const sim::World& w_;
   const FigureOptions& o_;
   render::Scene scene_;
-  bool drewKillZone_ = false, drewSamRange_ = false, drewRadar_ = false, drewSam_ = false;
-  bool drewEdge_ = false, drewLethalEdge_ = false, drewInitial_ = false, drewReplanned_ = false;
+  FieldDrawn field_;
+  bool drewInitial_ = false, drewReplanned_ = false;
   bool drewTarget_ = false, drewMove_ = false, drewHit_ = false, drewStart_ = false,
        drewUav_ = false;
 };

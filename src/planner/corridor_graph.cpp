@@ -61,17 +61,17 @@ void CorridorGraph::addPortals() {
   const double cellSize = std::sqrt(rect.width() * rect.height() /
                                     static_cast<double>(std::max<size_t>(diagram_.cells.size(), 1)));
   const double spacing = 0.5 * cellSize;
-  const double vertexInset = 1e-9 * std::max(1.0, field_.battlefield.diagonal());
-  uint32_t portal = 0;
-  for (const auto& [pair, ends] : sides) {
-    const int32_t ca = diagram_.cellOf[pair.first], cb = diagram_.cellOf[pair.second];
-    if (ca < 0 || cb < 0) continue;
-    const PowerGenerator& g = diagram_.generators[pair.first];
-    const Vec2 a = ends.first, ab = ends.second - ends.first;
+  const double vertexInset = 1e-9 * std::max(1.0, rect.diagonal());
+  uint32_t stretchId = 0;
+  // Nodes on the free stretches of the side [a, b] (the side minus the disc of generator g),
+  // each node in the cells ca and cb (cb < 0: a border side, of one cell only).
+  auto addStretches = [&](const Vec2& a, const Vec2& b, const PowerGenerator& g, int32_t ca,
+                          int32_t cb) {
+    const Vec2 ab = b - a;
     const double len = ab.norm();
-    if (len <= 0.0) continue;
+    if (len <= 0.0) return;
     // On the radical line a point is outside disc i exactly when it is outside disc j: the free
-    // stretches are the side minus its chord through the lower generator's disc.
+    // stretches are the side minus its chord through either generator's disc.
     std::vector<std::pair<double, double>> free;  // parameter intervals in [0, 1]
     const double insetEnd = vertexInset / len;
     const double insetDisc = 2.0 * clearance_ / len;
@@ -79,7 +79,8 @@ void CorridorGraph::addPortals() {
     if (g.radar >= 0) {
       // |a + t ab - c|^2 = r^2
       const Vec2 ac = a - g.position;
-      const double A = ab.squaredNorm(), B = 2.0 * ab.dot(ac), C = ac.squaredNorm() - g.radius * g.radius;
+      const double A = ab.squaredNorm(), B = 2.0 * ab.dot(ac),
+                   C = ac.squaredNorm() - g.radius * g.radius;
       const double disc = B * B - 4.0 * A * C;
       if (disc >= 0.0) {
         const double sq = std::sqrt(disc);
@@ -99,11 +100,27 @@ void CorridorGraph::addPortals() {
         const double f = (static_cast<double>(i) + 0.5) / static_cast<double>(m);
         const uint32_t id = static_cast<uint32_t>(nodes_.size());
         nodes_.push_back(p + f * (q - p));
-        nodePortal_.push_back(portal);
+        nodePortal_.push_back(stretchId);
         cellNodes_[ca].push_back(id);
-        cellNodes_[cb].push_back(id);
+        if (cb >= 0) cellNodes_[cb].push_back(id);
       }
-      ++portal;
+      ++stretchId;
+    }
+  };
+  for (const auto& [pair, ends] : sides) {
+    const int32_t ca = diagram_.cellOf[pair.first], cb = diagram_.cellOf[pair.second];
+    if (ca < 0 || cb < 0) continue;
+    addStretches(ends.first, ends.second, diagram_.generators[pair.first], ca, cb);
+  }
+  // The battlefield's border is no portal (nothing lies beyond), but a way may run along it:
+  // where a way round the discs is best pressed against the border (k near 1 seeks the field's
+  // edges), nodes only on the cells' common sides would cut inside, past the kill zones.
+  for (size_t c = 0; c < diagram_.cells.size(); ++c) {
+    const PowerCell& cell = diagram_.cells[c];
+    for (size_t s = 0; s < cell.polygon.size(); ++s) {
+      if (cell.across[s] >= 0) continue;
+      addStretches(cell.polygon[s], cell.polygon[(s + 1) % cell.polygon.size()],
+                   diagram_.generators[cell.generator], static_cast<int32_t>(c), -1);
     }
   }
 }

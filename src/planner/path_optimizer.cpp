@@ -275,8 +275,8 @@ OptimiserResult PathOptimizer::optimise(const Polyline& input,
                                       k, margin, wallStiffness);
     // Levenberg-Marquardt: Newton steps on the tridiagonal Hessian, damped until they descend.
     // A step is capped at half the segment length, so a vertex cannot jump over its neighbours.
-    std::vector<double> s(objectiveFn.unknowns(), 0.0), grad, step, trial;
-    Tridiagonal hess;
+    std::vector<double> s(objectiveFn.unknowns(), 0.0), grad, step, trial, trialGrad;
+    Tridiagonal hess, trialHess;
     const double cap = 0.5 * length / static_cast<double>(segments);
     double lambda = 1e-3;
     double f = objectiveFn.evaluate(s, &grad, &hess);
@@ -294,7 +294,9 @@ OptimiserResult PathOptimizer::optimise(const Polyline& input,
           const double scale = biggest > cap ? cap / biggest : 1.0;
           trial = s;
           for (size_t i = 0; i < s.size(); ++i) trial[i] += scale * step[i];
-          fTrial = objectiveFn.evaluate(trial, nullptr, nullptr);
+          // With the derivatives at once: most trials are accepted, and then they serve the
+          // next step.
+          fTrial = objectiveFn.evaluate(trial, &trialGrad, &trialHess);
           accepted = fTrial < f;
         }
         if (!accepted) lambda *= 8.0;
@@ -303,7 +305,9 @@ OptimiserResult PathOptimizer::optimise(const Polyline& input,
       lambda = std::max(lambda / 4.0, 1e-12);
       const double decrease = f - fTrial;
       s.swap(trial);
-      f = objectiveFn.evaluate(s, &grad, &hess);
+      grad.swap(trialGrad);
+      std::swap(hess, trialHess);
+      f = fTrial;
       // Stop at a relative change of F below 1e-9: far below what any comparison can see.
       if (decrease < 1e-9 * std::abs(f)) break;
     }

@@ -23,8 +23,14 @@ struct RefinedParams {
   /// Corridor routes (each in its own homotopy class) refined per plan; the cheapest after
   /// refinement wins. 1 refines only the corridor graph's cheapest route.
   size_t candidates = 4;
+  /// Corridor routes whose graph cost is up to (1 + classSlack) times the cheapest are
+  /// candidates (refinement can turn a route far behind in the graph into the best).
+  double classSlack = 1.0;
   /// Portal points on every free stretch of a power-diagram edge, at most (at least 1).
   size_t portalPoints = 3;
+  /// Threads the candidates are refined on; 0 = the machine's cores. The plan is the same for
+  /// any number (each candidate is refined on its own).
+  size_t threads = 0;
 };
 
 /// The grid baseline's settings.

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
+#include <thread>
 
 #include "planner/corridor_graph.h"
 #include "planner/lead_in.h"
@@ -10,6 +12,23 @@
 
 namespace uav::planner {
 namespace {
+
+/// Calls f(0) .. f(n - 1) on up to `threads` threads (0: the machine's cores), each index once.
+template <typename F>
+void parallelFor(size_t n, size_t threads, F&& f) {
+  if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
+  threads = std::min(threads, n);
+  if (threads <= 1) {
+    for (size_t i = 0; i < n; ++i) f(i);
+    return;
+  }
+  std::vector<std::thread> pool;
+  for (size_t t = 0; t < threads; ++t)
+    pool.emplace_back([&, t] {
+      for (size_t i = t; i < n; i += threads) f(i);
+    });
+  for (std::thread& th : pool) th.join();
+}
 
 /// The tolerance within which a start or goal counts as on a kill circle rather than in it.
 double onCircleTolerance(const ThreatField& f) {
@@ -38,7 +57,7 @@ Plan planRefined(const Planner& planner, const Vec2& start, const Vec2& goal,
   const CorridorGraph& corridors = planner.corridors();
   const RefinedParams& params = planner.params().refined;
   std::vector<CorridorRoute> routes =
-      corridors.routes(start, goal, plan.k, std::max<size_t>(params.candidates, 1));
+      corridors.routes(start, goal, plan.k, std::max<size_t>(params.candidates, 1), params.classSlack);
   if (routes.empty()) {
     plan.status = PlanStatus::NoSafePath;
     plan.reason = corridors.blocked(start, goal).reason;
@@ -55,31 +74,37 @@ Plan planRefined(const Planner& planner, const Vec2& start, const Vec2& goal,
   for (CorridorRoute& r : routes) seeds.push_back(std::move(r.path));
 
   // Every seed gets a coarse round (32 vertices); those within 5 % of the best coarse result, at
-  // most three, are refined to the end. Refinement reorders the classes, which is why several
-  // are seeded: on the paper scenario the fine J of a class differs from its coarse J by up to
-  // 3.5 %, and the class that wins has been within 5 % after the coarse round in every case
-  // measured (docs/planner.md).
+  // most three, a medium one (64); the best of those is refined to the end (128). Refinement
+  // reorders the classes, which is why several are seeded: on the paper scenario the fine J of
+  // a class differs from its coarse J by up to 3.5 %, and the class that wins has been within
+  // 5 % after the coarse round in every case measured (docs/planner.md). The candidates are
+  // independent: they are refined on the machine's cores, each into its own slot, so the result
+  // does not depend on how many there are.
   OptimiserSettings coarse;
   coarse.k = plan.k;
   coarse.marginKm = std::max(1e-4 * field.battlefield.diagonal(), 4.0 * corridors.clearanceKm());
   coarse.roundPoints = {32};
-  OptimiserSettings fine = coarse;
-  fine.roundPoints = {64, 128, 128};
-  std::vector<OptimiserResult> rough;
-  for (const Polyline& seed : seeds) rough.push_back(optimiser.optimise(seed, coarse));
-  std::stable_sort(rough.begin(), rough.end(), [](const OptimiserResult& a, const OptimiserResult& b) {
-    return a.objective < b.objective;
-  });
-  Polyline best = rough.front().path;
-  double bestJ = INFINITY;
-  for (size_t i = 0; i < rough.size() && i < 3; ++i) {
-    if (rough[i].objective > 1.05 * rough.front().objective) break;
-    const OptimiserResult r = optimiser.optimise(rough[i].path, fine);
-    if (r.objective < bestJ) {
-      bestJ = r.objective;
-      best = r.path;
-    }
-  }
+  OptimiserSettings medium = coarse, fine = coarse;
+  medium.roundPoints = {64};
+  fine.roundPoints = {128, 128};
+  std::vector<OptimiserResult> rough(seeds.size());
+  parallelFor(seeds.size(), params.threads,
+              [&](size_t i) { rough[i] = optimiser.optimise(seeds[i], coarse); });
+  std::vector<size_t> order(rough.size());
+  std::iota(order.begin(), order.end(), size_t{0});
+  std::stable_sort(order.begin(), order.end(),
+                   [&](size_t a, size_t b) { return rough[a].objective < rough[b].objective; });
+  std::vector<size_t> close;
+  for (size_t i : order)
+    if (close.size() < 3 && rough[i].objective <= 1.05 * rough[order.front()].objective)
+      close.push_back(i);
+  std::vector<OptimiserResult> mid(close.size());
+  parallelFor(close.size(), params.threads,
+              [&](size_t i) { mid[i] = optimiser.optimise(rough[close[i]].path, medium); });
+  size_t winner = 0;
+  for (size_t i = 1; i < mid.size(); ++i)
+    if (mid[i].objective < mid[winner].objective) winner = i;
+  Polyline best = optimiser.optimise(mid[winner].path, fine).path;
 
   const double turnPerKm = planner.params().apf.maxTurn / planner.params().apf.step;
   best = withLeadIn(best, initialHeading, turnPerKm,

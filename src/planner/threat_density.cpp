@@ -8,33 +8,46 @@ namespace {
 
 constexpr size_t kExactUpTo = 64;  // threats; beyond, the near/far split
 constexpr int kExact = 0, kNear = 1, kFar = 2;
+/// The split's step runs from d = R to d = kStepEnd * R. A step spread over 2R rather than R
+/// makes the far sum smoother near its sources: on the test fields its interpolation error fell
+/// eightfold for the same grid.
+constexpr double kStepEnd = 3.0;
+/// How many threats the near part sums exactly, about: fewer make each evaluation cheaper and
+/// the far grid (built once per field) finer. 16 keeps the split within 0.2 % of the exact sum.
+constexpr double kNearThreats = 16.0;
 
-/// The C2 step from 0 (d <= R) to 1 (d >= 3R) and its first and second derivatives in d. A step
-/// spread over 2R rather than R makes the far sum smoother near its sources: on the test fields
-/// its interpolation error fell eightfold for the same grid.
-constexpr double kStepEnd = 3.0;  // the step ends at kStepEnd * R
-void step(double d, double r, double& s, double& ds, double& dds) {
-  const double width = (kStepEnd - 1.0) * r;
-  const double t = (d - r) / width;
-  if (t <= 0.0) {
-    s = ds = dds = 0.0;
-  } else if (t >= 1.0) {
-    s = 1.0;
-    ds = dds = 0.0;
-  } else {
-    s = t * t * t * (10.0 - 15.0 * t + 6.0 * t * t);
-    ds = 30.0 * t * t * (1.0 - t) * (1.0 - t) / width;
-    dds = 60.0 * t * (1.0 - t) * (1.0 - 2.0 * t) / (width * width);
+/// Everything below is a function of q = d^2, so that no square root is needed: for a radial
+/// G(q), grad G = 2 G'(q) delta and Hess G = 2 G'(q) I + 4 G''(q) delta delta^T.
+struct Radial {
+  double value, d1, d2;  ///< G, dG/dq, d2G/dq2
+};
+
+/// The radar kernel g q^-2 and the SAM kernel c (q + dh^2)^-1/2.
+Radial kernel(double gain, double height2, double q) {
+  if (height2 < 0.0) {
+    const double inv = 1.0 / q;
+    const double v = gain * inv * inv;
+    return {v, -2.0 * v * inv, 6.0 * v * inv * inv};
   }
+  const double s = q + height2;
+  const double v = gain / std::sqrt(s);
+  const double inv = 1.0 / s;
+  return {v, -0.5 * v * inv, 0.75 * v * inv * inv};
 }
 
-/// Catmull-Rom weights for the four nodes around a fraction t in [0, 1), and their first and
+/// The C2 step in q from 0 (q <= R^2) to 1 (q >= (kStepEnd R)^2), smooth in the position too.
+Radial step(double q, double r2) {
+  const double width = (kStepEnd * kStepEnd - 1.0) * r2;
+  const double t = (q - r2) / width;
+  if (t <= 0.0) return {0.0, 0.0, 0.0};
+  if (t >= 1.0) return {1.0, 0.0, 0.0};
+  return {t * t * t * (10.0 - 15.0 * t + 6.0 * t * t), 30.0 * t * t * (1.0 - t) * (1.0 - t) / width,
+          60.0 * t * (1.0 - t) * (1.0 - 2.0 * t) / (width * width)};
+}
+
+/// Catmull-Rom weights for the four nodes around a fraction t in [0, 1), with their first and
 /// second derivatives.
 void catmullRom(double t, double w[4], double dw[4], double ddw[4]) {
-  ddw[0] = 0.5 * (-6.0 * t + 4.0);
-  ddw[1] = 0.5 * (18.0 * t - 10.0);
-  ddw[2] = 0.5 * (-18.0 * t + 8.0);
-  ddw[3] = 0.5 * (6.0 * t - 2.0);
   const double t2 = t * t, t3 = t2 * t;
   w[0] = 0.5 * (-t3 + 2.0 * t2 - t);
   w[1] = 0.5 * (3.0 * t3 - 5.0 * t2 + 2.0);
@@ -44,6 +57,10 @@ void catmullRom(double t, double w[4], double dw[4], double ddw[4]) {
   dw[1] = 0.5 * (9.0 * t2 - 10.0 * t);
   dw[2] = 0.5 * (-9.0 * t2 + 8.0 * t + 1.0);
   dw[3] = 0.5 * (3.0 * t2 - 2.0 * t);
+  ddw[0] = 0.5 * (-6.0 * t + 4.0);
+  ddw[1] = 0.5 * (18.0 * t - 10.0);
+  ddw[2] = 0.5 * (-18.0 * t + 8.0);
+  ddw[3] = 0.5 * (6.0 * t - 2.0);
 }
 
 }  // namespace
@@ -67,73 +84,56 @@ ThreatDensity::ThreatDensity(const ThreatField& field, double samPieceKm)
     const double area = std::max(box.width() * box.height(), 1e-12);
     const double perKm2 = static_cast<double>(sources_.size()) / area;
     const double extent = std::max(box.width(), box.height());
-    // About 32 threats within 3R; the own radar of a point near a kill circle always near.
-    split_ = std::max({std::sqrt(32.0 / (kStepEnd * kStepEnd * M_PI * perKm2)), 1.5 * maxKill,
-                       extent / 48.0});
+    // About kNearThreats threats within 3R; the own radar of a point near a kill circle always
+    // near; the far grid at most about 800 x 800 nodes.
+    split_ = std::max({std::sqrt(kNearThreats / (kStepEnd * kStepEnd * M_PI * perKm2)),
+                       2.0 * maxKill, extent / 200.0});
     buildSplit(box);
   }
 }
 
 template <Derivatives Want, int Part>
 void ThreatDensity::add(const Source& s, const Vec2& p, DensityValue& v) const {
-  const double dx = p.x() - s.position.x(), dy = p.y() - s.position.y();
-  const double d2 = dx * dx + dy * dy;
-  // The kernel K(d) and, in terms of d2, f = K'(d) / d and h = (K''(d) - K'(d) / d) / d^2, so
-  // that grad K = f delta and Hess K = f I + h delta delta^T.
-  double value, f = 0.0, h = 0.0;
-  if (s.height2 < 0.0) {
-    const double inv2 = 1.0 / d2;
-    value = s.gain * inv2 * inv2;  // g d^-4
-    if constexpr (Want != Derivatives::None) f = -4.0 * value * inv2;  // K' / d = -4 g d^-6
-    if constexpr (Want == Derivatives::Hessian) h = 24.0 * value * inv2 * inv2;
-  } else {
-    const double slant2 = d2 + s.height2;
-    value = s.gain / std::sqrt(slant2);  // c (d^2 + dh^2)^-1/2
-    if constexpr (Want != Derivatives::None) f = -value / slant2;  // -c (d^2 + dh^2)^-3/2
-    if constexpr (Want == Derivatives::Hessian) h = 3.0 * value / (slant2 * slant2);
-  }
+  const Vec2 delta = p - s.position;
+  const double q = delta.squaredNorm();
+  Radial g = kernel(s.gain, s.height2, q);
   if constexpr (Part != kExact) {
-    // K w(d): grad = (w f + K w' / d) delta; Hess = (w f + K w'/d) I
-    //   + (w h + 2 f w' / d + K (w'' - w'/d) / d^2) delta delta^T.
-    const double d = std::sqrt(d2);
-    double w, dw, ddw;
-    step(d, split_, w, dw, ddw);
-    if constexpr (Part == kNear) {
-      w = 1.0 - w;
-      dw = -dw;
-      ddw = -ddw;
-    }
-    if constexpr (Want != Derivatives::None) {
-      const double inv = d > 0.0 ? 1.0 / d : 0.0;
-      if constexpr (Want == Derivatives::Hessian)
-        h = w * h + 2.0 * f * dw * inv + value * (ddw - dw * inv) * inv * inv;
-      f = w * f + value * dw * inv;
-    }
-    value *= w;
+    Radial w = step(q, split_ * split_);
+    if constexpr (Part == kNear) w = {1.0 - w.value, -w.d1, -w.d2};
+    g = {g.value * w.value, g.d1 * w.value + g.value * w.d1,
+         g.d2 * w.value + 2.0 * g.d1 * w.d1 + g.value * w.d2};
   }
-  (s.height2 < 0.0 ? v.radar : v.sam) += value;
-  if constexpr (Want != Derivatives::None) {
-    v.gradient.x() += f * dx;
-    v.gradient.y() += f * dy;
-  }
+  (s.height2 < 0.0 ? v.radar : v.sam) += g.value;
+  if constexpr (Want != Derivatives::None) v.gradient += (2.0 * g.d1) * delta;
   if constexpr (Want == Derivatives::Hessian) {
-    v.hessian(0, 0) += f + h * dx * dx;
-    v.hessian(0, 1) += h * dx * dy;
-    v.hessian(1, 1) += f + h * dy * dy;
+    const double h = 4.0 * g.d2;
+    v.hessian(0, 0) += 2.0 * g.d1 + h * delta.x() * delta.x();
+    v.hessian(0, 1) += h * delta.x() * delta.y();
+    v.hessian(1, 1) += 2.0 * g.d1 + h * delta.y() * delta.y();
   }
 }
 
 void ThreatDensity::buildSplit(const Rect& box) {
-  // Buckets of size R over the sources, for the near part (support 3R: three buckets each way).
+  // Buckets of size R; each lists the sources within 3R of any of its points (the near part's
+  // support), so a query visits one bucket.
   bucketOrigin_ = box.min;
   bucketNx_ = std::max(1, static_cast<int>(std::ceil(box.width() / split_)) + 1);
   bucketNy_ = std::max(1, static_cast<int>(std::ceil(box.height() / split_)) + 1);
   buckets_.assign(static_cast<size_t>(bucketNx_) * bucketNy_, {});
+  const double reach = kStepEnd * split_;
   for (uint32_t i = 0; i < sources_.size(); ++i) {
     const Vec2 q = (sources_[i].position - bucketOrigin_) / split_;
-    const int x = std::clamp(static_cast<int>(q.x()), 0, bucketNx_ - 1);
-    const int y = std::clamp(static_cast<int>(q.y()), 0, bucketNy_ - 1);
-    buckets_[static_cast<size_t>(y) * bucketNx_ + x].push_back(i);
+    const int r = static_cast<int>(std::ceil(kStepEnd)) + 1;
+    const int cx = static_cast<int>(std::floor(q.x())), cy = static_cast<int>(std::floor(q.y()));
+    for (int y = std::max(cy - r, 0); y <= std::min(cy + r, bucketNy_ - 1); ++y) {
+      for (int x = std::max(cx - r, 0); x <= std::min(cx + r, bucketNx_ - 1); ++x) {
+        // Distance from the source to the bucket's square.
+        const Vec2 lo = bucketOrigin_ + split_ * Vec2(x, y);
+        const Vec2 nearest = sources_[i].position.cwiseMax(lo).cwiseMin(lo + Vec2::Constant(split_));
+        if ((nearest - sources_[i].position).norm() < reach)
+          buckets_[static_cast<size_t>(y) * bucketNx_ + x].push_back(i);
+      }
+    }
   }
   // The far sums on nodes spaced R / 4, two nodes beyond the box on every side.
   gridStep_ = split_ / 4.0;
@@ -153,8 +153,7 @@ void ThreatDensity::buildSplit(const Rect& box) {
   }
 }
 
-double ThreatDensity::farAt(const Vec2& p, int which, Derivatives want, DensityValue& v) const {
-  const std::vector<double>& grid = which == 0 ? farRadar_ : farSam_;
+void ThreatDensity::addFar(const Vec2& p, Derivatives want, DensityValue& v) const {
   const Vec2 q = (p - gridOrigin_) / gridStep_;
   // Points off the grid take its border values (the far sum varies slowly there).
   const double qx = std::clamp(q.x(), 1.0, gridNx_ - 3.0 - 1e-9);
@@ -163,35 +162,41 @@ double ThreatDensity::farAt(const Vec2& p, int which, Derivatives want, DensityV
   double wx[4], dwx[4], ddwx[4], wy[4], dwy[4], ddwy[4];
   catmullRom(qx - ix, wx, dwx, ddwx);
   catmullRom(qy - iy, wy, dwy, ddwy);
-  double value = 0.0, gx = 0.0, gy = 0.0, hxx = 0.0, hxy = 0.0, hyy = 0.0;
+  double radar = 0.0, sam = 0.0, gx = 0.0, gy = 0.0, hxx = 0.0, hxy = 0.0, hyy = 0.0;
   for (int j = 0; j < 4; ++j) {
-    const double* row = &grid[static_cast<size_t>(iy - 1 + j) * gridNx_ + (ix - 1)];
-    double rv = 0.0, rd = 0.0, rdd = 0.0;
+    const size_t row = static_cast<size_t>(iy - 1 + j) * gridNx_ + (ix - 1);
+    double rr = 0.0, rs = 0.0, rd = 0.0, rdd = 0.0;
     for (int i = 0; i < 4; ++i) {
-      rv += wx[i] * row[i];
-      rd += dwx[i] * row[i];
-      rdd += ddwx[i] * row[i];
+      const double a = farRadar_[row + i], b = farSam_[row + i];
+      rr += wx[i] * a;
+      rs += wx[i] * b;
+      if (want != Derivatives::None) {
+        rd += dwx[i] * (a + b);
+        rdd += ddwx[i] * (a + b);
+      }
     }
-    value += wy[j] * rv;
-    gx += wy[j] * rd;
-    gy += dwy[j] * rv;
-    hxx += wy[j] * rdd;
-    hxy += dwy[j] * rd;
-    hyy += ddwy[j] * rv;
-  }
-  if (want != Derivatives::None) {
-    const double inX = q.x() >= 1.0 && q.x() <= gridNx_ - 3.0 ? 1.0 : 0.0;
-    const double inY = q.y() >= 1.0 && q.y() <= gridNy_ - 3.0 ? 1.0 : 0.0;
-    const double h = gridStep_;
-    v.gradient += Vec2(inX * gx / h, inY * gy / h);
-    if (want == Derivatives::Hessian) {
-      Eigen::Matrix2d m;
-      m << inX * hxx / (h * h), inX * inY * hxy / (h * h), inX * inY * hxy / (h * h),
-          inY * hyy / (h * h);
-      v.hessian += m;
+    radar += wy[j] * rr;
+    sam += wy[j] * rs;
+    if (want != Derivatives::None) {
+      gx += wy[j] * rd;
+      gy += dwy[j] * (rr + rs);
+      hxx += wy[j] * rdd;
+      hxy += dwy[j] * rd;
+      hyy += ddwy[j] * (rr + rs);
     }
   }
-  return value;
+  v.radar += radar;
+  v.sam += sam;
+  if (want == Derivatives::None) return;
+  const double inX = q.x() >= 1.0 && q.x() <= gridNx_ - 3.0 ? 1.0 : 0.0;
+  const double inY = q.y() >= 1.0 && q.y() <= gridNy_ - 3.0 ? 1.0 : 0.0;
+  const double h = gridStep_, h2 = h * h;
+  v.gradient += Vec2(inX * gx / h, inY * gy / h);
+  if (want == Derivatives::Hessian) {
+    v.hessian(0, 0) += inX * hxx / h2;
+    v.hessian(0, 1) += inX * inY * hxy / h2;
+    v.hessian(1, 1) += inY * hyy / h2;
+  }
 }
 
 template <Derivatives Want>
@@ -206,19 +211,15 @@ template <Derivatives Want>
 DensityValue ThreatDensity::split(const Vec2& p) const {
   DensityValue v;
   const Vec2 q = (p - bucketOrigin_) / split_;
-  const int bx = static_cast<int>(std::floor(q.x())), by = static_cast<int>(std::floor(q.y()));
+  const int bx = std::clamp(static_cast<int>(std::floor(q.x())), 0, bucketNx_ - 1);
+  const int by = std::clamp(static_cast<int>(std::floor(q.y())), 0, bucketNy_ - 1);
   const double reach2 = kStepEnd * kStepEnd * split_ * split_;
-  for (int y = std::max(by - 3, 0); y <= std::min(by + 3, bucketNy_ - 1); ++y) {
-    for (int x = std::max(bx - 3, 0); x <= std::min(bx + 3, bucketNx_ - 1); ++x) {
-      for (uint32_t i : buckets_[static_cast<size_t>(y) * bucketNx_ + x]) {
-        if ((p - sources_[i].position).squaredNorm() >= reach2) continue;
-        add<Want, kNear>(sources_[i], p, v);
-      }
-    }
+  for (uint32_t i : buckets_[static_cast<size_t>(by) * bucketNx_ + bx]) {
+    if ((p - sources_[i].position).squaredNorm() >= reach2) continue;
+    add<Want, kNear>(sources_[i], p, v);
   }
+  addFar(p, Want, v);
   v.hessian(1, 0) = v.hessian(0, 1);
-  v.radar += farAt(p, 0, Want, v);
-  v.sam += farAt(p, 1, Want, v);
   return v;
 }
 

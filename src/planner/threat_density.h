@@ -79,13 +79,13 @@ class ThreatDensity {
   template <Derivatives Want>
   DensityValue split(const Vec2& p) const;
   void buildSplit(const Rect& rect);
-  /// The far sum `which` (0 radar, 1 SAM) at p; adds its derivatives to v.
-  double farAt(const Vec2& p, int which, Derivatives want, DensityValue& v) const;
+  /// Adds the far sums (radar and SAM) at p, and the derivatives of their total, to v.
+  void addFar(const Vec2& p, Derivatives want, DensityValue& v) const;
 
   std::vector<Source> sources_;
   double samPiece_;
   double split_ = 0.0;  ///< R
-  // Near part: sources bucketed by cells of size R.
+  // Near part: for each bucket of size R, the sources within 3R of it.
   Vec2 bucketOrigin_{0.0, 0.0};
   int bucketNx_ = 0, bucketNy_ = 0;
   std::vector<std::vector<uint32_t>> buckets_;

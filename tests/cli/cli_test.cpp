@@ -241,4 +241,52 @@ TEST(Cli, ARefinedMissionIsFlownRecordedAndRepeatable) {
             std::string(std::istreambuf_iterator<char>(tb), {}));
 }
 
+// `compare` on every scenario: both files, every method's numbers, the refined method's J_fine
+// the least; without timings the figure is the same byte for byte on every run.
+TEST(Cli, CompareWritesTheFigureAndTheNumbersForEveryScenario) {
+  for (const auto& entry : fs::directory_iterator("scenarios")) {
+    const fs::path out = scratch("compare-" + entry.path().stem().string());
+    const Result r = run("compare " + entry.path().string() + " --out " + out.string() +
+                         " --no-timings --size 480x480");
+    ASSERT_EQ(r.status, 0) << r.out;
+    ASSERT_TRUE(fs::exists(out / "compare.png"));
+    std::ifstream in(out / "compare.json");
+    const nlohmann::json j = nlohmann::json::parse(in);
+    ASSERT_EQ(j["plans"].size(), 4u);
+    double refined = 0.0, least = INFINITY;
+    for (const auto& p : j["plans"]) {
+      ASSERT_EQ(p["status"], "found") << entry.path() << " " << p["method"];
+      const double fine = p["cost_fine"]["total"];
+      least = std::min(least, fine);
+      if (p["method"] == "refined") refined = fine;
+      EXPECT_GE(p["planning_ms"].get<double>(), 0.0);
+    }
+    EXPECT_EQ(j["best_method"], "refined") << entry.path();
+    EXPECT_DOUBLE_EQ(refined, least);
+    const auto png = uav::render::readPng((out / "compare.png").string());
+    ASSERT_TRUE(png);
+    EXPECT_EQ(png->width, 480);
+    EXPECT_EQ(png->height, 480);
+  }
+  const fs::path a = scratch("compare-a"), b = scratch("compare-b");
+  for (const fs::path& d : {a, b})
+    ASSERT_EQ(run("compare scenarios/paper-fig4.json --methods refined,paper --no-timings --out " +
+                  d.string()).status, 0);
+  std::ifstream pa(a / "compare.png", std::ios::binary), pb(b / "compare.png", std::ios::binary);
+  EXPECT_EQ(std::string(std::istreambuf_iterator<char>(pa), {}),
+            std::string(std::istreambuf_iterator<char>(pb), {}));
+}
+
+TEST(Cli, CompareRefusesBadMethodsAndWritesNothing) {
+  for (const char* methods : {"refined,astar", "paper,paper", ""}) {
+    const fs::path out = scratch("compare-bad");
+    const Result r = run("compare scenarios/paper-fig4.json --out " + out.string() +
+                         " --methods '" + methods + "'");
+    EXPECT_EQ(r.status, 2) << methods << ": " << r.out;
+    EXPECT_NE(r.out.find("--methods"), std::string::npos) << r.out;
+    EXPECT_FALSE(fs::exists(out)) << "nothing is written on bad input";
+  }
+  EXPECT_EQ(run("compare scenarios/paper-fig4.json --out /tmp/uavsim-x --target 9").status, 2);
+}
+
 }  // namespace

@@ -1,0 +1,35 @@
+#pragma once
+/// The threat field of a figure: kill zones, SAM ranges, threat markers and their labels, and the
+/// Voronoi roadmap; with the legend rows for what was drawn. Shared by the mission figures and
+/// the comparison figure.
+#include <set>
+#include <vector>
+
+#include "figure/layers.h"
+#include "planner/planner.h"
+#include "render/scene.h"
+
+namespace uav::figure {
+
+/// What the field layers drew, so that the legend lists only that.
+struct FieldDrawn {
+  bool killZone = false, samRange = false, radar = false, sam = false;
+  bool edge = false, lethalEdge = false;
+};
+
+/// Kill zones and SAM ranges (layer Circles), radar and SAM markers (Threats) with their ids
+/// (Labels), appended to the scene.
+void drawThreats(const planner::ThreatField& field, const std::set<Layer>& hidden,
+                 render::Scene& scene, FieldDrawn& drawn);
+
+/// The planner's Voronoi edges (layer Voronoi), lethal ones first and dashed.
+void drawRoadmap(const planner::Planner& planner, const std::set<Layer>& hidden,
+                 render::Scene& scene, FieldDrawn& drawn);
+
+/// The legend rows of the field (kill zones, SAM sites, edges), in the figures' order.
+void addFieldLegend(const FieldDrawn& drawn, std::vector<render::LegendEntry>& entries);
+
+/// A label beside a point, as the figures place threat ids.
+render::Label sideLabel(const planner::Vec2& p, const std::string& text, render::Color color);
+
+}  // namespace uav::figure
