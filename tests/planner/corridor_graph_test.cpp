@@ -55,7 +55,7 @@ TEST(CorridorGraph, AlternativesGoRoundTheDiscsDifferentlyAndCostMore) {
   const ThreatField f = testing::randomField(2, 20, 4);
   const Planner planner(f, PlannerParams{});
   const Vec2 s{5, 5}, g{995, 990};
-  const std::vector<CorridorRoute> routes = planner.corridors().routes(s, g, 0.5, 4);
+  const std::vector<CorridorRoute> routes = planner.corridors().routes(s, g, 0.5, 4, 1.0);
   ASSERT_GE(routes.size(), 3u);
   std::vector<Vec2> radars;
   for (const Radar& r : f.radars) radars.push_back(r.position);
