@@ -200,12 +200,24 @@ OmplResult planOmpl(const ThreatField& field, const Vec2& start, const Vec2& goa
   Clock::time_point solveStart;
   bool first = true;
   ss.getProblemDefinition()->setIntermediateSolutionCallback(
-      [&](const ob::Planner*, const std::vector<const ob::State*>&, const ob::Cost cost) {
+      [&](const ob::Planner*, const std::vector<const ob::State*>& states, const ob::Cost cost) {
+        const double t = std::chrono::duration<double>(Clock::now() - solveStart).count();
         if (first) {
-          r.firstSolution = std::chrono::duration<double>(Clock::now() - solveStart).count();
+          r.firstSolution = t;
           r.firstTotal = cost.value();
         }
         first = false;
+        if (options.recordImprovements) {
+          // OMPL reports the states from the goal back to the start; RRT* leaves out both ends,
+          // BIT* keeps them: the path is rebuilt from start to goal either way.
+          Polyline path{start};
+          for (auto it = states.rbegin(); it != states.rend(); ++it) {
+            const Vec2 p = toVec(*it);
+            if (p != path.back() && p != goal) path.push_back(p);
+          }
+          path.push_back(goal);
+          r.improvements.emplace_back(t, std::move(path));
+        }
       });
   solveStart = Clock::now();
   size_t iterations = 0;

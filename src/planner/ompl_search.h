@@ -7,6 +7,8 @@
 #include <cstdint>
 #include <limits>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "planner/edge_cost.h"
 #include "planner/geometry.h"
@@ -28,6 +30,8 @@ struct OmplOptions {
   size_t iterations = 0;
   uint32_t seed = 1;
   double rangeKm = 0.0;  ///< RRT*'s longest motion, km; 0 = OMPL's default
+  /// Keep every improving solution the planner reports (RRT*, BIT*), with its time.
+  bool recordImprovements = false;
   /// Every planner parameter is OMPL's default (RRT*: range 0.2 x the space's extent, goal
   /// bias 0.05, rewire factor 1.1, k-nearest, no pruning or informed sampling).
 };
@@ -43,6 +47,8 @@ struct OmplResult {
       NAN;  ///< s from the start of solve() to the first solution (NaN: none reported)
   double firstTotal = NAN;  ///< own J (the objective's cost) of that first solution
   size_t vertices = 0;      ///< states in the planner's tree / roadmap at the end
+  /// With recordImprovements: (s since the start of solve(), path) of each better solution.
+  std::vector<std::pair<double, Polyline>> improvements;
 };
 
 /// Silences OMPL's console (LOG_WARN: warnings and errors only) and seeds its global RNG.

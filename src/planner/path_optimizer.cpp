@@ -44,6 +44,33 @@ class StringObjective {
 
   size_t unknowns() const { return base_.size() - 2; }
 
+  /// For each unknown, how far its vertex may move in one step: half the clearance of its two
+  /// segments from the nearest kill zone's penalty band and of the vertex from the walls' band
+  /// (a band is invisible to the quadratic model until a step lands in it; a segment, not its
+  /// ends, is what meets a circle), at least a tenth of the band, at most `cap`.
+  void stepRoom(const std::vector<double>& s, double cap, std::vector<double>& room) const {
+    const Polyline p = points(s);
+    // A band the segment is in already is in the model (its Gauss-Newton curvature): only the
+    // bands not yet entered bound the step.
+    std::vector<double> segmentClear(near_.size(), INFINITY);
+    for (size_t i = 0; i < near_.size(); ++i) {
+      for (const NearRadar& r : near_[i]) {
+        const double clear = distancePointSegment(p[i], p[i + 1], r.centre) - r.radius - margin_;
+        if (clear > 0.0) segmentClear[i] = std::min(segmentClear[i], clear);
+      }
+    }
+    room.assign(unknowns(), cap);
+    for (size_t i = 1; i + 1 < p.size(); ++i) {
+      // The battlefield's walls have a band too: a route along the border starts in it.
+      double wall = std::min({p[i].x() - rect_.min.x(), rect_.max.x() - p[i].x(),
+                              p[i].y() - rect_.min.y(), rect_.max.y() - p[i].y()}) -
+                    margin_;
+      if (wall <= 0.0) wall = INFINITY;  // in the walls' band: in the model already
+      const double clear = std::min({segmentClear[i - 1], segmentClear[i], wall});
+      room[i - 1] = std::clamp(0.5 * clear, 0.1 * margin_, cap);
+    }
+  }
+
   Polyline points(const std::vector<double>& s) const {
     Polyline p = base_;
     for (size_t i = 1; i + 1 < p.size(); ++i) p[i] += s[i - 1] * normals_[i];
@@ -83,10 +110,10 @@ class StringObjective {
     double f = 0.0;
     if (len > 0.0) {
       // E = L S, S = sum_q w_q c(p_q), c = (1 - k) + k rho, p_q = a + t_q d.
-      double S = 0.0;
+      double S = k_ > 0.0 ? 0.0 : 1.0;
       Vec2 A = Vec2::Zero(), B = Vec2::Zero();  // dS/da, dS/db
       Mat2 Haa = Mat2::Zero(), Hbb = Mat2::Zero(), Hab = Mat2::Zero();
-      for (int q = 0; q < 3; ++q) {
+      for (int q = 0; q < 3 && k_ > 0.0; ++q) {  // at k = 0 J is the length alone
         const double t = kGaussNodes[q], w = kGaussWeights[q];
         const DensityValue v =
             density_.at(a + t * d, derivs ? Derivatives::Hessian : Derivatives::None);
@@ -155,26 +182,32 @@ class StringObjective {
   double k_, margin_, wall_;
 };
 
-/// Solves (H + lambda * max(|H_ii|, floor)) x = -g by the Thomas algorithm. False when a pivot
-/// is not positive: the damped matrix is not positive definite, and lambda must grow.
-bool solveDamped(const Tridiagonal& h, const std::vector<double>& g, double lambda, double floor,
+/// Solves (H + lambda * max(|H_ii|, floor)) x = -g by the Thomas algorithm, modified where the
+/// matrix is not positive definite. Near a radar the threat density curves up along the radius
+/// but down across it (the Hessian of d^-4 has eigenvalues +20 and -4 times d^-6), so in a dense
+/// field H is indefinite, and a plain Newton step can climb. A pivot that is not safely positive
+/// is replaced by its magnitude (at least a tenth of its row's size), the idea of Gill and
+/// Murray's modified Cholesky: the step is then always a descent direction, close to Newton's
+/// where H is convex, and lambda only has to grow when the quadratic model overshoots.
+void solveDamped(const Tridiagonal& h, const std::vector<double>& g, double lambda, double floor,
                  std::vector<double>& x) {
   const size_t n = g.size();
   std::vector<double> c(n, 0.0), d(n, 0.0);
   double prevC = 0.0, prevD = 0.0;
   for (size_t i = 0; i < n; ++i) {
-    const double diag = h.diag[i] + lambda * std::max(std::abs(h.diag[i]), floor);
     const double lower = i > 0 ? h.off[i - 1] : 0.0;
-    const double pivot = diag - lower * prevC;
-    if (!(pivot > 0.0)) return false;
-    c[i] = i + 1 < n ? h.off[i] / pivot : 0.0;
+    const double upper = i + 1 < n ? h.off[i] : 0.0;
+    const double diag = h.diag[i] + lambda * std::max(std::abs(h.diag[i]), floor);
+    double pivot = diag - lower * prevC;
+    const double least = std::max(0.1 * (std::abs(h.diag[i]) + std::abs(lower) + std::abs(upper)), floor);
+    if (pivot < least) pivot = std::max(std::abs(pivot), least);
+    c[i] = upper / pivot;
     d[i] = (-g[i] - lower * prevD) / pivot;
     prevC = c[i];
     prevD = d[i];
   }
   x.assign(n, 0.0);
   for (size_t i = n; i-- > 0;) x[i] = d[i] - (i + 1 < n ? c[i] * x[i + 1] : 0.0);
-  return true;
 }
 
 /// Drops interior vertices closer than `minSpacing` to the last kept one (the goal stays). Two
@@ -215,6 +248,7 @@ PathOptimizer::PathOptimizer(const ThreatField& field, const ThreatDensity& dens
     : field_(field), density_(density), lethal_(lethal) {}
 
 double PathOptimizer::objective(const Polyline& path, double k) const {
+  if (k <= 0.0) return polylineLength(path);
   double f = 0.0;
   for (size_t i = 1; i < path.size(); ++i) {
     const Vec2 a = path[i - 1], d = path[i] - path[i - 1];
@@ -239,13 +273,16 @@ OptimiserResult PathOptimizer::optimise(const Polyline& input,
   // A vertex of a path wrapped round a circle is pulled inwards by about the cost per km there
   // (the tension) times its turn; a stiffness of 10 x that cost per km over the band width holds
   // the violation of the band to a few thousandths of it, and no stiffer, so that the problem
-  // stays well conditioned. The battlefield's walls use the largest cost per km on the path.
+  // stays well conditioned.
   auto bandStiffness = [&](const Radar& r) {
     const double boundary = r.killRadius > 0.0 ? r.gain / std::pow(r.killRadius, 4) : 0.0;
     return 10.0 * ((1.0 - k) + k * std::min(boundary, 1e6)) / margin;
   };
-  double pathCost = 1.0 - k;
-  for (const Vec2& p : input) pathCost = std::max(pathCost, (1.0 - k) + k * density_.at(p).threat());
+  // The walls push against the path's tension: its mean cost per km (its largest, next to a
+  // radar, would make the walls needlessly stiff).
+  double pathCost = 0.0;
+  for (const Vec2& p : input) pathCost += (1.0 - k) + k * density_.at(p).threat();
+  pathCost = std::max(pathCost / static_cast<double>(input.size()), 1e-3);
   const double wallStiffness = 10.0 * pathCost / margin;
 
   Polyline current = input;
@@ -275,7 +312,7 @@ OptimiserResult PathOptimizer::optimise(const Polyline& input,
                                       k, margin, wallStiffness);
     // Levenberg-Marquardt: Newton steps on the tridiagonal Hessian, damped until they descend.
     // A step is capped at half the segment length, so a vertex cannot jump over its neighbours.
-    std::vector<double> s(objectiveFn.unknowns(), 0.0), grad, step, trial, trialGrad;
+    std::vector<double> s(objectiveFn.unknowns(), 0.0), grad, step, trial, trialGrad, room;
     Tridiagonal hess, trialHess;
     const double cap = 0.5 * length / static_cast<double>(segments);
     double lambda = 1e-3;
@@ -288,12 +325,12 @@ OptimiserResult PathOptimizer::optimise(const Polyline& input,
       bool accepted = false;
       double fTrial = f;
       for (int tries = 0; tries < 30 && !accepted; ++tries) {
-        if (solveDamped(hess, grad, lambda, floor, step)) {
-          double biggest = 0.0;
-          for (double v : step) biggest = std::max(biggest, std::abs(v));
-          const double scale = biggest > cap ? cap / biggest : 1.0;
+        {
+          solveDamped(hess, grad, lambda, floor, step);
+          // Each vertex within its room: near a kill zone small steps, far from one large.
+          if (tries == 0) objectiveFn.stepRoom(s, cap, room);
           trial = s;
-          for (size_t i = 0; i < s.size(); ++i) trial[i] += scale * step[i];
+          for (size_t i = 0; i < s.size(); ++i) trial[i] += std::clamp(step[i], -room[i], room[i]);
           // With the derivatives at once: most trials are accepted, and then they serve the
           // next step.
           fTrial = objectiveFn.evaluate(trial, &trialGrad, &trialHess);
