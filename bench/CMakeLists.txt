@@ -1,6 +1,7 @@
 add_executable(bench_planner bench_planner.cpp)
 target_link_libraries(bench_planner PRIVATE uavsim_planner uavsim_sim benchmark::benchmark uavsim_options)
 target_compile_definitions(bench_planner PRIVATE UAVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_include_directories(bench_planner PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 add_executable(bench_render bench_render.cpp)
 target_link_libraries(bench_render PRIVATE uavsim_render benchmark::benchmark uavsim_options)
 

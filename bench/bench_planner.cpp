@@ -1,9 +1,12 @@
 // Planner speed: roadmap construction, one plan, and a replan after a k change, on the paper
-// scenario and on random fields of growing size. Results: docs/performance.md.
+// scenario and on random fields of growing size; the refined method's corridor graph and plans.
+// Results: docs/performance.md.
 #include <benchmark/benchmark.h>
 
 #include <random>
 
+#include "compare/fields.h"
+#include "planner/corridor_graph.h"
 #include "planner/planner.h"
 #include "sim/scenario.h"
 
@@ -75,6 +78,54 @@ BENCHMARK(BM_RandomFieldBuildAndPlan)
     ->Range(16, 4096)
     ->Unit(benchmark::kMillisecond)
     ->Complexity();
+
+// The refined method: its corridor graph (built once per threat field, on the first refined
+// plan), then plans with it built.
+void BM_PaperCorridorGraphBuild(benchmark::State& state) {
+  for (auto _ : state) {
+    Planner p(paper().threats, paper().planner);
+    benchmark::DoNotOptimize(p.corridors().arcCount() + 0);  // an rvalue: see bench_compare.cpp
+  }
+}
+BENCHMARK(BM_PaperCorridorGraphBuild)->Unit(benchmark::kMillisecond);
+
+void BM_PaperRefinedPlanToTarget(benchmark::State& state) {
+  uav::sim::Scenario sc = paper();
+  sc.planner.method = uav::planner::Method::Refined;
+  const Planner p(sc.threats, sc.planner);
+  p.corridors();
+  const Vec2 goal = sc.targets[static_cast<size_t>(state.range(0))].position;
+  for (auto _ : state) {
+    auto plan = p.plan(sc.uav.start, goal, sc.uav.headingRad);
+    benchmark::DoNotOptimize(plan.path.size() + 0);
+  }
+}
+BENCHMARK(BM_PaperRefinedPlanToTarget)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
+
+/// The comparison's density fields (bench/compare/fields.h): a third of the field in kill zones.
+void BM_DensityFieldCorridorGraphBuild(benchmark::State& state) {
+  const auto problem = uav::compare::densityProblem(7, static_cast<int>(state.range(0)));
+  size_t arcs = 0;
+  for (auto _ : state) {
+    Planner p(problem.field, problem.params);
+    arcs = p.corridors().arcCount();
+    benchmark::DoNotOptimize(arcs + 0);
+  }
+  state.counters["arcs"] = static_cast<double>(arcs);
+}
+BENCHMARK(BM_DensityFieldCorridorGraphBuild)->Arg(100)->Arg(1000)->Unit(benchmark::kMillisecond);
+
+void BM_DensityFieldRefinedPlan(benchmark::State& state) {
+  auto problem = uav::compare::densityProblem(7, static_cast<int>(state.range(0)));
+  problem.params.method = uav::planner::Method::Refined;
+  const Planner p(problem.field, problem.params);
+  p.corridors();
+  for (auto _ : state) {
+    auto plan = p.plan(problem.start, problem.goal);
+    benchmark::DoNotOptimize(plan.path.size() + 0);
+  }
+}
+BENCHMARK(BM_DensityFieldRefinedPlan)->Arg(100)->Arg(1000)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

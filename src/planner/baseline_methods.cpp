@@ -10,22 +10,6 @@
 namespace uav::planner {
 namespace {
 
-/// The statuses every method shares before it searches: an end inside a kill zone.
-bool endsInKillZone(const ThreatField& f, const Vec2& start, const Vec2& goal, Plan& plan) {
-  const double tol = 1e-9 * std::max(1.0, f.battlefield.diagonal());
-  if (f.radarMargin(start) < -tol) {
-    plan.status = PlanStatus::StartInKillZone;
-    plan.reason = "the start lies inside a radar's kill zone";
-    return true;
-  }
-  if (f.radarMargin(goal) < -tol) {
-    plan.status = PlanStatus::GoalInKillZone;
-    plan.reason = "the goal lies inside a radar's kill zone";
-    return true;
-  }
-  return false;
-}
-
 Plan wholePath(const Planner& planner, Polyline path, const CostParts& cost) {
   Plan plan;
   plan.k = planner.params().k;

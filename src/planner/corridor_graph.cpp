@@ -16,27 +16,32 @@ namespace {
 /// kill circle of 100 km has vertices about 17 km apart.
 constexpr double kArcStepRad = M_PI / 18.0;
 
-std::vector<Vec2> radarPositions(const ThreatField& f) {
+/// The points a route's class is told by: the radars, and the SAM sites too. A SAM site is no
+/// obstacle, but its cost is a hill: passing it on either side gives two local optima of J in
+/// one way round the radars, and refinement cannot carry a path over the hill from one to the
+/// other (on random2 at k = 1 the cheaper one passes outside two SAM sites).
+std::vector<Vec2> classPoints(const ThreatField& f) {
   std::vector<Vec2> out;
   for (const Radar& r : f.radars) out.push_back(r.position);
+  for (const SamSite& s : f.sams) out.push_back(s.position);
   return out;
 }
 
 }  // namespace
 
-CorridorGraph::CorridorGraph(const ThreatField& field, const ThreatIndex& /*index*/,
-                             double samPieceKm, const RefinedParams& params)
+CorridorGraph::CorridorGraph(const ThreatField& field, double samPieceKm,
+                             const RefinedParams& params)
     : field_(field),
       index_(field, 0.0),
       diagram_(PowerDiagram::build(field)),
       density_(field, samPieceKm),
-      homotopy_(radarPositions(field)),
+      homotopy_(classPoints(field)),
       clearance_(1e-6 * std::max(field.battlefield.diagonal(), 1e-3)),
       portalPoints_(std::max<size_t>(params.portalPoints, 1)) {
   addPortals();
   nodeDensity_.reserve(nodes_.size());
   for (const Vec2& n : nodes_) nodeDensity_.push_back(density_.at(n));
-  addArcs(index_);
+  addArcs();
 }
 
 void CorridorGraph::addPortals() {
@@ -182,7 +187,7 @@ double CorridorGraph::pieceFor(int32_t cell, const Polyline& path) const {
   return std::clamp(d, 1e-3 * diag, diag / 8.0);
 }
 
-void CorridorGraph::addArcs(const ThreatIndex& /*index*/) {
+void CorridorGraph::addArcs() {
   for (size_t c = 0; c < diagram_.cells.size(); ++c) {
     const std::vector<uint32_t>& ns = cellNodes_[c];
     for (size_t i = 0; i < ns.size(); ++i) {

@@ -39,9 +39,8 @@ struct CorridorBlock {
 class CorridorGraph {
  public:
   /// Builds the diagram, the portal points and every arc with its cost. `samPieceKm` is the
-  /// planner's piece length (the SAM share of the fine yardstick).
-  CorridorGraph(const ThreatField& field, const ThreatIndex& index, double samPieceKm,
-                const RefinedParams& params);
+  /// planner's piece length (the SAM share of the fine yardstick). `field` must outlive the graph.
+  CorridorGraph(const ThreatField& field, double samPieceKm, const RefinedParams& params);
 
   const PowerDiagram& diagram() const { return diagram_; }
   const ThreatDensity& density() const { return density_; }
@@ -80,7 +79,7 @@ class CorridorGraph {
   struct Search;
 
   void addPortals();
-  void addArcs(const ThreatIndex& index);
+  void addArcs();
   /// Every safe detour from p to each node of cell `cell` (and to `other` if given).
   std::vector<Link> links(const Vec2& p, int32_t cell, const Vec2* other) const;
   /// The safe detours from u to v past the disc of `cell`, one per side.

@@ -65,6 +65,21 @@ Polyline leaveKillCircle(const ThreatField& field, const Vec2& p, double clearan
   return {p, out};
 }
 
+bool endsInKillZone(const ThreatField& f, const Vec2& start, const Vec2& goal, Plan& plan) {
+  const double tol = 1e-9 * std::max(1.0, f.battlefield.diagonal());
+  if (f.radarMargin(start) < -tol) {
+    plan.status = PlanStatus::StartInKillZone;
+    plan.reason = "the start lies inside a radar's kill zone";
+    return true;
+  }
+  if (f.radarMargin(goal) < -tol) {
+    plan.status = PlanStatus::GoalInKillZone;
+    plan.reason = "the goal lies inside a radar's kill zone";
+    return true;
+  }
+  return false;
+}
+
 void finishPlan(const ThreatField& field, Plan& plan) {
   plan.cost = CostParts{};
   plan.path.clear();

@@ -69,6 +69,11 @@ double clearMargin(const ThreatField& field, const Polyline& path);
 /// of every other kill zone. Empty when p is well clear of every circle (or inside one).
 Polyline leaveKillCircle(const ThreatField& field, const Vec2& p, double clearance);
 
+/// The statuses every method shares before it searches: when the start or the goal lies inside a
+/// kill zone (more than 1e-9 of the field's diagonal: a point on a circle is planned from and
+/// to), sets plan's status and reason and returns true.
+bool endsInKillZone(const ThreatField& field, const Vec2& start, const Vec2& goal, Plan& plan);
+
 /// Completes a plan whose parts are set: joins them into `path` (shared joints once), sums
 /// `cost`, sets `total` = cost.weighted(plan.k) and `minRadarMargin`, and the status: Found when
 /// the path keeps outside every kill zone and inside the battlefield, else NoSafePath with the

@@ -40,7 +40,7 @@ bool Planner::insideThreatRegion(const Vec2& p) const {
 
 const CorridorGraph& Planner::corridors() const {
   std::call_once(corridorsOnce_, [this] {
-    corridors_ = std::make_unique<CorridorGraph>(field_, index_, pieceLength_, params_.refined);
+    corridors_ = std::make_unique<CorridorGraph>(field_, pieceLength_, params_.refined);
   });
   return *corridors_;
 }

@@ -30,11 +30,6 @@ void parallelFor(size_t n, size_t threads, F&& f) {
   for (std::thread& th : pool) th.join();
 }
 
-/// The tolerance within which a start or goal counts as on a kill circle rather than in it.
-double onCircleTolerance(const ThreatField& f) {
-  return 1e-9 * std::max(1.0, f.battlefield.diagonal());
-}
-
 }  // namespace
 
 Plan planRefined(const Planner& planner, const Vec2& start, const Vec2& goal,
@@ -42,17 +37,7 @@ Plan planRefined(const Planner& planner, const Vec2& start, const Vec2& goal,
   Plan plan;
   plan.k = planner.params().k;
   const ThreatField& field = planner.field();
-  const double tol = onCircleTolerance(field);
-  if (field.radarMargin(start) < -tol) {
-    plan.status = PlanStatus::StartInKillZone;
-    plan.reason = "the start lies inside a radar's kill zone";
-    return plan;
-  }
-  if (field.radarMargin(goal) < -tol) {
-    plan.status = PlanStatus::GoalInKillZone;
-    plan.reason = "the goal lies inside a radar's kill zone";
-    return plan;
-  }
+  if (endsInKillZone(field, start, goal, plan)) return plan;
 
   const CorridorGraph& corridors = planner.corridors();
   const RefinedParams& params = planner.params().refined;
@@ -75,9 +60,8 @@ Plan planRefined(const Planner& planner, const Vec2& start, const Vec2& goal,
 
   // Every seed gets a coarse round (32 vertices); those within 5 % of the best coarse result, at
   // most three, a medium one (64); the best of those is refined to the end (128). Refinement
-  // reorders the classes, which is why several are seeded: on the paper scenario the fine J of
-  // a class differs from its coarse J by up to 3.5 %, and the class that wins has been within
-  // 5 % after the coarse round in every case measured (docs/planner.md). The candidates are
+  // reorders the classes, which is why several are seeded, and a coarse round's J can be a few
+  // per cent off its fine one (3.5 % on the paper scenario), hence the 5 %. The candidates are
   // independent: they are refined on the machine's cores, each into its own slot, so the result
   // does not depend on how many there are.
   OptimiserSettings coarse;

@@ -6,6 +6,7 @@ uavsim_test(planner_test unit
   dijkstra_test.cpp
   edge_cost_test.cpp
   geometry_helpers_test.cpp
+  paper_reference_test.cpp
   planner_test.cpp
   power_diagram_test.cpp
   refined_method_test.cpp
@@ -13,4 +14,4 @@ uavsim_test(planner_test unit
   threat_index_test.cpp
   voronoi_test.cpp
 )
-target_link_libraries(planner_test PRIVATE uavsim_planner uavsim_sim)
+target_link_libraries(planner_test PRIVATE uavsim_planner uavsim_sim nlohmann_json::nlohmann_json)

@@ -82,6 +82,31 @@ TEST(RefinedMethod, AtKZeroWithinThreeTenthsOfAPercentOfTheExactShortestPath) {
   EXPECT_GE(compared, 8);
 }
 
+// The case: on 100 random radars at k = 0 the paper's plan was 14-17 % longer than the
+// shortest safe path. The refined plan against the exact one (tangent visibility graph), on
+// fields at one kill-zone coverage (a third of the field), diagonal legs across them.
+TEST(RefinedMethod, AtKZeroOnAHundredRadarsWithinThreeTenthsOfAPercentOfTheShortest) {
+  for (uint64_t seed : {21, 22, 23}) {
+    const double r = 40.0 * std::sqrt(1000.0 / 100.0) / 4.0;  // a 1000 km field: a quarter
+    ThreatField f = testing::randomField(seed, 100, 0, 1000.0, 0.6 * r, 1.4 * r);
+    const Vec2 s{5, 5}, g{995, 995};
+    std::erase_if(f.radars, [&](const Radar& rd) {
+      return (rd.position - s).norm() < rd.killRadius + 5 || (rd.position - g).norm() < rd.killRadius + 5;
+    });
+    const double exact = testing::shortestSafeLength(f, s, g);
+    ASSERT_TRUE(std::isfinite(exact)) << "seed " << seed;
+    const Plan plan = refined(f, 0.0, s, g);
+    expectSafePlan(f, plan, s, g);
+    EXPECT_LE(plan.length(), exact * 1.003) << "seed " << seed;
+    PlannerParams paper;
+    paper.k = 0.0;
+    const Plan p = Planner(f, paper).plan(s, g);
+    if (p.found()) {
+      EXPECT_GT(p.length(), plan.length()) << "seed " << seed;
+    }
+  }
+}
+
 TEST(RefinedMethod, CheaperThanThePaperMethodOnEveryPaperLegAndWeight) {
   sim::Scenario sc = sim::loadScenario("scenarios/paper-fig4.json");
   for (double k : {0.0, 0.5, 1.0}) {
