@@ -65,16 +65,35 @@ def mean_j(entry):
     return statistics.mean(r["J_fine"] for r in found), len(found) / len(runs), secs
 
 
-def time_to_reach(entry, target):
-    """Median over runs of the first time within 1 % of target, or None."""
+def time_to_reach(entry, target, within=0.01):
+    """Median over runs of the first time within `within` (1 %) of target, or None."""
     times = []
     for r in entry["runs"]:
-        t = next((t for t, j in r.get("anytime", []) if j <= 1.01 * target), None)
+        t = next((t for t, j in r.get("anytime", []) if j <= (1 + within) * target), None)
         times.append(t)
     reached = [t for t in times if t is not None]
     if len(reached) * 2 <= len(times):  # not in most runs
         return None
     return statistics.median(t if t is not None else math.inf for t in times)
+
+
+def fastest_to_reach(methods, refined, reach):
+    """(seconds, baseline) of the first baseline to get within 1 % of refined, or (None, None).
+
+    RRT* and BIT* by their anytime curves (the 5 s runs; the 0.1 and 1 s runs are the same
+    planner stopped earlier); a grid or PRM* by its own planning time when its mean J_fine is
+    within 1 %."""
+    best_t, best_by = None, None
+    candidates = [(reach.get(b), b) for b in ("RRTstar@5", "BITstar@5")]
+    for b in ("grid50", "grid20", "grid10", "PRMstar@5"):
+        if b in methods:
+            j, _, secs = mean_j(methods[b])
+            if j <= 1.01 * refined:
+                candidates.append((secs, b))
+    for t, b in candidates:
+        if t is not None and (best_t is None or t < best_t):
+            best_t, best_by = t, b
+    return best_t, best_by
 
 
 def order_key(problem):
@@ -101,6 +120,12 @@ def analyse(cases, info):
         for b in ("RRTstar@5", "BITstar@5"):
             if b in methods:
                 reach[b] = time_to_reach(methods[b], refined)
+        fastest, fastest_by = fastest_to_reach(methods, refined, reach)
+        # The stricter question: does any baseline come within 0.1 % at all in its budget?
+        close = any(time_to_reach(methods[b], refined, 0.001) is not None
+                    for b in ("RRTstar@5", "BITstar@5") if b in methods) or any(
+            mean_j(methods[b])[0] <= 1.001 * refined
+            for b in ("grid50", "grid20", "grid10", "PRMstar@5") if b in methods)
         rows.append({
             "problem": problem, "k": k, "kind": info[problem]["kind"],
             "radars": info[problem]["radars"], "refined": refined, "refined_ms": 1e3 * refined_s,
@@ -108,6 +133,10 @@ def analyse(cases, info):
             "ratio": refined / best if math.isfinite(best) else math.nan,
             "paper_ratio": paper / best if math.isfinite(best) else math.nan,
             "reach": reach, "methods": methods,
+            "fastest": fastest, "fastest_by": fastest_by, "close": close,
+            # At least this many times faster than any baseline gets within 1 %: a baseline
+            # that never gets there counts at its largest budget (5 s), so it is a lower bound.
+            "speedup": (fastest if fastest is not None else 5.0) * 1e3 / (1e3 * refined_s),
         })
     return rows
 
@@ -133,19 +162,25 @@ def tables(rows):
     out.append(f"| refined planning time: median | {statistics.median(times):.2f} ms |")
     out.append(f"| refined planning time: 90th percentile | {sorted(times)[int(0.9 * len(times))]:.2f} ms |")
     out.append(f"| refined planning time: largest | {max(times):.2f} ms |")
-    speedups = []
-    for r in rows:
-        t = r["reach"].get("RRTstar@5")
-        speedups.append((t if t is not None else 5.0) * 1e3 / r["refined_ms"])
-    out.append(f"| RRT* time to within 1 % of refined / refined time: median | {statistics.median(speedups):,.0f} x (at least) |")
+    speedups = [r["speedup"] for r in rows]
+    out.append(f"| fastest baseline to within 1 % of refined / refined time: median | {statistics.median(speedups):,.0f} x (at least) |")
+    out.append(f"| cases where refined is at least 100 x faster than that | {sum(s >= 100 for s in speedups)} of {len(rows)} |")
+    out.append(f"| cases where no baseline gets within 1 % in 5 s | {sum(r['fastest'] is None for r in rows)} of {len(rows)} |")
+    out.append(f"| cases where some baseline gets within 0.1 % in 5 s | {sum(r['close'] for r in rows)} of {len(rows)} |")
     out.append("")
-    out.append("| problem | radars | k | refined J_fine | ms | best baseline | by | refined / best | paper / best | RRT* 5 s reaches it | BIT* 5 s reaches it |")
-    out.append("|---|---:|---:|---:|---:|---:|---|---:|---:|---:|---:|")
+    out.append("| problem | radars | k | refined J_fine | ms | best baseline | by | refined / best | paper / best | RRT* 5 s reaches it | BIT* 5 s reaches it | fastest to within 1 % | speed-up |")
+    out.append("|---|---:|---:|---:|---:|---:|---|---:|---:|---:|---:|---|---:|")
     for r in rows:
         reach = lambda b: ("not in 5 s" if r["reach"].get(b) is None else f"{r['reach'][b]:.2f} s") if b in r["reach"] else "-"
         out.append(f"| {r['problem']} | {r['radars']} | {r['k']:g} | {fmt(r['refined'], 1)} | {r['refined_ms']:.2f} | "
                    f"{fmt(r['best'], 1)} | {r['best_by']} | {r['ratio']:.4f} | {r['paper_ratio']:.3f} | "
-                   f"{reach('RRTstar@5')} | {reach('BITstar@5')} |")
+                   f"{reach('RRTstar@5')} | {reach('BITstar@5')} | "
+                   f"{'none in 5 s' if r['fastest'] is None else '%s, %.3f s' % (r['fastest_by'], r['fastest'])} | "
+                   f"{'>= ' if r['fastest'] is None else ''}{r['speedup']:,.0f} x |")
+    misses = [r for r in rows if r["speedup"] < 100]
+    out.append("")
+    out.append(f"Cases under 100 x ({len(misses)}): " + ", ".join(
+        f"{r['problem']} k={r['k']:g} ({r['speedup']:.0f} x, {r['fastest_by']})" for r in misses) + ".")
     return "\n".join(out) + "\n"
 
 

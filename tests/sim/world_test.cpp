@@ -309,5 +309,28 @@ TEST(RunOutputs, WritesWholeFilesIntoANewFolder) {
   std::filesystem::remove_all(dir.parent_path());
 }
 
+// Every method flies the paper's mission as the paper's plans are flown: every target hit,
+// never inside a kill zone, within the turn limit, every replan by that method, and the same
+// record twice.
+TEST(World, EveryMethodFliesThePaperMissionSafelyAndTheSameTwice) {
+  for (planner::Method m : {planner::Method::Refined, planner::Method::Grid,
+                            planner::Method::RrtStar}) {
+    SCOPED_TRACE(std::string(planner::toString(m)));
+    Scenario sc = load("scenarios/paper-fig4.json");
+    sc.planner.method = m;
+    World a(sc);
+    runChecked(a);
+    EXPECT_EQ(a.outcome(), Outcome::AllTargetsHit) << a.recording().outcomeReason;
+    EXPECT_GT(a.minRadarMargin(), 0.0);
+    for (const Replan& r : a.recording().replans) {
+      EXPECT_EQ(r.plan.method, m);
+      EXPECT_TRUE(r.plan.costFine.has_value());
+    }
+    World b(sc);
+    b.run();
+    EXPECT_EQ(a.recording().stateHashes, b.recording().stateHashes);
+  }
+}
+
 }  // namespace
 }  // namespace uav::sim
