@@ -38,6 +38,9 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(ompl REQUIRED)
+# FFTW (libfftw3-dev): the long-range part of the threat sums at scale (split_sum.cpp).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
 
 add_subdirectory(src/planner)
 add_subdirectory(src/sim)

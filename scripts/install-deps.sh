@@ -7,7 +7,7 @@ packages=(
   build-essential cmake ninja-build ccache pkg-config
   libeigen3-dev libcgal-dev libgmp-dev libmpfr-dev libboost-dev
   nlohmann-json3-dev libcli11-dev
-  libgtest-dev libbenchmark-dev libompl-dev
+  libgtest-dev libbenchmark-dev libompl-dev libfftw3-dev
   libosmesa6-dev libgl-dev libimgui-dev libstb-dev fonts-dejavu-core
   ffmpeg zlib1g-dev
   libx11-dev xvfb xauth

@@ -21,14 +21,17 @@ add_library(uavsim_planner STATIC
   power_diagram.cpp
   refined_method.cpp
   roadmap_border.cpp
+  split_sum.cpp
   threat_density.cpp
   threat_field.cpp
   threat_index.cpp
   threat_region.cpp
+  threat_sums.cpp
   voronoi_roadmap.cpp
 )
 target_include_directories(uavsim_planner PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(uavsim_planner PUBLIC Eigen3::Eigen Threads::Threads PRIVATE CGAL::CGAL uavsim_options)
+target_link_libraries(uavsim_planner PUBLIC Eigen3::Eigen Threads::Threads PRIVATE CGAL::CGAL PkgConfig::FFTW3
+                      uavsim_options)
 # Debian's omplConfig.cmake provides variables, no target, and also lists
 # libboost_filesystem.so, which libompl-dev does not pull in; libompl.so carries its own
 # dependencies, so it is linked alone.

@@ -30,6 +30,23 @@ CostParts segmentCost(const ThreatField& field, const Vec2& a, const Vec2& b) {
   return c;
 }
 
+CostParts segmentCost(const ThreatSums& sums, const ThreatIndex& index, const Vec2& a,
+                      const Vec2& b) {
+  CostParts c;
+  const Vec2 ab = b - a;
+  c.fuel = ab.norm();
+  c.lethal = index.lethal(a, b);
+  double radarSum = 0.0;
+  for (double f : kSampleFractions) {
+    const Vec2 q = a + f * ab;
+    radarSum += sums.radar(q);
+    c.sam += sums.sam(q);
+  }
+  c.radar = c.fuel / 3.0 * radarSum;
+  if (!std::isfinite(c.radar)) c.lethal = true;
+  return c;
+}
+
 CostParts polylineCost(const ThreatField& field, const Polyline& line, double pieceLength) {
   return polylineCost(field, ThreatIndex(field, 0.0), line, pieceLength);
 }

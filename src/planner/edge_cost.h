@@ -5,6 +5,7 @@
 #include "planner/geometry.h"
 #include "planner/threat_field.h"
 #include "planner/threat_index.h"
+#include "planner/threat_sums.h"
 
 namespace uav::planner {
 
@@ -42,6 +43,11 @@ inline constexpr double kSampleFractions[3] = {1.0 / 6.0, 0.5, 5.0 / 6.0};
 /// The SAM distance is the slant range sqrt(ground^2 + dh^2), which keeps dh/d in [0, 1] and
 /// finite when a sample point lies over the site; for the usual d >> dh it equals the paper's d.
 CostParts segmentCost(const ThreatField& field, const Vec2& a, const Vec2& b);
+/// The same parts with the threat sums from `sums` (exact on small fields, within its stated
+/// relative error at scale) and the kill-zone test from `index` (exact): O(near threats), not
+/// O(threats).
+CostParts segmentCost(const ThreatSums& sums, const ThreatIndex& index, const Vec2& a,
+                      const Vec2& b);
 
 /// Cost parts of a polyline costed as the paper costs an edge, in pieces: the polyline is cut
 /// into ceil(length / pieceLength) pieces of equal arc length, and each piece's chord is costed

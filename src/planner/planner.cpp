@@ -3,6 +3,7 @@
 #include "planner/baseline_methods.h"
 #include "planner/corridor_graph.h"
 #include "planner/paper_method.h"
+#include "planner/parallel_for.h"
 #include "planner/refined_method.h"
 #include "planner/threat_region.h"
 
@@ -11,13 +12,25 @@ Planner::Planner(ThreatField field, PlannerParams params)
     : field_(std::move(field)),
       params_(params),
       roadmap_(VoronoiRoadmap::build(field_)),
-      index_(field_, params_.apf.rho0) {
-  edgeCosts_.reserve(roadmap_.edges.size());
+      index_(field_, params_.apf.rho0),
+      sums_(field_) {
+  edgeCosts_.resize(roadmap_.edges.size());
+  if (sums_.exact()) {
+    // The paper's loops as they always were: its fields' numbers stay bit for bit.
+    for (size_t i = 0; i < edgeCosts_.size(); ++i) {
+      const RoadmapEdge& e = roadmap_.edges[i];
+      edgeCosts_[i] = segmentCost(field_, roadmap_.edgeStart(e), roadmap_.edgeEnd(e));
+    }
+  } else {
+    parallelFor(edgeCosts_.size(), 0, [&](size_t i) {
+      const RoadmapEdge& e = roadmap_.edges[i];
+      edgeCosts_[i] = segmentCost(sums_, index_, roadmap_.edgeStart(e), roadmap_.edgeEnd(e));
+    });
+  }
   double safeLength = 0.0;
-  for (const RoadmapEdge& e : roadmap_.edges) {
-    edgeCosts_.push_back(segmentCost(field_, roadmap_.edgeStart(e), roadmap_.edgeEnd(e)));
-    if (!edgeCosts_.back().lethal) {
-      safeLength += edgeCosts_.back().fuel;
+  for (const CostParts& c : edgeCosts_) {
+    if (!c.lethal) {
+      safeLength += c.fuel;
       ++safeEdgeCount_;
     }
   }

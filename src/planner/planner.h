@@ -85,6 +85,8 @@ class Planner {
   const Graph& graph() const { return graph_; }
   /// Of field(), reach rho0: the APF walks' force and the kill-zone checks.
   const ThreatIndex& threatIndex() const { return index_; }
+  /// The field's radar and SAM sums: the exact loops on small fields, the split sums at scale.
+  const ThreatSums& threatSums() const { return sums_; }
   /// The threats' convex hull (counter-clockwise), the "threat region" of NOTES.md.
   const Polyline& threatRegion() const { return hull_; }
   bool insideThreatRegion(const Vec2& p) const;
@@ -111,6 +113,7 @@ class Planner {
   std::vector<CostParts> edgeCosts_;
   size_t safeEdgeCount_ = 0;
   ThreatIndex index_;  ///< of field_, reach rho0: the APF walks' force and kill-zone checks
+  ThreatSums sums_;    ///< of field_: the radar and SAM sums, exact or at scale
   Polyline hull_;
   double pieceLength_ = 100.0;
   Graph graph_{0, {}, {}};

@@ -7,30 +7,11 @@
 
 #include "planner/corridor_graph.h"
 #include "planner/lead_in.h"
+#include "planner/parallel_for.h"
 #include "planner/path_optimizer.h"
 #include "planner/planner.h"
 
 namespace uav::planner {
-namespace {
-
-/// Calls f(0) .. f(n - 1) on up to `threads` threads (0: the machine's cores), each index once.
-template <typename F>
-void parallelFor(size_t n, size_t threads, F&& f) {
-  if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
-  threads = std::min(threads, n);
-  if (threads <= 1) {
-    for (size_t i = 0; i < n; ++i) f(i);
-    return;
-  }
-  std::vector<std::thread> pool;
-  for (size_t t = 0; t < threads; ++t)
-    pool.emplace_back([&, t] {
-      for (size_t i = t; i < n; i += threads) f(i);
-    });
-  for (std::thread& th : pool) th.join();
-}
-
-}  // namespace
 
 Plan planRefined(const Planner& planner, const Vec2& start, const Vec2& goal,
                  double initialHeading) {

@@ -12,6 +12,7 @@ uavsim_test(planner_test unit
   refined_method_test.cpp
   threat_density_test.cpp
   threat_index_test.cpp
+  threat_sums_test.cpp
   voronoi_test.cpp
 )
 target_link_libraries(planner_test PRIVATE uavsim_planner uavsim_sim nlohmann_json::nlohmann_json)

@@ -1,0 +1,28 @@
+#pragma once
+/// A plain fork-join loop over indices: the refined method's candidates and the edge costs of
+/// large roadmaps. Each index is done exactly once and results go to per-index slots, so the
+/// answer does not depend on the number of threads.
+#include <algorithm>
+#include <thread>
+#include <vector>
+
+namespace uav::planner {
+
+/// Calls f(0) .. f(n - 1) on up to `threads` threads (0: the machine's cores), each index once.
+template <typename F>
+void parallelFor(size_t n, size_t threads, F&& f) {
+  if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
+  threads = std::min(threads, n);
+  if (threads <= 1) {
+    for (size_t i = 0; i < n; ++i) f(i);
+    return;
+  }
+  std::vector<std::thread> pool;
+  for (size_t t = 0; t < threads; ++t)
+    pool.emplace_back([&, t] {
+      for (size_t i = t; i < n; i += threads) f(i);
+    });
+  for (std::thread& th : pool) th.join();
+}
+
+}  // namespace uav::planner

@@ -1,0 +1,94 @@
+#pragma once
+/// Sums of a radial kernel over many weighted points, at many query points, in
+/// O(points + queries x near points + G log G) instead of O(points x queries).
+///
+/// The kernel K(d) is split into a short-range part, which decays like a Gaussian and is summed
+/// exactly over the points within a cutoff of the query, and a smooth long-range part, summed on
+/// a regular grid (particle-particle particle-mesh): the point weights are spread onto the grid
+/// by m-point Lagrange interpolation, convolved with the long-range kernel sampled at the grid
+/// offsets (aperiodic, by FFT with zero padding: exact up to rounding), and interpolated back to
+/// the query by the same Lagrange weights. The only approximations are the cutoff (bounded by
+/// the kernel's decay) and the double interpolation of the long-range kernel, whose error falls
+/// like (h / a)^m with the grid spacing h and the kernel's smoothing length a.
+/// docs/planner.md ("Threat sums at scale") gives the derivation and the measured errors.
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include "planner/geometry.h"
+
+namespace uav::planner {
+
+/// The radar term 1 / d^4, split at the smoothing length a:
+/// 1/d^4 = e^{-u}(1 + u)/d^4 + (1 - e^{-u}(1 + u))/d^4, u = d^2 / a^2.
+/// (The Laplace form 1/d^4 = \int_0^inf t e^{-d^2 t} dt cut at t = 1/a^2.)
+struct InverseFourthKernel {
+  double a = 1.0;
+  double exact(double d2) const { return 1.0 / (d2 * d2); }
+  double shortRange(double d2) const;
+  double longRange(double d2) const;
+  /// A distance beyond which shortRange(d^2) <= tail * exact(d^2) (its relative decay).
+  double cutoff(double tail) const;
+};
+
+/// The SAM term 1 / sqrt(d^2 + H^2) of sites at the same relative height H (the distance in
+/// 3-D from the UAV to the site), split at b: erfc(r/b)/r + erf(r/b)/r, r = sqrt(d^2 + H^2).
+struct InverseSlantKernel {
+  double b = 1.0;
+  double height = 0.0;
+  double exact(double d2) const { return 1.0 / std::sqrt(d2 + height * height); }
+  double shortRange(double d2) const;
+  double longRange(double d2) const;
+  double cutoff(double tail) const;
+};
+
+/// How finely the long-range part is gridded.
+struct SplitGrid {
+  double smoothing = 1.0;       ///< a (or b), km
+  double spacingOverSmoothing = 0.25;  ///< h / a
+  int order = 12;               ///< m, Lagrange points per axis (even)
+  double tail = 1e-9;           ///< short-range part neglected below this share of the kernel
+};
+
+template <class Kernel>
+class SplitSum {
+ public:
+  /// `region` is where queries will lie; a query outside it is summed exactly (correct, slow).
+  SplitSum(Kernel kernel, std::vector<Vec2> points, std::vector<double> weights,
+           const Rect& region, const SplitGrid& grid);
+
+  /// sum_j w_j K(|q - x_j|^2). A query exactly on a point gives +infinity (for 1/d^4).
+  double operator()(const Vec2& q) const;
+  /// The same, summed point by point (the reference the tests hold the grid to).
+  double exact(const Vec2& q) const;
+
+  size_t gridNodes() const { return phi_.size(); }
+  double cutoff() const { return cutoff_; }
+
+ private:
+  double nearSum(const Vec2& q) const;
+  bool farSum(const Vec2& q, double& out) const;  ///< false when q is off the grid
+
+  Kernel kernel_;
+  std::vector<Vec2> points_;
+  std::vector<double> weights_;
+  // Short range: the points sorted into square bins of side >= cutoff.
+  double cutoff_ = 0.0;
+  double binSize_ = 1.0;
+  Vec2 binOrigin_{0.0, 0.0};
+  int binsX_ = 1, binsY_ = 1;
+  std::vector<uint32_t> binStart_;  ///< CSR offsets into binnedPoints_
+  std::vector<Vec2> binnedPoints_;
+  std::vector<double> binnedWeights_;
+  // Long range: the convolved grid, phi_[ix * ny_ + iy].
+  int order_ = 12;
+  double h_ = 1.0;
+  Vec2 gridOrigin_{0.0, 0.0};
+  int nx_ = 0, ny_ = 0;
+  std::vector<double> phi_;
+};
+
+extern template class SplitSum<InverseFourthKernel>;
+extern template class SplitSum<InverseSlantKernel>;
+
+}  // namespace uav::planner
