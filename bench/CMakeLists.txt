@@ -11,3 +11,7 @@ add_executable(bench_compare bench_compare.cpp compare/evaluate.cpp)
 target_include_directories(bench_compare PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(bench_compare PRIVATE uavsim_planner uavsim_sim benchmark::benchmark uavsim_options)
 target_compile_definitions(bench_compare PRIVATE UAVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Scale: 10 to 100,000 radars (docs/performance.md, "Scale").
+add_executable(bench_scale bench_scale.cpp)
+target_link_libraries(bench_scale PRIVATE uavsim_planner benchmark::benchmark uavsim_options)

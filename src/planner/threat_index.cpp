@@ -51,6 +51,45 @@ ThreatIndex::ThreatIndex(const ThreatField& field, double reach) : reach_(std::m
   for (uint32_t i = 0; i < field.radars.size(); ++i)
     insert(field.radars[i].position, reach_ + field.radars[i].killRadius, true, i);
   for (uint32_t j = 0; j < field.sams.size(); ++j) insert(field.sams[j].position, reach_, false, j);
+
+  if (field.radars.empty()) return;
+  Vec2 klo = radarPos_[0], khi = klo;
+  for (const Vec2& p : radarPos_) {
+    klo = klo.cwiseMin(p);
+    khi = khi.cwiseMax(p);
+  }
+  klo -= Vec2::Constant(maxKill_ + 1.0);
+  khi += Vec2::Constant(maxKill_ + 1.0);
+  const Vec2 kext = khi - klo;
+  const double spacing = std::sqrt(kext.x() * kext.y() / static_cast<double>(radarPos_.size()));
+  killCell_ = std::max({2.0 * maxKill_, spacing, 1e-6,
+                        std::sqrt(kext.x() * kext.y() / static_cast<double>(kMaxCells))});
+  killOrigin_ = klo;
+  killNx_ = std::max(1, static_cast<int>(std::ceil(kext.x() / killCell_)));
+  killNy_ = std::max(1, static_cast<int>(std::ceil(kext.y() / killCell_)));
+  killStart_.assign(static_cast<size_t>(killNx_) * killNy_ + 1, 0);
+  auto span = [&](double lo, double hi, double o, int n, int& first, int& last) {
+    first = std::clamp(static_cast<int>(std::floor((lo - o) / killCell_)), 0, n - 1);
+    last = std::clamp(static_cast<int>(std::floor((hi - o) / killCell_)), 0, n - 1);
+  };
+  for (int pass = 0; pass < 2; ++pass) {  // count, then fill (radar order kept in every cell)
+    std::vector<uint32_t> fill(killStart_.begin(), killStart_.end() - 1);
+    if (pass == 1) killRadars_.resize(killStart_.back());
+    for (uint32_t i = 0; i < radarPos_.size(); ++i) {
+      const double r = radarKill_[i];
+      int x0, x1, y0, y1;
+      span(radarPos_[i].x() - r, radarPos_[i].x() + r, killOrigin_.x(), killNx_, x0, x1);
+      span(radarPos_[i].y() - r, radarPos_[i].y() + r, killOrigin_.y(), killNy_, y0, y1);
+      for (int x = x0; x <= x1; ++x)
+        for (int y = y0; y <= y1; ++y) {
+          const size_t c = static_cast<size_t>(x) * killNy_ + y;
+          if (pass == 0) ++killStart_[c + 1];
+          else killRadars_[fill[c]++] = i;
+        }
+    }
+    if (pass == 0)
+      for (size_t c = 1; c < killStart_.size(); ++c) killStart_[c] += killStart_[c - 1];
+  }
 }
 
 void ThreatIndex::cellRange(double lo, double hi, int axis, int& first, int& last) const {
@@ -76,15 +115,34 @@ bool ThreatIndex::lethal(const Vec2& a, const Vec2& b) const {
       if (hits(i)) return true;
     return false;
   }
-  // Every point of the segment lies in a cell overlapping its bounding box, and every radar
-  // within r0 of that point is listed in that cell.
-  int x0, x1, y0, y1;
-  cellRange(std::min(a.x(), b.x()), std::max(a.x(), b.x()), 0, x0, x1);
-  cellRange(std::min(a.y(), b.y()), std::max(a.y(), b.y()), 1, y0, y1);
-  for (int y = y0; y <= y1; ++y)
-    for (int x = x0; x <= x1; ++x)
-      for (uint32_t i : cells_[static_cast<size_t>(y) * nx_ + x].radars)
-        if (hits(i)) return true;
+  if (radarPos_.empty()) return false;
+  // Every point of the segment lies in a kill-grid cell the segment crosses, and every radar
+  // within r0 of that point is listed in that cell. The cells crossed are found column by
+  // column: the segment's y-range within each column's x-range, widened by a cell's rounding.
+  const auto clampCell = [](double t, int n) {
+    return std::clamp(static_cast<int>(std::floor(t)), 0, n - 1);
+  };
+  const double ax = (a.x() - killOrigin_.x()) / killCell_, ay = (a.y() - killOrigin_.y()) / killCell_;
+  const double bx = (b.x() - killOrigin_.x()) / killCell_, by = (b.y() - killOrigin_.y()) / killCell_;
+  const int x0 = clampCell(std::min(ax, bx), killNx_), x1 = clampCell(std::max(ax, bx), killNx_);
+  for (int x = x0; x <= x1; ++x) {
+    double ylo = std::min(ay, by), yhi = std::max(ay, by);
+    if (bx != ax) {  // the segment's y over this column's x-interval
+      const double t0 = std::clamp((x - ax) / (bx - ax), 0.0, 1.0);
+      const double t1 = std::clamp((x + 1 - ax) / (bx - ax), 0.0, 1.0);
+      const double ya = ay + t0 * (by - ay), yb = ay + t1 * (by - ay);
+      ylo = std::max(ylo, std::min(ya, yb) - 1e-9);
+      yhi = std::min(yhi, std::max(ya, yb) + 1e-9);
+    }
+    if (x == 0 || x == killNx_ - 1) {  // clamped columns also hold what lies beyond them
+      ylo = std::min(ay, by);
+      yhi = std::max(ay, by);
+    }
+    const int y0 = clampCell(ylo, killNy_), y1 = clampCell(yhi, killNy_);
+    const size_t column = static_cast<size_t>(x) * killNy_;
+    for (uint32_t k = killStart_[column + y0]; k < killStart_[column + y1 + 1]; ++k)
+      if (hits(killRadars_[k])) return true;
+  }
   return false;
 }
 

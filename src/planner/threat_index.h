@@ -47,6 +47,13 @@ class ThreatIndex {
   int nx_ = 1, ny_ = 1;
   std::vector<Cell> cells_;
   bool useGrid_ = false;  ///< few threats: plain loops are faster than the grid
+  // The kill-zone grid: cells sized by the kill radii and the radars' density (not by the APF's
+  // reach, which would list thousands of radars per cell in a dense field), each listing the
+  // radars whose kill disc overlaps it (CSR), walked along a segment column by column.
+  Vec2 killOrigin_{0.0, 0.0};
+  double killCell_ = 1.0;
+  int killNx_ = 1, killNy_ = 1;
+  std::vector<uint32_t> killStart_, killRadars_;
 };
 
 /// True when every point of `path` lies in `battlefield` (to 1e-9 of its diagonal) and no

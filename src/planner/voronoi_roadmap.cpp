@@ -96,16 +96,26 @@ VoronoiRoadmap VoronoiRoadmap::build(const ThreatField& field) {
   const Rect& rect = field.battlefield;
   const size_t n = field.threatCount();
 
-  // Insert in index order, so a duplicate position keeps the lowest threat index.
-  Delaunay dt;
-  for (size_t i = 0; i < n; ++i) {
-    const Vec2 p = field.threatPosition(i);
-    auto v = dt.insert(Kernel::Point_2(p.x(), p.y()));
-    if (dt.number_of_vertices() > map.generatorCount) {
-      v->info() = static_cast<uint32_t>(i);
-      map.generatorCount = dt.number_of_vertices();
-    }
+  // A duplicate position keeps the lowest threat index: the distinct positions are found first
+  // (sorted by position, then index), and inserted all at once, which lets CGAL sort them along
+  // a Hilbert curve (one by one in the field's order, each insertion would walk from the last:
+  // O(N^1.5), 2.7 s at 125,000 threats).
+  std::vector<uint32_t> order(n);
+  std::iota(order.begin(), order.end(), 0u);
+  std::sort(order.begin(), order.end(), [&](uint32_t i, uint32_t j) {
+    const Vec2 a = field.threatPosition(i), b = field.threatPosition(j);
+    return std::tie(a.x(), a.y(), i) < std::tie(b.x(), b.y(), j);
+  });
+  std::vector<std::pair<Kernel::Point_2, uint32_t>> distinct;
+  distinct.reserve(n);
+  for (size_t k = 0; k < n; ++k) {
+    const Vec2 p = field.threatPosition(order[k]);
+    if (k > 0 && p == field.threatPosition(order[k - 1])) continue;
+    distinct.emplace_back(Kernel::Point_2(p.x(), p.y()), order[k]);
   }
+  Delaunay dt;
+  dt.insert(distinct.begin(), distinct.end());
+  map.generatorCount = dt.number_of_vertices();
   if (dt.dimension() < 1) return map;  // 0 or 1 distinct generator: no bisector at all
 
   // The duals are computed here from the generators themselves, each in a canonical order

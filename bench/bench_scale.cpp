@@ -1,0 +1,170 @@
+// Scale: the planner on seeded uniform and clustered fields of 10 to 100,000 radars (plus a
+// quarter as many SAM sites), at the density of 1,000 radars in 4000 km (field_generators.h).
+// Phases: the roadmap with its edge costs (Voronoi diagram, kill-zone tests, threat sums), one
+// plan from (200, 200) to (3800, 3800) with each method, a replan after the target moves.
+// Results and the command: docs/performance.md ("Scale").
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <map>
+#include <memory>
+
+#include "planner/field_generators.h"
+#include "planner/planner.h"
+
+namespace {
+
+using uav::planner::FieldLayout;
+using uav::planner::Method;
+using uav::planner::Planner;
+using uav::planner::PlannerParams;
+using uav::planner::ThreatField;
+using uav::planner::Vec2;
+
+const ThreatField& field(int radars, FieldLayout layout) {
+  static std::map<std::pair<int, FieldLayout>, ThreatField> cache;
+  auto it = cache.find({radars, layout});
+  if (it == cache.end()) {
+    it = cache.emplace(std::pair{radars, layout},
+                       uav::planner::scaleField(800 + radars, radars, layout)).first;
+  }
+  return it->second;
+}
+
+FieldLayout layoutOf(const benchmark::State& state) {
+  return state.range(1) == 0 ? FieldLayout::Uniform : FieldLayout::Clustered;
+}
+
+const Planner& planner(int radars, FieldLayout layout) {
+  static std::map<std::pair<int, FieldLayout>, std::unique_ptr<Planner>> cache;
+  auto& p = cache[{radars, layout}];
+  if (!p) {
+    PlannerParams params;
+    params.k = 0.5;
+    p = std::make_unique<Planner>(field(radars, layout), params);
+  }
+  return *p;
+}
+
+/// The same with the refined method's corridor graph built (once per field, outside the timing).
+const Planner& plannerWithCorridors(int radars, FieldLayout layout) {
+  const Planner& p = planner(radars, layout);
+  p.corridors();
+  return p;
+}
+
+void BM_RoadmapWithEdgeCosts(benchmark::State& state) {
+  const ThreatField& f = field(static_cast<int>(state.range(0)), layoutOf(state));
+  PlannerParams params;
+  params.k = 0.5;
+  size_t edges = 0;
+  for (auto _ : state) {
+    Planner p(f, params);
+    edges = p.roadmap().edges.size();
+    benchmark::DoNotOptimize(p.roadmap().edges.size());
+  }
+  state.counters["edges"] = static_cast<double>(edges);
+  state.counters["threats"] = static_cast<double>(f.threatCount());
+}
+
+/// Where the UAV is once it has flown `share` of the plan's path.
+Vec2 alongPath(const uav::planner::Polyline& path, double share) {
+  double total = 0.0;
+  for (size_t i = 1; i < path.size(); ++i) total += (path[i] - path[i - 1]).norm();
+  double left = share * total;
+  for (size_t i = 1; i < path.size(); ++i) {
+    const double step = (path[i] - path[i - 1]).norm();
+    if (step >= left && step > 0.0) return path[i - 1] + (left / step) * (path[i] - path[i - 1]);
+    left -= step;
+  }
+  return path.back();
+}
+
+void BM_Plan(benchmark::State& state, Method method) {
+  const int radars = static_cast<int>(state.range(0));
+  const Planner& p = method == Method::Refined ? plannerWithCorridors(radars, layoutOf(state))
+                                               : planner(radars, layoutOf(state));
+  uav::planner::Plan plan;
+  for (auto _ : state) {
+    plan = p.plan(method, {200.0, 200.0}, {3800.0, 3800.0}, NAN);
+    benchmark::DoNotOptimize(plan.path.size());  // an rvalue: see docs/comparison.md, notes
+  }
+  state.counters["found"] = plan.found() ? 1.0 : 0.0;
+  state.counters["J"] = plan.total;
+}
+
+void BM_ReplanAfterTargetMove(benchmark::State& state, Method method) {
+  const int radars = static_cast<int>(state.range(0));
+  const Planner& p = method == Method::Refined ? plannerWithCorridors(radars, layoutOf(state))
+                                               : planner(radars, layoutOf(state));
+  // The UAV has flown a fifth of its first plan; the target moves 150 km and it plans again
+  // from where it is, with its heading (the roadmap is kept: only the plan is redone).
+  const uav::planner::Plan first = p.plan(method, {200.0, 200.0}, {3800.0, 3800.0}, NAN);
+  const Vec2 at = alongPath(first.path, 0.2), ahead = alongPath(first.path, 0.21);
+  const double heading = std::atan2(ahead.y() - at.y(), ahead.x() - at.x());
+  uav::planner::Plan plan;
+  for (auto _ : state) {
+    plan = p.plan(method, at, {3800.0, 3650.0}, heading);
+    benchmark::DoNotOptimize(plan.path.size());
+  }
+  state.counters["found"] = plan.found() ? 1.0 : 0.0;
+}
+
+void fieldSizes(benchmark::internal::Benchmark* b) {
+  for (int layout : {0, 1}) {
+    for (int n : {10, 100, 1000, 10000, 100000}) b->Args({n, layout});
+  }
+  b->ArgNames({"radars", "clustered"});
+}
+
+/// The refined method's corridor graph (power diagram, portals, arcs) is not yet built for
+/// scale: 0.6 s at 1,000 radars. Its plans are measured up to 1,000 until it is.
+void refinedFieldSizes(benchmark::internal::Benchmark* b) {
+  for (int layout : {0, 1}) {
+    for (int n : {10, 100, 1000}) b->Args({n, layout});
+  }
+  b->ArgNames({"radars", "clustered"});
+}
+
+BENCHMARK(BM_RoadmapWithEdgeCosts)->Apply(fieldSizes)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Plan, paper, Method::Paper)->Apply(fieldSizes)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Plan, refined, Method::Refined)->Apply(refinedFieldSizes)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ReplanAfterTargetMove, paper, Method::Paper)
+    ->Apply(fieldSizes)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ReplanAfterTargetMove, refined, Method::Refined)
+    ->Apply(refinedFieldSizes)
+    ->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+
+
+namespace {
+// The parts of the roadmap build, to see where its time goes.
+void BM_VoronoiDiagramOnly(benchmark::State& state) {
+  const ThreatField& f = field(static_cast<int>(state.range(0)), layoutOf(state));
+  for (auto _ : state) {
+    auto map = uav::planner::VoronoiRoadmap::build(f);
+    benchmark::DoNotOptimize(map.edges.size());
+  }
+}
+void BM_ThreatIndexOnly(benchmark::State& state) {
+  const ThreatField& f = field(static_cast<int>(state.range(0)), layoutOf(state));
+  for (auto _ : state) {
+    uav::planner::ThreatIndex index(f, PlannerParams{}.apf.rho0);
+    benchmark::DoNotOptimize(&index);
+  }
+}
+void BM_ThreatSumsOnly(benchmark::State& state) {
+  const ThreatField& f = field(static_cast<int>(state.range(0)), layoutOf(state));
+  for (auto _ : state) {
+    uav::planner::ThreatSums sums(f);
+    benchmark::DoNotOptimize(sums.radar({1000.0, 1000.0}));
+  }
+}
+BENCHMARK(BM_VoronoiDiagramOnly)->Apply(fieldSizes)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ThreatIndexOnly)->Apply(fieldSizes)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ThreatSumsOnly)->Apply(fieldSizes)->Unit(benchmark::kMillisecond);
+}  // namespace
+BENCHMARK_MAIN();

@@ -1,0 +1,108 @@
+#!/usr/bin/env python3
+"""docs/performance.md's scale table and docs/performance.png from bench_scale's JSON output.
+
+    build/bench_scale --benchmark_out=bench_scale.json --benchmark_out_format=json
+    /usr/bin/python3 scripts/scale_report.py bench_scale.json \\
+        --table scale-table.md --figure docs/performance.png
+
+Use Debian's /usr/bin/python3 (python3-matplotlib). Every number comes from the JSON file.
+"""
+import argparse
+import json
+import re
+from collections import defaultdict
+
+PHASES = [  # (benchmark prefix, label)
+    ("BM_RoadmapWithEdgeCosts", "roadmap + edge costs"),
+    ("BM_VoronoiDiagramOnly", "of which: Voronoi roadmap (CGAL)"),
+    ("BM_ThreatSumsOnly", "of which: threat sums (grids above 1,000 threats)"),
+    ("BM_ThreatIndexOnly", "of which: threat index"),
+    ("BM_Plan/paper", "plan, paper method"),
+    ("BM_Plan/refined", "plan, refined method"),
+    ("BM_ReplanAfterTargetMove/paper", "replan after a target move, paper"),
+    ("BM_ReplanAfterTargetMove/refined", "replan after a target move, refined"),
+]
+
+
+def load(path):
+    data = json.load(open(path))
+    times = defaultdict(dict)  # (phase, layout) -> radars -> ms
+    for b in data["benchmarks"]:
+        m = re.match(r"(.*)/radars:(\d+)/clustered:(\d)$", b["name"])
+        if not m:
+            continue
+        name, radars, clustered = m.group(1), int(m.group(2)), int(m.group(3))
+        ms = b["real_time"] * {"ms": 1.0, "us": 1e-3, "ns": 1e-6, "s": 1e3}[b["time_unit"]]
+        times[(name, clustered)][radars] = ms
+    return data["context"], times
+
+
+def table(times):
+    sizes = sorted({n for v in times.values() for n in v})
+    out = ["| phase | layout | " + " | ".join(f"{n:,}" for n in sizes) + " |",
+           "|---|---|" + "---:|" * len(sizes)]
+    for prefix, label in PHASES:
+        for clustered in (0, 1):
+            row = times.get((prefix, clustered))
+            if not row:
+                continue
+            cells = [f"{row[n]:.3g}" if n in row else "-" for n in sizes]
+            out.append(f"| {label} | {'clustered' if clustered else 'uniform'} | " + " | ".join(cells) + " |")
+    return "\n".join(out) + "\n"
+
+
+def figure(times, path):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(1, 2, figsize=(11, 5.4), sharey=True)
+    for ax, clustered in zip(axes, (0, 1)):
+        for (prefix, label), style in zip(PHASES, ["o-", "s--", "^--", "v:", "D-", "x-", "<-.", ">-."]):
+            row = times.get((prefix, clustered))
+            if not row:
+                continue
+            ns = sorted(row)
+            ax.plot(ns, [max(row[n], 1e-4) for n in ns], style, label=label, ms=4, lw=1.2)
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.set_xlabel("radars (plus a quarter as many SAM sites)")
+        ax.set_title("uniform fields" if clustered == 0 else "clustered fields", fontsize=10)
+        ax.grid(True, which="major", color="#dddddd")
+    axes[0].set_ylabel("wall time (ms), median")
+    handles, labels = axes[0].get_legend_handles_labels()
+    fig.legend(handles, labels, loc="lower center", ncol=3, fontsize=8, frameon=False)
+    fig.suptitle("bench_scale: time against threat count, each phase (2 cores)", fontsize=11)
+    fig.tight_layout(rect=(0, 0.14, 1, 1))
+    fig.savefig(path, dpi=100)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("results")
+    ap.add_argument("--table")
+    ap.add_argument("--figure")
+    ap.add_argument("--update-doc", help="replace the table between the scale-table markers here")
+    args = ap.parse_args()
+    context, times = load(args.results)
+    text = table(times)
+    if args.table:
+        open(args.table, "w").write(text)
+    else:
+        print(text)
+    if args.update_doc:
+        doc = open(args.update_doc).read()
+        begin, end = "<!-- scale-table begin -->", "<!-- scale-table end -->"
+        head, rest = doc.split(begin, 1)
+        _, tail = rest.split(end, 1)
+        stamp = (f"Measured {context['date']} on {context['num_cpus']} cores at "
+                 f"{context['mhz_per_cpu']} MHz, load average "
+                 f"{', '.join(f'{x:.2f}' for x in context.get('load_avg', []))}; "
+                 "wall time in ms, Google Benchmark's median of its repetitions.\n\n")
+        open(args.update_doc, "w").write(head + begin + "\n" + stamp + text + end + tail)
+    if args.figure:
+        figure(times, args.figure)
+
+
+if __name__ == "__main__":
+    main()
