@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "planner/field_generators.h"
 #include "planner/planner.h"
 #include "planner/threat_field.h"
 
@@ -57,43 +58,14 @@ inline Problem randomProblem(uint64_t seed, int radars, int sams, double size = 
   return p;
 }
 
-/// A field at the density of issue 8's scale fields: `radars` radars in the middle 90 % of the
-/// 4000 km field with kill radii of 0.6 to 1.4 times 40 sqrt(1000 / radars) km (their discs
-/// cover about a third of the field, whatever the count), radar gains scaled with r0^4 from the
-/// paper's (1e10 at 120 km, so the cost at a kill circle is alike), and radars / 4 SAM sites
-/// (dh 6 km, K 1000, range 1.8 r0). Start (200, 200), goal (3800, 3800); threats whose kill zone
-/// (radar) or position (SAM) would come within 50 km of them are drawn again.
+/// A problem on a density field (planner::scaleField, uniform: issue 8's scale fields, from 10
+/// to 1,000 radars here), from (200, 200) to (3800, 3800).
 inline Problem densityProblem(uint64_t seed, int radars) {
-  std::mt19937_64 rng(seed);
-  auto uniform = [&](double lo, double hi) {
-    return lo + (hi - lo) * (static_cast<double>(rng() >> 11) / 9007199254740992.0);
-  };
-  const double size = 4000.0, mean = 40.0 * std::sqrt(1000.0 / radars);
   Problem p;
   p.name = "field" + std::to_string(radars);
-  p.field.battlefield = planner::Rect{{0.0, 0.0}, {size, size}};
+  p.field = planner::scaleField(seed, radars);
   p.start = {200.0, 200.0};
   p.goal = {3800.0, 3800.0};
-  auto clear = [&](const planner::Vec2& c, double r) {
-    return (c - p.start).norm() > r + 50.0 && (c - p.goal).norm() > r + 50.0;
-  };
-  while (static_cast<int>(p.field.radars.size()) < radars) {
-    planner::Radar r;
-    r.id = "R" + std::to_string(p.field.radars.size() + 1);
-    r.position = {uniform(0.05 * size, 0.95 * size), uniform(0.05 * size, 0.95 * size)};
-    r.killRadius = mean * uniform(0.6, 1.4);
-    r.gain = 1.0e10 * std::pow(r.killRadius / 120.0, 4);
-    if (clear(r.position, r.killRadius)) p.field.radars.push_back(r);
-  }
-  while (static_cast<int>(p.field.sams.size()) < radars / 4) {
-    planner::SamSite s;
-    s.id = "S" + std::to_string(p.field.sams.size() + 1);
-    s.position = {uniform(0.05 * size, 0.95 * size), uniform(0.05 * size, 0.95 * size)};
-    s.relativeHeight = 6.0;
-    s.gain = 1000.0;
-    s.range = 1.8 * mean;
-    if (clear(s.position, 0.0)) p.field.sams.push_back(s);
-  }
   p.params.k = 0.5;
   return p;
 }

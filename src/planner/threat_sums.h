@@ -25,7 +25,7 @@ struct ThreatSumOptions {
   double smoothingOverSpacing = 1.0;
   /// The grid's spacing as a multiple of the smoothing length (h / a). With 12-point Lagrange
   /// interpolation the error falls like (h / a)^8 to ^12; at 0.25 the tests measure at most
-  /// 3e-7 (a third of the bound) on uniform and clustered fields.
+  /// 3.8e-7 (under half the bound) on uniform and clustered fields.
   double spacingOverSmoothing = 0.25;
 };
 
