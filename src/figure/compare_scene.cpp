@@ -100,27 +100,11 @@ render::Scene compareScene(const planner::Planner& planner, const std::string& s
 
   const bool targets = shown(Layer::Targets);
   if (targets) {
-    render::Marker t;
-    t.positionKm = goal;
-    t.shape = render::MarkerShape::Diamond;
-    t.sizePx = pal::targetSizePx;
-    t.fill = pal::targetFill;
-    t.stroke = pal::targetStroke;
-    scene.markers.push_back(t);
-    render::Label l;
-    l.anchorKm = goal;
-    l.text = targetId;
-    l.offsetXPx = 8.0f;
-    l.offsetYPx = -4.0f;
-    l.vAlign = render::VAlign::Top;
-    l.color = pal::targetStroke;
-    scene.labels.push_back(l);
-    render::Marker s;
-    s.positionKm = start;
-    s.shape = render::MarkerShape::Square;
-    s.sizePx = pal::startSizePx;
-    s.fill = s.stroke = pal::startFill;
-    scene.markers.push_back(s);
+    addMarker(scene, goal, render::MarkerShape::Diamond, pal::targetSizePx, pal::targetFill,
+              pal::targetStroke);
+    scene.labels.push_back(targetLabel(goal, targetId));
+    addMarker(scene, start, render::MarkerShape::Square, pal::startSizePx, pal::startFill,
+              pal::startFill);
   }
   if (shown(Layer::Title)) {
     char k[32];

@@ -10,18 +10,29 @@ using render::Color;
 using render::LineStyle;
 using render::MarkerShape;
 
-void addMarker(render::Scene& scene, const planner::Vec2& p, MarkerShape shape, float size,
+}  // namespace
+
+void addMarker(render::Scene& scene, const planner::Vec2& p, MarkerShape shape, float sizePx,
                Color fill, Color stroke) {
   render::Marker m;
   m.positionKm = p;
   m.shape = shape;
-  m.sizePx = size;
+  m.sizePx = sizePx;
   m.fill = fill;
   m.stroke = stroke;
   scene.markers.push_back(m);
 }
 
-}  // namespace
+render::Label targetLabel(const planner::Vec2& p, const std::string& id) {
+  render::Label l;
+  l.anchorKm = p;
+  l.text = id;
+  l.offsetXPx = 8.0f;
+  l.offsetYPx = -4.0f;
+  l.vAlign = render::VAlign::Top;
+  l.color = pal::targetStroke;
+  return l;
+}
 
 render::Label sideLabel(const planner::Vec2& p, const std::string& text, Color color) {
   render::Label l;

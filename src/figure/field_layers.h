@@ -1,7 +1,7 @@
 #pragma once
 /// The threat field of a figure: kill zones, SAM ranges, threat markers and their labels, and the
-/// Voronoi roadmap; with the legend rows for what was drawn. Shared by the mission figures and
-/// the comparison figure.
+/// Voronoi roadmap; with the legend rows for what was drawn, and the marks both figures place.
+/// Shared by the mission figures and the comparison figure.
 #include <set>
 #include <vector>
 
@@ -31,5 +31,12 @@ void addFieldLegend(const FieldDrawn& drawn, std::vector<render::LegendEntry>& e
 
 /// A label beside a point, as the figures place threat ids.
 render::Label sideLabel(const planner::Vec2& p, const std::string& text, render::Color color);
+
+/// Appends a marker (threats, targets, the start, hits) to the scene.
+void addMarker(render::Scene& scene, const planner::Vec2& p, render::MarkerShape shape,
+               float sizePx, render::Color fill, render::Color stroke);
+
+/// A target's id, below and to the right of its marker, in the target colour.
+render::Label targetLabel(const planner::Vec2& p, const std::string& id);
 
 }  // namespace uav::figure

@@ -182,24 +182,7 @@ class SceneBuilder {
 
  private:
   void marker(const Vec2& p, MarkerShape shape, float size, Color fill, Color stroke) {
-    render::Marker m;
-    m.positionKm = p;
-    m.shape = shape;
-    m.sizePx = size;
-    m.fill = fill;
-    m.stroke = stroke;
-    scene_.markers.push_back(m);
-  }
-
-  render::Label targetLabel(const Vec2& p, const std::string& id) const {
-    render::Label l;
-    l.anchorKm = p;
-    l.text = id;
-    l.offsetXPx = 8.0f;
-    l.offsetYPx = -4.0f;
-    l.vAlign = render::VAlign::Top;
-    l.color = pal::targetStroke;
-    return l;
+    addMarker(scene_, p, shape, size, fill, stroke);
   }
 
   void legend() {
