@@ -9,7 +9,7 @@
 #include <limits>
 #include <memory>
 #include <mutex>
-#include <stdexcept>
+#include <new>
 
 namespace uav::planner {
 namespace {
@@ -64,7 +64,7 @@ int lagrange(double t, std::array<double, M>& w) {
   return i0;
 }
 
-constexpr int kOrder = 12;  // the one order instantiated (SplitGrid::order is checked against it)
+constexpr int kOrder = 12;  // Lagrange points per axis: h/a = 1/4 meets 1e-6 (docs/planner.md)
 
 /// FFTW's planner is not thread-safe; plans are made under this lock (execution is).
 std::mutex& fftwPlannerLock() {
@@ -131,8 +131,6 @@ template <class Kernel>
 SplitSum<Kernel>::SplitSum(Kernel kernel, std::vector<Vec2> points, std::vector<double> weights,
                            const Rect& region, const SplitGrid& grid)
     : kernel_(kernel), points_(std::move(points)), weights_(std::move(weights)) {
-  if (grid.order != kOrder) throw std::invalid_argument("SplitSum: only order 12 is built");
-  order_ = grid.order;
   Rect box = region;
   for (const Vec2& p : points_) {
     box.min = box.min.cwiseMin(p);
@@ -170,7 +168,7 @@ SplitSum<Kernel>::SplitSum(Kernel kernel, std::vector<Vec2> points, std::vector<
 
   // Long range: a grid covering the points and the region with room for the stencils.
   h_ = grid.smoothing * grid.spacingOverSmoothing;
-  const double margin = (order_ / 2 + 1) * h_;
+  const double margin = (kOrder / 2 + 1) * h_;
   gridOrigin_ = box.min - Vec2(margin, margin);
   nx_ = static_cast<int>(std::ceil((box.width() + 2.0 * margin) / h_)) + 1;
   ny_ = static_cast<int>(std::ceil((box.height() + 2.0 * margin) / h_)) + 1;

@@ -42,11 +42,11 @@ struct InverseSlantKernel {
   double cutoff(double tail) const;
 };
 
-/// How finely the long-range part is gridded.
+/// How finely the long-range part is gridded. The interpolation uses 12 points per axis (fixed:
+/// split_sum.cpp's kOrder).
 struct SplitGrid {
   double smoothing = 1.0;       ///< a (or b), km
   double spacingOverSmoothing = 0.25;  ///< h / a
-  int order = 12;               ///< m, Lagrange points per axis (even)
   double tail = 1e-9;           ///< short-range part neglected below this share of the kernel
 };
 
@@ -81,7 +81,6 @@ class SplitSum {
   std::vector<Vec2> binnedPoints_;
   std::vector<double> binnedWeights_;
   // Long range: the convolved grid, phi_[ix * ny_ + iy].
-  int order_ = 12;
   double h_ = 1.0;
   Vec2 gridOrigin_{0.0, 0.0};
   int nx_ = 0, ny_ = 0;

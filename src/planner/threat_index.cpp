@@ -7,6 +7,13 @@ namespace uav::planner {
 namespace {
 constexpr size_t kGridThreshold = 32;  // below this many threats, plain loops win
 constexpr size_t kMaxCells = 1 << 20;
+
+/// The cells [first, last] of a row of n cells of size `cell` from `origin` that cover
+/// [lo, hi], clamped to the row.
+void cellSpan(double lo, double hi, double origin, double cell, int n, int& first, int& last) {
+  first = std::clamp(static_cast<int>(std::floor((lo - origin) / cell)), 0, n - 1);
+  last = std::clamp(static_cast<int>(std::floor((hi - origin) / cell)), 0, n - 1);
+}
 }  // namespace
 
 ThreatIndex::ThreatIndex(const ThreatField& field, double reach) : reach_(std::max(reach, 0.0)) {
@@ -68,18 +75,14 @@ ThreatIndex::ThreatIndex(const ThreatField& field, double reach) : reach_(std::m
   killNx_ = std::max(1, static_cast<int>(std::ceil(kext.x() / killCell_)));
   killNy_ = std::max(1, static_cast<int>(std::ceil(kext.y() / killCell_)));
   killStart_.assign(static_cast<size_t>(killNx_) * killNy_ + 1, 0);
-  auto span = [&](double lo, double hi, double o, int n, int& first, int& last) {
-    first = std::clamp(static_cast<int>(std::floor((lo - o) / killCell_)), 0, n - 1);
-    last = std::clamp(static_cast<int>(std::floor((hi - o) / killCell_)), 0, n - 1);
-  };
   for (int pass = 0; pass < 2; ++pass) {  // count, then fill (radar order kept in every cell)
     std::vector<uint32_t> fill(killStart_.begin(), killStart_.end() - 1);
     if (pass == 1) killRadars_.resize(killStart_.back());
     for (uint32_t i = 0; i < radarPos_.size(); ++i) {
       const double r = radarKill_[i];
       int x0, x1, y0, y1;
-      span(radarPos_[i].x() - r, radarPos_[i].x() + r, killOrigin_.x(), killNx_, x0, x1);
-      span(radarPos_[i].y() - r, radarPos_[i].y() + r, killOrigin_.y(), killNy_, y0, y1);
+      cellSpan(radarPos_[i].x() - r, radarPos_[i].x() + r, killOrigin_.x(), killCell_, killNx_, x0, x1);
+      cellSpan(radarPos_[i].y() - r, radarPos_[i].y() + r, killOrigin_.y(), killCell_, killNy_, y0, y1);
       for (int x = x0; x <= x1; ++x)
         for (int y = y0; y <= y1; ++y) {
           const size_t c = static_cast<size_t>(x) * killNy_ + y;
@@ -93,10 +96,8 @@ ThreatIndex::ThreatIndex(const ThreatField& field, double reach) : reach_(std::m
 }
 
 void ThreatIndex::cellRange(double lo, double hi, int axis, int& first, int& last) const {
-  const int n = axis == 0 ? nx_ : ny_;
-  const double o = axis == 0 ? origin_.x() : origin_.y();
-  first = std::clamp(static_cast<int>(std::floor((lo - o) / cellSize_)), 0, n - 1);
-  last = std::clamp(static_cast<int>(std::floor((hi - o) / cellSize_)), 0, n - 1);
+  cellSpan(lo, hi, axis == 0 ? origin_.x() : origin_.y(), cellSize_, axis == 0 ? nx_ : ny_, first,
+           last);
 }
 
 size_t ThreatIndex::cellOf(const Vec2& p) const {
