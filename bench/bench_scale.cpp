@@ -8,6 +8,7 @@
 #include <cmath>
 #include <map>
 #include <memory>
+#include <string>
 
 #include "planner/field_generators.h"
 #include "planner/planner.h"
@@ -110,6 +111,44 @@ void BM_ReplanAfterTargetMove(benchmark::State& state, Method method) {
   state.counters["found"] = plan.found() ? 1.0 : 0.0;
 }
 
+/// A planner of its own for the pop-up benchmarks (they change it), built outside the timing.
+Planner& changingPlanner(int radars, FieldLayout layout) {
+  static std::map<std::pair<int, FieldLayout>, std::unique_ptr<Planner>> cache;
+  auto& p = cache[{radars, layout}];
+  if (!p) p = std::make_unique<Planner>(field(radars, layout), PlannerParams{});
+  return *p;
+}
+
+/// A radar pops up (seeded positions over the field, the field's kill radius and gain): the
+/// roadmap is changed in place at scale, rebuilt at 1,000 threats and below (Planner::apply);
+/// with `replan`, the plan to the target follows. A fixed number of iterations, fewer than
+/// Planner::kChangesBeforeRebuild, so that every one is a change in place.
+void BM_PopUpRadar(benchmark::State& state, bool replan) {
+  const int radars = static_cast<int>(state.range(0));
+  Planner& p = changingPlanner(radars, layoutOf(state));
+  const double mean = 40.0 * std::sqrt(1000.0 / radars);
+  uint64_t draw = 0x9E3779B97F4A7C15ull * static_cast<uint64_t>(radars + replan);
+  auto uniform = [&](double lo, double hi) {
+    draw = draw * 6364136223846793005ull + 1442695040888963407ull;
+    return lo + (hi - lo) * (static_cast<double>(draw >> 11) / 9007199254740992.0);
+  };
+  int updates = 0, rebuilds = 0;
+  for (auto _ : state) {
+    uav::planner::ThreatChange c;
+    c.kind = uav::planner::ThreatChange::Kind::AddRadar;
+    c.radar.id = "POP" + std::to_string(updates + rebuilds);
+    c.radar.position = {uniform(600.0, 3400.0), uniform(600.0, 3400.0)};
+    c.radar.killRadius = mean;
+    c.radar.gain = 1.0e10 * std::pow(mean / 120.0, 4);
+    const uav::planner::ThreatUpdate done = p.apply({c});
+    updates += done.updates;
+    rebuilds += done.rebuilds;
+    if (replan) benchmark::DoNotOptimize(p.plan({200.0, 200.0}, {3800.0, 3800.0}).path.size());
+  }
+  state.counters["in_place"] = updates;
+  state.counters["rebuilt"] = rebuilds;
+}
+
 void fieldSizes(benchmark::internal::Benchmark* b) {
   for (int layout : {0, 1}) {
     for (int n : {10, 100, 1000, 10000, 100000}) b->Args({n, layout});
@@ -134,6 +173,14 @@ BENCHMARK_CAPTURE(BM_ReplanAfterTargetMove, paper, Method::Paper)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_ReplanAfterTargetMove, refined, Method::Refined)
     ->Apply(refinedFieldSizes)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_PopUpRadar, update, false)
+    ->Apply(fieldSizes)
+    ->Iterations(30)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_PopUpRadar, update_and_replan, true)
+    ->Apply(fieldSizes)
+    ->Iterations(30)
     ->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -1,5 +1,5 @@
-# The planning library: geometry in, plan out. CGAL is confined to voronoi_roadmap.cpp and
-# power_diagram.cpp, OMPL to ompl_search.cpp.
+# The planning library: geometry in, plan out. CGAL is confined to voronoi_roadmap.cpp,
+# voronoi_updater.cpp and power_diagram.cpp, OMPL to ompl_search.cpp, FFTW to split_sum.cpp.
 add_library(uavsim_planner STATIC
   apf.cpp
   baseline_methods.cpp
@@ -18,6 +18,7 @@ add_library(uavsim_planner STATIC
   path_optimizer.cpp
   plan.cpp
   planner.cpp
+  planner_update.cpp
   power_diagram.cpp
   refined_method.cpp
   roadmap_border.cpp
@@ -28,6 +29,7 @@ add_library(uavsim_planner STATIC
   threat_region.cpp
   threat_sums.cpp
   voronoi_roadmap.cpp
+  voronoi_updater.cpp
 )
 target_include_directories(uavsim_planner PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(uavsim_planner PUBLIC Eigen3::Eigen Threads::Threads PRIVATE CGAL::CGAL PkgConfig::FFTW3

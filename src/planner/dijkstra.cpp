@@ -11,23 +11,29 @@ namespace uav::planner {
 
 Graph::Graph(uint32_t nodeCount, const std::vector<std::pair<uint32_t, uint32_t>>& ends,
              const std::vector<double>& weights) {
-  std::vector<std::vector<Arc>> adj(nodeCount);
+  // Counting sort into the compact form (one allocation, not one list per node: at 300,000
+  // edges the lists' allocations were most of a replan's graph rebuild), then each node's few
+  // arcs sorted by (to, edge).
+  auto usable = [&](size_t i) { return std::isfinite(weights[i]) && weights[i] >= 0.0; };
+  offsets_.assign(static_cast<size_t>(nodeCount) + 1, 0);
   for (size_t i = 0; i < ends.size(); ++i) {
-    const double w = weights[i];
-    if (!std::isfinite(w) || w < 0.0) continue;
+    if (!usable(i)) continue;
+    ++offsets_[ends[i].first + 1];
+    ++offsets_[ends[i].second + 1];
+  }
+  for (uint32_t v = 0; v < nodeCount; ++v) offsets_[v + 1] += offsets_[v];
+  arcs_.resize(offsets_.back());
+  std::vector<uint32_t> fill(offsets_.begin(), offsets_.end() - 1);
+  for (size_t i = 0; i < ends.size(); ++i) {
+    if (!usable(i)) continue;
     const auto [a, b] = ends[i];
-    adj[a].push_back({b, static_cast<uint32_t>(i), w});
-    adj[b].push_back({a, static_cast<uint32_t>(i), w});
+    arcs_[fill[a]++] = {b, static_cast<uint32_t>(i), weights[i]};
+    arcs_[fill[b]++] = {a, static_cast<uint32_t>(i), weights[i]};
   }
-  offsets_.assign(nodeCount + 1, 0);
   for (uint32_t v = 0; v < nodeCount; ++v) {
-    std::sort(adj[v].begin(), adj[v].end(), [](const Arc& x, const Arc& y) {
-      return std::tie(x.to, x.edge) < std::tie(y.to, y.edge);
-    });
-    offsets_[v + 1] = offsets_[v] + static_cast<uint32_t>(adj[v].size());
+    std::sort(arcs_.begin() + offsets_[v], arcs_.begin() + offsets_[v + 1],
+              [](const Arc& x, const Arc& y) { return std::tie(x.to, x.edge) < std::tie(y.to, y.edge); });
   }
-  arcs_.reserve(offsets_.back());
-  for (auto& list : adj) arcs_.insert(arcs_.end(), list.begin(), list.end());
 }
 
 std::vector<ShortestPath> dijkstra(const Graph& g, const std::vector<Source>& sources,

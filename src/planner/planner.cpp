@@ -9,25 +9,42 @@
 
 namespace uav::planner {
 Planner::Planner(ThreatField field, PlannerParams params)
-    : field_(std::move(field)),
-      params_(params),
-      roadmap_(VoronoiRoadmap::build(field_)),
-      index_(field_, params_.apf.rho0),
-      sums_(field_) {
-  edgeCosts_.resize(roadmap_.edges.size());
+    : field_(std::move(field)), params_(params), index_(field_, params_.apf.rho0), sums_(field_) {
+  build();
+}
+
+void Planner::build() {
+  voronoi_ = std::make_unique<VoronoiUpdater>(field_);
+  const VoronoiRoadmap& map = voronoi_->roadmap();
+  edgeCosts_.assign(map.edges.size(), CostParts{});
   if (sums_.exact()) {
     // The paper's loops as they always were: its fields' numbers stay bit for bit.
     for (size_t i = 0; i < edgeCosts_.size(); ++i) {
-      const RoadmapEdge& e = roadmap_.edges[i];
-      edgeCosts_[i] = segmentCost(field_, roadmap_.edgeStart(e), roadmap_.edgeEnd(e));
+      const RoadmapEdge& e = map.edges[i];
+      edgeCosts_[i] = segmentCost(field_, map.edgeStart(e), map.edgeEnd(e));
     }
   } else {
     parallelFor(edgeCosts_.size(), 0, [&](size_t i) {
-      const RoadmapEdge& e = roadmap_.edges[i];
-      edgeCosts_[i] = segmentCost(sums_, index_, roadmap_.edgeStart(e), roadmap_.edgeEnd(e));
+      const RoadmapEdge& e = map.edges[i];
+      edgeCosts_[i] = segmentCost(sums_, index_, map.edgeStart(e), map.edgeEnd(e));
     });
   }
+  Polyline sites;
+  for (size_t i = 0; i < field_.threatCount(); ++i) sites.push_back(field_.threatPosition(i));
+  hull_ = convexHull(std::move(sites));
+  changesInPlace_ = 0;
+  finishUpdate();
+}
+
+void Planner::rebuild() {
+  index_ = ThreatIndex(field_, params_.apf.rho0);
+  sums_ = ThreatSums(field_);
+  build();
+}
+
+void Planner::finishUpdate() {
   double safeLength = 0.0;
+  safeEdgeCount_ = 0;
   for (const CostParts& c : edgeCosts_) {
     if (!c.lethal) {
       safeLength += c.fuel;
@@ -38,10 +55,13 @@ Planner::Planner(ThreatField field, PlannerParams params)
     pieceLength_ = params_.connectorPiece;
   } else if (safeEdgeCount_ > 0) {
     pieceLength_ = safeLength / static_cast<double>(safeEdgeCount_);
+  } else {
+    pieceLength_ = 100.0;
   }
-  Polyline sites;
-  for (size_t i = 0; i < field_.threatCount(); ++i) sites.push_back(field_.threatPosition(i));
-  hull_ = convexHull(std::move(sites));
+  {
+    std::lock_guard<std::mutex> lock(corridorsLock_);
+    corridors_.reset();
+  }
   setWeight(params_.k);
 }
 
@@ -52,23 +72,23 @@ bool Planner::insideThreatRegion(const Vec2& p) const {
 }
 
 const CorridorGraph& Planner::corridors() const {
-  std::call_once(corridorsOnce_, [this] {
-    corridors_ = std::make_unique<CorridorGraph>(field_, pieceLength_, params_.refined);
-  });
+  std::lock_guard<std::mutex> lock(corridorsLock_);
+  if (!corridors_) corridors_ = std::make_unique<CorridorGraph>(field_, pieceLength_, params_.refined);
   return *corridors_;
 }
 
 void Planner::setWeight(double k) {
   params_.k = k;
+  const VoronoiRoadmap& map = roadmap();
   std::vector<std::pair<uint32_t, uint32_t>> ends;
   std::vector<double> weights;
-  ends.reserve(roadmap_.edges.size());
-  weights.reserve(roadmap_.edges.size());
-  for (size_t i = 0; i < roadmap_.edges.size(); ++i) {
-    ends.emplace_back(roadmap_.edges[i].a, roadmap_.edges[i].b);
+  ends.reserve(map.edges.size());
+  weights.reserve(map.edges.size());
+  for (size_t i = 0; i < map.edges.size(); ++i) {
+    ends.emplace_back(map.edges[i].a, map.edges[i].b);
     weights.push_back(edgeCosts_[i].weighted(k));  // lethal edges are infinite: left out
   }
-  graph_ = Graph(static_cast<uint32_t>(roadmap_.nodes.size()), ends, weights);
+  graph_ = Graph(static_cast<uint32_t>(map.nodes.size()), ends, weights);
 }
 
 Plan Planner::plan(const Vec2& start, const Vec2& goal, double initialHeading) const {

@@ -4,6 +4,7 @@
 /// knows nothing of time, files or rendering.
 #include <memory>
 #include <mutex>
+#include <string>
 #include <vector>
 
 #include "planner/apf.h"
@@ -65,8 +66,25 @@ struct PlannerParams {
   RrtStarParams rrtstar;
 };
 
+/// A threat popping up or withdrawn (the scenario's events).
+struct ThreatChange {
+  enum class Kind { AddRadar, AddSam, Remove };
+  Kind kind = Kind::AddRadar;
+  Radar radar;     ///< AddRadar
+  SamSite sam;     ///< AddSam
+  std::string id;  ///< Remove: the id of a radar or SAM site
+};
+
+/// What Planner::apply did: rebuilt everything once, or changed the roadmap in place.
+struct ThreatUpdate {
+  int rebuilds = 0;  ///< whole rebuilds (small fields, and where in place is impossible)
+  int updates = 0;   ///< changes applied in place
+  int unknown = 0;   ///< removals whose id no threat has (nothing changed)
+};
+
 /// Holds the roadmap and its per-edge cost parts for one threat field, so a change of k or
-/// of start and goal replans without rebuilding the Voronoi diagram.
+/// of start and goal replans without rebuilding the Voronoi diagram, and a threat change
+/// rebuilds only the roadmap around the threat.
 class Planner {
  public:
   Planner(ThreatField field, PlannerParams params);
@@ -76,7 +94,9 @@ class Planner {
 
   const ThreatField& field() const { return field_; }
   const PlannerParams& params() const { return params_; }
-  const VoronoiRoadmap& roadmap() const { return roadmap_; }
+  /// The Voronoi roadmap. Its edge ids are canonical (build order) until a change is applied in
+  /// place (apply); then removed edges' ids are reused and new edges appended.
+  const VoronoiRoadmap& roadmap() const { return voronoi_->roadmap(); }
   /// Cost parts of roadmap edge i (lethal edges included, flagged).
   const std::vector<CostParts>& edgeCosts() const { return edgeCosts_; }
   /// Roadmap edges that keep outside every kill zone.
@@ -94,11 +114,24 @@ class Planner {
   /// SAM share of the fine yardstick (fine_cost.h).
   double costPieceLength() const { return pieceLength_; }
   /// The corridor graph over the power diagram of the kill discs (corridor_graph.h), built on
-  /// first use: the refined method's search space and every method's completeness fallback.
+  /// first use (and again after a threat change): the refined method's search space and every
+  /// method's completeness fallback.
   const CorridorGraph& corridors() const;
 
   /// Changes k (combat intention): reweights the graph, keeps roadmap and edge cost parts.
   void setWeight(double k);
+
+  /// Applies threat changes, in order. Where the changed field is small (its sums exact: at most
+  /// ThreatSumOptions::exactUpTo threats) the changes are made to the field as a list would
+  /// make them (appended; removed in place, order kept) and everything is rebuilt once: the
+  /// same planner, bit for bit, as one built from that field. At scale each change is applied
+  /// in place: the Voronoi edges around the threat recomputed (VoronoiUpdater), every other
+  /// edge's cost changed by the threat's exact term, the sums and index updated; the result
+  /// equals a planner built from field() within the sums' bound (tests/planner/
+  /// planner_update_test.cpp). There a removed threat's place in its list is taken by the last
+  /// one. After kChangesBeforeRebuild changes in place everything is rebuilt.
+  ThreatUpdate apply(const std::vector<ThreatChange>& changes);
+  static constexpr size_t kChangesBeforeRebuild = 64;
 
   /// Plans from start to goal with params().method. initialHeading (rad) is the UAV's heading
   /// at the start, which the first connector must respect; NaN leaves it free.
@@ -107,9 +140,24 @@ class Planner {
   Plan plan(Method method, const Vec2& start, const Vec2& goal, double initialHeading) const;
 
  private:
+  /// Everything derived from field_ (the index and sums being built already).
+  void build();
+  /// Rebuilds everything from field_.
+  void rebuild();
+  /// After a change in place: safe edges, piece length, hull-independent caches, the graph.
+  void finishUpdate();
+  /// The Voronoi edges around new threat t recomputed and costed; false when it rebuilt.
+  bool insertGenerator(uint32_t t);
+  bool addInPlace(const Radar& r);
+  bool addInPlace(const SamSite& s);
+  /// Removes the first threat with this id in place; false when it had to rebuild instead.
+  bool removeInPlace(const std::string& id);
+  /// Costs the edges `ids` from scratch with the sums and index.
+  void costEdges(const std::vector<uint32_t>& ids);
+
   ThreatField field_;
   PlannerParams params_;
-  VoronoiRoadmap roadmap_;
+  std::unique_ptr<VoronoiUpdater> voronoi_;
   std::vector<CostParts> edgeCosts_;
   size_t safeEdgeCount_ = 0;
   ThreatIndex index_;  ///< of field_, reach rho0: the APF walks' force and kill-zone checks
@@ -117,7 +165,8 @@ class Planner {
   Polyline hull_;
   double pieceLength_ = 100.0;
   Graph graph_{0, {}, {}};
-  mutable std::once_flag corridorsOnce_;
+  size_t changesInPlace_ = 0;  ///< since the last build
+  mutable std::mutex corridorsLock_;
   mutable std::unique_ptr<CorridorGraph> corridors_;
 };
 

@@ -277,7 +277,12 @@ template <class Kernel>
 double SplitSum<Kernel>::operator()(const Vec2& q) const {
   double far = 0.0;
   if (!farSum(q, far)) return exact(q);
-  return nearSum(q) + far;
+  double sum = nearSum(q) + far;
+  for (size_t j = 0; j < removedPoints_.size(); ++j)
+    sum -= removedWeights_[j] * kernel_.longRange((removedPoints_[j] - q).squaredNorm());
+  for (size_t j = 0; j < addedPoints_.size(); ++j)
+    sum += addedWeights_[j] * kernel_.exact((addedPoints_[j] - q).squaredNorm());
+  return sum;
 }
 
 template <class Kernel>
@@ -286,7 +291,47 @@ double SplitSum<Kernel>::exact(const Vec2& q) const {
   for (size_t j = 0; j < points_.size(); ++j) {
     sum += weights_[j] * kernel_.exact((points_[j] - q).squaredNorm());
   }
+  for (size_t j = 0; j < addedPoints_.size(); ++j)
+    sum += addedWeights_[j] * kernel_.exact((addedPoints_[j] - q).squaredNorm());
   return sum;
+}
+
+template <class Kernel>
+void SplitSum<Kernel>::add(const Vec2& p, double w) {
+  addedPoints_.push_back(p);
+  addedWeights_.push_back(w);
+}
+
+template <class Kernel>
+bool SplitSum<Kernel>::remove(const Vec2& p, double w) {
+  for (size_t j = addedPoints_.size(); j-- > 0;) {
+    if (addedPoints_[j] == p && addedWeights_[j] == w) {
+      addedPoints_.erase(addedPoints_.begin() + static_cast<ptrdiff_t>(j));
+      addedWeights_.erase(addedWeights_.begin() + static_cast<ptrdiff_t>(j));
+      return true;
+    }
+  }
+  // A removed point is moved to infinity rather than erased: its distance to any query is
+  // infinite, so both the bins' cutoff test and the exact kernel (1/inf = 0) drop it, with no
+  // branch in the hot loops and no offsets to shift.
+  const Vec2 gone(std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity());
+  auto j = std::find_if(points_.begin(), points_.end(), [&](const Vec2& x) { return x == p; });
+  while (j != points_.end() && weights_[static_cast<size_t>(j - points_.begin())] != w)
+    j = std::find_if(j + 1, points_.end(), [&](const Vec2& x) { return x == p; });
+  if (j == points_.end()) return false;
+  *j = gone;
+  const int ix = std::clamp(static_cast<int>((p.x() - binOrigin_.x()) / binSize_), 0, binsX_ - 1);
+  const int iy = std::clamp(static_cast<int>((p.y() - binOrigin_.y()) / binSize_), 0, binsY_ - 1);
+  const size_t bin = static_cast<size_t>(ix) * binsY_ + iy;
+  for (uint32_t k = binStart_[bin]; k < binStart_[bin + 1]; ++k) {
+    if (binnedPoints_[k] == p && binnedWeights_[k] == w) {
+      binnedPoints_[k] = gone;
+      break;
+    }
+  }
+  removedPoints_.push_back(p);
+  removedWeights_.push_back(w);
+  return true;
 }
 
 template class SplitSum<InverseFourthKernel>;

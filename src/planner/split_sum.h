@@ -62,7 +62,19 @@ class SplitSum {
   /// The same, summed point by point (the reference the tests hold the grid to).
   double exact(const Vec2& q) const;
 
+  /// Adds a point after construction (a pop-up threat). The grid is kept: the point joins a list
+  /// summed exactly at every query, so the sums stay within their bound.
+  void add(const Vec2& p, double w);
+  /// Removes the point at p of weight w: an added one leaves its list; a gridded one leaves the
+  /// short-range bins, and its long-range part (smooth, bounded by its value at d = 0) is
+  /// subtracted at every query, so no query near p cancels two large terms. False when there is
+  /// no such point.
+  bool remove(const Vec2& p, double w);
+  /// Points added or removed since construction (each costs every query a kernel evaluation).
+  size_t changes() const { return addedPoints_.size() + removedPoints_.size(); }
+
   size_t gridNodes() const { return phi_.size(); }
+  const Kernel& kernel() const { return kernel_; }
   double cutoff() const { return cutoff_; }
 
  private:
@@ -85,6 +97,9 @@ class SplitSum {
   Vec2 gridOrigin_{0.0, 0.0};
   int nx_ = 0, ny_ = 0;
   std::vector<double> phi_;
+  // Changes since construction (add, remove).
+  std::vector<Vec2> addedPoints_, removedPoints_;
+  std::vector<double> addedWeights_, removedWeights_;
 };
 
 extern template class SplitSum<InverseFourthKernel>;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace uav::planner {
 namespace {
@@ -22,7 +23,12 @@ ThreatIndex::ThreatIndex(const ThreatField& field, double reach) : reach_(std::m
     radarKill_.push_back(r.killRadius);
     maxKill_ = std::max(maxKill_, r.killRadius);
   }
+  for (const SamSite& sam : field.sams) samPos_.push_back(sam.position);
   samCount_ = field.sams.size();
+  killPos_ = radarPos_;
+  killRadius_ = radarKill_;
+  slotOfRadar_.resize(radarPos_.size());
+  for (uint32_t i = 0; i < slotOfRadar_.size(); ++i) slotOfRadar_[i] = i;
   const size_t n = field.threatCount();
   useGrid_ = n >= kGridThreshold;
   if (!useGrid_) return;
@@ -45,14 +51,7 @@ ThreatIndex::ThreatIndex(const ThreatField& field, double reach) : reach_(std::m
   cells_.assign(static_cast<size_t>(nx_) * ny_, Cell{});
 
   auto insert = [&](const Vec2& c, double r, bool radar, uint32_t id) {
-    int x0, x1, y0, y1;
-    cellRange(c.x() - r, c.x() + r, 0, x0, x1);
-    cellRange(c.y() - r, c.y() + r, 1, y0, y1);
-    for (int y = y0; y <= y1; ++y)
-      for (int x = x0; x <= x1; ++x) {
-        Cell& cell = cells_[static_cast<size_t>(y) * nx_ + x];
-        (radar ? cell.radars : cell.sams).push_back(id);
-      }
+    forCellsOf(c, r, [&](Cell& cell) { (radar ? cell.radars : cell.sams).push_back(id); });
   };
   // Inserted in index order, so every cell's lists are ascending.
   for (uint32_t i = 0; i < field.radars.size(); ++i)
@@ -77,7 +76,7 @@ ThreatIndex::ThreatIndex(const ThreatField& field, double reach) : reach_(std::m
   killStart_.assign(static_cast<size_t>(killNx_) * killNy_ + 1, 0);
   for (int pass = 0; pass < 2; ++pass) {  // count, then fill (radar order kept in every cell)
     std::vector<uint32_t> fill(killStart_.begin(), killStart_.end() - 1);
-    if (pass == 1) killRadars_.resize(killStart_.back());
+    if (pass == 1) killSlots_.resize(killStart_.back());
     for (uint32_t i = 0; i < radarPos_.size(); ++i) {
       const double r = radarKill_[i];
       int x0, x1, y0, y1;
@@ -87,12 +86,84 @@ ThreatIndex::ThreatIndex(const ThreatField& field, double reach) : reach_(std::m
         for (int y = y0; y <= y1; ++y) {
           const size_t c = static_cast<size_t>(x) * killNy_ + y;
           if (pass == 0) ++killStart_[c + 1];
-          else killRadars_[fill[c]++] = i;
+          else killSlots_[fill[c]++] = i;
         }
     }
     if (pass == 0)
       for (size_t c = 1; c < killStart_.size(); ++c) killStart_[c] += killStart_[c - 1];
   }
+}
+
+template <typename F>
+void ThreatIndex::forCellsOf(const Vec2& c, double r, F&& f) {
+  int x0, x1, y0, y1;
+  cellRange(c.x() - r, c.x() + r, 0, x0, x1);
+  cellRange(c.y() - r, c.y() + r, 1, y0, y1);
+  for (int y = y0; y <= y1; ++y)
+    for (int x = x0; x <= x1; ++x) f(cells_[static_cast<size_t>(y) * nx_ + x]);
+}
+
+namespace {
+void insertSorted(std::vector<uint32_t>& v, uint32_t id) {
+  v.insert(std::lower_bound(v.begin(), v.end(), id), id);
+}
+void eraseSorted(std::vector<uint32_t>& v, uint32_t id) {
+  const auto it = std::lower_bound(v.begin(), v.end(), id);
+  if (it != v.end() && *it == id) v.erase(it);
+}
+}  // namespace
+
+void ThreatIndex::addRadar(const Radar& r) {
+  const auto i = static_cast<uint32_t>(radarPos_.size());
+  radarPos_.push_back(r.position);
+  radarKill_.push_back(r.killRadius);
+  slotOfRadar_.push_back(static_cast<uint32_t>(killPos_.size()));
+  killAdded_.push_back(static_cast<uint32_t>(killPos_.size()));
+  killPos_.push_back(r.position);
+  killRadius_.push_back(r.killRadius);
+  if (useGrid_) forCellsOf(r.position, reach_ + r.killRadius, [&](Cell& c) { c.radars.push_back(i); });
+}
+
+void ThreatIndex::addSam(const SamSite& s) {
+  const auto j = static_cast<uint32_t>(samCount_++);
+  samPos_.push_back(s.position);
+  if (useGrid_) forCellsOf(s.position, reach_, [&](Cell& c) { c.sams.push_back(j); });
+}
+
+void ThreatIndex::removeRadar(uint32_t i) {
+  const auto last = static_cast<uint32_t>(radarPos_.size() - 1);
+  if (useGrid_) {
+    forCellsOf(radarPos_[i], reach_ + radarKill_[i], [&](Cell& c) { eraseSorted(c.radars, i); });
+    if (i != last) {
+      forCellsOf(radarPos_[last], reach_ + radarKill_[last], [&](Cell& c) {
+        eraseSorted(c.radars, last);
+        insertSorted(c.radars, i);
+      });
+    }
+  }
+  killRadius_[slotOfRadar_[i]] = -std::numeric_limits<double>::infinity();
+  radarPos_[i] = radarPos_[last];
+  radarKill_[i] = radarKill_[last];
+  slotOfRadar_[i] = slotOfRadar_[last];
+  radarPos_.pop_back();
+  radarKill_.pop_back();
+  slotOfRadar_.pop_back();
+}
+
+void ThreatIndex::removeSam(uint32_t j) {
+  const auto last = static_cast<uint32_t>(samCount_ - 1);
+  if (useGrid_) {
+    forCellsOf(samPos_[j], reach_, [&](Cell& c) { eraseSorted(c.sams, j); });
+    if (j != last) {
+      forCellsOf(samPos_[last], reach_, [&](Cell& c) {
+        eraseSorted(c.sams, last);
+        insertSorted(c.sams, j);
+      });
+    }
+  }
+  samPos_[j] = samPos_[last];
+  samPos_.pop_back();
+  --samCount_;
 }
 
 void ThreatIndex::cellRange(double lo, double hi, int axis, int& first, int& last) const {
@@ -108,15 +179,17 @@ size_t ThreatIndex::cellOf(const Vec2& p) const {
 }
 
 bool ThreatIndex::lethal(const Vec2& a, const Vec2& b) const {
-  auto hits = [&](uint32_t i) {
-    return distancePointSegment(a, b, radarPos_[i]) - radarKill_[i] <= 0.0;
-  };
   if (!useGrid_) {
     for (uint32_t i = 0; i < radarPos_.size(); ++i)
-      if (hits(i)) return true;
+      if (distancePointSegment(a, b, radarPos_[i]) - radarKill_[i] <= 0.0) return true;
     return false;
   }
-  if (radarPos_.empty()) return false;
+  auto hits = [&](uint32_t slot) {
+    return distancePointSegment(a, b, killPos_[slot]) - killRadius_[slot] <= 0.0;
+  };
+  for (uint32_t slot : killAdded_)
+    if (hits(slot)) return true;
+  if (killStart_.empty()) return false;  // no radars when built
   // Every point of the segment lies in a kill-grid cell the segment crosses, and every radar
   // within r0 of that point is listed in that cell. The cells crossed are found column by
   // column: the segment's y-range within each column's x-range, widened by a cell's rounding.
@@ -142,7 +215,7 @@ bool ThreatIndex::lethal(const Vec2& a, const Vec2& b) const {
     const int y0 = clampCell(ylo, killNy_), y1 = clampCell(yhi, killNy_);
     const size_t column = static_cast<size_t>(x) * killNy_;
     for (uint32_t k = killStart_[column + y0]; k < killStart_[column + y1 + 1]; ++k)
-      if (hits(killRadars_[k])) return true;
+      if (hits(killSlots_[k])) return true;
   }
   return false;
 }

@@ -22,6 +22,15 @@ class ThreatIndex {
   /// True when any step of the polyline is lethal.
   bool lethal(const Polyline& line) const;
 
+  /// Threat changes, kept equal to an index built from the changed field (same answers, same
+  /// visiting order) in time that does not grow with the field. The field's indices change as
+  /// the planner changes them: a radar or SAM site is appended; removing radar i (site j) moves
+  /// the last radar (site) to i (j).
+  void addRadar(const Radar& r);
+  void addSam(const SamSite& s);
+  void removeRadar(uint32_t i);
+  void removeSam(uint32_t j);
+
   /// Calls f(i) for each radar i whose kill circle lies within `reach` of p, then g(j) for each
   /// SAM site j within `reach` of p, each in increasing index order.
   template <typename RadarFn, typename SamFn>
@@ -36,9 +45,13 @@ class ThreatIndex {
   /// cover everything that reaches beyond the border).
   size_t cellOf(const Vec2& p) const;
   void cellRange(double lo, double hi, int axis, int& first, int& last) const;
+  /// Calls f(cell) for each reach-grid cell the disc (c, r) overlaps.
+  template <typename F>
+  void forCellsOf(const Vec2& c, double r, F&& f);
 
   std::vector<Vec2> radarPos_;
   std::vector<double> radarKill_;
+  std::vector<Vec2> samPos_;
   size_t samCount_ = 0;
   double reach_;
   double maxKill_ = 0.0;  ///< largest kill radius, km
@@ -53,7 +66,13 @@ class ThreatIndex {
   Vec2 killOrigin_{0.0, 0.0};
   double killCell_ = 1.0;
   int killNx_ = 1, killNy_ = 1;
-  std::vector<uint32_t> killStart_, killRadars_;
+  // The kill grid lists slots, not radar indices, so that a change touches no list: a removed
+  // radar's slot gets kill radius -infinity (it never hits), an added radar a new slot in
+  // killAdded_ (tested by every query: few, until the planner rebuilds).
+  std::vector<uint32_t> killStart_, killSlots_, killAdded_;
+  std::vector<Vec2> killPos_;
+  std::vector<double> killRadius_;
+  std::vector<uint32_t> slotOfRadar_;
 };
 
 /// True when every point of `path` lies in `battlefield` (to 1e-9 of its diagonal) and no

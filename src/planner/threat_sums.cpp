@@ -11,6 +11,10 @@ namespace uav::planner {
 struct ThreatSums::Split {
   std::unique_ptr<SplitSum<InverseFourthKernel>> radars;
   std::vector<SplitSum<InverseSlantKernel>> samGroups;
+  // Threats added after construction that no grid can take (radars into a field built without
+  // any, SAM sites of a height no group has): summed exactly.
+  std::vector<Radar> looseRadars;
+  std::vector<SamSite> looseSams;
 };
 
 namespace {
@@ -101,7 +105,12 @@ double ThreatSums::radar(const Vec2& q) const {
     }
     return sum;
   }
-  return split_->radars ? (*split_->radars)(q) : 0.0;
+  double sum = split_->radars ? (*split_->radars)(q) : 0.0;
+  for (const Radar& r : split_->looseRadars) {
+    const double d2 = (q - r.position).squaredNorm();
+    sum += r.gain / (d2 * d2);
+  }
+  return sum;
 }
 
 double ThreatSums::sam(const Vec2& q) const {
@@ -115,7 +124,74 @@ double ThreatSums::sam(const Vec2& q) const {
   }
   double sum = 0.0;
   for (const auto& group : split_->samGroups) sum += group(q);
+  for (const SamSite& s : split_->looseSams) {
+    const double slant = std::hypot((q - s.position).norm(), s.relativeHeight);
+    if (slant > 0.0) sum += s.gain * s.relativeHeight / slant;
+  }
   return sum;
+}
+
+namespace {
+/// Erases the first element equal to x by `same`; false when there is none.
+template <class T, class Same>
+bool eraseFirst(std::vector<T>& v, const T& x, Same same) {
+  const auto it = std::find_if(v.begin(), v.end(), [&](const T& y) { return same(x, y); });
+  if (it == v.end()) return false;
+  v.erase(it);
+  return true;
+}
+bool sameRadar(const Radar& a, const Radar& b) {
+  return a.position == b.position && a.gain == b.gain;
+}
+bool sameSam(const SamSite& a, const SamSite& b) {
+  return a.position == b.position && a.gain == b.gain && a.relativeHeight == b.relativeHeight;
+}
+}  // namespace
+
+void ThreatSums::add(const Radar& r) {
+  ++changes_;
+  if (exact_) {
+    exactField_.radars.push_back(r);
+  } else if (split_->radars) {
+    split_->radars->add(r.position, r.gain);
+  } else {
+    split_->looseRadars.push_back(r);
+  }
+}
+
+void ThreatSums::add(const SamSite& s) {
+  ++changes_;
+  if (exact_) {
+    exactField_.sams.push_back(s);
+    return;
+  }
+  if (s.relativeHeight == 0.0) return;  // contributes nothing (see the constructor)
+  for (auto& group : split_->samGroups) {
+    if (group.kernel().height == s.relativeHeight) {
+      group.add(s.position, s.gain * s.relativeHeight);
+      return;
+    }
+  }
+  split_->looseSams.push_back(s);
+}
+
+bool ThreatSums::remove(const Radar& r) {
+  ++changes_;
+  if (exact_) return eraseFirst(exactField_.radars, r, sameRadar);
+  if (eraseFirst(split_->looseRadars, r, sameRadar)) return true;
+  return split_->radars && split_->radars->remove(r.position, r.gain);
+}
+
+bool ThreatSums::remove(const SamSite& s) {
+  ++changes_;
+  if (exact_) return eraseFirst(exactField_.sams, s, sameSam);
+  if (s.relativeHeight == 0.0) return true;
+  if (eraseFirst(split_->looseSams, s, sameSam)) return true;
+  for (auto& group : split_->samGroups) {
+    if (group.kernel().height == s.relativeHeight)
+      return group.remove(s.position, s.gain * s.relativeHeight);
+  }
+  return false;
 }
 
 }  // namespace uav::planner

@@ -43,11 +43,22 @@ class ThreatSums {
   /// True when the sums are the exact loops (small fields).
   bool exact() const { return exact_; }
 
+  /// A threat popping up or withdrawn: the sums change with it, without rebuilding the grids
+  /// (split_sum.h: add, remove). remove* return false when no such threat is summed.
+  void add(const Radar& r);
+  void add(const SamSite& s);
+  bool remove(const Radar& r);
+  bool remove(const SamSite& s);
+  /// Threats added or removed since construction; each makes every query a little slower, so
+  /// the owner rebuilds after many (Planner::kSumChangesBeforeRebuild).
+  size_t changes() const { return changes_; }
+
  private:
   struct Split;
   bool exact_ = true;
   ThreatField exactField_;  ///< the threats of a small field, for the exact loops
   std::unique_ptr<Split> split_;
+  size_t changes_ = 0;
 };
 
 }  // namespace uav::planner

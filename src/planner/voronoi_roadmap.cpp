@@ -1,29 +1,13 @@
-// The only translation unit of the planner that includes CGAL: its headers cost tens of
-// seconds to compile, so everything else sees the plain VoronoiRoadmap of the header.
-#include "planner/voronoi_roadmap.h"
-
-#include <CGAL/Delaunay_triangulation_2.h>
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Triangulation_vertex_base_with_info_2.h>
-
-#include <algorithm>
+// One of the two translation units of the planner's roadmap that include CGAL (with
+// voronoi_updater.cpp): its headers cost tens of seconds to compile, so everything else sees the
+// plain VoronoiRoadmap of the header.
 #include <map>
-#include <numeric>
-#include <tuple>
+
+#include "planner/voronoi_dual.h"
 
 namespace uav::planner {
+namespace voronoi {
 namespace {
-
-using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-using VertexBase = CGAL::Triangulation_vertex_base_with_info_2<uint32_t, Kernel>;
-using Tds = CGAL::Triangulation_data_structure_2<VertexBase>;
-using Delaunay = CGAL::Delaunay_triangulation_2<Kernel, Tds>;
-
-/// A clipped Voronoi piece before node merging.
-struct RawEdge {
-  Vec2 p, q;
-  uint32_t genA, genB;
-};
 
 /// Clips origin + t*dir, t in [t0, t1], to the battlefield; appends it when something is left.
 void addClipped(const Rect& rect, const Vec2& origin, const Vec2& dir, double t0, double t1,
@@ -40,7 +24,8 @@ void addClipped(const Rect& rect, const Vec2& origin, const Vec2& dir, double t0
 
 /// Circumcentre of a finite face, from its generators sorted by threat index.
 Vec2 circumcentre(const ThreatField& field, Delaunay::Face_handle f) {
-  uint32_t g[3] = {f->vertex(0)->info(), f->vertex(1)->info(), f->vertex(2)->info()};
+  uint32_t g[3] = {f->vertex(0)->info().threat, f->vertex(1)->info().threat,
+                   f->vertex(2)->info().threat};
   std::sort(g, g + 3);
   const Vec2 a = field.threatPosition(g[0]), b = field.threatPosition(g[1]),
              c = field.threatPosition(g[2]);
@@ -91,11 +76,8 @@ struct NodeMerger {
 
 }  // namespace
 
-VoronoiRoadmap VoronoiRoadmap::build(const ThreatField& field) {
-  VoronoiRoadmap map;
-  const Rect& rect = field.battlefield;
+Delaunay triangulate(const ThreatField& field) {
   const size_t n = field.threatCount();
-
   // A duplicate position keeps the lowest threat index: the distinct positions are found first
   // (sorted by position, then index), and inserted all at once, which lets CGAL sort them along
   // a Hilbert curve (one by one in the field's order, each insertion would walk from the last:
@@ -106,31 +88,67 @@ VoronoiRoadmap VoronoiRoadmap::build(const ThreatField& field) {
     const Vec2 a = field.threatPosition(i), b = field.threatPosition(j);
     return std::tie(a.x(), a.y(), i) < std::tie(b.x(), b.y(), j);
   });
-  std::vector<std::pair<Kernel::Point_2, uint32_t>> distinct;
+  std::vector<std::pair<Kernel::Point_2, VertexInfo>> distinct;
   distinct.reserve(n);
   for (size_t k = 0; k < n; ++k) {
     const Vec2 p = field.threatPosition(order[k]);
     if (k > 0 && p == field.threatPosition(order[k - 1])) continue;
-    distinct.emplace_back(Kernel::Point_2(p.x(), p.y()), order[k]);
+    distinct.emplace_back(Kernel::Point_2(p.x(), p.y()), VertexInfo{order[k], order[k]});
   }
   Delaunay dt;
   dt.insert(distinct.begin(), distinct.end());
-  map.generatorCount = dt.number_of_vertices();
-  if (dt.dimension() < 1) return map;  // 0 or 1 distinct generator: no bisector at all
+  return dt;
+}
 
+void addDualOf(const ThreatField& field, const Delaunay& dt, Delaunay::Face_handle face, int i,
+               std::vector<RawEdge>& out) {
   // The duals are computed here from the generators themselves, each in a canonical order
   // (lower threat index first), rather than with CGAL's dual(): which face CGAL reports an edge
   // from, and in which vertex rotation, varies between runs, and the rounding of a
   // circumcentre or a clip point must not.
-  const double big = 4.0 * rect.diagonal() + 1.0;
+  const Rect& rect = field.battlefield;
+  const double big = rayLength(rect);
+  auto site = [&](uint32_t g) { return field.threatPosition(g); };
+  uint32_t ga = face->vertex(Delaunay::cw(i))->info().threat,
+           gb = face->vertex(Delaunay::ccw(i))->info().threat;
+  if (ga > gb) std::swap(ga, gb);
+  const auto other = face->neighbor(i);
+  const bool faceFinite = !dt.is_infinite(face), otherFinite = !dt.is_infinite(other);
+  if (faceFinite && otherFinite) {
+    Vec2 p = circumcentre(field, face), q = circumcentre(field, other);
+    if (std::tie(q.x(), q.y()) < std::tie(p.x(), p.y())) std::swap(p, q);
+    addClipped(rect, p, q - p, 0.0, 1.0, ga, gb, out);
+  } else if (faceFinite || otherFinite) {
+    // A ray from the finite face's circumcentre, along the bisector, away from that face's
+    // third generator (the hull edge faces the infinite side).
+    const auto finite = faceFinite ? face : other;
+    const Vec2 origin = circumcentre(field, finite);
+    uint32_t third = 0;
+    for (int k = 0; k < 3; ++k) {
+      const uint32_t g = finite->vertex(k)->info().threat;
+      if (g != ga && g != gb) third = g;
+    }
+    const Vec2 ab = site(gb) - site(ga);
+    Vec2 dir(-ab.y(), ab.x());
+    if (dir.dot(0.5 * (site(ga) + site(gb)) - site(third)) < 0.0) dir = -dir;
+    addClipped(rect, origin, dir.normalized(), 0.0, big, ga, gb, out);
+  }
+}
+
+VoronoiRoadmap roadmapOf(const ThreatField& field, const Delaunay& dt,
+                         std::vector<RawEnds>* rawEnds) {
+  VoronoiRoadmap map;
+  const Rect& rect = field.battlefield;
+  map.generatorCount = dt.number_of_vertices();
+  if (dt.dimension() < 1) return map;  // 0 or 1 distinct generator: no bisector at all
+
   auto site = [&](uint32_t g) { return field.threatPosition(g); };
   std::vector<RawEdge> raw;
-
   if (dt.dimension() == 1) {
     // All generators collinear: the bisectors of neighbours along the line, as full lines.
     std::vector<uint32_t> gens;
     for (auto v = dt.finite_vertices_begin(); v != dt.finite_vertices_end(); ++v)
-      gens.push_back(v->info());
+      gens.push_back(v->info().threat);
     std::sort(gens.begin(), gens.end());
     const Vec2 axis = (site(gens.back()) - site(gens.front())).normalized();
     std::sort(gens.begin(), gens.end(), [&](uint32_t x, uint32_t y) {
@@ -138,41 +156,15 @@ VoronoiRoadmap VoronoiRoadmap::build(const ThreatField& field) {
     });
     for (size_t i = 0; i + 1 < gens.size(); ++i) {
       const uint32_t ga = std::min(gens[i], gens[i + 1]), gb = std::max(gens[i], gens[i + 1]);
-      addBisectorLine(rect, site(ga), site(gb), big, ga, gb, raw);
+      addBisectorLine(rect, site(ga), site(gb), rayLength(rect), ga, gb, raw);
     }
   } else {
-    for (auto e = dt.finite_edges_begin(); e != dt.finite_edges_end(); ++e) {
-      const auto face = e->first;
-      const int i = e->second;
-      uint32_t ga = face->vertex(Delaunay::cw(i))->info(),
-               gb = face->vertex(Delaunay::ccw(i))->info();
-      if (ga > gb) std::swap(ga, gb);
-      const auto other = face->neighbor(i);
-      const bool faceFinite = !dt.is_infinite(face), otherFinite = !dt.is_infinite(other);
-      if (faceFinite && otherFinite) {
-        Vec2 p = circumcentre(field, face), q = circumcentre(field, other);
-        if (std::tie(q.x(), q.y()) < std::tie(p.x(), p.y())) std::swap(p, q);
-        addClipped(rect, p, q - p, 0.0, 1.0, ga, gb, raw);
-      } else if (faceFinite || otherFinite) {
-        // A ray from the finite face's circumcentre, along the bisector, away from that
-        // face's third generator (the hull edge faces the infinite side).
-        const auto finite = faceFinite ? face : other;
-        const Vec2 origin = circumcentre(field, finite);
-        uint32_t third = 0;
-        for (int k = 0; k < 3; ++k) {
-          const uint32_t g = finite->vertex(k)->info();
-          if (g != ga && g != gb) third = g;
-        }
-        const Vec2 ab = site(gb) - site(ga);
-        Vec2 dir(-ab.y(), ab.x());
-        if (dir.dot(0.5 * (site(ga) + site(gb)) - site(third)) < 0.0) dir = -dir;
-        addClipped(rect, origin, dir.normalized(), 0.0, big, ga, gb, raw);
-      }
-    }
+    for (auto e = dt.finite_edges_begin(); e != dt.finite_edges_end(); ++e)
+      addDualOf(field, dt, e->first, e->second, raw);
   }
 
   // Merge endpoints: cocircular threats give Voronoi vertices that coincide up to rounding.
-  NodeMerger merger{1e-9 * std::max(1.0, rect.diagonal()), {}};
+  NodeMerger merger{mergeDistance(rect), {}};
   for (const RawEdge& r : raw) {
     merger.points.push_back(r.p);
     merger.points.push_back(r.q);
@@ -181,19 +173,43 @@ VoronoiRoadmap VoronoiRoadmap::build(const ThreatField& field) {
 
   std::map<std::pair<uint32_t, uint32_t>, size_t> seen;
   std::vector<RoadmapEdge> edges;
+  std::vector<RawEnds> ends;
   for (size_t k = 0; k < raw.size(); ++k) {
     uint32_t a = nodeOf[2 * k], b = nodeOf[2 * k + 1];
     if (a == b) continue;  // zero-length: cocircular generators, or clipped to a corner point
-    if (a > b) std::swap(a, b);
+    RawEnds e{raw[k].p, raw[k].q};
+    if (a > b) {
+      std::swap(a, b);
+      std::swap(e[0], e[1]);
+    }
     if (!seen.emplace(std::make_pair(a, b), edges.size()).second) continue;
     edges.push_back({a, b, raw[k].genA, raw[k].genB});
+    if (rawEnds) ends.push_back(e);
   }
   // Canonical edge order, independent of CGAL's iteration order.
-  std::sort(edges.begin(), edges.end(), [](const RoadmapEdge& x, const RoadmapEdge& y) {
-    return std::tie(x.a, x.b) < std::tie(y.a, y.b);
+  if (!rawEnds) {
+    std::sort(edges.begin(), edges.end(), [](const RoadmapEdge& x, const RoadmapEdge& y) {
+      return std::tie(x.a, x.b) < std::tie(y.a, y.b);
+    });
+    map.edges = std::move(edges);
+    return map;
+  }
+  std::vector<uint32_t> order(edges.size());
+  std::iota(order.begin(), order.end(), 0u);
+  std::sort(order.begin(), order.end(), [&](uint32_t x, uint32_t y) {
+    return std::tie(edges[x].a, edges[x].b) < std::tie(edges[y].a, edges[y].b);
   });
-  map.edges = std::move(edges);
+  for (uint32_t i : order) {
+    map.edges.push_back(edges[i]);
+    rawEnds->push_back(ends[i]);
+  }
   return map;
+}
+
+}  // namespace voronoi
+
+VoronoiRoadmap VoronoiRoadmap::build(const ThreatField& field) {
+  return voronoi::roadmapOf(field, voronoi::triangulate(field));
 }
 
 }  // namespace uav::planner

@@ -106,6 +106,7 @@ json summaryJson(const World& w) {
         // at most 1 km), J at the k in force at the end of the run.
         {"cost_fine", costJson(c, w.k())}}},
       {"roadmap_builds", w.roadmapBuilds()},
+      {"roadmap_updates", w.roadmapUpdates()},
       {"final_state_hash", std::to_string(w.stateHash())},
       {"phase_ms", phases},
   };

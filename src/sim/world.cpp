@@ -151,24 +151,26 @@ void World::requestWeight(double k) {
 
 void World::applyEvents() {
   const std::vector<ThreatEvent>& events = scenario_.events;
-  bool threatsChanged = false;
-  planner::ThreatField field = planner_->field();
+  std::vector<planner::ThreatChange> changes;
   while (nextEvent_ < events.size() && events[nextEvent_].atTime <= time_ + 1e-9) {
     const ThreatEvent& e = events[nextEvent_++];
     recording_.events.push_back({time_, describe(e)});
+    planner::ThreatChange c;
     switch (e.kind) {
       case ThreatEvent::Kind::AddRadar:
-        field.radars.push_back(e.radar);
-        threatsChanged = true;
+        c.kind = planner::ThreatChange::Kind::AddRadar;
+        c.radar = e.radar;
+        changes.push_back(std::move(c));
         break;
       case ThreatEvent::Kind::AddSam:
-        field.sams.push_back(e.sam);
-        threatsChanged = true;
+        c.kind = planner::ThreatChange::Kind::AddSam;
+        c.sam = e.sam;
+        changes.push_back(std::move(c));
         break;
       case ThreatEvent::Kind::Remove:
-        std::erase_if(field.radars, [&](const planner::Radar& r) { return r.id == e.threatId; });
-        std::erase_if(field.sams, [&](const planner::SamSite& s) { return s.id == e.threatId; });
-        threatsChanged = true;
+        c.kind = planner::ThreatChange::Kind::Remove;
+        c.id = e.threatId;
+        changes.push_back(std::move(c));
         break;
       case ThreatEvent::Kind::SetWeight:
         planner_->setWeight(e.k);
@@ -176,8 +178,12 @@ void World::applyEvents() {
         break;
     }
   }
-  if (threatsChanged) {
-    rebuildPlanner(std::move(field));
+  if (!changes.empty()) {
+    // All of a step's changes at once: a small field is rebuilt once, a large one changed in
+    // place around each threat (Planner::apply).
+    const planner::ThreatUpdate done = planner_->apply(changes);
+    roadmapBuilds_ += done.rebuilds;
+    roadmapUpdates_ += done.updates;
     if (!pendingReplan_ || *pendingReplan_ == ReplanReason::WeightChanged)
       pendingReplan_ = ReplanReason::ThreatChanged;
   }

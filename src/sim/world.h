@@ -69,6 +69,8 @@ class World {
   double maxTurnPerKm() const { return maxTurnPerKm_; }
   /// How many times the Voronoi roadmap was built (1 + one per threat change).
   int roadmapBuilds() const { return roadmapBuilds_; }
+  /// Threat changes applied to the roadmap in place (large fields; Planner::apply).
+  int roadmapUpdates() const { return roadmapUpdates_; }
   /// Wall time spent in each phase so far, ms (not part of the deterministic state).
   const std::array<double, static_cast<size_t>(Phase::Count)>& phaseMs() const { return phaseMs_; }
   /// Hash of the deterministic state (positions, headings, targets, plan ids, time).
@@ -110,6 +112,7 @@ class World {
   double minRadarMargin_ = INFINITY;
   double maxTurnPerKm_ = 0.0;
   int roadmapBuilds_ = 0;
+  int roadmapUpdates_ = 0;
   bool legStarted_ = false;  ///< the current leg already has its initial plan
   std::array<double, static_cast<size_t>(Phase::Count)> phaseMs_{};
 };

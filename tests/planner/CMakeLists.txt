@@ -8,6 +8,7 @@ uavsim_test(planner_test unit
   geometry_helpers_test.cpp
   paper_reference_test.cpp
   planner_test.cpp
+  planner_update_test.cpp
   power_diagram_test.cpp
   refined_method_test.cpp
   threat_density_test.cpp

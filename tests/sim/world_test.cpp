@@ -3,9 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
+#include "planner/field_generators.h"
 #include "sim/summary.h"
 
 namespace uav::sim {
@@ -230,6 +232,56 @@ TEST(World, RemovingAndAddingThreatsRebuildsAndReplans) {
   EXPECT_DOUBLE_EQ(changed[1]->time, 2000.0);
   ASSERT_EQ(w.recording().events.size(), 2u);
   EXPECT_EQ(w.recording().events[0].description, "threat R1 is removed");
+}
+
+// At scale (above 1,000 threats) a pop-up radar changes the roadmap in place: no rebuild, and
+// the mission goes round the new kill zone as it does on small fields.
+TEST(World, APopUpRadarAtScaleUpdatesTheRoadmapInPlaceAndIsAvoided) {
+  Scenario sc = load("scenarios/paper-fig4.json");
+  sc.threats = planner::scaleField(21, 1600);
+  sc.uav.start = {200.0, 200.0};
+  sc.uav.headingRad = NAN;
+  TargetSpec target;
+  target.id = "T1";
+  target.position = {3800.0, 3800.0};
+  sc.targets = {target};
+  sc.events.clear();
+  // Where the first plan would be at 40 % of its way: the pop-up lands on the route.
+  const planner::Polyline route = World(sc).planner().plan(sc.uav.start, target.position).path;
+  ASSERT_GE(route.size(), 2u);
+  double length = 0.0;
+  for (size_t i = 1; i < route.size(); ++i) length += (route[i] - route[i - 1]).norm();
+  Vec2 on = route.back();
+  double left = 0.0;
+  for (size_t i = 1; i < route.size(); ++i) {
+    const double step = (route[i] - route[i - 1]).norm();
+    if (left + step >= 0.4 * length) {
+      on = route[i - 1] + (0.4 * length - left) / step * (route[i] - route[i - 1]);
+      break;
+    }
+    left += step;
+  }
+  ThreatEvent pop;
+  pop.kind = ThreatEvent::Kind::AddRadar;
+  pop.atTime = 800.0;  // 200 km flown of about 5,000
+  pop.radar.id = "POP";
+  pop.radar.position = on;
+  pop.radar.killRadius = 40.0;
+  pop.radar.gain = 1.0e10 * std::pow(40.0 / 120.0, 4);
+  sc.events = {pop};
+  World w(std::move(sc));
+  runChecked(w);
+  EXPECT_EQ(w.outcome(), Outcome::AllTargetsHit) << w.recording().outcomeReason;
+  EXPECT_EQ(w.roadmapBuilds(), 1);
+  EXPECT_EQ(w.roadmapUpdates(), 1);
+  ASSERT_EQ(replansWith(w, ReplanReason::ThreatChanged).size(), 1u);
+  EXPECT_EQ(w.threats().radars.back().id, "POP");
+  planner::ThreatField popOnly;
+  popOnly.radars = {w.threats().radars.back()};
+  EXPECT_LT(popOnly.radarMargin(w.recording().replans.front().plan.path), 0.0)
+      << "the first plan crossed the pop-up's kill zone";
+  for (const TrackSample& s : w.recording().track)
+    EXPECT_GT((s.position - on).norm(), 40.0) << "t=" << s.time;
 }
 
 TEST(World, TimeLimitEndsTheRun) {
