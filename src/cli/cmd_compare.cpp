@@ -96,7 +96,7 @@ Runner addCompareCommand(CLI::App& app) {
       t0 = std::chrono::steady_clock::now();
       c.plan = planner.plan(m, sc.uav.start, target.position, sc.uav.headingRad);
       c.planningMs = msSince(t0);
-      planner::addFineCost(planner.field(), planner.costPieceLength(), c.plan);
+      planner::addFineCost(planner.costModel(), planner.costPieceLength(), c.plan);
       nlohmann::json j = sim::planJson(c.plan, true);
       j["planning_ms"] = c.planningMs;
       rows.push_back(std::move(j));

@@ -89,7 +89,7 @@ Runner addPlanCommand(CLI::App& app) {
     t0 = std::chrono::steady_clock::now();
     planner::Plan plan = planner.plan(sc.uav.start, target.position, sc.uav.headingRad);
     const double planMs = msSince(t0);
-    planner::addFineCost(planner.field(), planner.costPieceLength(), plan);  // not timed
+    planner::addFineCost(planner.costModel(), planner.costPieceLength(), plan);  // not timed
 
     if (opt->json) {
       nlohmann::json j = sim::planJson(plan, true);

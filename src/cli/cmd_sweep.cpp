@@ -49,7 +49,7 @@ Runner addSweepCommand(CLI::App& app) {
       const double k = static_cast<double>(i) / (opt->steps - 1);
       planner.setWeight(k);
       planner::Plan plan = planner.plan(sc.uav.start, target.position, sc.uav.headingRad);
-      planner::addFineCost(planner.field(), planner.costPieceLength(), plan);
+      planner::addFineCost(planner.costModel(), planner.costPieceLength(), plan);
       allFound = allFound && plan.found();
       if (opt->json) {
         rows.push_back(sim::planJson(plan, false));

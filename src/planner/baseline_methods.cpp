@@ -14,7 +14,7 @@ Plan wholePath(const Planner& planner, Polyline path, const CostParts& cost) {
   Plan plan;
   plan.k = planner.params().k;
   plan.parts = {PlanPart{PlanPart::Kind::Path, std::move(path), cost, std::nullopt}};
-  finishPlan(planner.field(), plan);
+  finishPlan(planner.field(), plan, &planner.threatIndex());
   return plan;
 }
 

@@ -53,6 +53,11 @@ CostParts polylineCost(const ThreatField& field, const Polyline& line, double pi
 
 CostParts polylineCost(const ThreatField& field, const ThreatIndex& index, const Polyline& line,
                        double pieceLength) {
+  return polylineCost(CostModel{field}, index, line, pieceLength);
+}
+
+CostParts polylineCost(const CostModel& model, const ThreatIndex& index, const Polyline& line,
+                       double pieceLength) {
   CostParts total;
   if (line.size() < 2) return total;
   const double length = polylineLength(line);
@@ -71,7 +76,7 @@ CostParts polylineCost(const ThreatField& field, const ThreatIndex& index, const
       const double take = each - acc;
       p += take * dir;
       segLeft -= take;
-      CostParts piece = segmentCost(field, pieceStart, p);
+      CostParts piece = model.segment(pieceStart, p);
       piece.fuel = each;  // arc length, not chord: fuel is what is flown
       total += piece;
       pieceStart = p;
@@ -80,7 +85,7 @@ CostParts polylineCost(const ThreatField& field, const ThreatIndex& index, const
     }
     acc += segLeft;
   }
-  CostParts last = segmentCost(field, pieceStart, line.back());
+  CostParts last = model.segment(pieceStart, line.back());
   last.fuel = length - each * (pieces - 1);
   total += last;
   // The chords may cut corners of the flown steps: lethal is decided on every real step.

@@ -49,6 +49,20 @@ CostParts segmentCost(const ThreatField& field, const Vec2& a, const Vec2& b);
 CostParts segmentCost(const ThreatSums& sums, const ThreatIndex& index, const Vec2& a,
                       const Vec2& b);
 
+/// Where a segment's threat terms come from: the exact loops over the field where the sums are
+/// exact (small fields: the paper's numbers bit for bit), else the split sums and the kill-zone
+/// index. Planner::costModel() gives the planner's; a field alone gives the exact loops.
+struct CostModel {
+  const ThreatField& field;
+  const ThreatSums* sums = nullptr;    ///< null, or exact(): the loops over `field`
+  const ThreatIndex* index = nullptr;  ///< of `field`: the kill-zone tests with the sums
+
+  CostParts segment(const Vec2& a, const Vec2& b) const {
+    if (sums == nullptr || index == nullptr || sums->exact()) return segmentCost(field, a, b);
+    return segmentCost(*sums, *index, a, b);
+  }
+};
+
 /// Cost parts of a polyline costed as the paper costs an edge, in pieces: the polyline is cut
 /// into ceil(length / pieceLength) pieces of equal arc length, and each piece's chord is costed
 /// with segmentCost. Used for the APF connectors, whose 1 km steps would otherwise each add a
@@ -56,6 +70,9 @@ CostParts segmentCost(const ThreatSums& sums, const ThreatIndex& index, const Ve
 CostParts polylineCost(const ThreatField& field, const Polyline& line, double pieceLength);
 /// The same with a prebuilt index of `field` for the per-step kill-zone checks.
 CostParts polylineCost(const ThreatField& field, const ThreatIndex& index, const Polyline& line,
+                       double pieceLength);
+/// The same with the pieces costed by `model`.
+CostParts polylineCost(const CostModel& model, const ThreatIndex& index, const Polyline& line,
                        double pieceLength);
 
 }  // namespace uav::planner

@@ -5,13 +5,13 @@
 
 namespace uav::planner {
 
-CostParts moveCost(const ThreatField& field, const Vec2& a, const Vec2& b, double samPieceKm) {
-  CostParts c = segmentCost(field, a, b);
+CostParts moveCost(const CostModel& model, const Vec2& a, const Vec2& b, double samPieceKm) {
+  CostParts c = model.segment(a, b);
   c.sam *= c.fuel / samPieceKm;
   return c;
 }
 
-CostParts fineCost(const ThreatField& field, const Polyline& path, double samPieceKm,
+CostParts fineCost(const CostModel& model, const Polyline& path, double samPieceKm,
                    double stepKm) {
   CostParts total;
   for (size_t i = 1; i < path.size(); ++i) {
@@ -21,17 +21,17 @@ CostParts fineCost(const ThreatField& field, const Polyline& path, double samPie
     for (int j = 0; j < n; ++j) {
       const Vec2 p = a + (b - a) * (static_cast<double>(j) / n);
       const Vec2 q = j + 1 == n ? b : Vec2(a + (b - a) * (static_cast<double>(j + 1) / n));
-      total += moveCost(field, p, q, samPieceKm);
+      total += moveCost(model, p, q, samPieceKm);
     }
   }
   return total;
 }
 
-void addFineCost(const ThreatField& field, double samPieceKm, Plan& plan) {
+void addFineCost(const CostModel& model, double samPieceKm, Plan& plan) {
   if (!plan.found()) return;
   CostParts sum;
   for (PlanPart& part : plan.parts) {
-    part.costFine = fineCost(field, part.points, samPieceKm);
+    part.costFine = fineCost(model, part.points, samPieceKm);
     sum += *part.costFine;
   }
   plan.costFine = sum;

@@ -14,15 +14,27 @@ namespace uav::planner {
 /// SAM terms; scaled, a move carries its share of a segment of samPieceKm, the length the
 /// planner costs its connectors and edge pieces in (Planner::costPieceLength()). Lethal
 /// (weighted() infinite) when the move comes within r0 of a radar.
-CostParts moveCost(const ThreatField& field, const Vec2& a, const Vec2& b, double samPieceKm);
+CostParts moveCost(const CostModel& model, const Vec2& a, const Vec2& b, double samPieceKm);
+inline CostParts moveCost(const ThreatField& field, const Vec2& a, const Vec2& b,
+                          double samPieceKm) {
+  return moveCost(CostModel{field}, a, b, samPieceKm);
+}
 
 /// moveCost summed over a polyline whose segments are each cut into ceil(L / stepKm) equal
 /// moves: a fine-grained reading of the paper's cost (its three-point rule converges on the
 /// radar integral as the moves shrink), independent of how a method cut its own path.
-CostParts fineCost(const ThreatField& field, const Polyline& path, double samPieceKm,
+CostParts fineCost(const CostModel& model, const Polyline& path, double samPieceKm,
                    double stepKm = 1.0);
+/// The same with the exact loops over `field`.
+inline CostParts fineCost(const ThreatField& field, const Polyline& path, double samPieceKm,
+                          double stepKm = 1.0) {
+  return fineCost(CostModel{field}, path, samPieceKm, stepKm);
+}
 
 /// Sets costFine of every part of a found plan, and of the plan (the parts' sum).
-void addFineCost(const ThreatField& field, double samPieceKm, Plan& plan);
+void addFineCost(const CostModel& model, double samPieceKm, Plan& plan);
+inline void addFineCost(const ThreatField& field, double samPieceKm, Plan& plan) {
+  addFineCost(CostModel{field}, samPieceKm, plan);
+}
 
 }  // namespace uav::planner

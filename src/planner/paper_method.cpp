@@ -17,9 +17,9 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 /// the SAM term of equation (2) is a per-edge quantity that does not scale with length, so a
 /// piece carries the edge's SAM term in proportion to its length (two pieces sum to the edge,
 /// and a zero-length piece is free).
-CostParts edgePieceCost(const ThreatField& field, const Vec2& from, const Vec2& to,
+CostParts edgePieceCost(const CostModel& model, const Vec2& from, const Vec2& to,
                         const CostParts& edge) {
-  CostParts c = segmentCost(field, from, to);
+  CostParts c = model.segment(from, to);
   c.sam = edge.fuel > 0.0 ? edge.sam * (c.fuel / edge.fuel) : 0.0;
   return c;
 }
@@ -98,11 +98,11 @@ std::vector<Connector> PaperPipeline::connectors(const Vec2& point, bool fromPoi
       apf.path = fromPoint ? Polyline{point, join} : Polyline{join, point};
     }
     if (apf.status != ApfStatus::Reached) continue;
-    CostParts cost = polylineCost(field_, in_.index, apf.path, p_.costPieceLength());
+    CostParts cost = polylineCost(p_.costModel(), in_.index, apf.path, p_.costPieceLength());
     if (cost.lethal) continue;
     const CostParts& whole = in_.edgeCosts[edge];
-    out.push_back({edge, join, std::move(apf), cost, edgePieceCost(field_, join, a, whole),
-                   edgePieceCost(field_, join, b, whole)});
+    out.push_back({edge, join, std::move(apf), cost, edgePieceCost(p_.costModel(), join, a, whole),
+                   edgePieceCost(p_.costModel(), join, b, whole)});
   }
   return out;
 }
@@ -177,7 +177,8 @@ Plan PaperPipeline::plan(const Vec2& start, const Vec2& goal, double initialHead
       }
       for (size_t i = 0; i < entries.size(); ++i) {  // along one shared edge, join to join
         if (entries[i].edge != x.edge) continue;
-        const CostParts piece = edgePieceCost(field_, entries[i].join, x.join, in_.edgeCosts[x.edge]);
+        const CostParts piece =
+            edgePieceCost(p_.costModel(), entries[i].join, x.join, in_.edgeCosts[x.edge]);
         const double total = entries[i].cost.weighted(k) + piece.weighted(k) + x.cost.weighted(k);
         if (total < bestTotal) {
           bestTotal = total;
@@ -192,7 +193,7 @@ Plan PaperPipeline::plan(const Vec2& start, const Vec2& goal, double initialHead
       PlanPart routePart{PlanPart::Kind::Route, {in.join}, {}, std::nullopt};
       if (best.route == nullptr) {
         routePart.points.push_back(out.join);
-        routePart.cost = edgePieceCost(field_, in.join, out.join, in_.edgeCosts[out.edge]);
+        routePart.cost = edgePieceCost(p_.costModel(), in.join, out.join, in_.edgeCosts[out.edge]);
       } else {
         const ShortestPath& r = *best.route;
         const RoadmapEdge& inEdge = map_.edges[in.edge];
@@ -220,7 +221,7 @@ Plan PaperPipeline::plan(const Vec2& start, const Vec2& goal, double initialHead
       apf.path = {start, goal};
     }
     if (apf.status == ApfStatus::Reached) {
-      const CostParts cost = polylineCost(field_, in_.index, apf.path, p_.costPieceLength());
+      const CostParts cost = polylineCost(p_.costModel(), in_.index, apf.path, p_.costPieceLength());
       if (!cost.lethal && cost.weighted(k) < bestTotal) {
         bestTotal = cost.weighted(k);
         plan.parts = {PlanPart{PlanPart::Kind::Direct, std::move(apf.path), cost, std::nullopt}};
@@ -238,7 +239,7 @@ Plan PaperPipeline::plan(const Vec2& start, const Vec2& goal, double initialHead
                                           : "the roadmap has no safe route between the connectors";
     return plan;
   }
-  finishPlan(field_, plan);
+  finishPlan(field_, plan, &p_.threatIndex());
   return plan;
 }
 
@@ -281,7 +282,8 @@ Plan completedPipeline(const Planner& planner, const Vec2& start, const Vec2& go
   std::vector<CostParts> costs = planner.edgeCosts();
   size_t safe = planner.safeEdgeCount();
   for (size_t i = costs.size(); i < map.edges.size(); ++i) {
-    costs.push_back(segmentCost(field, map.edgeStart(map.edges[i]), map.edgeEnd(map.edges[i])));
+    costs.push_back(
+        planner.costModel().segment(map.edgeStart(map.edges[i]), map.edgeEnd(map.edges[i])));
     safe += costs.back().lethal ? 0 : 1;
   }
   std::vector<std::pair<uint32_t, uint32_t>> ends;
@@ -301,7 +303,7 @@ Plan completedPipeline(const Planner& planner, const Vec2& start, const Vec2& go
   // A radial step touches its circle at the end on it (leaveKillCircle checked the rest): costed
   // as a piece of that length, with its share of a SAM term, not as a lethal segment.
   auto stepCost = [&](const Polyline& step) {
-    CostParts c = segmentCost(field, step.front(), step.back());
+    CostParts c = planner.costModel().segment(step.front(), step.back());
     c.sam *= c.fuel / planner.costPieceLength();
     c.lethal = false;
     return c;
@@ -315,7 +317,7 @@ Plan completedPipeline(const Planner& planner, const Vec2& start, const Vec2& go
     plan.parts.back().points.push_back(goal);
     plan.parts.back().cost += stepCost(goalExit);
   }
-  finishPlan(field, plan);
+  finishPlan(field, plan, &planner.threatIndex());
   return plan;
 }
 
@@ -343,10 +345,10 @@ Plan planPaper(const Planner& planner, const Vec2& start, const Vec2& goal, doub
   }
   Plan viaCorridor;
   viaCorridor.k = planner.params().k;
-  const CostParts cost = polylineCost(planner.field(), planner.threatIndex(), routes.front().path,
-                                      planner.costPieceLength());
+  const CostParts cost = polylineCost(planner.costModel(), planner.threatIndex(),
+                                      routes.front().path, planner.costPieceLength());
   viaCorridor.parts = {PlanPart{PlanPart::Kind::Route, routes.front().path, cost, std::nullopt}};
-  finishPlan(planner.field(), viaCorridor);
+  finishPlan(planner.field(), viaCorridor, &planner.threatIndex());
   viaCorridor.fallback = "corridor_graph";
   viaCorridor.reason = "the paper's pipeline: " + why;
   return viaCorridor;

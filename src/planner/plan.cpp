@@ -19,22 +19,28 @@ std::string_view toString(PlanStatus s) {
   return "unknown";
 }
 
-double clearMargin(const ThreatField& field, const Polyline& path) {
+double clearMargin(const ThreatField& field, const Polyline& path, const ThreatIndex* index) {
   if (path.size() < 2) return field.radarMargin(path.empty() ? Vec2(0, 0) : path.front());
   const double tol = 1e-9 * std::max(1.0, field.battlefield.diagonal());
   const size_t last = path.size() - 2;
   double margin = INFINITY;
   for (size_t i = 0; i + 1 < path.size(); ++i) {
     const Vec2 a = path[i], b = path[i + 1];
-    for (const Radar& r : field.radars) {
+    auto marginOf = [&](const Radar& r) {
       // An end on the circle, left (or reached) along a direction away from the radar: the
       // segment is nearest the radar at that end, exactly on the circle, and clear elsewhere.
       const bool startOn = i == 0 && std::abs((a - r.position).norm() - r.killRadius) <= tol &&
                            (b - a).dot(a - r.position) > 0.0;
       const bool goalOn = i == last && std::abs((b - r.position).norm() - r.killRadius) <= tol &&
                           (a - b).dot(b - r.position) > 0.0;
-      if (startOn || goalOn) continue;
-      margin = std::min(margin, distancePointSegment(a, b, r.position) - r.killRadius);
+      return startOn || goalOn ? INFINITY
+                               : distancePointSegment(a, b, r.position) - r.killRadius;
+    };
+    if (index) {
+      margin = std::min(margin, index->leastRadarMargin(
+                                    a, b, [&](uint32_t k) { return marginOf(field.radars[k]); }));
+    } else {
+      for (const Radar& r : field.radars) margin = std::min(margin, marginOf(r));
     }
   }
   return margin;
@@ -80,7 +86,7 @@ bool endsInKillZone(const ThreatField& f, const Vec2& start, const Vec2& goal, P
   return false;
 }
 
-void finishPlan(const ThreatField& field, Plan& plan) {
+void finishPlan(const ThreatField& field, Plan& plan, const ThreatIndex* index) {
   plan.cost = CostParts{};
   plan.path.clear();
   for (const PlanPart& part : plan.parts) {
@@ -89,7 +95,7 @@ void finishPlan(const ThreatField& field, Plan& plan) {
       if (plan.path.empty() || plan.path.back() != p) plan.path.push_back(p);
   }
   plan.total = plan.cost.weighted(plan.k);
-  plan.minRadarMargin = clearMargin(field, plan.path);
+  plan.minRadarMargin = clearMargin(field, plan.path, index);
   // The APF knows nothing of the battlefield's border: a walk may leave the field, and a plan
   // that does is no plan (the completeness fallbacks then find one inside).
   const Rect& r = field.battlefield;

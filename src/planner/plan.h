@@ -62,7 +62,9 @@ struct Plan {
 /// Smallest (distance to a radar - r0) along the path, km, not counting a start or goal that lies
 /// on a kill circle (within 1e-9 of the field's diagonal) when the path leaves or reaches it
 /// from outside: planning from and to such points is allowed.
-double clearMargin(const ThreatField& field, const Polyline& path);
+/// With `index` (of `field`) only the radars near each segment are visited: the same number.
+double clearMargin(const ThreatField& field, const Polyline& path,
+                   const ThreatIndex* index = nullptr);
 
 /// For a point on a kill circle (within `clearance` of it, outside): the radial step out of it,
 /// {p, p moved out along the radius to 2 x clearance from the circle}, when that step is clear
@@ -78,6 +80,6 @@ bool endsInKillZone(const ThreatField& field, const Vec2& start, const Vec2& goa
 /// `cost`, sets `total` = cost.weighted(plan.k) and `minRadarMargin`, and the status: Found when
 /// the path keeps outside every kill zone and inside the battlefield, else NoSafePath with the
 /// reason.
-void finishPlan(const ThreatField& field, Plan& plan);
+void finishPlan(const ThreatField& field, Plan& plan, const ThreatIndex* index = nullptr);
 
 }  // namespace uav::planner

@@ -107,6 +107,8 @@ class Planner {
   const ThreatIndex& threatIndex() const { return index_; }
   /// The field's radar and SAM sums: the exact loops on small fields, the split sums at scale.
   const ThreatSums& threatSums() const { return sums_; }
+  /// How this planner costs a segment: the exact loops on small fields, the sums at scale.
+  CostModel costModel() const { return CostModel{field_, &sums_, &index_}; }
   /// The threats' convex hull (counter-clockwise), the "threat region" of NOTES.md.
   const Polyline& threatRegion() const { return hull_; }
   bool insideThreatRegion(const Vec2& p) const;

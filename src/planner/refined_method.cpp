@@ -80,7 +80,7 @@ Plan planRefined(const Planner& planner, const Vec2& start, const Vec2& goal,
   const double piece = std::max(field.battlefield.diagonal() / 400.0, 1e-6);
   plan.parts = {PlanPart{PlanPart::Kind::Path, best, corridors.density().polyline(best, piece),
                          std::nullopt}};
-  finishPlan(field, plan);
+  finishPlan(field, plan, &planner.threatIndex());
   return plan;
 }
 

@@ -220,6 +220,11 @@ bool ThreatIndex::lethal(const Vec2& a, const Vec2& b) const {
   return false;
 }
 
+double ThreatIndex::radarMargin(const Vec2& a, const Vec2& b) const {
+  return leastRadarMargin(
+      a, b, [&](uint32_t i) { return distancePointSegment(a, b, radarPos_[i]) - radarKill_[i]; });
+}
+
 bool ThreatIndex::lethal(const Polyline& line) const {
   if (line.size() == 1) return lethal(line[0], line[0]);
   for (size_t i = 1; i < line.size(); ++i)

@@ -2,6 +2,8 @@
 /// A uniform grid over the threats of a field, so that the APF's force and the kill-zone checks
 /// of each 1 km step visit only the threats near the step, not all of them. Answers are exactly
 /// those of the plain loops over the field (same threats, same order of summation).
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -21,6 +23,15 @@ class ThreatIndex {
   bool lethal(const Vec2& a, const Vec2& b) const;
   /// True when any step of the polyline is lethal.
   bool lethal(const Polyline& line) const;
+  /// field.radarMargin(a, b), the very same number: the radars listed near a are enough when
+  /// the nearest kill circle is within the reach of the segment (always, in a dense field);
+  /// otherwise every radar is visited.
+  double radarMargin(const Vec2& a, const Vec2& b) const;
+  /// The least of margin(i) over the radars, where margin(i) is radar i's margin from the
+  /// segment [a, b] or +infinity (a radar the caller leaves out): exactly the minimum over every
+  /// radar, visiting only those near a when it is within the reach (as radarMargin).
+  template <typename MarginFn>
+  double leastRadarMargin(const Vec2& a, const Vec2& b, MarginFn&& margin) const;
 
   /// Threat changes, kept equal to an index built from the changed field (same answers, same
   /// visiting order) in time that does not grow with the field. The field's indices change as
@@ -78,6 +89,20 @@ class ThreatIndex {
 /// True when every point of `path` lies in `battlefield` (to 1e-9 of its diagonal) and no
 /// segment comes within r0 of a radar: a path that may be flown.
 bool flyable(const Rect& battlefield, const ThreatIndex& index, const Polyline& path);
+
+template <typename MarginFn>
+double ThreatIndex::leastRadarMargin(const Vec2& a, const Vec2& b, MarginFn&& margin) const {
+  double least = INFINITY;
+  if (useGrid_) {
+    // A radar within margin m of the segment is within m + r0 + |ab| of a; when that is at most
+    // reach + r0 its reach disc holds a, and a's cell lists it.
+    for (uint32_t i : cells_[cellOf(a)].radars) least = std::min(least, margin(i));
+    if (least <= reach_ - (b - a).norm()) return least;
+    least = INFINITY;
+  }
+  for (uint32_t i = 0; i < radarPos_.size(); ++i) least = std::min(least, margin(i));
+  return least;
+}
 
 template <typename RadarFn, typename SamFn>
 void ThreatIndex::forThreatsNear(const Vec2& p, RadarFn&& f, SamFn&& g) const {

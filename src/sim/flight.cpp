@@ -45,7 +45,7 @@ void PathFollower::updateProgress(const Vec2& p) {
 }
 
 PathFollower::SubStep PathFollower::subStep(FlightState& s, double ds, const FlightLimits& lim,
-                                            const planner::ThreatField& field) {
+                                            const planner::ThreatIndex& threats) {
   const double total = cumulative_.back();
   const Vec2 end = path_.back();
   const double maxTurn = lim.maxTurnPerKm * ds;
@@ -57,7 +57,7 @@ PathFollower::SubStep PathFollower::subStep(FlightState& s, double ds, const Fli
         toEnd.norm() > 1e-12 ? wrapAngle(std::atan2(toEnd.y(), toEnd.x()) - s.heading) : 0.0;
     // The turn limit is per km: a shorter last step allows a proportionally smaller turn.
     if (std::abs(turn) <= lim.maxTurnPerKm * toEnd.norm() &&
-        field.radarMargin(s.position, end) > 0.0) {
+        threats.radarMargin(s.position, end) > 0.0) {
       if (toEnd.norm() > 1e-12) s.heading = wrapAngle(s.heading + turn);
       s.position = end;
       progress_ = total;
@@ -80,12 +80,12 @@ PathFollower::SubStep PathFollower::subStep(FlightState& s, double ds, const Fli
     return Vec2(s.position + ds * Vec2(std::cos(h), std::sin(h)));
   };
   double turn = wanted;
-  if (field.radarMargin(s.position, stepWith(turn)) <= 0.0) {
+  if (threats.radarMargin(s.position, stepWith(turn)) <= 0.0) {
     double bestMargin = -INFINITY;
     constexpr int kTries = 24;
     for (int i = 0; i <= kTries; ++i) {
       const double t = -maxTurn + 2.0 * maxTurn * i / kTries;
-      const double m = field.radarMargin(s.position, stepWith(t));
+      const double m = threats.radarMargin(s.position, stepWith(t));
       const bool better =
           (m > 0.0 && (bestMargin <= 0.0 || std::abs(t - wanted) < std::abs(turn - wanted))) ||
           (bestMargin <= 0.0 && m > bestMargin);

@@ -2,7 +2,7 @@
 /// Flies the UAV along a plan: fixed sub-steps, heading change bounded per km (the paper's
 /// 60 degrees per 1 km step), pure pursuit of a point a little ahead on the path.
 #include "planner/geometry.h"
-#include "planner/threat_field.h"
+#include "planner/threat_index.h"
 
 namespace uav::sim {
 
@@ -34,7 +34,7 @@ class PathFollower {
   /// callers can check and record.
   template <typename OnSubStep>
   void fly(FlightState& state, double distance, const FlightLimits& limits,
-           const planner::ThreatField& field, OnSubStep&& onSubStep);
+           const planner::ThreatIndex& threats, OnSubStep&& onSubStep);
 
   /// True once the UAV has reached the last point of the path (within one sub-step).
   bool finished() const { return finished_; }
@@ -49,7 +49,7 @@ class PathFollower {
   };
   /// One sub-step of at most ds km.
   SubStep subStep(FlightState& s, double ds, const FlightLimits& lim,
-                  const planner::ThreatField& field);
+                  const planner::ThreatIndex& threats);
   void updateProgress(const Vec2& p);
   Vec2 pointAt(double arc) const;
 
@@ -62,11 +62,11 @@ class PathFollower {
 
 template <typename OnSubStep>
 void PathFollower::fly(FlightState& state, double distance, const FlightLimits& limits,
-                       const planner::ThreatField& field, OnSubStep&& onSubStep) {
+                       const planner::ThreatIndex& threats, OnSubStep&& onSubStep) {
   while (distance > 1e-12 && !finished_) {
     const double ds = std::min(limits.subStep, distance);
     const FlightState before = state;
-    const SubStep step = subStep(state, ds, limits, field);
+    const SubStep step = subStep(state, ds, limits, threats);
     onSubStep(before, state, step.turn, step.length);
     distance -= ds;
   }

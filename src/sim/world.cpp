@@ -276,7 +276,7 @@ void World::replan(ReplanReason reason) {
     r.plan = planner_->plan(uav_.position, r.goal, uav_.heading);
     r.planningMs = msBetween(t0, Clock::now());
     // The yardstick every method is judged by, outside the planning time.
-    planner::addFineCost(planner_->field(), planner_->costPieceLength(), r.plan);
+    planner::addFineCost(planner_->costModel(), planner_->costPieceLength(), r.plan);
     const bool found = r.plan.found();
     if (!found)
       failures +=
@@ -300,16 +300,17 @@ void World::replan(ReplanReason reason) {
 
 void World::flyUav(double dt) {
   const double distance = scenario_.uav.speed * dt;
-  const planner::ThreatField& field = planner_->field();
+  const planner::CostModel model = planner_->costModel();
   const double piece = planner_->costPieceLength();
-  follower_.fly(uav_, distance, limits_, field,
+  const planner::ThreatIndex& index = planner_->threatIndex();
+  follower_.fly(uav_, distance, limits_, index,
                 [&](const FlightState& a, const FlightState& b, double turn, double ds) {
                   distanceFlown_ += ds;
-                  planner::CostParts c = planner::segmentCost(field, a.position, b.position);
+                  planner::CostParts c = model.segment(a.position, b.position);
                   c.sam *= ds / piece;  // a flown piece of `piece` km carries one SAM term
                   flownCost_ += c;
                   minRadarMargin_ =
-                      std::min(minRadarMargin_, field.radarMargin(a.position, b.position));
+                      std::min(minRadarMargin_, index.radarMargin(a.position, b.position));
                   // The turn rate of this sub-step, rad per km flown (the limit is per km).
                   if (ds > 1e-9) maxTurnPerKm_ = std::max(maxTurnPerKm_, std::abs(turn) / ds);
                 });
