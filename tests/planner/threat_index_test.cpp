@@ -32,6 +32,37 @@ TEST(ThreatIndex, LethalEqualsThePlainMarginOnRandomSegments) {
   }
 }
 
+TEST(ThreatIndex, RadarMarginIsThePlainMarginBitForBit) {
+  // Dense and sparse fields, segments near and far (beyond the reach the index falls back to
+  // every radar), short flight steps and long pieces; after changes in place as well.
+  for (int threats : {5, 40, 400, 4000}) {
+    ThreatField f = testing::randomField(threats, threats, threats / 4, 4000.0, 10.0, 80.0);
+    ThreatIndex index(f, 150.0);
+    std::mt19937_64 rng(threats + 1);
+    auto u = [&](double lo, double hi) {
+      return lo + (hi - lo) * (double(rng() >> 11) / 9007199254740992.0);
+    };
+    for (int round = 0; round < 2; ++round) {
+      for (int i = 0; i < 5000; ++i) {
+        const Vec2 a{u(-3000, 7000), u(-3000, 7000)};
+        const double len = i % 10 == 0 ? u(0, 2000) : u(0, 3);
+        const double h = u(-M_PI, M_PI);
+        const Vec2 b = a + len * Vec2(std::cos(h), std::sin(h));
+        ASSERT_EQ(index.radarMargin(a, b), f.radarMargin(a, b)) << threats << ", segment " << i;
+      }
+      // Changes as the planner makes them: one radar appended, one removed (the last moves).
+      Radar r;
+      r.position = {u(0, 4000), u(0, 4000)};
+      r.killRadius = 50.0;
+      f.radars.push_back(r);
+      index.addRadar(r);
+      f.radars[1] = f.radars.back();
+      f.radars.pop_back();
+      index.removeRadar(1);
+    }
+  }
+}
+
 TEST(ThreatIndex, ApfForceEqualsThePlainSumBitForBit) {
   const ThreatField f = testing::randomField(9, 300, 60, 4000.0, 10.0, 60.0);
   ApfParams p;

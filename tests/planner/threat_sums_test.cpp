@@ -10,6 +10,7 @@
 
 #include "planner/edge_cost.h"
 #include "planner/field_generators.h"
+#include "planner/fine_cost.h"
 #include "planner/planner.h"
 
 namespace uav::planner {
@@ -152,6 +153,28 @@ TEST(ThreatSums, EveryRoadmapEdgeCostWithinTheBound) {
     EXPECT_LE(worstRadar, 1e-6);
     EXPECT_LE(worstSam, 1e-6);
   }
+}
+
+TEST(ThreatSums, ConnectorsAndTheYardstickThroughThePlannersCostModelWithinTheBound) {
+  // A polyline (an APF connector's 1 km steps, a flown track) and J_fine's 1 km moves, costed
+  // with the planner's CostModel at scale, against the exact loops.
+  const ThreatField field = scaleField(5, 3000);
+  const Planner planner(field, PlannerParams{});
+  ASSERT_FALSE(planner.threatSums().exact());
+  Polyline line;
+  for (int i = 0; i <= 600; ++i)
+    line.emplace_back(300.0 + 5.0 * i, 900.0 + 400.0 * std::sin(i / 60.0));
+  const CostParts exact = polylineCost(field, planner.threatIndex(), line, 37.0);
+  const CostParts fast = polylineCost(planner.costModel(), planner.threatIndex(), line, 37.0);
+  EXPECT_EQ(fast.fuel, exact.fuel);
+  EXPECT_EQ(fast.lethal, exact.lethal);
+  EXPECT_NEAR(fast.radar, exact.radar, 1e-6 * exact.radar);
+  EXPECT_NEAR(fast.sam, exact.sam, 1e-6 * exact.sam);
+  const CostParts fineExact = fineCost(field, line, 37.0);
+  const CostParts fineFast = fineCost(planner.costModel(), line, 37.0);
+  EXPECT_NEAR(fineFast.radar, fineExact.radar, 1e-6 * fineExact.radar);
+  EXPECT_NEAR(fineFast.sam, fineExact.sam, 1e-6 * fineExact.sam);
+  EXPECT_EQ(fineFast.lethal, fineExact.lethal);
 }
 
 TEST(ThreatSums, OnARadarTheSumIsInfinite) {
