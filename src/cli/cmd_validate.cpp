@@ -1,10 +1,24 @@
 // `uavsim validate SCENARIO...`: checks files and reports every problem of each.
+#include <algorithm>
 #include <iostream>
 
 #include "cli/commands.h"
 #include "sim/scenario.h"
 
 namespace uav::cli {
+
+void printProblems(const std::vector<std::string>& problems, std::ostream& out) {
+  const size_t shown = std::min(problems.size(), kMaxProblemLines);
+  for (size_t i = 0; i < shown; ++i) out << problems[i] << "\n";
+  if (problems.size() > shown) {
+    // The file's name starts every line: the summary line says whose problems these are.
+    const std::string& first = problems.front();
+    const size_t colon = first.find(": ");
+    const std::string source = colon == std::string::npos ? "uavsim" : first.substr(0, colon);
+    out << source << ": ... and " << problems.size() - shown << " more problems ("
+        << problems.size() << " in all; the first " << shown << " are shown)\n";
+  }
+}
 
 Runner addValidateCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand("validate", "Check scenario files and report every problem");
@@ -19,7 +33,7 @@ Runner addValidateCommand(CLI::App& app) {
                   << sc.threats.sams.size() << " SAM sites, " << sc.targets.size() << " targets, "
                   << sc.events.size() << " events)\n";
       } catch (const sim::ScenarioError& e) {
-        for (const std::string& p : e.problems()) std::cerr << p << "\n";
+        printProblems(e.problems(), std::cerr);
         status = kBadInput;
       }
     }

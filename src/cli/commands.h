@@ -3,6 +3,9 @@
 // returns the function that runs it; the function returns the process exit status.
 #include <CLI/CLI.hpp>
 #include <functional>
+#include <ostream>
+#include <string>
+#include <vector>
 
 namespace uav::cli {
 
@@ -14,6 +17,11 @@ enum ExitStatus : int {
 };
 
 using Runner = std::function<int()>;
+
+/// Prints a scenario's problems, one a line: the first kMaxProblemLines, then how many more
+/// (a file of 100,000 bad threats would otherwise print 100,000 lines).
+void printProblems(const std::vector<std::string>& problems, std::ostream& out);
+inline constexpr size_t kMaxProblemLines = 100;
 
 Runner addPlanCommand(CLI::App& app);
 Runner addValidateCommand(CLI::App& app);

@@ -34,7 +34,7 @@ int main(int argc, char** argv) {
     for (const auto& [name, run] : commands)
       if (app.got_subcommand(name)) return run();
   } catch (const uav::sim::ScenarioError& e) {
-    for (const std::string& p : e.problems()) std::cerr << p << "\n";
+    uav::cli::printProblems(e.problems(), std::cerr);
     return uav::cli::kBadInput;
   } catch (const CLI::Error& e) {  // an option whose value is checked after parsing
     std::cerr << "uavsim: " << e.what() << "\n";

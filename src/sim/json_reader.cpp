@@ -5,6 +5,7 @@
 #include <charconv>
 #include <cmath>
 #include <set>
+#include <unordered_set>
 
 namespace uav::sim::json {
 
@@ -203,34 +204,49 @@ std::pair<size_t, size_t> lineColumn(std::string_view text, size_t offset) {
 
 namespace {
 
-/// Follows the parser's events to know the path of each key, and records repeated keys.
-/// Held by pointer from the parser's callback, which nlohmann copies.
+/// The parser's SAX events, forwarded to nlohmann's own DOM builder, followed to know the path
+/// of each key and to record repeated keys. (Not Json::parse with a callback: nlohmann 3.11's
+/// callback parser scans the enclosing array at every object's end, which made a file of
+/// 100,000 threats take seconds: O(N^2).)
 class DuplicateKeyTracker {
  public:
-  bool onEvent(Json::parse_event_t event, const Json& parsed) {
-    switch (event) {
-      case Json::parse_event_t::object_start:
-        stack_.push_back(Frame{false, 0, {}, {}});
-        break;
-      case Json::parse_event_t::array_start:
-        stack_.push_back(Frame{true, 0, {}, {}});
-        break;
-      case Json::parse_event_t::key: {
-        Frame& top = stack_.back();
-        top.key = parsed.get<std::string>();
-        if (!top.keys.insert(top.key).second) duplicates_.push_back(currentPath());
-        break;
-      }
-      case Json::parse_event_t::object_end:
-      case Json::parse_event_t::array_end:
-        stack_.pop_back();
-        nextElement();
-        break;
-      case Json::parse_event_t::value:
-        nextElement();
-        break;
-    }
-    return true;  // keep everything
+  using Dom = nlohmann::detail::json_sax_dom_parser<Json>;
+  explicit DuplicateKeyTracker(Json& result) : dom_(result) {}
+
+  bool null() { return value(dom_.null()); }
+  bool boolean(bool v) { return value(dom_.boolean(v)); }
+  bool number_integer(Json::number_integer_t v) { return value(dom_.number_integer(v)); }
+  bool number_unsigned(Json::number_unsigned_t v) { return value(dom_.number_unsigned(v)); }
+  bool number_float(Json::number_float_t v, const Json::string_t& s) {
+    return value(dom_.number_float(v, s));
+  }
+  bool string(Json::string_t& v) { return value(dom_.string(v)); }
+  bool binary(Json::binary_t& v) { return value(dom_.binary(v)); }
+  bool start_object(std::size_t n) {
+    stack_.push_back(Frame{false, 0, {}, {}, {}});
+    return dom_.start_object(n);
+  }
+  bool key(Json::string_t& k) {
+    Frame& top = stack_.back();
+    top.key = k;
+    if (!top.insert(k)) duplicates_.push_back(currentPath());
+    return dom_.key(k);
+  }
+  bool end_object() {
+    stack_.pop_back();
+    return value(dom_.end_object());
+  }
+  bool start_array(std::size_t n) {
+    stack_.push_back(Frame{true, 0, {}, {}, {}});
+    return dom_.start_array(n);
+  }
+  bool end_array() {
+    stack_.pop_back();
+    return value(dom_.end_array());
+  }
+  template <class Exception>
+  bool parse_error(std::size_t position, const std::string& token, const Exception& e) {
+    return dom_.parse_error(position, token, e);  // throws e, as Json::parse would
   }
 
   /// Paths of the repeated keys, in document order.
@@ -241,11 +257,25 @@ class DuplicateKeyTracker {
     bool isArray;
     size_t index;     ///< of the current element, in an array
     std::string key;  ///< the current key, in an object
-    std::set<std::string> keys;
+    // The keys seen: a short list searched in turn (objects have a few keys), a hash set once
+    // an object has many (so that no input makes this quadratic).
+    std::vector<std::string> few;
+    std::unordered_set<std::string> many;
+    bool insert(const std::string& k) {
+      if (many.empty()) {
+        if (std::find(few.begin(), few.end(), k) != few.end()) return false;
+        few.push_back(k);
+        if (few.size() > 16) many.insert(few.begin(), few.end());
+        return true;
+      }
+      return many.insert(k).second;
+    }
   };
 
-  void nextElement() {
+  /// An element of the enclosing array is complete.
+  bool value(bool keepGoing) {
     if (!stack_.empty() && stack_.back().isArray) ++stack_.back().index;
+    return keepGoing;
   }
 
   std::string currentPath() const {
@@ -256,6 +286,7 @@ class DuplicateKeyTracker {
     return path;
   }
 
+  Dom dom_;
   std::vector<Frame> stack_;
   std::vector<std::string> duplicates_;
 };
@@ -294,11 +325,10 @@ size_t tokenStart(std::string_view text, size_t offset, std::string_view message
 }  // namespace
 
 std::optional<Json> parseJson(const std::string& text, Problems& problems) {
-  DuplicateKeyTracker tracker;
   try {
-    Json document = Json::parse(text, [&tracker](int, Json::parse_event_t event, Json& parsed) {
-      return tracker.onEvent(event, parsed);
-    });
+    Json document;
+    DuplicateKeyTracker tracker(document);
+    Json::sax_parse(text, &tracker);
     // Reported only for valid JSON, so that a syntax error stands alone.
     for (const auto& path : tracker.duplicates()) {
       problems.add(path, "duplicate key; each key may appear only once in an object");

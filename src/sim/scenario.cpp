@@ -210,20 +210,116 @@ SamDraft readSam(const Json& value, const std::string& path, Problems& problems)
   return draft;
 }
 
-void readThreats(ObjectReader& root, Draft& draft) {
+/// The fields of a well-formed threat, read without the reader's messages (no strings built):
+/// a field of 100,000 threats is mostly well-formed, and the reader's per-field paths and
+/// expectations were most of its loading time. Anything unusual returns false, and the full
+/// reader then reads the threat again and says what is wrong.
+struct QuickFields {
+  const Json& object;
+  size_t used = 0;  ///< keys read
+
+  const Json* find(const char* key) {
+    const auto it = object.find(key);
+    if (it == object.end()) return nullptr;
+    ++used;
+    return &*it;
+  }
+  bool nonNegative(const char* key, bool required, double& out) {
+    const Json* v = find(key);
+    if (v == nullptr) return !required;
+    if (!v->is_number()) return false;
+    out = v->get<double>();
+    return std::isfinite(out) && out >= 0.0;
+  }
+  bool id(std::string& out) {
+    const Json* v = find("id");
+    if (v == nullptr || !v->is_string()) return false;
+    out = v->get_ref<const std::string&>();
+    return !out.empty();
+  }
+  bool position(Vec2& out) {
+    const Json* v = find("position_km");
+    if (v == nullptr || !v->is_array() || v->size() != 2 || !(*v)[0].is_number() ||
+        !(*v)[1].is_number())
+      return false;
+    out = {(*v)[0].get<double>(), (*v)[1].get<double>()};
+    return std::isfinite(out.x()) && std::isfinite(out.y());
+  }
+  bool allKnown() const { return used == object.size(); }
+};
+
+bool readRadarQuickly(const Json& value, RadarDraft& draft) {
+  if (!value.is_object()) return false;
+  QuickFields f{value};
+  double gain = NAN;
+  if (!f.id(draft.radar.id) || !f.position(draft.radar.position) ||
+      !f.nonNegative("kill_radius_km", true, draft.radar.killRadius) ||
+      !f.nonNegative("gain_km4", false, gain) || !f.allKnown())
+    return false;
+  draft.positionOk = true;
+  if (!std::isnan(gain)) {
+    draft.radar.gain = gain;
+    draft.gainGiven = true;
+  }
+  return true;
+}
+
+bool readSamQuickly(const Json& value, SamDraft& draft) {
+  if (!value.is_object()) return false;
+  QuickFields f{value};
+  double gain = NAN;
+  draft.sam.range = 0.0;
+  if (!f.id(draft.sam.id) || !f.position(draft.sam.position) ||
+      !f.nonNegative("relative_height_km", true, draft.sam.relativeHeight) ||
+      !f.nonNegative("gain", false, gain) || !f.nonNegative("range_km", false, draft.sam.range) ||
+      !f.allKnown())
+    return false;
+  draft.positionOk = true;
+  if (!std::isnan(gain)) {
+    draft.sam.gain = gain;
+    draft.gainGiven = true;
+  }
+  return true;
+}
+
+void readThreats(ObjectReader& root, Draft& draft, size_t maxThreats) {
   auto section = root.object("threats", kOptional);
   if (!section) return;
   Problems& problems = root.problems();
-  if (const Json* radars = section->array("radars", kOptional, "an array of radars")) {
+  const Json* radars = section->array("radars", kOptional, "an array of radars");
+  const Json* sams = section->array("sams", kOptional, "an array of SAM sites");
+  const size_t count = (radars ? radars->size() : 0) + (sams ? sams->size() : 0);
+  if (count > maxThreats) {
+    problems.add("threats", std::to_string(count) + " radars and SAM sites, more than the " +
+                                std::to_string(maxThreats) +
+                                " a scenario may hold (docs/scenario-format.md, \"Limits\")");
+    section->finish();
+    return;
+  }
+  if (radars) {
+    const std::string base = section->pathOf("radars");
+    draft.radars.reserve(radars->size());
     for (size_t i = 0; i < radars->size(); ++i) {
-      draft.radars.push_back(
-          readRadar((*radars)[i], json::indexPath(section->pathOf("radars"), i), problems));
+      RadarDraft quick;
+      if (readRadarQuickly((*radars)[i], quick)) {
+        quick.path = json::indexPath(base, i);
+        draft.radars.push_back(std::move(quick));
+      } else {
+        draft.radars.push_back(readRadar((*radars)[i], json::indexPath(base, i), problems));
+      }
     }
   }
-  if (const Json* sams = section->array("sams", kOptional, "an array of SAM sites")) {
+  if (sams) {
+    const std::string base = section->pathOf("sams");
+    draft.sams.reserve(sams->size());
     for (size_t i = 0; i < sams->size(); ++i) {
-      draft.sams.push_back(
-          readSam((*sams)[i], json::indexPath(section->pathOf("sams"), i), problems));
+      SamDraft quick;
+      if (readSamQuickly((*sams)[i], quick)) {
+        quick.path = json::indexPath(base, i);
+        draft.sams.push_back(std::move(quick));
+      } else {
+        draft.sams.push_back(readSam((*sams)[i], json::indexPath(base, i), problems));
+      }
     }
   }
   section->finish();
@@ -661,7 +757,8 @@ std::vector<const EventDraft*> checkEventTimeline(const Draft& draft, Problems& 
 
 }  // namespace
 
-Scenario parseScenario(const std::string& jsonText, const std::string& sourceName) {
+Scenario parseScenario(const std::string& jsonText, const std::string& sourceName,
+                       const ScenarioLimits& limits) {
   Problems problems(sourceName);
   const std::optional<Json> document = json::parseJson(jsonText, problems);
   if (!document) throw ScenarioError(problems.list());
@@ -673,7 +770,7 @@ Scenario parseScenario(const std::string& jsonText, const std::string& sourceNam
   if (auto d = root.string("description", kOptional)) draft.scenario.description = *d;
   readBattlefield(root, draft);
   readUav(root, draft);
-  readThreats(root, draft);
+  readThreats(root, draft, limits.maxThreats);
   readTargets(root, draft);
   readPlanner(root, draft);
   readEvents(root, draft);

@@ -77,6 +77,11 @@ struct Scenario {
   RenderSpec render;
 };
 
+/// The most radars and SAM sites a scenario may hold (together): loading, planning and drawing
+/// are measured up to 100,000 (docs/performance.md); a million still loads and plans, in
+/// minutes. Past it the loader says so (exit 2) rather than running out of memory or time.
+inline constexpr size_t kMaxThreats = 1000000;
+
 /// Gain of a radar (km^4) and of a SAM site used when neither the threat nor the file's
 /// "planner" section gives one (defined, and tuned, in scenario.cpp).
 extern const double kDefaultRadarGainKm4;
@@ -97,7 +102,13 @@ class ScenarioError : public std::runtime_error {
 /// (unknown keys, wrong types, out-of-range values, with the JSON path of each).
 Scenario loadScenario(const std::string& path);
 
+/// What a scenario may hold (tests lower it to check the message past it).
+struct ScenarioLimits {
+  size_t maxThreats = kMaxThreats;
+};
+
 /// The same from JSON text; `sourceName` stands for the file in messages.
-Scenario parseScenario(const std::string& jsonText, const std::string& sourceName);
+Scenario parseScenario(const std::string& jsonText, const std::string& sourceName,
+                       const ScenarioLimits& limits = {});
 
 }  // namespace uav::sim

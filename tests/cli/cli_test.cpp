@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -59,6 +60,22 @@ TEST(Cli, ValidateReportsAnUnknownKeyAndABadKWithTheirFields) {
       << r.out;
   EXPECT_NE(r.out.find(bad.string() + ": uav.colour: unknown key"), std::string::npos) << r.out;
   EXPECT_EQ(run("validate scenarios/paper-fig4.json").status, 0);
+}
+
+TEST(Cli, ManyBadThreatsPrintAHundredLinesAndHowManyMore) {
+  const fs::path bad = paperWith("many-bad", [](nlohmann::json& j) {
+    for (int i = 0; i < 150; ++i)
+      j["threats"]["radars"].push_back({{"id", "B" + std::to_string(i)},
+                                        {"position_km", {100 + i, 100}},
+                                        {"kill_radius_km", -1}});
+  });
+  const Result r = run("validate " + bad.string());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 101) << r.out;
+  EXPECT_NE(r.out.find(bad.string() + ": ... and 50 more problems (150 in all; the first 100 are "
+                                      "shown)"),
+            std::string::npos)
+      << r.out;
 }
 
 TEST(Cli, PlanJsonHasTheFieldsAndASafePlanFromStartToTarget) {

@@ -67,6 +67,53 @@ bool hasProblem(const std::vector<std::string>& problems,
 #define EXPECT_PROBLEM(problems, ...) \
   EXPECT_TRUE(hasProblem(problems, {__VA_ARGS__})) << joined(problems)
 
+std::string readFile(const std::string& path) {
+  std::ifstream in(path);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+TEST(Scenario, MoreThreatsThanTheLimitAreOneClearProblem) {
+  nlohmann::json j = nlohmann::json::parse(readFile("scenarios/paper-fig4.json"));
+  const size_t threats = j["threats"]["radars"].size() + j["threats"]["sams"].size();
+  EXPECT_NO_THROW(parseScenario(j.dump(), "f.json", ScenarioLimits{threats}));
+  try {
+    parseScenario(j.dump(), "f.json", ScenarioLimits{threats - 1});
+    FAIL() << "accepted";
+  } catch (const ScenarioError& e) {
+    ASSERT_EQ(e.problems().size(), 1u) << e.what();
+    EXPECT_EQ(e.problems()[0], "f.json: threats: " + std::to_string(threats) +
+                                   " radars and SAM sites, more than the " +
+                                   std::to_string(threats - 1) +
+                                   " a scenario may hold (docs/scenario-format.md, \"Limits\")");
+  }
+  EXPECT_GE(kMaxThreats, 1000000u);
+}
+
+TEST(Scenario, WellFormedAndBadThreatsReadAlike) {
+  // The quick reader of well-formed threats and the full one agree: a threat with every field,
+  // one with the optional ones left out, and the same threats with an unknown key (read by the
+  // full reader, which reports the key and nothing else).
+  nlohmann::json j = nlohmann::json::parse(readFile("scenarios/paper-fig4.json"));
+  j["threats"]["radars"][0]["gain_km4"] = 2.5e9;
+  j["threats"]["sams"][0]["gain"] = 77;
+  const Scenario quick = parseScenario(j.dump(), "f.json");
+  j["threats"]["radars"][0]["colour"] = "red";
+  j["threats"]["sams"][0]["colour"] = "red";
+  try {
+    parseScenario(j.dump(), "f.json");
+    FAIL() << "accepted an unknown key";
+  } catch (const ScenarioError& e) {
+    ASSERT_EQ(e.problems().size(), 2u) << e.what();
+    EXPECT_NE(e.problems()[0].find("threats.radars[0].colour: unknown key"), std::string::npos);
+    EXPECT_NE(e.problems()[1].find("threats.sams[0].colour: unknown key"), std::string::npos);
+  }
+  EXPECT_EQ(quick.threats.radars[0].gain, 2.5e9);
+  EXPECT_EQ(quick.threats.sams[0].gain, 77);
+  EXPECT_EQ(quick.threats.sams[0].range, 180);
+  EXPECT_EQ(quick.threats.radars[1].killRadius, 130);
+  EXPECT_EQ(quick.threats.radars[1].position, Vec2(1550, 3150));
+}
+
 TEST(Scenario, MinimalIsValid) {
   const Scenario s = parseScenario(kMinimal, "min.json");
   EXPECT_EQ(s.name, "minimal");
