@@ -12,6 +12,8 @@
 
 #include "planner/field_generators.h"
 #include "planner/planner.h"
+#include "scale_scenario.h"
+#include "sim/scenario.h"
 
 namespace {
 
@@ -210,6 +212,21 @@ void BM_ThreatSumsOnly(benchmark::State& state) {
     benchmark::DoNotOptimize(sums.radar({1000.0, 1000.0}));
   }
 }
+/// Loading and validating a scale scenario from its text (the file read itself excluded: it is
+/// the disk's, not uavsim's), as `uavsim validate` and every command do.
+void BM_LoadScenario(benchmark::State& state) {
+  const std::string text =
+      uav::bench::scaleScenarioJson(static_cast<int>(state.range(0)), state.range(1) != 0).dump();
+  size_t threats = 0;
+  for (auto _ : state) {
+    const uav::sim::Scenario sc = uav::sim::parseScenario(text, "scale.json");
+    threats = sc.threats.threatCount();
+    benchmark::DoNotOptimize(sc.threats.radars.size());
+  }
+  state.counters["threats"] = static_cast<double>(threats);
+  state.counters["MB"] = static_cast<double>(text.size()) / 1e6;
+}
+BENCHMARK(BM_LoadScenario)->Apply(fieldSizes)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_VoronoiDiagramOnly)->Apply(fieldSizes)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ThreatIndexOnly)->Apply(fieldSizes)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ThreatSumsOnly)->Apply(fieldSizes)->Unit(benchmark::kMillisecond);

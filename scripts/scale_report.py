@@ -21,6 +21,9 @@ PHASES = [  # (benchmark prefix, label)
     ("BM_Plan/refined", "plan, refined method"),
     ("BM_ReplanAfterTargetMove/paper", "replan after a target move, paper"),
     ("BM_ReplanAfterTargetMove/refined", "replan after a target move, refined"),
+    ("BM_PopUpRadar/update", "pop-up radar: roadmap update (in place above 1,000)"),
+    ("BM_PopUpRadar/update_and_replan", "pop-up radar: update and replan, paper"),
+    ("BM_LoadScenario", "load and validate the scenario (text in memory)"),
 ]
 
 
@@ -28,7 +31,7 @@ def load(path):
     data = json.load(open(path))
     times = defaultdict(dict)  # (phase, layout) -> radars -> ms
     for b in data["benchmarks"]:
-        m = re.match(r"(.*)/radars:(\d+)/clustered:(\d)$", b["name"])
+        m = re.match(r"(.*)/radars:(\d+)/clustered:(\d)(?:/iterations:\d+)?$", b["name"])
         if not m:
             continue
         name, radars, clustered = m.group(1), int(m.group(2)), int(m.group(3))
@@ -51,6 +54,16 @@ def table(times):
     return "\n".join(out) + "\n"
 
 
+def runs_table(runs):
+    """Whole commands on scale scenarios (scale_scenario): wall time and peak memory."""
+    out = ["| command (uniform field, three moving targets) | radars | threats | wall time (s) | peak memory (MB) |",
+           "|---|---:|---:|---:|---:|"]
+    for r in runs:
+        out.append(f"| `{r['command']}` | {r['radars']:,} | {r['threats']:,} | {r['wall_s']:.2f} | "
+                   f"{r['peak_kb'] / 1024:.0f} |")
+    return "\n".join(out) + "\n"
+
+
 def figure(times, path):
     import matplotlib
     matplotlib.use("Agg")
@@ -58,7 +71,8 @@ def figure(times, path):
 
     fig, axes = plt.subplots(1, 2, figsize=(11, 5.4), sharey=True)
     for ax, clustered in zip(axes, (0, 1)):
-        for (prefix, label), style in zip(PHASES, ["o-", "s--", "^--", "v:", "D-", "x-", "<-.", ">-."]):
+        styles = ["o-", "s--", "^--", "v:", "D-", "x-", "<-.", ">-.", "P-", "*--", "h:"]
+        for (prefix, label), style in zip(PHASES, styles):
             row = times.get((prefix, clustered))
             if not row:
                 continue
@@ -83,6 +97,7 @@ def main():
     ap.add_argument("--table")
     ap.add_argument("--figure")
     ap.add_argument("--update-doc", help="replace the table between the scale-table markers here")
+    ap.add_argument("--runs", help="scripts/bench-scale.sh's whole-run timings (JSON)")
     args = ap.parse_args()
     context, times = load(args.results)
     text = table(times)
@@ -99,6 +114,8 @@ def main():
                  f"{context['mhz_per_cpu']} MHz, load average "
                  f"{', '.join(f'{x:.2f}' for x in context.get('load_avg', []))}; "
                  "wall time in ms, Google Benchmark's median of its repetitions.\n\n")
+        if args.runs:
+            text += "\n" + runs_table(json.load(open(args.runs)))
         open(args.update_doc, "w").write(head + begin + "\n" + stamp + text + end + tail)
     if args.figure:
         figure(times, args.figure)
