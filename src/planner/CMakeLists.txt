@@ -32,7 +32,9 @@ add_library(uavsim_planner STATIC
   voronoi_updater.cpp
 )
 target_include_directories(uavsim_planner PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(uavsim_planner PUBLIC Eigen3::Eigen Threads::Threads PRIVATE CGAL::CGAL PkgConfig::FFTW3
+# FFTW's threads library (Debian's libfftw3-dev ships it; its .pc file does not name it).
+find_library(FFTW3_THREADS_LIBRARY fftw3_threads REQUIRED)
+target_link_libraries(uavsim_planner PUBLIC Eigen3::Eigen Threads::Threads PRIVATE CGAL::CGAL ${FFTW3_THREADS_LIBRARY} PkgConfig::FFTW3
                       uavsim_options)
 # Debian's omplConfig.cmake provides variables, no target, and also lists
 # libboost_filesystem.so, which libompl-dev does not pull in; libompl.so carries its own

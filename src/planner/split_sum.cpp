@@ -72,6 +72,14 @@ std::mutex& fftwPlannerLock() {
   return m;
 }
 
+/// Threads of the large transforms: two, whatever the machine, so that a plan (and its
+/// rounding) is the same on every machine with the same instruction set. Small grids (fields of
+/// a few thousand threats) are faster on one.
+int fftThreads(size_t points) {
+  static const bool ready = fftw_init_threads() != 0;
+  return ready && points >= (size_t{1} << 20) ? 2 : 1;
+}
+
 struct FftwFree {
   void operator()(void* p) const { fftw_free(p); }
 };
@@ -173,26 +181,29 @@ SplitSum<Kernel>::SplitSum(Kernel kernel, std::vector<Vec2> points, std::vector<
   nx_ = static_cast<int>(std::ceil((box.width() + 2.0 * margin) / h_)) + 1;
   ny_ = static_cast<int>(std::ceil((box.height() + 2.0 * margin) / h_)) + 1;
   const int px = fftSize(2 * nx_), py = fftSize(2 * ny_);
-  const int pyc = py / 2 + 1;
-  const size_t real = static_cast<size_t>(px) * py, spectrum = static_cast<size_t>(px) * pyc;
-  auto charges = fftwAlloc<double>(real);
-  auto kernelGrid = fftwAlloc<double>(real);
-  auto chargeSpectrum = fftwAlloc<fftw_complex>(spectrum);
-  auto kernelSpectrum = fftwAlloc<fftw_complex>(spectrum);
-  std::fill(charges.get(), charges.get() + real, 0.0);
+  // In-place transforms (rows padded to 2 (py / 2 + 1) doubles, the spectrum's length): two
+  // buffers instead of four. At 100,000 threats each is 52 MB, and touching fresh memory (page
+  // faults and zeroing) was most of the grids' time.
+  const int pyc = py / 2 + 1, row = 2 * pyc;
+  const size_t stored = static_cast<size_t>(px) * row, spectrum = static_cast<size_t>(px) * pyc;
+  auto charges = fftwAlloc<double>(stored);
+  auto kernelGrid = fftwAlloc<double>(stored);
+  auto* chargeSpectrum = reinterpret_cast<fftw_complex*>(charges.get());
+  auto* kernelSpectrum = reinterpret_cast<fftw_complex*>(kernelGrid.get());
+  std::fill(charges.get(), charges.get() + stored, 0.0);
   std::array<double, kOrder> wx{}, wy{};
   for (size_t j = 0; j < points_.size(); ++j) {
     const int ix0 = lagrange<kOrder>((points_[j].x() - gridOrigin_.x()) / h_, wx);
     const int iy0 = lagrange<kOrder>((points_[j].y() - gridOrigin_.y()) / h_, wy);
     for (int u = 0; u < kOrder; ++u) {
-      double* row = charges.get() + static_cast<size_t>(ix0 + u) * py + iy0;
+      double* at = charges.get() + static_cast<size_t>(ix0 + u) * row + iy0;
       const double wu = weights_[j] * wx[u];
-      for (int v = 0; v < kOrder; ++v) row[v] += wu * wy[v];
+      for (int v = 0; v < kOrder; ++v) at[v] += wu * wy[v];
     }
   }
   // The kernel at every grid offset (di, dj), |di| < nx, |dj| < ny, stored circularly; it is
   // even in both, so one quadrant is evaluated and mirrored.
-  std::fill(kernelGrid.get(), kernelGrid.get() + real, 0.0);
+  std::fill(kernelGrid.get(), kernelGrid.get() + stored, 0.0);
   for (int di = 0; di < nx_; ++di) {
     for (int dj = 0; dj < ny_; ++dj) {
       const double k = kernel_.longRange(
@@ -200,20 +211,21 @@ SplitSum<Kernel>::SplitSum(Kernel kernel, std::vector<Vec2> points, std::vector<
       const size_t rows[2] = {static_cast<size_t>(di), static_cast<size_t>((px - di) % px)};
       const size_t cols[2] = {static_cast<size_t>(dj), static_cast<size_t>((py - dj) % py)};
       for (size_t r : rows) {
-        for (size_t c : cols) kernelGrid[r * py + c] = k;
+        for (size_t c : cols) kernelGrid[r * row + c] = k;
       }
     }
   }
   fftw_plan forwardCharges, forwardKernel, backward;
   {
     std::lock_guard<std::mutex> lock(fftwPlannerLock());
-    forwardCharges = fftw_plan_dft_r2c_2d(px, py, charges.get(), chargeSpectrum.get(), FFTW_ESTIMATE);
-    forwardKernel = fftw_plan_dft_r2c_2d(px, py, kernelGrid.get(), kernelSpectrum.get(), FFTW_ESTIMATE);
-    backward = fftw_plan_dft_c2r_2d(px, py, chargeSpectrum.get(), charges.get(), FFTW_ESTIMATE);
+    fftw_plan_with_nthreads(fftThreads(stored));
+    forwardCharges = fftw_plan_dft_r2c_2d(px, py, charges.get(), chargeSpectrum, FFTW_ESTIMATE);
+    forwardKernel = fftw_plan_dft_r2c_2d(px, py, kernelGrid.get(), kernelSpectrum, FFTW_ESTIMATE);
+    backward = fftw_plan_dft_c2r_2d(px, py, chargeSpectrum, charges.get(), FFTW_ESTIMATE);
   }
   fftw_execute(forwardCharges);
   fftw_execute(forwardKernel);
-  const double scale = 1.0 / static_cast<double>(real);
+  const double scale = 1.0 / (static_cast<double>(px) * py);
   for (size_t i = 0; i < spectrum; ++i) {
     const std::complex<double> c(chargeSpectrum[i][0], chargeSpectrum[i][1]);
     const std::complex<double> k(kernelSpectrum[i][0], kernelSpectrum[i][1]);
@@ -230,7 +242,7 @@ SplitSum<Kernel>::SplitSum(Kernel kernel, std::vector<Vec2> points, std::vector<
   }
   phi_.resize(static_cast<size_t>(nx_) * ny_);
   for (int i = 0; i < nx_; ++i) {
-    std::copy_n(charges.get() + static_cast<size_t>(i) * py, ny_,
+    std::copy_n(charges.get() + static_cast<size_t>(i) * row, ny_,
                 phi_.begin() + static_cast<ptrdiff_t>(i) * ny_);
   }
 }
