@@ -348,5 +348,6 @@ bool SplitSum<Kernel>::remove(const Vec2& p, double w) {
 
 template class SplitSum<InverseFourthKernel>;
 template class SplitSum<InverseSlantKernel>;
+template class SplitSum<SteppedKernel>;
 
 }  // namespace uav::planner

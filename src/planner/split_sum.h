@@ -42,6 +42,32 @@ struct InverseSlantKernel {
   double cutoff(double tail) const;
 };
 
+/// The far part of ThreatDensity's near/far split (threat_density.h): the radar kernel 1/d^4 or
+/// the SAM kernel 1/sqrt(d^2 + dh^2) times a C2 step in d^2, 0 up to d = r and 1 from d = 3r
+/// (stepWeight). Only its long-range part is used (SplitSum::farPart): ThreatDensity sums the
+/// rest, (1 - step) K, itself, threat by threat.
+struct SteppedKernel {
+  double r = 1.0;
+  double height = -1.0;  ///< dh of the SAM sites; < 0 for radars
+  double exact(double d2) const {
+    return height < 0.0 ? 1.0 / (d2 * d2) : 1.0 / std::sqrt(d2 + height * height);
+  }
+  double shortRange(double d2) const { return (1.0 - stepWeight(d2, r * r)) * exact(d2); }
+  double longRange(double d2) const {
+    const double w = stepWeight(d2, r * r);
+    return w > 0.0 ? w * exact(d2) : 0.0;  // 0, not 0 * infinity, at d = 0
+  }
+  double cutoff(double) const { return 3.0 * r; }
+  /// The step: t^3 (10 - 15 t + 6 t^2), t = (q - r^2) / (8 r^2) clamped to [0, 1], q = d^2.
+  /// ThreatDensity's step (with its derivatives) is the same expression.
+  static double stepWeight(double q, double r2) {
+    const double t = (q - r2) / (8.0 * r2);
+    if (t <= 0.0) return 0.0;
+    if (t >= 1.0) return 1.0;
+    return t * t * t * (10.0 - 15.0 * t + 6.0 * t * t);
+  }
+};
+
 /// How finely the long-range part is gridded. The interpolation uses 12 points per axis (fixed:
 /// split_sum.cpp's kOrder).
 struct SplitGrid {
@@ -73,6 +99,8 @@ class SplitSum {
   /// Points added or removed since construction (each costs every query a kernel evaluation).
   size_t changes() const { return addedPoints_.size() + removedPoints_.size(); }
 
+  /// The long-range part alone at q, from the grid; false when q is off it.
+  bool farPart(const Vec2& q, double& out) const { return farSum(q, out); }
   size_t gridNodes() const { return phi_.size(); }
   const Kernel& kernel() const { return kernel_; }
   double cutoff() const { return cutoff_; }
@@ -104,5 +132,6 @@ class SplitSum {
 
 extern template class SplitSum<InverseFourthKernel>;
 extern template class SplitSum<InverseSlantKernel>;
+extern template class SplitSum<SteppedKernel>;
 
 }  // namespace uav::planner

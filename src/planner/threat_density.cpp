@@ -2,6 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+
+#include "planner/parallel_for.h"
+#include "planner/split_sum.h"
 
 namespace uav::planner {
 namespace {
@@ -15,6 +19,10 @@ constexpr double kStepEnd = 3.0;
 /// How many threats the near part sums exactly, about: fewer make each evaluation cheaper and
 /// the far grid (built once per field) finer. 16 keeps the split within 0.2 % of the exact sum.
 constexpr double kNearThreats = 16.0;
+/// From this many threats the far grid is summed by FFT convolution (SplitSum with the stepped
+/// kernel), not node by node over every threat (O(nodes x threats): 12 s at 12,500 threats).
+/// Below, the direct sums, as they always were (the comparison's numbers stay bit for bit).
+constexpr size_t kFftFrom = 2000;
 
 /// Everything below is a function of q = d^2, so that no square root is needed: for a radial
 /// G(q), grad G = 2 G'(q) delta and Hess G = 2 G'(q) I + 4 G''(q) delta delta^T.
@@ -142,6 +150,10 @@ void ThreatDensity::buildSplit(const Rect& box) {
   gridNy_ = static_cast<int>(std::ceil(box.height() / gridStep_)) + 5;
   farRadar_.assign(static_cast<size_t>(gridNx_) * gridNy_, 0.0);
   farSam_.assign(farRadar_.size(), 0.0);
+  if (sources_.size() >= kFftFrom) {
+    farByConvolution();
+    return;
+  }
   for (int y = 0; y < gridNy_; ++y) {
     for (int x = 0; x < gridNx_; ++x) {
       const Vec2 p = gridOrigin_ + gridStep_ * Vec2(x, y);
@@ -150,6 +162,35 @@ void ThreatDensity::buildSplit(const Rect& box) {
       farRadar_[static_cast<size_t>(y) * gridNx_ + x] = v.radar;
       farSam_[static_cast<size_t>(y) * gridNx_ + x] = v.sam;
     }
+  }
+}
+
+void ThreatDensity::farByConvolution() {
+  // One convolution for the radars, one per distinct SAM height (the kernel depends on it).
+  const Rect nodes{gridOrigin_, gridOrigin_ + gridStep_ * Vec2(gridNx_ - 1, gridNy_ - 1)};
+  SplitGrid grid;
+  grid.smoothing = split_;
+  grid.spacingOverSmoothing = 0.25;
+  std::map<double, std::pair<std::vector<Vec2>, std::vector<double>>> groups;  // height2 -> sources
+  for (const Source& s : sources_) {
+    auto& g = groups[s.height2];
+    g.first.push_back(s.position);
+    g.second.push_back(s.gain);
+  }
+  for (auto& [height2, g] : groups) {
+    SteppedKernel k;
+    k.r = split_;
+    k.height = height2 < 0.0 ? -1.0 : std::sqrt(height2);
+    const SplitSum<SteppedKernel> far(k, std::move(g.first), std::move(g.second), nodes, grid);
+    std::vector<double>& out = height2 < 0.0 ? farRadar_ : farSam_;
+    parallelFor(static_cast<size_t>(gridNy_), 0, [&](size_t y) {
+      for (int x = 0; x < gridNx_; ++x) {
+        const Vec2 p = gridOrigin_ + gridStep_ * Vec2(x, static_cast<double>(y));
+        double v = 0.0;
+        if (!far.farPart(p, v)) v = 0.0;  // cannot happen: the grid covers `nodes`
+        out[y * gridNx_ + x] += v;
+      }
+    });
   }
 }
 

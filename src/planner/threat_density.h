@@ -78,6 +78,8 @@ class ThreatDensity {
   DensityValue exact(const Vec2& p) const;
   template <Derivatives Want>
   DensityValue split(const Vec2& p) const;
+  /// The far grid by FFT convolution of the stepped kernel (large fields).
+  void farByConvolution();
   void buildSplit(const Rect& rect);
   /// Adds the far sums (radar and SAM) at p, and the derivatives of their total, to v.
   void addFar(const Vec2& p, Derivatives want, DensityValue& v) const;
