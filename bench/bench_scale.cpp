@@ -158,11 +158,12 @@ void fieldSizes(benchmark::internal::Benchmark* b) {
   b->ArgNames({"radars", "clustered"});
 }
 
-/// The refined method's corridor graph (power diagram, portals, arcs) is not yet built for
-/// scale: 0.6 s at 1,000 radars. Its plans are measured up to 1,000 until it is.
+/// The refined method up to 10,000 radars: its corridor graph (power diagram, portals, arcs
+/// costed by the threat density), built once per field outside the timing, takes about 6 s at
+/// 10,000 and grows linearly (a minute at 100,000, which this bench leaves out).
 void refinedFieldSizes(benchmark::internal::Benchmark* b) {
   for (int layout : {0, 1}) {
-    for (int n : {10, 100, 1000}) b->Args({n, layout});
+    for (int n : {10, 100, 1000, 10000}) b->Args({n, layout});
   }
   b->ArgNames({"radars", "clustered"});
 }
