@@ -113,6 +113,7 @@ Runner addCompareCommand(CLI::App& app) {
 
     figure::CompareFigureOptions cf;
     cf.hidden = fig.hidden;
+    cf.shown = fig.shown;
     cf.timings = !opt->noTimings;
     cf.title = fig.title;
     cf.widthPx = width;

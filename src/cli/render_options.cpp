@@ -15,6 +15,13 @@ void addDrawOptions(CLI::App& cmd, DrawOptions& o) {
   for (const auto& [layer, name] : figure::layerNames())
     layers += (layers.empty() ? "" : ",") + name;
   cmd.add_option("--hide", o.hide, "Comma-separated layers to leave out: " + layers);
+  std::string optional;
+  for (const auto& [layer, name] : figure::optionalLayerNames())
+    optional += (optional.empty() ? "" : ",") + name;
+  cmd.add_option("--show", o.show,
+                 "Comma-separated optional layers to draw: " + optional +
+                     " (heat: the radar cost density sum G/d^4 under the figure, log colour "
+                     "scale, with a colour bar)");
   cmd.add_option("--title", o.title, "Figure title (default: scenario name and time)");
 }
 
@@ -35,6 +42,11 @@ void DrawOptions::resolve(const sim::RenderSpec& defaults, int& width, int& heig
     figure.hidden = figure::parseLayers(hide);
   } catch (const std::invalid_argument& e) {
     throw CLI::ValidationError("--hide", e.what());
+  }
+  try {
+    figure.shown = figure::parseOptionalLayers(show);
+  } catch (const std::invalid_argument& e) {
+    throw CLI::ValidationError("--show", e.what());
   }
   figure.hud = !noHud;
   figure.hudTimings = hudTimings;

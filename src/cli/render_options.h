@@ -12,7 +12,8 @@ struct DrawOptions {
   std::string size;  ///< WxH; empty = the scenario's render size
   bool noHud = false;
   bool hudTimings = false;
-  std::string hide;  ///< comma-separated layer names
+  std::string hide;  ///< comma-separated default layers to leave out
+  std::string show;  ///< comma-separated optional layers to draw (heat)
   std::string title;
 
   /// Parses size and layers, falling back on the scenario's render settings; throws
@@ -21,7 +22,7 @@ struct DrawOptions {
                figure::FigureOptions& figure) const;
 };
 
-/// Adds --size, --no-hud, --hud-timings, --hide and --title to cmd.
+/// Adds --size, --no-hud, --hud-timings, --hide, --show and --title to cmd.
 void addDrawOptions(CLI::App& cmd, DrawOptions& options);
 
 }  // namespace uav::cli

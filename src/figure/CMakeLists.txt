@@ -1,7 +1,9 @@
 # Mission figures: sim::World -> render::Scene, and the headless outputs of a run.
 add_library(uavsim_figure STATIC
   compare_scene.cpp
+  density_style.cpp
   field_layers.cpp
+  heat_layer.cpp
   layers.cpp
   mission_scene.cpp
   overlay_placement.cpp

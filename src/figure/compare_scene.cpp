@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "figure/field_layers.h"
+#include "figure/heat_layer.h"
 #include "figure/overlay_placement.h"
 #include "render/palette.h"
 
@@ -71,9 +72,12 @@ render::Scene compareScene(const planner::Planner& planner, const std::string& s
   auto shown = [&](Layer l) { return !o.hidden.count(l); };
   scene.axes.show = shown(Layer::Axes);
 
+  if (o.shown.count(Layer::Heat))
+    scene.heat = radarHeatMap(planner, scene.view, o.widthPx, o.heightPx);
+  const DensityStyle style = densityStyle(screenDensity(planner, scene.view, o.widthPx, o.heightPx));
   FieldDrawn field;
-  drawThreats(planner.field(), o.hidden, scene, field);
-  drawRoadmap(planner, o.hidden, scene, field);
+  drawThreats(planner.field(), o.hidden, style, scene, field);
+  drawRoadmap(planner, o.hidden, style, scene, field);
   std::vector<render::LegendEntry> methods;
   // The refined path last, on top: it is the one a reader compares the others with.
   std::vector<const ComparedPlan*> order;
@@ -89,6 +93,7 @@ render::Scene compareScene(const planner::Planner& planner, const std::string& s
       line.color = st.color;
       line.widthPx = st.widthPx;
       line.style = st.style;
+      line.labelsKeepOff = true;
       scene.polylines.push_back(std::move(line));
     }
   }

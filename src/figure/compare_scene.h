@@ -19,6 +19,7 @@ struct ComparedPlan {
 
 struct CompareFigureOptions {
   std::set<Layer> hidden;  ///< layers not drawn (Planned hides every method's path)
+  std::set<Layer> shown;   ///< optional layers drawn (Layer::Heat)
   /// Planning times in the legend. They differ from run to run; without them the figure is the
   /// same pixel for pixel on every run.
   bool timings = true;

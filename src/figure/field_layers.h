@@ -5,6 +5,7 @@
 #include <set>
 #include <vector>
 
+#include "figure/density_style.h"
 #include "figure/layers.h"
 #include "planner/planner.h"
 #include "render/scene.h"
@@ -15,16 +16,18 @@ namespace uav::figure {
 struct FieldDrawn {
   bool killZone = false, samRange = false, radar = false, sam = false;
   bool edge = false, lethalEdge = false;
+  bool lethalEdgeDashed = true;  ///< as the lethal edges were drawn (solid when dense)
 };
 
 /// Kill zones and SAM ranges (layer Circles), radar and SAM markers (Threats) with their ids
-/// (Labels), appended to the scene.
+/// (Labels), appended to the scene, as `style` says for the density on screen.
 void drawThreats(const planner::ThreatField& field, const std::set<Layer>& hidden,
-                 render::Scene& scene, FieldDrawn& drawn);
+                 const DensityStyle& style, render::Scene& scene, FieldDrawn& drawn);
 
-/// The planner's Voronoi edges (layer Voronoi), lethal ones first and dashed.
+/// The planner's Voronoi edges (layer Voronoi), lethal ones first and dashed (solid and all
+/// of them thinner and lighter when `style` says so).
 void drawRoadmap(const planner::Planner& planner, const std::set<Layer>& hidden,
-                 render::Scene& scene, FieldDrawn& drawn);
+                 const DensityStyle& style, render::Scene& scene, FieldDrawn& drawn);
 
 /// The legend rows of the field (kill zones, SAM sites, edges), in the figures' order.
 void addFieldLegend(const FieldDrawn& drawn, std::vector<render::LegendEntry>& entries);

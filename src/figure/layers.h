@@ -1,5 +1,6 @@
 #pragma once
-/// Layers of a mission figure that can be switched off (`--hide voronoi,circles,...`).
+/// Layers of a mission figure: the default ones, which `--hide voronoi,circles,...` switches
+/// off, and the optional ones, which `--show heat` switches on.
 #include <set>
 #include <string>
 #include <vector>
@@ -18,14 +19,21 @@ enum class Layer {
   Labels,
   Legend,
   Title,
-  Axes
+  Axes,
+  Heat  ///< optional: the radar cost density under the figure, with its colour bar
 };
 
-/// Every layer with its command-line name, in drawing order.
+/// Every default layer with its command-line name, in drawing order (`--hide`).
 const std::vector<std::pair<Layer, std::string>>& layerNames();
 
-/// Parses "voronoi,circles" into layers. Throws std::invalid_argument naming the unknown name
-/// and listing the known ones.
+/// Every optional layer (off unless asked for) with its command-line name (`--show`).
+const std::vector<std::pair<Layer, std::string>>& optionalLayerNames();
+
+/// Parses "voronoi,circles" into default layers. Throws std::invalid_argument naming the
+/// unknown name and listing the known ones.
 std::set<Layer> parseLayers(const std::string& commaSeparated);
+
+/// Parses "heat" into optional layers, the same way.
+std::set<Layer> parseOptionalLayers(const std::string& commaSeparated);
 
 }  // namespace uav::figure

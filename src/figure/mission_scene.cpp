@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "figure/field_layers.h"
+#include "figure/heat_layer.h"
 #include "figure/overlay_placement.h"
 #include "render/palette.h"
 
@@ -32,13 +33,20 @@ class SceneBuilder {
     const planner::Rect& b = w.threats().battlefield;
     scene_.view = {b.min.x(), b.min.y(), b.max.x(), b.max.y()};
     scene_.axes.show = shown(Layer::Axes);
+    style_ = densityStyle(screenDensity(w.planner(), scene_.view, o.widthPx, o.heightPx));
   }
 
   bool shown(Layer l) const { return !o_.hidden.count(l); }
 
-  void threats() { drawThreats(w_.threats(), o_.hidden, scene_, field_); }
+  /// The radar cost density under everything, when asked for (`--show heat`).
+  void heat() {
+    if (o_.shown.count(Layer::Heat))
+      scene_.heat = radarHeatMap(w_.planner(), scene_.view, o_.widthPx, o_.heightPx);
+  }
 
-  void roadmap() { drawRoadmap(w_.planner(), o_.hidden, scene_, field_); }
+  void threats() { drawThreats(w_.threats(), o_.hidden, style_, scene_, field_); }
+
+  void roadmap() { drawRoadmap(w_.planner(), o_.hidden, style_, scene_, field_); }
 
   /// The planned paths of the given replans, thin: green for a leg's initial plan, red after.
   void planned(const std::vector<int>& ids) {
@@ -49,6 +57,7 @@ class SceneBuilder {
       line.pointsKm.assign(r.plan.path.begin(), r.plan.path.end());
       line.color = r.initialOfLeg ? pal::initialTrack : pal::replannedTrack;
       line.widthPx = pal::plannedWidthPx;
+      line.labelsKeepOff = true;
       scene_.polylines.push_back(std::move(line));
       (r.initialOfLeg ? drewInitial_ : drewReplanned_) = true;
     }
@@ -69,6 +78,7 @@ class SceneBuilder {
           const bool initial = replans[s.planId].initialOfLeg;
           line.color = initial ? pal::initialTrack : pal::replannedTrack;
           line.widthPx = pal::flownWidthPx;
+          line.labelsKeepOff = true;
           line.pointsKm.push_back(last);
           scene_.polylines.push_back(std::move(line));
           run = &scene_.polylines.back();
@@ -96,6 +106,7 @@ class SceneBuilder {
           line.color = pal::targetMove;
           line.widthPx = pal::targetMoveWidthPx;
           line.style = LineStyle::Dotted;
+          line.labelsKeepOff = true;
           scene_.polylines.push_back(std::move(line));
           marker(m.from, MarkerShape::Diamond, pal::targetSizePx, pal::fadedTargetFill,
                  pal::fadedTargetStroke);
@@ -222,6 +233,7 @@ class SceneBuilder {
   const sim::World& w_;
   const FigureOptions& o_;
   render::Scene scene_;
+  DensityStyle style_;
   FieldDrawn field_;
   bool drewInitial_ = false, drewReplanned_ = false;
   bool drewTarget_ = false, drewMove_ = false, drewHit_ = false, drewStart_ = false,
@@ -256,6 +268,7 @@ std::vector<Leg> missionLegs(const sim::World& world) {
 render::Scene missionScene(const sim::World& world, const FigureOptions& options) {
   SceneBuilder b(world, options);
   const std::vector<int> plans = allFoundReplans(world);
+  b.heat();
   b.threats();
   b.roadmap();
   b.planned(plans);
@@ -275,6 +288,7 @@ render::Scene legScene(const sim::World& world, size_t legIndex, const FigureOpt
   const Leg& leg = legs.at(legIndex);
   const sim::Replan& first = world.recording().replans[leg.replans.front()];
   SceneBuilder b(world, options);
+  b.heat();
   b.threats();
   b.roadmap();
   b.planned(leg.replans);

@@ -12,7 +12,8 @@
 namespace uav::figure {
 
 struct FigureOptions {
-  std::set<Layer> hidden;  ///< layers not drawn
+  std::set<Layer> hidden;  ///< default layers not drawn
+  std::set<Layer> shown;   ///< optional layers drawn (Layer::Heat)
   bool hud = true;         ///< the HUD panel (time, target, k, replans, costs)
   /// Show the measured planning time in the HUD. Off by default: it is the one thing that
   /// differs between two runs, and headless figures are deterministic pixel for pixel.

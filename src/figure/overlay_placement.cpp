@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <array>
+#include <climits>
 #include <cmath>
+#include <vector>
 
 #include "render/palette.h"
 
@@ -14,10 +16,74 @@ using render::LegendEntry;
 using render::MarkerShape;
 using render::PointKm;
 
+/// Something a box in a corner would hide, and how much that matters.
+struct Item {
+  PointKm at;
+  double weight = 0.0;
+  bool key = false;    ///< a target, a hit or the UAV: never hidden when a corner is free of them
+  bool field = false;  ///< a threat, its disc or a Voronoi edge: the ground the story is told on
+};
+
+/// The field's items together weigh at most this much: more (thousands of threats) would
+/// outweigh the tracks, which are the figure's story, and push a box over them. Paper-scale
+/// fields weigh a few hundred, so their weights stand as they are.
+constexpr double kFieldWeightCap = 2000.0;
+
+/// Everything the boxes could hide, in the scene's order (the scores are summed in it), and
+/// whether the field is dense (its weight was capped).
+std::vector<Item> itemsOf(const render::Scene& scene, bool& dense) {
+  std::vector<Item> items;
+  // Markers (targets and the UAV above all, then threats) matter most, then circles; lines by
+  // how much of them lies inside.
+  for (const render::Marker& m : scene.markers) {
+    const bool key = m.shape == MarkerShape::Diamond || m.shape == MarkerShape::Aircraft ||
+                     m.shape == MarkerShape::Star;
+    const bool threat = m.fill == pal::radarMarkerFill || m.fill == pal::samMarkerFill;
+    items.push_back({m.positionKm, key ? 40.0 : 10.0, key, threat});
+  }
+  for (const render::Circle& cc : scene.circles) items.push_back({cc.centreKm, 6.0, false, true});
+  for (const render::DiscUnion& u : scene.discUnions)
+    for (const render::Disc& d : u.discs) items.push_back({d.centreKm, 6.0, false, true});
+  // Tracks and moves are the figure's story: a 20 km piece of one weighs like a tenth of a
+  // threat marker; a piece of Voronoi edge a tenth of that. A sample every 20 km of arc length,
+  // however densely the line is drawn (a flown track has a vertex per km), so a line weighs by
+  // its length inside the box.
+  constexpr double kSpacingKm = 20.0;
+  auto sample = [&](const PointKm* points, size_t n, render::Color color) {
+    const bool edge = color == pal::voronoiEdge || color == pal::lethalVoronoiEdge;
+    const double weight = edge ? 0.1 : 1.0;
+    double toNext = 0.5 * kSpacingKm;
+    for (size_t i = 1; i < n; ++i) {
+      const PointKm a = points[i - 1], d = points[i] - a;
+      const double len = d.norm();
+      double at = toNext;
+      for (; at < len; at += kSpacingKm) items.push_back({a + d * (at / len), weight, false, edge});
+      toNext = at - len;
+    }
+  };
+  // Segment sets are drawn before the polylines, and sampled in that order too.
+  for (const render::SegmentSet& set : scene.segmentSets)
+    for (size_t k = 0; k + 1 < set.endsKm.size(); k += 2) sample(&set.endsKm[k], 2, set.color);
+  for (const render::Polyline& l : scene.polylines) sample(l.pointsKm.data(), l.pointsKm.size(), l.color);
+  double fieldWeight = 0.0;
+  for (const Item& item : items) fieldWeight += item.field ? item.weight : 0.0;
+  dense = fieldWeight > kFieldWeightCap;
+  if (dense) {
+    const double scale = kFieldWeightCap / fieldWeight;
+    for (Item& item : items) item.weight *= item.field ? scale : 1.0;
+  }
+  return items;
+}
+
+/// What a box hides: the key items (targets, hits, the UAV), and the weight of everything.
+struct Hidden {
+  int keys = 0;
+  double score = 0.0;
+};
+
 /// What lies under a box of boxW x boxH px in a corner of the plot.
-double clutter(const render::Scene& scene, int widthPx, int heightPx, render::LegendPosition c,
-               double boxW, double boxH) {
-  const render::ViewRect& v = scene.view;
+Hidden clutter(const std::vector<Item>& items, const render::ViewRect& v, int widthPx,
+               int heightPx, render::LegendPosition c, double boxW, double boxH) {
   const double w = v.xMaxKm - v.xMinKm, h = v.yMaxKm - v.yMinKm;
   const double kmPerPx = std::max(w / (0.85 * widthPx), h / (0.85 * heightPx));
   const double bw = std::min(w, boxW * kmPerPx), bh = std::min(h, boxH * kmPerPx);
@@ -26,43 +92,19 @@ double clutter(const render::Scene& scene, int widthPx, int heightPx, render::Le
   const bool north =
       c == render::LegendPosition::NorthEast || c == render::LegendPosition::NorthWest;
   const double x0 = east ? v.xMaxKm - bw : v.xMinKm, y0 = north ? v.yMaxKm - bh : v.yMinKm;
-  auto inBox = [&](const PointKm& p) {
-    return p.x() >= x0 && p.x() <= x0 + bw && p.y() >= y0 && p.y() <= y0 + bh;
-  };
-  double n = 0;
-  // Markers (targets and the UAV above all, then threats) matter most, then circles; lines by
-  // how much of them lies inside.
-  for (const render::Marker& m : scene.markers) {
-    const bool key = m.shape == MarkerShape::Diamond || m.shape == MarkerShape::Aircraft ||
-                     m.shape == MarkerShape::Star;
-    n += inBox(m.positionKm) ? (key ? 40 : 10) : 0;  // never hide a target or the UAV
-  }
-  for (const render::Circle& cc : scene.circles) n += inBox(cc.centreKm) ? 6 : 0;
-  for (const render::Polyline& l : scene.polylines) {
-    // Tracks and moves are the figure's story: a 20 km piece of one weighs like a tenth of a
-    // threat marker; a piece of Voronoi edge a tenth of that.
-    const double weight =
-        l.color == pal::voronoiEdge || l.color == pal::lethalVoronoiEdge ? 0.1 : 1.0;
-    // A sample every 20 km of arc length, however densely the line is drawn (a flown track has
-    // a vertex per km), so a line weighs by its length inside the box.
-    constexpr double kSpacingKm = 20.0;
-    double toNext = 0.5 * kSpacingKm;
-    for (size_t i = 1; i < l.pointsKm.size(); ++i) {
-      const PointKm a = l.pointsKm[i - 1], d = l.pointsKm[i] - a;
-      const double len = d.norm();
-      double at = toNext;
-      for (; at < len; at += kSpacingKm) n += inBox(a + d * (at / len)) ? weight : 0;
-      toNext = at - len;
+  Hidden hidden;
+  for (const Item& item : items) {
+    const PointKm& p = item.at;
+    if (p.x() >= x0 && p.x() <= x0 + bw && p.y() >= y0 && p.y() <= y0 + bh) {
+      hidden.score += item.weight;
+      hidden.keys += item.key ? 1 : 0;
     }
   }
-  return n;
+  return hidden;
 }
 
 }  // namespace
 
-/// Puts the legend and the HUD in the two corners of the plot where they hide least: every
-/// pair of distinct corners is scored by what lies under the two boxes (targets and the UAV
-/// weigh most), ties going to the usual places (legend north-east, HUD north-west).
 void placeOverlays(render::Scene& scene, int widthPx, int heightPx) {
   using render::LegendPosition;
   const bool legend = !scene.legend.entries.empty(),
@@ -89,13 +131,28 @@ void placeOverlays(render::Scene& scene, int widthPx, int heightPx) {
   const std::array<LegendPosition, 4> hudOrder = {
       LegendPosition::NorthWest, LegendPosition::NorthEast, LegendPosition::SouthWest,
       LegendPosition::SouthEast};
+  // Each box's clutter in each corner once (a dense field has hundreds of thousands of items).
+  bool dense = false;
+  const std::vector<Item> items = itemsOf(scene, dense);
+  auto index = [](LegendPosition c) { return static_cast<size_t>(c); };
+  std::array<Hidden, 4> legendClutter{}, hudClutter{};
+  for (LegendPosition c : legendOrder) {
+    if (legend) legendClutter[index(c)] = clutter(items, scene.view, widthPx, heightPx, c, legendW, legendH);
+    if (hud) hudClutter[index(c)] = clutter(items, scene.view, widthPx, heightPx, c, hudW, hudH);
+  }
+  // Over a dense field: fewest targets, hits and UAVs hidden first (its thousands of threats
+  // must not outweigh the one target), then the least weight hidden. Over a paper-scale field
+  // the weights alone, as the paper's figures have always been placed.
+  int bestKeys = INT_MAX;
   double best = INFINITY;
   for (LegendPosition l : legendOrder) {
     for (LegendPosition h : hudOrder) {
       if (legend && hud && l == h) continue;
-      const double score = (legend ? clutter(scene, widthPx, heightPx, l, legendW, legendH) : 0.0) +
-                           (hud ? clutter(scene, widthPx, heightPx, h, hudW, hudH) : 0.0);
-      if (score < best) {  // strict: ties keep the earlier (usual) corners
+      const int keys = dense ? legendClutter[index(l)].keys + hudClutter[index(h)].keys : 0;
+      const double score = legendClutter[index(l)].score + hudClutter[index(h)].score;
+      // strict: ties keep the earlier (usual) corners
+      if (keys < bestKeys || (keys == bestKeys && score < best)) {
+        bestKeys = keys;
         best = score;
         scene.legend.position = l;
         scene.hud.corner = h;

@@ -27,11 +27,17 @@ set_target_properties(uavsim_imgui_opengl3 PROPERTIES POSITION_INDEPENDENT_CODE 
 add_library(uavsim_render STATIC
   async_png_writer.cpp
   circle_pass.cpp
+  color_bar.cpp
+  colormap.cpp
+  coverage_pass.cpp
+  coverage_raster.cpp
   figure_renderer.cpp
   gl_context.cpp
   gl_program.cpp
+  heat_pass.cpp
   image_compare.cpp
   imgui_layer.cpp
+  label_placement.cpp
   legend_layout.cpp
   line_pass.cpp
   marker_pass.cpp

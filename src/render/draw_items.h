@@ -23,6 +23,20 @@ struct CircleInstance {
 };
 static_assert(sizeof(CircleInstance) == 14 * sizeof(float));
 
+/// One disc of a disc union: 3 floats, matching the disc union shader's instance attribute.
+struct DiscInstance {
+  float centreX = 0.0f;  ///< px
+  float centreY = 0.0f;  ///< px
+  float radius = 0.0f;   ///< px
+};
+static_assert(sizeof(DiscInstance) == 3 * sizeof(float));
+
+/// The discs of one DiscUnion, filled as one layer.
+struct DiscBatch {
+  Color fill;
+  std::vector<DiscInstance> discs;
+};
+
 /// One polyline segment: 6 floats, matching the line shader's instance attributes.
 struct SegmentInstance {
   float x0 = 0.0f;  ///< start, px
@@ -63,6 +77,7 @@ static_assert(sizeof(MarkerInstance) == 14 * sizeof(float));
 
 /// Everything the GL passes draw for the plot, in draw order.
 struct SceneGeometry {
+  std::vector<DiscBatch> discUnions;
   std::vector<CircleInstance> circles;
   std::vector<LineBatch> lineBatches;
   std::vector<MarkerInstance> markers;
@@ -83,7 +98,7 @@ void appendPolyline(LineBatch& batch, const std::vector<PixelPoint>& points, con
 MarkerInstance markerInstance(PixelPoint at, MarkerShape shape, float sizePx, const Color& fill,
                               const Color& stroke, float strokeWidthPx, double rotationRad);
 
-/// Converts the scene's circles, polylines and markers to pixel space, dropping what lies wholly
+/// Converts the scene's disc unions, circles, polylines and markers to pixel space, dropping what lies wholly
 /// outside the plot area and batching consecutive polylines with the same stroke.
 SceneGeometry buildSceneGeometry(const Scene& scene, const PlotTransform& transform);
 

@@ -5,9 +5,13 @@
 #include <stdexcept>
 
 #include "render/circle_pass.h"
+#include "render/color_bar.h"
+#include "render/coverage_pass.h"
+#include "render/coverage_raster.h"
 #include "render/draw_items.h"
 #include "render/gl_api.h"
 #include "render/gl_context.h"
+#include "render/heat_pass.h"
 #include "render/imgui_layer.h"
 #include "render/legend_layout.h"
 #include "render/line_pass.h"
@@ -49,6 +53,22 @@ LineBatch gridBatch(const Scene& scene, const PlotLayout& layout) {
   return batch;
 }
 
+// Solid line batches of at least this many segments are covered on the CPU (CoverageRaster):
+// past a few thousand, llvmpipe's per-triangle cost makes the instanced quads the slowest part of
+// a frame. Paper figures have a few hundred segments at most, and draw as they always did.
+constexpr size_t kCpuLineSegments = 4096;
+
+bool coveredOnCpu(const LineBatch& batch) {
+  return batch.style == LineStyle::Solid && batch.segments.size() >= kCpuLineSegments;
+}
+
+// Clears `raster` over the plot area's whole pixels: where CPU coverage is computed.
+void resetOver(CoverageRaster& raster, const PixelRect& area) {
+  const int x0 = static_cast<int>(std::floor(area.x0)), y0 = static_cast<int>(std::floor(area.y0));
+  raster.reset(x0, y0, static_cast<int>(std::ceil(area.x1)) - x0,
+               static_cast<int>(std::ceil(area.y1)) - y0);
+}
+
 }  // namespace
 
 struct FigureRenderer::Impl {
@@ -62,9 +82,51 @@ struct FigureRenderer::Impl {
   std::unique_ptr<GlContext> context;
   float fontPx;
   ImGuiLayer gui;
+  HeatPass heat;
+  CoveragePass coverage;
+  CoverageRaster raster;            // reused by every CPU-covered layer
+  std::vector<std::uint8_t> alpha;  // its 8-bit alpha, uploaded by `coverage`
   CirclePass circles;
   LinePass lines;
   MarkerPass markers;
+
+  /// Disc unions are always covered on the CPU, however few their discs: one look at every
+  /// count.
+  void drawDiscUnions(const std::vector<DiscBatch>& batches, const PixelRect& plotArea, int w,
+                      int h) {
+    for (const DiscBatch& batch : batches) {
+      resetOver(raster, plotArea);
+      raster.addDiscs(batch.discs);
+      raster.alpha8(batch.fill.a, alpha);
+      coverage.draw(raster, alpha, batch.fill, w, h);
+    }
+  }
+
+  /// Line batches in order: runs of ordinary ones through the line pass, big solid ones
+  /// covered on the CPU.
+  void drawLines(const std::vector<LineBatch>& batches, const PixelRect& plotArea, int w, int h) {
+    if (std::none_of(batches.begin(), batches.end(), coveredOnCpu)) {
+      lines.draw(batches, plotArea, w, h);
+      return;
+    }
+    for (size_t i = 0; i < batches.size();) {
+      size_t end = i;
+      while (end < batches.size() && !coveredOnCpu(batches[end])) ++end;
+      if (end > i) {
+        lines.draw(std::vector<LineBatch>(batches.begin() + static_cast<long>(i),
+                                          batches.begin() + static_cast<long>(end)),
+                   plotArea, w, h);
+        i = end;
+        continue;
+      }
+      const LineBatch& batch = batches[i++];
+      setScissor(plotArea, h);
+      resetOver(raster, plotArea);
+      raster.addSegments(batch.segments, batch.widthPx);
+      raster.alpha8(batch.color.a * std::min(batch.widthPx, 1.0f), alpha);
+      coverage.draw(raster, alpha, batch.color, w, h);
+    }
+  }
 };
 
 FigureRenderer::FigureRenderer(int width, int height, RenderOptions options)
@@ -106,6 +168,9 @@ PlotLayout FigureRenderer::layoutFor(const Scene& scene) const {
           metrics.maxYTickLabelWidthPx, textWidth(fonts.body, fonts.bodyPx, formatTick(t, step)));
     }
   }
+  metrics.rightReservePx = colorBarReservePx(scene, fonts.bodyPx, [&](const std::string& text) {
+    return textWidth(fonts.body, fonts.bodyPx, text);
+  });
   return computeLayout(r.context->width(), r.context->height(), scene, metrics);
 }
 
@@ -144,23 +209,42 @@ Image FigureRenderer::renderFrame(const Scene& scene, const UiInput* input,
   glClear(GL_COLOR_BUFFER_BIT);
   glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_FALSE);
   setScissor(layout.plotArea, h);
+  if (scene.heat) {
+    const ViewRect& e = scene.heat->extentKm;
+    const PixelPoint p0 = layout.transform.toPixel(PointKm(e.xMinKm, e.yMaxKm));
+    const PixelPoint p1 = layout.transform.toPixel(PointKm(e.xMaxKm, e.yMinKm));
+    r.heat.drawMap(*scene.heat, PixelRect{p0.x, p0.y, p1.x, p1.y}, w, h);
+  }
   if (scene.axes.show && scene.axes.showGrid) {
     r.lines.draw({gridBatch(scene, layout)}, layout.plotArea, w, h);
   }
   const SceneGeometry geometry = buildSceneGeometry(scene, layout.transform);
+  r.drawDiscUnions(geometry.discUnions, layout.plotArea, w, h);
   r.circles.draw(geometry.circles, w, h);
-  r.lines.draw(geometry.lineBatches, layout.plotArea, w, h);
+  r.drawLines(geometry.lineBatches, layout.plotArea, w, h);
   setScissor(layout.plotArea, h);
   r.markers.draw(geometry.markers, w, h);
   glDisable(GL_SCISSOR_TEST);
 
+  const TextWidthFn measure = [&](const std::string& text) {
+    return textWidth(fonts.body, fonts.bodyPx, text);
+  };
+  ColorBarLayout colorBar;
+  if (scene.heat) {
+    colorBar = layoutColorBar(*scene.heat, layout.plotArea, fonts.bodyPx, measure);
+    r.heat.drawBar(colorBar.bar, w, h);  // in the margin: no scissor
+  }
+
   // Overlay: labels, axes, legend box, title on ImGui's canvas list; the HUD is a window.
   ImDrawList* canvas = r.gui.canvas();
-  drawLabels(canvas, fonts, scene, layout.transform);
+  const LegendLayout legend = layoutLegend(scene.legend, layout.plotArea, fonts.bodyPx, measure);
+  // Labels that are drawn only where they fit keep off the legend and the HUD.
+  std::vector<PixelRect> overlays;
+  if (legend.visible) overlays.push_back(legend.box);
+  if (const auto hud = hudBox(fonts, scene.hud, layout.plotArea)) overlays.push_back(*hud);
+  drawLabels(canvas, fonts, scene, layout.transform, overlays);
   drawAxes(canvas, fonts, scene, layout);
-  const LegendLayout legend = layoutLegend(
-      scene.legend, layout.plotArea, fonts.bodyPx,
-      [&](const std::string& text) { return textWidth(fonts.body, fonts.bodyPx, text); });
+  if (scene.heat) drawColorBar(canvas, fonts, *scene.heat, colorBar);
   drawLegendBox(canvas, fonts, scene.legend, legend);
   drawTitle(canvas, fonts, scene.title, layout.plotArea);
   drawHud(fonts, scene.hud, layout.plotArea);

@@ -27,6 +27,23 @@ class GlProgram {
   GLuint id_ = 0;
 };
 
+/// The unit square (attribute 0, corners in [0,1]^2) as a 4-vertex triangle strip, drawn once:
+/// the quad the coverage and heat passes stretch over a pixel rectangle.
+class UnitQuad {
+ public:
+  UnitQuad();
+  ~UnitQuad();
+  UnitQuad(const UnitQuad&) = delete;
+  UnitQuad& operator=(const UnitQuad&) = delete;
+
+  /// Draws the strip with the current program.
+  void draw() const;
+
+ private:
+  GLuint vao_ = 0;
+  GLuint vbo_ = 0;
+};
+
 /// A vertex array with one per-vertex unit quad (attribute 0, corners in [0,1]^2, drawn as a
 /// 4-vertex triangle strip) and one per-instance buffer whose layout the owner sets up.
 class InstancedQuad {

@@ -4,9 +4,11 @@
 
 #include <algorithm>
 #include <cfloat>
+#include <cstdint>
 #include <cmath>
 #include <vector>
 
+#include "render/label_placement.h"
 #include "render/palette.h"
 
 namespace uav::render {
@@ -53,13 +55,26 @@ float textWidth(ImFont* font, float sizePx, const std::string& text) {
 }
 
 void drawLabels(ImDrawList* list, const OverlayFonts& fonts, const Scene& scene,
-                const PlotTransform& transform) {
+                const PlotTransform& transform, const std::vector<PixelRect>& overlays) {
   if (scene.labels.empty()) return;
   const PixelRect& area = transform.plotArea();
-  list->PushClipRect(ImVec2(area.x0, area.y0), ImVec2(area.x1, area.y1), true);
-  for (const Label& label : scene.labels) {
+  // Where each label's text goes (top-left and size, px), and whether it is drawn at all.
+  struct Placed {
+    float x = 0.0f, y = 0.0f;
+    ImVec2 size;
+  };
+  std::vector<Placed> placed(scene.labels.size());
+  std::vector<LabelBox> boxes;
+  std::vector<size_t> boxOf(scene.labels.size(), SIZE_MAX);
+  bool anyIfRoom = false;
+  for (size_t i = 0; i < scene.labels.size(); ++i) {
+    const Label& label = scene.labels[i];
     if (label.text.empty() || label.color.invisible()) continue;
     const PixelPoint anchor = transform.toPixel(label.anchorKm);
+    // An IfRoom label off the plot is never drawn: not even measured (dense fields have many).
+    if (label.fit == LabelFit::IfRoom &&
+        (anchor.x < area.x0 || anchor.x > area.x1 || anchor.y < area.y0 || anchor.y > area.y1))
+      continue;
     const ImVec2 size = textSize(fonts.body, fonts.bodyPx, label.text);
     float x = anchor.x + label.offsetXPx;
     float y = anchor.y - label.offsetYPx;
@@ -67,6 +82,56 @@ void drawLabels(ImDrawList* list, const OverlayFonts& fonts, const Scene& scene,
     if (label.hAlign == HAlign::Right) x -= size.x;
     if (label.vAlign == VAlign::Middle) y -= 0.5f * size.y;
     if (label.vAlign == VAlign::Bottom) y -= size.y;
+    placed[i] = Placed{x, y, size};
+    anyIfRoom = anyIfRoom || label.fit == LabelFit::IfRoom;
+    // The box as drawn: whole pixels, and the background's padding.
+    const float pad = label.background.invisible() ? 0.0f : 2.0f;
+    boxOf[i] = boxes.size();
+    boxes.push_back({PixelRect{std::round(x) - pad, std::round(y) - (pad > 0.0f ? 1.0f : 0.0f),
+                               std::round(x + size.x) + pad,
+                               std::round(y + size.y) + (pad > 0.0f ? 1.0f : 0.0f)},
+                     label.fit == LabelFit::IfRoom});
+  }
+  std::vector<bool> drawn(boxes.size(), true);
+  if (anyIfRoom) {
+    // A label that is drawn only where it fits covers no marker and no track either (touching
+    // is fine: a label sits beside its own marker), and keeps clear of the legend and the HUD.
+    std::vector<LabelObstacle> obstacles;
+    for (const PixelRect& o : overlays) obstacles.push_back({o, kLabelGapPx});
+    for (const Marker& m : scene.markers) {
+      const PixelPoint at = transform.toPixel(m.positionKm);
+      const float half = 0.5f * (m.sizePx + m.strokeWidthPx);
+      obstacles.push_back({PixelRect{at.x - half, at.y - half, at.x + half, at.y + half}, 0.0f});
+    }
+    // Tracks: their segments in pieces of at most 8 px, so that a long diagonal leg blocks only
+    // the pixels near it, not its whole bounding box.
+    for (const Polyline& line : scene.polylines) {
+      if (!line.labelsKeepOff) continue;
+      const float half = 0.5f * std::max(line.widthPx, 1.0f) + 1.0f;
+      for (size_t k = 1; k < line.pointsKm.size(); ++k) {
+        const PixelPoint a = transform.toPixel(line.pointsKm[k - 1]);
+        const PixelPoint b = transform.toPixel(line.pointsKm[k]);
+        const float length = std::hypot(b.x - a.x, b.y - a.y);
+        if (!std::isfinite(length)) continue;
+        const int pieces = std::clamp(static_cast<int>(std::ceil(length / 8.0f)), 1, 4096);
+        for (int p = 0; p < pieces; ++p) {
+          const float t0 = static_cast<float>(p) / pieces, t1 = static_cast<float>(p + 1) / pieces;
+          const float x0 = a.x + t0 * (b.x - a.x), y0 = a.y + t0 * (b.y - a.y);
+          const float x1 = a.x + t1 * (b.x - a.x), y1 = a.y + t1 * (b.y - a.y);
+          obstacles.push_back({PixelRect{std::min(x0, x1) - half, std::min(y0, y1) - half,
+                                         std::max(x0, x1) + half, std::max(y0, y1) + half},
+                               0.0f});
+        }
+      }
+    }
+    drawn = placeLabels(boxes, obstacles, area, scene.maxFittedLabels);
+  }
+  list->PushClipRect(ImVec2(area.x0, area.y0), ImVec2(area.x1, area.y1), true);
+  for (size_t i = 0; i < scene.labels.size(); ++i) {
+    if (boxOf[i] == SIZE_MAX || !drawn[boxOf[i]]) continue;
+    const Label& label = scene.labels[i];
+    const float x = placed[i].x, y = placed[i].y;
+    const ImVec2 size = placed[i].size;
     if (x > area.x1 || y > area.y1 || x + size.x < area.x0 || y + size.y < area.y0) continue;
     if (!label.background.invisible()) {
       const float pad = 2.0f;
@@ -139,6 +204,37 @@ void drawAxes(ImDrawList* list, const OverlayFonts& fonts, const Scene& scene,
   }
 }
 
+void drawColorBar(ImDrawList* list, const OverlayFonts& fonts, const HeatMap& heat,
+                  const ColorBarLayout& layout) {
+  if (!layout.visible) return;
+  const ImU32 axisColor = toImColor(palette::axis);
+  const PixelRect& b = layout.bar;
+  list->AddRect(ImVec2(b.x0, b.y0), ImVec2(b.x1, b.y1), axisColor, 0.0f, 0, 1.0f);
+  for (const ColorBarTickLayout& t : layout.ticks) {
+    list->AddLine(ImVec2(b.x1 - 1.0f, t.y), ImVec2(b.x1 + layout.tickLengthPx, t.y), axisColor,
+                  1.0f);
+    addText(list, fonts.body, fonts.bodyPx, t.labelPos.x, t.labelPos.y, palette::axis, t.label);
+  }
+  if (heat.title.empty()) return;
+  // Drawn horizontally, then turned a quarter turn counter-clockwise about its centre, as the y
+  // axis label (exact, so glyphs stay crisp): it reads bottom to top.
+  const float w = textWidth(fonts.body, fonts.bodyPx, heat.title);
+  const float cx = layout.titleCentre.x, cy = layout.titleCentre.y;
+  // ImGui drops glyphs outside the clip rectangle before they are turned; the title lies along
+  // the right margin, so unturned it may run past the image's edge.
+  list->PushClipRect(ImVec2(-1e5f, -1e5f), ImVec2(1e5f, 1e5f), false);
+  const int first = list->VtxBuffer.Size;
+  addText(list, fonts.body, fonts.bodyPx, cx - 0.5f * w, cy - 0.5f * fonts.bodyPx, palette::text,
+          heat.title);
+  for (int i = first; i < list->VtxBuffer.Size; ++i) {
+    ImVec2& p = list->VtxBuffer[i].pos;
+    const float dx = p.x - cx;
+    const float dy = p.y - cy;
+    p = ImVec2(cx + dy, cy - dx);
+  }
+  list->PopClipRect();
+}
+
 void drawLegendBox(ImDrawList* list, const OverlayFonts& fonts, const Legend& legend,
                    const LegendLayout& layout) {
   if (!layout.visible) return;
@@ -182,39 +278,65 @@ void drawTitle(ImDrawList* list, const OverlayFonts& fonts, const std::string& t
   }
 }
 
-void drawHud(const OverlayFonts& fonts, const Hud& hud, const PixelRect& plotArea) {
-  if (!hud.show || hud.rows.empty()) return;
-  const float f = fonts.bodyPx;
-  const ImVec2 padding(std::round(0.55f * f), std::round(0.4f * f));
-  const float rowGap = std::round(0.2f * f);
-  const float columnGap = std::round(0.9f * f);
+namespace {
+
+/// The HUD window's spacing, size and place, px: computed from the text, never from an earlier
+/// frame.
+struct HudFrame {
+  ImVec2 padding;
+  float rowGap = 0.0f;
+  float columnGap = 0.0f;
   float keyW = 0.0f;
+  ImVec2 size;
+  ImVec2 position;
+};
+
+HudFrame hudFrame(const OverlayFonts& fonts, const Hud& hud, const PixelRect& plotArea) {
+  HudFrame h;
+  const float f = fonts.bodyPx;
+  h.padding = ImVec2(std::round(0.55f * f), std::round(0.4f * f));
+  h.rowGap = std::round(0.2f * f);
+  h.columnGap = std::round(0.9f * f);
   float valueW = 0.0f;
   for (const HudRow& row : hud.rows) {
-    keyW = std::max(keyW, textWidth(fonts.body, f, row.key));
+    h.keyW = std::max(h.keyW, textWidth(fonts.body, f, row.key));
     valueW = std::max(valueW, textWidth(fonts.body, f, row.value));
   }
   const float rows = static_cast<float>(hud.rows.size());
-  const ImVec2 size(std::ceil(2.0f * padding.x + keyW + columnGap + valueW) + 1.0f,
-                    std::ceil(2.0f * padding.y + rows * f + (rows - 1.0f) * rowGap) + 1.0f);
+  h.size = ImVec2(std::ceil(2.0f * h.padding.x + h.keyW + h.columnGap + valueW) + 1.0f,
+                  std::ceil(2.0f * h.padding.y + rows * f + (rows - 1.0f) * h.rowGap) + 1.0f);
   const float inset = std::round(0.6f * f);
+  const bool east =
+      hud.corner == LegendPosition::NorthEast || hud.corner == LegendPosition::SouthEast;
+  const bool north =
+      hud.corner == LegendPosition::NorthEast || hud.corner == LegendPosition::NorthWest;
+  h.position = ImVec2(east ? std::round(plotArea.x1 - inset - h.size.x) : plotArea.x0 + inset,
+                      north ? plotArea.y0 + inset : std::round(plotArea.y1 - inset - h.size.y));
+  return h;
+}
 
-  ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, padding);
-  ImGui::PushStyleVar(ImGuiStyleVar_ItemSpacing, ImVec2(0.0f, rowGap));
+}  // namespace
+
+std::optional<PixelRect> hudBox(const OverlayFonts& fonts, const Hud& hud,
+                                const PixelRect& plotArea) {
+  if (!hud.show || hud.rows.empty()) return std::nullopt;
+  const HudFrame h = hudFrame(fonts, hud, plotArea);
+  return PixelRect{h.position.x, h.position.y, h.position.x + h.size.x, h.position.y + h.size.y};
+}
+
+void drawHud(const OverlayFonts& fonts, const Hud& hud, const PixelRect& plotArea) {
+  if (!hud.show || hud.rows.empty()) return;
+  const HudFrame frame = hudFrame(fonts, hud, plotArea);
+  ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, frame.padding);
+  ImGui::PushStyleVar(ImGuiStyleVar_ItemSpacing, ImVec2(0.0f, frame.rowGap));
   ImGui::PushStyleVar(ImGuiStyleVar_WindowRounding, 3.0f);
   ImGui::PushStyleVar(ImGuiStyleVar_WindowBorderSize, 1.0f);
   ImGui::PushStyleVar(ImGuiStyleVar_WindowMinSize, ImVec2(1.0f, 1.0f));
   ImGui::PushStyleColor(ImGuiCol_WindowBg, toImVec4(palette::hudFill));
   ImGui::PushStyleColor(ImGuiCol_Border, toImVec4(palette::hudBorder));
   ImGui::PushStyleColor(ImGuiCol_Text, toImVec4(palette::hudText));
-  const bool east =
-      hud.corner == LegendPosition::NorthEast || hud.corner == LegendPosition::SouthEast;
-  const bool north =
-      hud.corner == LegendPosition::NorthEast || hud.corner == LegendPosition::NorthWest;
-  ImGui::SetNextWindowPos(
-      ImVec2(east ? std::round(plotArea.x1 - inset - size.x) : plotArea.x0 + inset,
-             north ? plotArea.y0 + inset : std::round(plotArea.y1 - inset - size.y)));
-  ImGui::SetNextWindowSize(size);
+  ImGui::SetNextWindowPos(frame.position);
+  ImGui::SetNextWindowSize(frame.size);
   constexpr ImGuiWindowFlags flags =
       ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoInputs | ImGuiWindowFlags_NoMove |
       ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing |
@@ -225,7 +347,7 @@ void drawHud(const OverlayFonts& fonts, const Hud& hud, const PixelRect& plotAre
       ImGui::PushStyleColor(ImGuiCol_Text, toImVec4(palette::hudKey));
       ImGui::TextUnformatted(row.key.data(), row.key.data() + row.key.size());
       ImGui::PopStyleColor();
-      ImGui::SameLine(padding.x + keyW + columnGap);
+      ImGui::SameLine(frame.padding.x + frame.keyW + frame.columnGap);
       ImGui::TextUnformatted(row.value.data(), row.value.data() + row.value.size());
     }
     ImGui::PopFont();

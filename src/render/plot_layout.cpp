@@ -87,6 +87,7 @@ PlotLayout computeLayout(int widthPx, int heightPx, const Scene& scene,
     top = 1.0f * f;
   }
   if (metrics.titleHeightPx > 0.0f) top = metrics.titleHeightPx + 1.1f * f;
+  right += metrics.rightReservePx;
 
   const float availW = std::max(static_cast<float>(widthPx) - left - right, 1.0f);
   const float availH = std::max(static_cast<float>(heightPx) - top - bottom, 1.0f);

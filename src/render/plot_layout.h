@@ -70,6 +70,7 @@ struct LayoutMetrics {
   float titlePx = 16.0f;              ///< title line height
   float titleHeightPx = 0.0f;         ///< height of the title block; 0 = no title
   float maxYTickLabelWidthPx = 0.0f;  ///< widest y tick label
+  float rightReservePx = 0.0f;        ///< room right of the plot for a colour bar; 0 = none
 };
 
 /// Where everything goes in a width x height figure.

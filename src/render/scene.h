@@ -11,8 +11,9 @@
 /// What to draw, as plain data in km world coordinates (x right, y up). Filling a Scene has no
 /// side effects and needs no GL; FigureRenderer turns it into pixels.
 ///
-/// Draw order: circles, polylines (in the order given), markers, labels, then the axes frame and
-/// ticks, legend, title, HUD. Within each list, later items are drawn over earlier ones.
+/// Draw order: the heat map, disc unions, circles, segment sets, polylines (in the order given),
+/// markers, labels, then the axes frame and ticks, colour bar, legend, title, HUD. Within each
+/// list, later items are drawn over earlier ones.
 namespace uav::render {
 
 /// A point in world coordinates, km.
@@ -31,11 +32,37 @@ struct Circle {
   bool dashedStroke = false;                             ///< dashed outline instead of solid
 };
 
+/// One disc of a DiscUnion.
+struct Disc {
+  PointKm centreKm{0.0, 0.0};  ///< km
+  double radiusKm = 1.0;       ///< km
+};
+
+/// Many discs filled as one translucent layer: their union is blended once with `fill`, so
+/// the layer is no darker where discs overlap (thousands of kill zones read as one zone). No
+/// outline: draw Circles with a transparent fill over it for that.
+struct DiscUnion {
+  std::vector<Disc> discs;
+  Color fill = palette::killZoneFill;
+};
+
 /// An open polyline, e.g. a Voronoi edge or a track.
 struct Polyline {
   std::vector<PointKm> pointsKm;  ///< vertices in order, km; fewer than 2 draws nothing
   Color color = palette::voronoiEdge;
   float widthPx = 1.0f;  ///< stroke width, px; below 1 px is drawn 1 px wide and fainter
+  LineStyle style = LineStyle::Solid;
+  /// LabelFit::IfRoom labels keep off it (a track: the figure's story, never hidden by text).
+  bool labelsKeepOff = false;
+};
+
+/// Many separate straight segments of one stroke, e.g. the edges of a dense Voronoi roadmap:
+/// drawn as two-point Polylines of that stroke would be, without a vector for each segment.
+/// Dashes start afresh on each segment.
+struct SegmentSet {
+  std::vector<PointKm> endsKm;  ///< segment k runs from endsKm[2k] to endsKm[2k + 1], km
+  Color color = palette::voronoiEdge;
+  float widthPx = 1.0f;  ///< as Polyline::widthPx
   LineStyle style = LineStyle::Solid;
 };
 
@@ -60,6 +87,14 @@ enum class HAlign { Left, Center, Right };
 /// Vertical placement of a label relative to its anchor.
 enum class VAlign { Top, Middle, Bottom };
 
+/// Whether a label is always drawn, or only where it fits.
+enum class LabelFit {
+  Always,  ///< drawn wherever it falls (clipped to the plot area)
+  IfRoom   ///< drawn only inside the plot, clear of every label drawn before it, the markers,
+           ///< the tracks (Polyline::labelsKeepOff), the legend and the HUD, and while fewer
+           ///< than Scene::maxFittedLabels such labels are drawn (render/label_placement.h)
+};
+
 /// A text label anchored at a world position, e.g. a threat name.
 struct Label {
   PointKm anchorKm{0.0, 0.0};  ///< anchor, km
@@ -70,6 +105,7 @@ struct Label {
   VAlign vAlign = VAlign::Bottom;  ///< Bottom: the text sits above the anchor
   Color color = palette::text;
   Color background = Color{1.0f, 1.0f, 1.0f, 0.0f};  ///< box behind the text; alpha 0 = none
+  LabelFit fit = LabelFit::Always;
 };
 
 /// A line sample in a legend entry.
@@ -121,6 +157,26 @@ struct ViewRect {
   double yMaxKm = 100.0;
 };
 
+/// A tick of a colour bar: a value on the heat map's scale and its text.
+struct ColorBarTick {
+  float value = 0.0f;
+  std::string label;
+};
+
+/// A scalar field drawn under everything else in the plot area, colour-mapped (magma, from
+/// `low` to `high`; values outside are clamped), interpolated linearly between cell centres,
+/// with a colour bar (its ticks and title) in the right margin.
+struct HeatMap {
+  int columns = 0;            ///< cells along x
+  int rows = 0;               ///< cells along y
+  std::vector<float> values;  ///< columns x rows, row-major, row 0 at yMinKm (the bottom)
+  ViewRect extentKm;          ///< the rectangle the cells tile, km
+  float low = 0.0f;           ///< value at the bottom of the colour map
+  float high = 1.0f;          ///< value at the top
+  std::vector<ColorBarTick> ticks;  ///< on the colour bar, within [low, high]
+  std::string title;                ///< beside the colour bar, read bottom to top
+};
+
 /// Axes box, ticks and labels.
 struct AxisSettings {
   bool show = true;               ///< axes frame, ticks, tick labels and axis labels
@@ -151,10 +207,16 @@ struct Scene {
   std::string title;  ///< above the plot; empty = none
   Color background = palette::background;
 
+  std::optional<HeatMap> heat;  ///< under everything in the plot area; none by default
+  std::vector<DiscUnion> discUnions;
   std::vector<Circle> circles;
+  std::vector<SegmentSet> segmentSets;
   std::vector<Polyline> polylines;
   std::vector<Marker> markers;
   std::vector<Label> labels;
+  /// At most this many LabelFit::IfRoom labels are drawn (the first that fit, in order): more
+  /// would not be read.
+  size_t maxFittedLabels = 60;
   Legend legend;
   Hud hud;
 };

@@ -77,6 +77,27 @@ void dashPattern(LineStyle style, float widthPx, float& onPx, float& periodPx) {
 void appendPolyline(LineBatch& batch, const std::vector<PixelPoint>& points,
                     const PixelRect& clip) {
   if (points.size() < 2) return;
+  if (points.size() == 2) {
+    // One segment (a Voronoi edge; dense roadmaps have hundreds of thousands): nothing to
+    // simplify, so skip the work below. The same segment, arc lengths and bounds as it.
+    const PixelPoint a = points[0];
+    const PixelPoint b = points[1];
+    const double dx = double(b.x) - a.x;
+    const double dy = double(b.y) - a.y;
+    const float total = static_cast<float>(0.0 + std::sqrt(dx * dx + dy * dy));
+    const float reach = strokeReach(batch.widthPx);
+    const float bx0 = std::min(a.x, b.x) - reach;
+    const float by0 = std::min(a.y, b.y) - reach;
+    const float bx1 = std::max(a.x, b.x) + reach;
+    const float by1 = std::max(a.y, b.y) + reach;
+    if (!intersects(clip, bx0, by0, bx1, by1)) return;
+    batch.segments.push_back(SegmentInstance{a.x, a.y, b.x, b.y, 0.0f, total});
+    batch.bounds.x0 = std::min(batch.bounds.x0, bx0);
+    batch.bounds.y0 = std::min(batch.bounds.y0, by0);
+    batch.bounds.x1 = std::max(batch.bounds.x1, bx1);
+    batch.bounds.y1 = std::max(batch.bounds.y1, by1);
+    return;
+  }
   // Arc length at every input point, so dashes keep their phase through the simplification.
   std::vector<double> arc(points.size(), 0.0);
   for (std::size_t i = 1; i < points.size(); ++i) {
@@ -123,6 +144,26 @@ SceneGeometry buildSceneGeometry(const Scene& scene, const PlotTransform& transf
   const PixelRect& clip = transform.plotArea();
   const double scale = transform.pxPerKm();
 
+  for (const DiscUnion& u : scene.discUnions) {
+    if (u.fill.invisible()) continue;
+    DiscBatch batch;
+    batch.fill = u.fill;
+    batch.discs.reserve(u.discs.size());
+    for (const Disc& d : u.discs) {
+      const double radius = d.radiusKm * scale;
+      if (!(radius > 0.0) || !std::isfinite(radius)) continue;
+      double x = 0.0;
+      double y = 0.0;
+      transform.toPixel(d.centreKm.x(), d.centreKm.y(), x, y);
+      const double reach = std::max(radius, 0.5) + 2.0;
+      if (x + reach < clip.x0 || x - reach > clip.x1 || y + reach < clip.y0 || y - reach > clip.y1)
+        continue;
+      batch.discs.push_back(DiscInstance{static_cast<float>(x), static_cast<float>(y),
+                                         static_cast<float>(radius)});
+    }
+    if (!batch.discs.empty()) geometry.discUnions.push_back(std::move(batch));
+  }
+
   for (const Circle& c : scene.circles) {
     const double radius = c.radiusKm * scale;
     if (!(radius > 0.0) || !std::isfinite(radius)) continue;
@@ -146,7 +187,30 @@ SceneGeometry buildSceneGeometry(const Scene& scene, const PlotTransform& transf
     geometry.circles.push_back(instance);
   }
 
+  // Segment sets before the polylines, one batch each: as their segments drawn as two-point
+  // polylines would batch.
   std::vector<PixelPoint> pixels;
+  for (const SegmentSet& set : scene.segmentSets) {
+    if (set.endsKm.size() < 2 || set.color.invisible() || !(set.widthPx > 0.0f)) continue;
+    LineBatch batch;
+    batch.color = set.color;
+    batch.widthPx = set.widthPx;
+    batch.style = set.style;
+    batch.segments.reserve(set.endsKm.size() / 2);
+    for (size_t k = 0; k + 1 < set.endsKm.size(); k += 2) {
+      pixels.clear();
+      for (const PointKm& p : {set.endsKm[k], set.endsKm[k + 1]}) {
+        double x = 0.0;
+        double y = 0.0;
+        transform.toPixel(p.x(), p.y(), x, y);
+        constexpr double kFar = 1e6;
+        pixels.push_back(PixelPoint{static_cast<float>(std::clamp(x, -kFar, kFar)),
+                                    static_cast<float>(std::clamp(y, -kFar, kFar))});
+      }
+      appendPolyline(batch, pixels, clip);
+    }
+    if (!batch.segments.empty()) geometry.lineBatches.push_back(std::move(batch));
+  }
   for (const Polyline& line : scene.polylines) {
     if (line.pointsKm.size() < 2 || line.color.invisible() || !(line.widthPx > 0.0f)) continue;
     if (geometry.lineBatches.empty() ||

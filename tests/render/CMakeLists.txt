@@ -17,3 +17,6 @@ target_link_libraries(golden_render_test PRIVATE uavsim_golden uavsim_render)
 # Not a test: writes the synthetic figure to PNGs for a human to look at.
 add_executable(render_demo render_demo.cpp)
 target_link_libraries(render_demo PRIVATE uavsim_render uavsim_options)
+
+uavsim_test(dense_layers_test render dense_layers_test.cpp)
+target_link_libraries(dense_layers_test PRIVATE uavsim_render)
