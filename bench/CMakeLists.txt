@@ -14,8 +14,9 @@ target_compile_definitions(bench_compare PRIVATE UAVSIM_SOURCE_DIR="${PROJECT_SO
 
 # Scale: 10 to 100,000 radars (docs/performance.md, "Scale").
 add_executable(bench_scale bench_scale.cpp)
-target_link_libraries(bench_scale PRIVATE uavsim_planner uavsim_sim benchmark::benchmark uavsim_options)
-target_include_directories(bench_scale PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(bench_scale PRIVATE uavsim_figure uavsim_render uavsim_sim uavsim_planner benchmark::benchmark uavsim_options)
+# scale_fixture.h: the density goldens' missions, whose frames are timed here.
+target_include_directories(bench_scale PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests/figure)
 # A scale field as a scenario file, for timing a whole run (scripts/bench-scale.sh).
 add_executable(scale_scenario scale_scenario.cpp)
 target_link_libraries(scale_scenario PRIVATE uavsim_planner nlohmann_json::nlohmann_json uavsim_options)

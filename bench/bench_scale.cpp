@@ -13,7 +13,11 @@
 #include "planner/field_generators.h"
 #include "planner/planner.h"
 #include "scale_scenario.h"
+#include "figure/mission_scene.h"
+#include "render/figure_renderer.h"
+#include "scale_fixture.h"
 #include "sim/scenario.h"
+#include "sim/world.h"
 
 namespace {
 
@@ -228,6 +232,31 @@ void BM_LoadScenario(benchmark::State& state) {
   state.counters["MB"] = static_cast<double>(text.size()) / 1e6;
 }
 BENCHMARK(BM_LoadScenario)->Apply(fieldSizes)->Unit(benchmark::kMillisecond);
+
+/// A 1024 x 1024 mission figure (the scene built from the world, then rendered and read back),
+/// without and with the heat layer, on the density goldens' missions (tests/figure/
+/// scale_fixture.h: one target that moves, flown to the end outside the timing).
+void BM_Frame(benchmark::State& state, bool heat) {
+  static std::map<int, std::unique_ptr<uav::sim::World>> worlds;
+  const int radars = static_cast<int>(state.range(0));
+  auto& w = worlds[radars];
+  if (!w) w = std::make_unique<uav::sim::World>(uav::testing::finishedScaleWorld(radars, 7));
+  static uav::render::FigureRenderer renderer(1024, 1024);
+  uav::figure::FigureOptions options;
+  options.hud = false;
+  options.widthPx = options.heightPx = 1024;
+  if (heat) options.shown = {uav::figure::Layer::Heat};
+  for (auto _ : state) {
+    const uav::render::Image image = renderer.render(uav::figure::missionScene(*w, options));
+    benchmark::DoNotOptimize(image.rgb.size());
+  }
+}
+void uniformFieldSizes(benchmark::internal::Benchmark* b) {
+  for (int n : {10, 100, 1000, 10000, 100000}) b->Args({n, 0});
+  b->ArgNames({"radars", "clustered"});
+}
+BENCHMARK_CAPTURE(BM_Frame, plain, false)->Apply(uniformFieldSizes)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Frame, heat, true)->Apply(uniformFieldSizes)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_VoronoiDiagramOnly)->Apply(fieldSizes)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ThreatIndexOnly)->Apply(fieldSizes)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ThreatSumsOnly)->Apply(fieldSizes)->Unit(benchmark::kMillisecond);

@@ -24,6 +24,8 @@ PHASES = [  # (benchmark prefix, label)
     ("BM_PopUpRadar/update", "pop-up radar: roadmap update (in place above 1,000)"),
     ("BM_PopUpRadar/update_and_replan", "pop-up radar: update and replan, paper"),
     ("BM_LoadScenario", "load and validate the scenario (text in memory)"),
+    ("BM_Frame/plain", "1024 x 1024 mission figure (scene and render)"),
+    ("BM_Frame/heat", "the same with the heat layer"),
 ]
 
 
@@ -71,7 +73,7 @@ def figure(times, path):
 
     fig, axes = plt.subplots(1, 2, figsize=(11, 5.4), sharey=True)
     for ax, clustered in zip(axes, (0, 1)):
-        styles = ["o-", "s--", "^--", "v:", "D-", "x-", "<-.", ">-.", "P-", "*--", "h:"]
+        styles = ["o-", "s--", "^--", "v:", "D-", "x-", "<-.", ">-.", "P-", "*--", "h:", "1-", "2--"]
         for (prefix, label), style in zip(PHASES, styles):
             row = times.get((prefix, clustered))
             if not row:
