@@ -133,6 +133,17 @@ class SceneBuilder {
     drewStart_ = true;
   }
 
+  /// Where a pop-up radar destroyed the UAV: a black X over the aircraft, with the radar's id.
+  void destruction() {
+    const auto& d = w_.recording().destroyed;
+    if (!d || !shown(Layer::Uav)) return;
+    marker(d->position, MarkerShape::X, pal::destroyedSizePx, pal::uavStroke, pal::destroyedStroke);
+    render::Label l = sideLabel(d->position, "destroyed by " + d->threat, pal::destroyedStroke);
+    l.background = render::Color{1.0f, 1.0f, 1.0f, 0.8f};
+    scene_.labels.push_back(l);
+    drewDestroyed_ = true;
+  }
+
   void uav() {
     if (!shown(Layer::Uav) || std::isnan(w_.uav().heading)) return;
     render::Marker m;
@@ -228,6 +239,10 @@ class SceneBuilder {
     if (drewUav_)
       e.push_back({"UAV", std::nullopt, std::nullopt,
                    mark(MarkerShape::Aircraft, 16.0f, pal::uavFill, pal::uavStroke)});
+    if (drewDestroyed_)
+      e.push_back({"UAV destroyed", std::nullopt, std::nullopt,
+                   mark(MarkerShape::X, pal::destroyedSizePx, pal::uavStroke,
+                        pal::destroyedStroke)});
   }
 
   const sim::World& w_;
@@ -237,7 +252,7 @@ class SceneBuilder {
   FieldDrawn field_;
   bool drewInitial_ = false, drewReplanned_ = false;
   bool drewTarget_ = false, drewMove_ = false, drewHit_ = false, drewStart_ = false,
-       drewUav_ = false;
+       drewUav_ = false, drewDestroyed_ = false;
 };
 
 std::vector<int> allFoundReplans(const sim::World& w) {
@@ -278,6 +293,7 @@ render::Scene missionScene(const sim::World& world, const FigureOptions& options
   b.targets(all);
   b.startPoint(world.scenario().uav.start);
   b.uav();
+  b.destruction();
   b.title("mission, t = " + format("%.0f s", world.time()));
   b.hud();
   return b.take();

@@ -74,6 +74,9 @@ inline constexpr float startSizePx = 9.0f;
 inline constexpr Color hitMarkFill = Color::hex(0xFFD21F);  ///< yellow star where a hit landed
 inline constexpr Color hitMarkStroke = Color::hex(0x000000);
 inline constexpr float hitMarkSizePx = 18.0f;
+/// Where a pop-up radar destroyed the UAV: a large X, and its label, in dark red.
+inline constexpr Color destroyedStroke = Color::hex(0x9A0000);
+inline constexpr float destroyedSizePx = 20.0f;
 inline constexpr float markerStrokeWidthPx = 1.0f;
 
 }  // namespace uav::render::palette

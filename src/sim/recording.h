@@ -1,6 +1,7 @@
 #pragma once
 /// What a run leaves behind: every step's state, every replan and every target move.
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -57,7 +58,17 @@ struct EventRecord {
   std::string description;
 };
 
-enum class Outcome { Running, AllTargetsHit, NoSafePath, TimeLimit };
+/// The UAV inside a kill zone: a radar popped up with its kill zone over it (the UAV never flies
+/// into one; by the paper's model a UAV inside a kill zone is destroyed).
+struct DestructionRecord {
+  double time = 0.0;        ///< s, the step the radar appeared at
+  std::string threat;       ///< the radar's id
+  Vec2 position{0.0, 0.0};  ///< the UAV's position, km
+  double distance = 0.0;    ///< from the radar, km (less than its kill radius)
+  double killRadius = 0.0;  ///< of the radar, km
+};
+
+enum class Outcome { Running, AllTargetsHit, NoSafePath, TimeLimit, Destroyed };
 std::string_view toString(Outcome o);
 
 struct Recording {
@@ -68,6 +79,7 @@ struct Recording {
   std::vector<EventRecord> events;
   std::vector<uint64_t> stateHashes;  ///< one per step, for determinism checks
   std::string outcomeReason;          ///< why the run ended, for people
+  std::optional<DestructionRecord> destroyed;  ///< set when the outcome is Destroyed
 };
 
 }  // namespace uav::sim

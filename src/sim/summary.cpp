@@ -83,7 +83,7 @@ json summaryJson(const World& w) {
     events.push_back({{"time_s", e.time}, {"what", e.description}});
 
   const planner::CostParts& c = w.flownCost();
-  return json{
+  json summary{
       {"scenario", w.scenario().name},
       {"method", std::string(toString(w.scenario().planner.method))},
       {"outcome", std::string(toString(w.outcome()))},
@@ -110,6 +110,15 @@ json summaryJson(const World& w) {
       {"final_state_hash", std::to_string(w.stateHash())},
       {"phase_ms", phases},
   };
+  // Only when it happened, so that every other run's summary keeps its keys.
+  if (const auto& d = rec.destroyed) {
+    summary["destroyed"] = {{"time_s", d->time},
+                            {"threat", d->threat},
+                            {"position_km", {d->position.x(), d->position.y()}},
+                            {"distance_km", d->distance},
+                            {"kill_radius_km", d->killRadius}};
+  }
+  return summary;
 }
 
 std::string trackCsv(const World& w) {

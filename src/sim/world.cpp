@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <cstring>
 #include <sstream>
 
@@ -74,6 +75,8 @@ std::string_view toString(Outcome o) {
       return "no_safe_path";
     case Outcome::TimeLimit:
       return "time_limit";
+    case Outcome::Destroyed:
+      return "destroyed";
   }
   return "unknown";
 }
@@ -117,6 +120,11 @@ void World::step(double dt) {
     phaseMs_[static_cast<size_t>(phase)] += msBetween(t0, Clock::now());
   };
   timed(Phase::Events, [&] { applyEvents(); });
+  if (done()) {  // destroyed by a pop-up: nothing moves or plans any more
+    timed(Phase::Recording, [&] { record(); });
+    ++steps_;
+    return;
+  }
   timed(Phase::Targets, [&] { moveTargets(); });
   timed(Phase::Sensing, [&] { sense(); });
   timed(Phase::Planning, [&] { planIfNeeded(); });
@@ -184,9 +192,42 @@ void World::applyEvents() {
     const planner::ThreatUpdate done = planner_->apply(changes);
     roadmapBuilds_ += done.rebuilds;
     roadmapUpdates_ += done.updates;
+    if (checkDestroyed()) return;
     if (!pendingReplan_ || *pendingReplan_ == ReplanReason::WeightChanged)
       pendingReplan_ = ReplanReason::ThreatChanged;
   }
+}
+
+bool World::checkDestroyed() {
+  // Strictly inside, beyond rounding: a UAV on a kill circle plans away from it, as a start on
+  // a circle does (plan.h, endsInKillZone).
+  const planner::ThreatField& field = planner_->field();
+  const double tol = 1e-9 * std::max(1.0, field.battlefield.diagonal());
+  const planner::Radar* by = nullptr;
+  double worst = -tol;
+  for (const planner::Radar& r : field.radars) {
+    const double margin = (uav_.position - r.position).norm() - r.killRadius;
+    if (margin < worst) {
+      worst = margin;
+      by = &r;
+    }
+  }
+  if (by == nullptr) return false;
+  DestructionRecord d;
+  d.time = time_;
+  d.threat = by->id;
+  d.position = uav_.position;
+  d.distance = (uav_.position - by->position).norm();
+  d.killRadius = by->killRadius;
+  recording_.destroyed = d;
+  char what[256];
+  std::snprintf(what, sizeof what,
+                "the UAV was destroyed at t = %.0f s: radar %s appeared with the UAV inside its "
+                "kill zone (%.3f km from it, kill radius %.3f km)",
+                time_, by->id.c_str(), d.distance, by->killRadius);
+  recording_.events.push_back({time_, what});
+  finish(Outcome::Destroyed, what);
+  return true;
 }
 
 void World::moveTargets() {

@@ -78,6 +78,8 @@ class World {
 
  private:
   void applyEvents();
+  /// After threat changes: a UAV inside a kill zone is destroyed (Outcome::Destroyed).
+  bool checkDestroyed();
   void moveTargets();
   void sense();
   void planIfNeeded();

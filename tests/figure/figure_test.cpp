@@ -2,6 +2,7 @@
 // frame sizes, byte-identical output.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -74,6 +75,44 @@ TEST(MissionScene, HoldsEveryElementOfThePaperFigure) {
   EXPECT_TRUE(s.hud.show);
   EXPECT_EQ(s.view.xMinKm, f.battlefield.min.x());
   EXPECT_EQ(s.view.yMaxKm, f.battlefield.max.y());
+}
+
+TEST(MissionScene, ADestroyedUavIsMarkedWhereAndByWhich) {
+  sim::Scenario sc = sim::loadScenario("scenarios/paper-fig4.json");
+  sc.events.clear();
+  sim::ThreatEvent pop;
+  pop.kind = sim::ThreatEvent::Kind::AddRadar;
+  pop.atTime = 2000.0;
+  pop.radar.id = "AMBUSH";
+  pop.radar.killRadius = 60.0;
+  pop.radar.gain = sim::kDefaultRadarGainKm4;
+  {
+    sim::World probe(sc);
+    while (probe.time() < 2000.0 - 1e-9) probe.step();
+    pop.radar.position = probe.uav().position + planner::Vec2(10.0, 0.0);
+  }
+  sc.events = {pop};
+  sim::World w(std::move(sc));
+  w.run();
+  ASSERT_EQ(w.outcome(), sim::Outcome::Destroyed);
+  const render::Scene scene = missionScene(w, FigureOptions{});
+  const planner::Vec2 at = w.recording().destroyed->position;
+  const bool marked = std::any_of(scene.markers.begin(), scene.markers.end(), [&](const auto& m) {
+    return m.shape == render::MarkerShape::X && m.positionKm == at;
+  });
+  EXPECT_TRUE(marked);
+  const bool labelled = std::any_of(scene.labels.begin(), scene.labels.end(), [&](const auto& l) {
+    return l.text == "destroyed by AMBUSH" && l.anchorKm == at;
+  });
+  EXPECT_TRUE(labelled);
+  const auto& legend = scene.legend.entries;
+  EXPECT_TRUE(std::any_of(legend.begin(), legend.end(),
+                          [](const auto& e) { return e.label == "UAV destroyed"; }));
+  // No other run's figure has it.
+  const render::Scene paper = missionScene(testing::finishedWorld("scenarios/paper-fig4.json"),
+                                           FigureOptions{});
+  EXPECT_FALSE(std::any_of(paper.legend.entries.begin(), paper.legend.entries.end(),
+                           [](const auto& e) { return e.label == "UAV destroyed"; }));
 }
 
 TEST(MissionScene, HiddenLayersAreLeftOut) {

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 
 #include "planner/field_generators.h"
 #include "sim/summary.h"
@@ -282,6 +283,60 @@ TEST(World, APopUpRadarAtScaleUpdatesTheRoadmapInPlaceAndIsAvoided) {
       << "the first plan crossed the pop-up's kill zone";
   for (const TrackSample& s : w.recording().track)
     EXPECT_GT((s.position - on).norm(), 40.0) << "t=" << s.time;
+}
+
+// A radar that pops up with its kill zone over the UAV destroys it (the paper's model): the run
+// ends at once with outcome `destroyed`, which says when, by which radar and where.
+Scenario withAmbushAt2000(double offsetKm, double killRadiusKm, Vec2* uavAt) {
+  Scenario sc = load("scenarios/paper-fig4.json");
+  sc.events.clear();
+  World probe(sc);
+  while (probe.time() < 2000.0 - 1e-9) probe.step();
+  *uavAt = probe.uav().position;
+  ThreatEvent pop;
+  pop.kind = ThreatEvent::Kind::AddRadar;
+  pop.atTime = 2000.0;
+  pop.radar.id = "AMBUSH";
+  pop.radar.position = *uavAt + Vec2(offsetKm, 0.0);
+  pop.radar.killRadius = killRadiusKm;
+  pop.radar.gain = kDefaultRadarGainKm4;
+  sc.events = {pop};
+  return sc;
+}
+
+TEST(World, APopUpRadarOverTheUavDestroysIt) {
+  Vec2 at;
+  World w(withAmbushAt2000(10.0, 60.0, &at));
+  w.run();
+  ASSERT_EQ(w.outcome(), Outcome::Destroyed) << w.recording().outcomeReason;
+  ASSERT_TRUE(w.recording().destroyed.has_value());
+  const DestructionRecord& d = *w.recording().destroyed;
+  EXPECT_DOUBLE_EQ(d.time, 2000.0);
+  EXPECT_EQ(d.threat, "AMBUSH");
+  EXPECT_EQ(d.position, at);
+  EXPECT_NEAR(d.distance, 10.0, 1e-9);
+  EXPECT_DOUBLE_EQ(d.killRadius, 60.0);
+  EXPECT_DOUBLE_EQ(w.time(), 2000.0) << "nothing flies after the destruction";
+  EXPECT_EQ(w.uav().position, at);
+  const nlohmann::json j = summaryJson(w);
+  EXPECT_EQ(j["outcome"], "destroyed");
+  EXPECT_EQ(j["destroyed"]["threat"], "AMBUSH");
+  EXPECT_DOUBLE_EQ(j["destroyed"]["time_s"].get<double>(), 2000.0);
+  EXPECT_DOUBLE_EQ(j["destroyed"]["position_km"][0].get<double>(), at.x());
+  EXPECT_NE(j["outcome_reason"].get<std::string>().find("radar AMBUSH"), std::string::npos);
+  // Other runs' summaries keep their keys.
+  World paper(load("scenarios/paper-fig4.json"));
+  paper.run();
+  EXPECT_FALSE(summaryJson(paper).contains("destroyed"));
+}
+
+TEST(World, APopUpRadarWithTheUavOnItsKillCircleDoesNotDestroyIt) {
+  Vec2 at;
+  World w(withAmbushAt2000(60.0, 60.0, &at));  // exactly on the circle: it plans away
+  w.run();
+  EXPECT_NE(w.outcome(), Outcome::Destroyed) << w.recording().outcomeReason;
+  EXPECT_FALSE(w.recording().destroyed.has_value());
+  EXPECT_GT(w.time(), 2000.0);
 }
 
 TEST(World, TimeLimitEndsTheRun) {
