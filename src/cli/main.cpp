@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "cli/commands.h"
+#include "sim/atomic_file.h"
 #include "sim/scenario.h"
 
 int main(int argc, char** argv) {
@@ -35,6 +36,9 @@ int main(int argc, char** argv) {
       if (app.got_subcommand(name)) return run();
   } catch (const uav::sim::ScenarioError& e) {
     uav::cli::printProblems(e.problems(), std::cerr);
+    return uav::cli::kBadInput;
+  } catch (const uav::sim::OutputError& e) {  // --out, --video, ...: cannot be written
+    std::cerr << "uavsim: " << e.what() << "\n";
     return uav::cli::kBadInput;
   } catch (const CLI::Error& e) {  // an option whose value is checked after parsing
     std::cerr << "uavsim: " << e.what() << "\n";

@@ -42,7 +42,7 @@ bool RunRenderer::wantFrame(const sim::World& world) const {
 void RunRenderer::frame(const sim::World& world) {
   render::Image image = renderer_.render(missionScene(world, options_.figure));
   if (video_ && !video_->addFrame(image)) {
-    throw std::runtime_error(options_.video + ": ffmpeg stopped reading frames (" +
+    throw sim::OutputError(options_.video + ": ffmpeg stopped reading frames (" +
                              video_->close().error + ")");
   }
   if (options_.frames) {
@@ -88,10 +88,10 @@ size_t RunRenderer::finish(const sim::World& world) {
   }
   const render::PngWriteStatus status = pngs_.finish();
   progressLine(world, true);
-  if (!status.ok) throw std::runtime_error("writing PNGs: " + status.firstError);
+  if (!status.ok) throw sim::OutputError("writing PNGs: " + status.firstError);
   if (video_) {
     const render::VideoResult v = video_->close();
-    if (!v.ok) throw std::runtime_error(options_.video + ": " + v.error);
+    if (!v.ok) throw sim::OutputError(options_.video + ": " + v.error);
   }
   return frames_;
 }

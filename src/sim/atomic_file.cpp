@@ -14,20 +14,20 @@ void writeFileAtomically(const std::string& path, const std::string& content) {
   tmp += ".tmp";
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error(path + ": cannot open for writing");
+    if (!out) throw OutputError(path + ": cannot open for writing");
     out.write(content.data(), static_cast<std::streamsize>(content.size()));
     out.flush();
     if (!out) {
       std::error_code ignored;
       std::filesystem::remove(tmp, ignored);
-      throw std::runtime_error(path + ": write failed (disk full?)");
+      throw OutputError(path + ": write failed (disk full?)");
     }
   }
   std::error_code ec;
   std::filesystem::rename(tmp, target, ec);
   if (ec) {
     std::filesystem::remove(tmp, ec);
-    throw std::runtime_error(path + ": cannot rename the temporary file into place");
+    throw OutputError(path + ": cannot rename the temporary file into place");
   }
 }
 
@@ -35,7 +35,7 @@ void ensureDirectory(const std::string& dir) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec || !std::filesystem::is_directory(dir)) {
-    throw std::runtime_error(dir + ": cannot create the output folder (" + ec.message() + ")");
+    throw OutputError(dir + ": cannot create the output folder (" + ec.message() + ")");
   }
 }
 

@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <string_view>
+#include <unordered_map>
 #include <sstream>
 
 #include "sim/json_reader.h"
@@ -663,12 +665,14 @@ void checkGridCells(const Draft& draft, Problems& problems) {
 
 /// Radar and SAM ids share one name space; target ids have their own.
 void checkIds(const Draft& draft, Problems& problems) {
-  std::map<std::string, std::string> threatIds;  // id -> path of its first use
+  // Views of the drafts' own strings (no copies: a field may hold a million threats).
+  std::unordered_map<std::string_view, const std::string*> threatIds;  // id -> path of first use
+  threatIds.reserve(draft.radars.size() + draft.sams.size());
   auto claim = [&](const std::string& id, const std::string& path) {
     if (id.empty()) return;  // already reported as missing or empty
-    const auto [it, fresh] = threatIds.emplace(id, path);
+    const auto [it, fresh] = threatIds.emplace(id, &path);
     if (!fresh) {
-      problems.add(path + ".id", inQuotes(id) + " is already the id of " + it->second +
+      problems.add(path + ".id", inQuotes(id) + " is already the id of " + *it->second +
                                      ", expected ids unique across radars and SAM sites");
     }
   };
@@ -713,6 +717,7 @@ std::vector<const EventDraft*> checkEventTimeline(const Draft& draft, Problems& 
     return a->event.atTime < b->event.atTime;
   });
 
+  if (order.empty()) return order;  // no events: nothing to check against the threats
   std::map<std::string, std::string> live;  // id -> where it was introduced
   for (const auto& r : draft.radars) {
     if (!r.radar.id.empty()) live.emplace(r.radar.id, r.path);
@@ -787,8 +792,10 @@ Scenario parseScenario(const std::string& jsonText, const std::string& sourceNam
   if (!problems.empty()) throw ScenarioError(problems.list());
 
   Scenario& scenario = draft.scenario;
-  for (const auto& r : draft.radars) scenario.threats.radars.push_back(r.radar);
-  for (const auto& s : draft.sams) scenario.threats.sams.push_back(s.sam);
+  scenario.threats.radars.reserve(draft.radars.size());
+  scenario.threats.sams.reserve(draft.sams.size());
+  for (auto& r : draft.radars) scenario.threats.radars.push_back(std::move(r.radar));
+  for (auto& s : draft.sams) scenario.threats.sams.push_back(std::move(s.sam));
   for (const auto& t : draft.targets) scenario.targets.push_back(t.target);
   for (const EventDraft* e : timeline) scenario.events.push_back(e->event);
   return scenario;

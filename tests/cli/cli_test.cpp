@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <vector>
 
@@ -76,6 +77,40 @@ TEST(Cli, ManyBadThreatsPrintAHundredLinesAndHowManyMore) {
                                       "shown)"),
             std::string::npos)
       << r.out;
+}
+
+TEST(Cli, AnOutputThatCannotBeWrittenIsBadInputNamingIt) {
+  // --out on a file, and under a folder that cannot be made: exit 2, the path named, and the
+  // file left as it was.
+  const fs::path file = fs::temp_directory_path() / "uavsim-cli-test-out-file";
+  std::ofstream(file) << "mine";
+  Result r = run("run scenarios/paper-fig4.json --no-figures --out " + file.string());
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find(file.string() + ": cannot create the output folder"), std::string::npos)
+      << r.out;
+  std::ifstream in(file);
+  EXPECT_EQ(std::string(std::istreambuf_iterator<char>(in), {}), "mine");
+  r = run("run scenarios/paper-fig4.json --no-figures --out /proc/uavsim-cannot-be-made");
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find("/proc/uavsim-cannot-be-made: cannot create the output folder"),
+            std::string::npos)
+      << r.out;
+}
+
+TEST(Cli, FilesInTheOutputFolderThatUavsimDidNotWriteAreLeftAlone) {
+  const fs::path out = scratch("foreign");
+  fs::create_directories(out);
+  std::ofstream(out / "notes.txt") << "the user's";
+  const Result r = run("run scenarios/k-change.json --no-figures --out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  std::ifstream in(out / "notes.txt");
+  EXPECT_EQ(std::string(std::istreambuf_iterator<char>(in), {}), "the user's");
+  for (const auto& entry : fs::directory_iterator(out)) {
+    const std::string name = entry.path().filename().string();
+    EXPECT_TRUE(name == "notes.txt" || name == "summary.json" || name == "track.csv" ||
+                name == "plans.json")
+        << "unexpected " << name << " (a temporary file left behind?)";
+  }
 }
 
 TEST(Cli, PlanJsonHasTheFieldsAndASafePlanFromStartToTarget) {
