@@ -339,6 +339,66 @@ TEST(World, APopUpRadarWithTheUavOnItsKillCircleDoesNotDestroyIt) {
   EXPECT_GT(w.time(), 2000.0);
 }
 
+// Awkward but legal geometry (docs/errors.md): each has a defined outcome.
+TEST(World, ATargetThatMovesIntoAKillZoneIsLeftAndTheMissionGoesOn) {
+  Scenario sc = load("scenarios/paper-fig4.json");
+  const planner::Radar& r5 = sc.threats.radars[4];
+  ASSERT_EQ(r5.id, "R5");
+  sc.targets[0].moves = {TargetMove{3000.0, r5.position + Vec2(20.0, 0.0), 0.0, 0.0}};
+  World w(std::move(sc));
+  runChecked(w);
+  EXPECT_EQ(w.outcome(), Outcome::NoSafePath) << w.recording().outcomeReason;
+  EXPECT_FALSE(w.targets()[0].hit);
+  EXPECT_TRUE(w.targets()[1].hit) << "the mission went on to T2";
+  EXPECT_TRUE(w.targets()[2].hit) << "and to T3";
+  EXPECT_NE(w.recording().outcomeReason.find("T1"), std::string::npos)
+      << w.recording().outcomeReason;
+}
+
+TEST(World, ARadarOfZeroKillRadiusAndThreatsOnTheBorderAreFlownPast) {
+  Scenario sc = load("scenarios/paper-fig4.json");
+  const planner::Rect field = sc.threats.battlefield;
+  planner::Radar point;  // a radar with no kill zone, on the first leg's way
+  point.id = "R0";
+  point.position = {600.0, 3000.0};
+  point.killRadius = 0.0;
+  point.gain = kDefaultRadarGainKm4;
+  planner::Radar onBorder = point;
+  onBorder.id = "RB";
+  onBorder.position = {field.min.x(), 2000.0};
+  onBorder.killRadius = 100.0;
+  planner::SamSite corner;
+  corner.id = "SC";
+  corner.position = field.max;
+  corner.relativeHeight = 6.0;
+  corner.gain = 1000.0;
+  sc.threats.radars.push_back(point);
+  sc.threats.radars.push_back(onBorder);
+  sc.threats.sams.push_back(corner);
+  World w(std::move(sc));
+  runChecked(w);
+  EXPECT_EQ(w.outcome(), Outcome::AllTargetsHit) << w.recording().outcomeReason;
+  EXPECT_GT(w.minRadarMargin(), 0.0);
+}
+
+TEST(World, ATargetThatMovesEveryStepEndsTheRunAndReplansAtMostOnceAStep) {
+  Scenario sc = load("scenarios/paper-fig4.json");
+  sc.targets.resize(1);
+  sc.targets[0].moves.clear();
+  for (int k = 1; k <= 400; ++k) {  // 2 km every 4 s step for 1,600 s, away and back
+    TargetMove m;
+    m.atTime = 4.0 * k;
+    m.directionRad = (k / 50) % 2 == 0 ? 0.0 : M_PI;
+    m.distance = 2.0;
+    sc.targets[0].moves.push_back(m);
+  }
+  World w(std::move(sc));
+  runChecked(w);
+  EXPECT_NE(w.outcome(), Outcome::Running);
+  EXPECT_LE(w.recording().replans.size(), w.steps() + 1) << "at most one replan a step";
+  EXPECT_EQ(w.outcome(), Outcome::AllTargetsHit) << w.recording().outcomeReason;
+}
+
 TEST(World, TimeLimitEndsTheRun) {
   Scenario sc = load("scenarios/paper-fig4.json");
   sc.sim.timeLimit = 400.0;
