@@ -143,5 +143,44 @@ TEST(Completeness, NoSafePathOnlyWhenThereIsNoneAndTheReasonSaysWhatBlocks) {
   }
 }
 
+// A wall of kill zones across the field with one gap of 300 m: the only way through. Both
+// methods find it (it is narrower than the grid baseline's cells), and keep out of both discs.
+TEST(Completeness, APassageOfThreeHundredMetresIsFound) {
+  ThreatField f;
+  f.battlefield = Rect{{0, 0}, {4000, 4000}};
+  const double r = 110.0, step = 200.0;  // discs overlap by 20 km along the wall
+  for (double x = -50.0; x <= 4050.0; x += step) {
+    if (x > 1900.0 && x < 2100.0) continue;
+    f.radars.push_back({"W" + std::to_string(f.radars.size()), Vec2(x, 2000.0), r, 1e10});
+  }
+  // The gap: two discs whose kill circles are 0.3 km apart on the wall's line.
+  const double half = 0.15;
+  f.radars.push_back({"GL", Vec2(2000.0 - half - r, 2000.0), r, 1e10});
+  f.radars.push_back({"GR", Vec2(2000.0 + half + r, 2000.0), r, 1e10});
+  const Vec2 s(1000.0, 500.0), g(3000.0, 3500.0);
+  for (Method m : {Method::Paper, Method::Refined}) {
+    const Plan plan = planWith(m, f, s, g);
+    expectSafe(f, plan, s, g, std::string(toString(m)));
+    EXPECT_LT(plan.minRadarMargin, half + 1e-9) << toString(m) << ": through the gap";
+  }
+}
+
+// A start walled in by kill zones: no way out, and the reason says which enclose it.
+TEST(Completeness, AnEnclosedStartHasNoSafePathAndTheReasonNamesTheWall) {
+  ThreatField f;
+  f.battlefield = Rect{{0, 0}, {4000, 4000}};
+  for (int i = 0; i < 8; ++i) {
+    const double a = i * M_PI / 4;
+    f.radars.push_back({"E" + std::to_string(i + 1),
+                        Vec2(1000, 1000) + 600.0 * Vec2(std::cos(a), std::sin(a)), 300.0, 1e10});
+  }
+  for (Method m : {Method::Paper, Method::Refined}) {
+    const Plan plan = planWith(m, f, {1000, 1000}, {3500, 3500});
+    EXPECT_EQ(plan.status, PlanStatus::NoSafePath) << toString(m);
+    EXPECT_NE(plan.reason.find("the start is enclosed by the kill zones of E1"), std::string::npos)
+        << plan.reason;
+  }
+}
+
 }  // namespace
 }  // namespace uav::planner
