@@ -7,6 +7,7 @@ add_executable(uavsim
   cmd_sweep.cpp
   cmd_validate.cpp
   cmd_view.cpp
+  interrupt.cpp
   main.cpp
   render_options.cpp
 )

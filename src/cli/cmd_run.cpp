@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "cli/commands.h"
+#include "cli/interrupt.h"
 #include "cli/method_option.h"
 #include "cli/render_options.h"
 #include "figure/run_renderer.h"
@@ -84,7 +85,12 @@ Runner addRunCommand(CLI::App& app) {
                                                        world.scenario().sim.dt);
       renderer->afterStep(world);
     }
+    const InterruptGuard interrupts;
     while (!world.done()) {
+      if (const int signal = interrupts.received()) {
+        world.interrupt(std::string("interrupted by ") + InterruptGuard::name(signal));
+        break;
+      }
       world.step();
       if (renderer) renderer->afterStep(world);
     }
@@ -103,6 +109,11 @@ Runner addRunCommand(CLI::App& app) {
       if (ro.frames) std::cout << ", " << frames << " frames";
       if (!ro.video.empty()) std::cout << ", " << ro.video << " (" << frames << " frames)";
       std::cout << "\n";
+    }
+    if (const int signal = interrupts.received()) {
+      std::cerr << "uavsim: " << InterruptGuard::name(signal) << ": stopped at t = "
+                << world.time() << " s; the outputs in " << opt->out << " are whole, up to then\n";
+      return 128 + signal;
     }
     return int(world.outcome() == sim::Outcome::AllTargetsHit ? kOk : kFailed);
   };

@@ -128,6 +128,9 @@ VideoWriter::VideoWriter(const std::string& path, int width, int height, VideoOp
   }
   cmd += " " + shellQuote(path);
   command_ = cmd;
+  // In a session of its own, so that Ctrl-C in a terminal (SIGINT to the whole foreground
+  // group) reaches uavsim only, which stops after the step and closes the video whole.
+  if (::access("/usr/bin/setsid", X_OK) == 0) cmd = "exec /usr/bin/setsid " + cmd;
 
   pipe_ = ::popen(cmd.c_str(), "w");
   if (pipe_ == nullptr) {

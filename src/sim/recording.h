@@ -68,7 +68,7 @@ struct DestructionRecord {
   double killRadius = 0.0;  ///< of the radar, km
 };
 
-enum class Outcome { Running, AllTargetsHit, NoSafePath, TimeLimit, Destroyed };
+enum class Outcome { Running, AllTargetsHit, NoSafePath, TimeLimit, Destroyed, Interrupted };
 std::string_view toString(Outcome o);
 
 struct Recording {

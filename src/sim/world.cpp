@@ -77,6 +77,8 @@ std::string_view toString(Outcome o) {
       return "time_limit";
     case Outcome::Destroyed:
       return "destroyed";
+    case Outcome::Interrupted:
+      return "interrupted";
   }
   return "unknown";
 }
@@ -196,6 +198,13 @@ void World::applyEvents() {
     if (!pendingReplan_ || *pendingReplan_ == ReplanReason::WeightChanged)
       pendingReplan_ = ReplanReason::ThreatChanged;
   }
+}
+
+void World::interrupt(const std::string& why) {
+  if (done()) return;
+  char what[160];
+  std::snprintf(what, sizeof what, "%s at t = %.0f s", why.c_str(), time_);
+  finish(Outcome::Interrupted, what);
 }
 
 bool World::checkDestroyed() {

@@ -44,6 +44,8 @@ class World {
   /// from a viewer's slider): the graph is reweighted and the UAV replans at the next step
   /// with reason weight_changed. k is clamped to [0, 1].
   void requestWeight(double k);
+  /// Ends the run now with outcome Interrupted (a signal during `uavsim run`); `why` names it.
+  void interrupt(const std::string& why);
 
   bool done() const { return outcome_ != Outcome::Running; }
   Outcome outcome() const { return outcome_; }

@@ -1,6 +1,8 @@
 // Runs the real program: what a user types, what it prints, what it leaves behind.
 #include <gtest/gtest.h>
+#include <signal.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cstdio>
@@ -22,10 +24,10 @@ struct Result {
   std::string out;  ///< stdout and stderr together
 };
 
-Result run(const std::string& args) {
-  const std::string cmd = std::string(UAVSIM_EXE) + " " + args + " 2>&1";
+/// Runs a shell command; its stdout and stderr together.
+Result runCommand(const std::string& command) {
   Result r;
-  FILE* p = popen(cmd.c_str(), "r");
+  FILE* p = popen((command + " 2>&1").c_str(), "r");
   if (!p) return r;
   char buf[4096];
   for (size_t n; (n = fread(buf, 1, sizeof buf, p)) > 0;) r.out.append(buf, n);
@@ -33,6 +35,8 @@ Result run(const std::string& args) {
   r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
   return r;
 }
+
+Result run(const std::string& args) { return runCommand(std::string(UAVSIM_EXE) + " " + args); }
 
 fs::path scratch(const std::string& name) {
   const fs::path d = fs::temp_directory_path() / ("uavsim-cli-test-" + name);
@@ -110,6 +114,41 @@ TEST(Cli, FilesInTheOutputFolderThatUavsimDidNotWriteAreLeftAlone) {
     EXPECT_TRUE(name == "notes.txt" || name == "summary.json" || name == "track.csv" ||
                 name == "plans.json")
         << "unexpected " << name << " (a temporary file left behind?)";
+  }
+}
+
+// SIGINT or SIGTERM during a long run: it stops after the step, writes whole outputs (the
+// summary says `interrupted`, the video is closed and playable) and exits 128 + the signal.
+TEST(Cli, ASignalStopsALongRunWithWholeOutputs) {
+  for (const int signal : {SIGINT, SIGTERM}) {
+    const fs::path out = scratch("signal-" + std::to_string(signal));
+    const std::string video = (out / "mission.mp4").string();
+    const pid_t pid = fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+      std::freopen("/dev/null", "w", stdout);
+      std::freopen("/dev/null", "w", stderr);
+      execl(UAVSIM_EXE, UAVSIM_EXE, "run", "scenarios/paper-fig4.json", "--out",
+            out.string().c_str(), "--video", video.c_str(), "--frame-every", "1", "--size",
+            "320x240", static_cast<char*>(nullptr));
+      _exit(127);
+    }
+    // Until the video has frames in it, then the signal.
+    for (int i = 0; i < 600 && !(fs::exists(video) && fs::file_size(video) > 0); ++i) usleep(50000);
+    usleep(500000);
+    kill(pid, signal);
+    int raw = 0;
+    waitpid(pid, &raw, 0);
+    ASSERT_TRUE(WIFEXITED(raw));
+    EXPECT_EQ(WEXITSTATUS(raw), 128 + signal);
+    std::ifstream in(out / "summary.json");
+    const nlohmann::json summary = nlohmann::json::parse(in);
+    EXPECT_EQ(summary["outcome"], "interrupted");
+    EXPECT_LT(summary["sim_time_s"].get<double>(), 30000.0) << "it stopped early";
+    const Result probe = runCommand("ffprobe -v error -show_entries format=duration -of csv=p=0 " +
+                                 video);
+    EXPECT_EQ(probe.status, 0) << probe.out;
+    EXPECT_GT(std::atof(probe.out.c_str()), 0.0) << probe.out;
   }
 }
 
