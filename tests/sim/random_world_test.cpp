@@ -97,7 +97,7 @@ Scenario randomScenario(uint64_t seed) {
 }
 
 TEST(RandomWorld, EveryRunEndsSafelyWithinTheTurnLimit) {
-  int hitAll = 0, noPath = 0, timeLimit = 0;
+  int hitAll = 0, noPath = 0, timeLimit = 0, destroyed = 0;
   for (uint64_t seed = 1; seed <= 40; ++seed) {
     World w(randomScenario(seed));
     const double limit = w.scenario().uav.maxTurnRad;
@@ -107,7 +107,7 @@ TEST(RandomWorld, EveryRunEndsSafelyWithinTheTurnLimit) {
       ASSERT_LT(++guard, 100000u) << "seed " << seed << " does not end";
       const bool poppedUpOnUs = w.threats().inKillZone(w.uav().position);
       w.step();
-      // A radar that pops up over the UAV leaves it no safe move: the run must end there.
+      // A radar that pops up over the UAV destroys it: the run ends there.
       if (poppedUpOnUs || w.threats().inKillZone(prev)) continue;
       EXPECT_GT(w.threats().radarMargin(prev, w.uav().position), 0.0)
           << "seed " << seed << " t=" << w.time();
@@ -127,15 +127,21 @@ TEST(RandomWorld, EveryRunEndsSafelyWithinTheTurnLimit) {
         // A long mission, not a stuck UAV: it flew at its speed the whole time.
         EXPECT_GE(w.distanceFlown(), 0.9 * w.scenario().uav.speed * w.time()) << "seed " << seed;
         break;
+      case Outcome::Destroyed:
+        ++destroyed;
+        EXPECT_TRUE(w.recording().destroyed.has_value()) << "seed " << seed;
+        EXPECT_TRUE(w.threats().inKillZone(w.uav().position)) << "seed " << seed;
+        break;
       case Outcome::Running:
-        ADD_FAILURE() << "seed " << seed << " still running";
+      case Outcome::Interrupted:
+        ADD_FAILURE() << "seed " << seed << " ended as " << toString(w.outcome());
         break;
     }
   }
   // Most random missions are feasible; the others must say why they are not.
   EXPECT_GE(hitAll, 25) << "no safe path " << noPath << ", time limit " << timeLimit;
-  std::printf("random missions: %d all hit, %d no safe path, %d time limit\n", hitAll, noPath,
-              timeLimit);
+  std::printf("random missions: %d all hit, %d no safe path, %d time limit, %d destroyed\n",
+              hitAll, noPath, timeLimit, destroyed);
 }
 
 TEST(RandomWorld, RunsAreDeterministic) {
