@@ -37,10 +37,7 @@ CoveragePass::CoveragePass() : program_("coverage", kVertex, kFragment) {
   glGenTextures(1, &texture_);
   glBindTexture(GL_TEXTURE_2D, texture_);
   // One texel per pixel, sampled at pixel centres: nearest, never interpolated.
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  setTextureSampling(GL_NEAREST);
   glBindTexture(GL_TEXTURE_2D, 0);
 }
 

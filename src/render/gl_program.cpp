@@ -71,16 +71,25 @@ GLint GlProgram::uniform(const char* uniformName) const {
   return location;
 }
 
-InstancedQuad::InstancedQuad() {
+namespace {
+/// The unit square's corners as attribute 0 of the bound vertex array: the buffer, made here.
+GLuint addUnitQuadCorners() {
   static constexpr float kCorners[] = {0.0f, 0.0f, 1.0f, 0.0f, 0.0f, 1.0f, 1.0f, 1.0f};
-  glGenVertexArrays(1, &vao_);
-  glGenBuffers(1, &quadVbo_);
-  glGenBuffers(1, &instanceVbo_);
-  glBindVertexArray(vao_);
-  glBindBuffer(GL_ARRAY_BUFFER, quadVbo_);
+  GLuint vbo = 0;
+  glGenBuffers(1, &vbo);
+  glBindBuffer(GL_ARRAY_BUFFER, vbo);
   glBufferData(GL_ARRAY_BUFFER, sizeof(kCorners), kCorners, GL_STATIC_DRAW);
   glEnableVertexAttribArray(0);
   glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 2 * sizeof(float), nullptr);
+  return vbo;
+}
+}  // namespace
+
+InstancedQuad::InstancedQuad() {
+  glGenVertexArrays(1, &vao_);
+  glBindVertexArray(vao_);
+  quadVbo_ = addUnitQuadCorners();
+  glGenBuffers(1, &instanceVbo_);
   glBindBuffer(GL_ARRAY_BUFFER, instanceVbo_);
   glBindVertexArray(0);
 }
@@ -134,15 +143,17 @@ void checkGl(const char* where) {
 }
 
 UnitQuad::UnitQuad() {
-  static constexpr float kCorners[] = {0.0f, 0.0f, 1.0f, 0.0f, 0.0f, 1.0f, 1.0f, 1.0f};
   glGenVertexArrays(1, &vao_);
-  glGenBuffers(1, &vbo_);
   glBindVertexArray(vao_);
-  glBindBuffer(GL_ARRAY_BUFFER, vbo_);
-  glBufferData(GL_ARRAY_BUFFER, sizeof(kCorners), kCorners, GL_STATIC_DRAW);
-  glEnableVertexAttribArray(0);
-  glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 2 * sizeof(float), nullptr);
+  vbo_ = addUnitQuadCorners();
   glBindVertexArray(0);
+}
+
+void setTextureSampling(GLint filter) {
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, filter);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, filter);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
 }
 
 UnitQuad::~UnitQuad() {

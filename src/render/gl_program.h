@@ -74,6 +74,10 @@ void drawInstancesOver(const GlProgram& program, GLint viewportUniform, Instance
                        const void* records, std::size_t bytes, int count, int viewportW,
                        int viewportH);
 
+/// Sets the bound 2-D texture's min and mag filter (GL_NEAREST, GL_LINEAR) and clamps it to its
+/// edges (the coverage and heat passes' textures).
+void setTextureSampling(GLint filter);
+
 /// Throws std::runtime_error naming `where` if GL reports an error.
 void checkGl(const char* where);
 

@@ -33,12 +33,6 @@ void main() {
 }
 )";
 
-void setLinearClamp() {
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-}
 
 }  // namespace
 
@@ -50,17 +44,16 @@ HeatPass::HeatPass() : program_("heat", kVertex, kFragment) {
   valuesUniform_ = program_.uniform("uValues");
   colormapUniform_ = program_.uniform("uColormap");
 
-
   const auto table = magmaTable();
   glGenTextures(1, &colormap_);
   glBindTexture(GL_TEXTURE_2D, colormap_);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
   glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, kColormapSize, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE,
                table.data());
-  setLinearClamp();
+  setTextureSampling(GL_LINEAR);
   glGenTextures(1, &values_);
   glBindTexture(GL_TEXTURE_2D, values_);
-  setLinearClamp();
+  setTextureSampling(GL_LINEAR);
   glBindTexture(GL_TEXTURE_2D, 0);
 }
 

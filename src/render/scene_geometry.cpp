@@ -15,6 +15,17 @@ bool intersects(const PixelRect& a, float x0, float y0, float x1, float y1) {
   return x1 >= a.x0 && x0 <= a.x1 && y1 >= a.y0 && y0 <= a.y1;
 }
 
+// A line's point in float pixels. Far-away points are clamped so float pixels stay exact near
+// the plot; the segment direction survives because only points very far outside are moved.
+PixelPoint clampedPixel(const PlotTransform& transform, const PointKm& p) {
+  double x = 0.0;
+  double y = 0.0;
+  transform.toPixel(p.x(), p.y(), x, y);
+  constexpr double kFar = 1e6;
+  return PixelPoint{static_cast<float>(std::clamp(x, -kFar, kFar)),
+                    static_cast<float>(std::clamp(y, -kFar, kFar))};
+}
+
 // Squared distance from p to segment ab, px^2.
 double distanceSquaredToSegment(const PixelPoint& p, const PixelPoint& a, const PixelPoint& b) {
   const double abx = double(b.x) - a.x;
@@ -199,14 +210,8 @@ SceneGeometry buildSceneGeometry(const Scene& scene, const PlotTransform& transf
     batch.segments.reserve(set.endsKm.size() / 2);
     for (size_t k = 0; k + 1 < set.endsKm.size(); k += 2) {
       pixels.clear();
-      for (const PointKm& p : {set.endsKm[k], set.endsKm[k + 1]}) {
-        double x = 0.0;
-        double y = 0.0;
-        transform.toPixel(p.x(), p.y(), x, y);
-        constexpr double kFar = 1e6;
-        pixels.push_back(PixelPoint{static_cast<float>(std::clamp(x, -kFar, kFar)),
-                                    static_cast<float>(std::clamp(y, -kFar, kFar))});
-      }
+      for (const PointKm& p : {set.endsKm[k], set.endsKm[k + 1]})
+        pixels.push_back(clampedPixel(transform, p));
       appendPolyline(batch, pixels, clip);
     }
     if (!batch.segments.empty()) geometry.lineBatches.push_back(std::move(batch));
@@ -222,16 +227,7 @@ SceneGeometry buildSceneGeometry(const Scene& scene, const PlotTransform& transf
       geometry.lineBatches.push_back(std::move(batch));
     }
     pixels.clear();
-    for (const PointKm& p : line.pointsKm) {
-      double x = 0.0;
-      double y = 0.0;
-      transform.toPixel(p.x(), p.y(), x, y);
-      // Far-away points are clamped so float pixels stay exact near the plot; the segment
-      // direction survives because only points very far outside are moved.
-      constexpr double kFar = 1e6;
-      pixels.push_back(PixelPoint{static_cast<float>(std::clamp(x, -kFar, kFar)),
-                                  static_cast<float>(std::clamp(y, -kFar, kFar))});
-    }
+    for (const PointKm& p : line.pointsKm) pixels.push_back(clampedPixel(transform, p));
     appendPolyline(geometry.lineBatches.back(), pixels, clip);
   }
   std::erase_if(geometry.lineBatches, [](const LineBatch& b) { return b.segments.empty(); });
