@@ -56,22 +56,42 @@ bool hasThreat(const ThreatField& field, const std::string& id) {
                      [&](const SamSite& s) { return s.id == id; });
 }
 
+/// At least how many threats the field holds after the changes: each removal may take every
+/// threat of its id, additions only add.
+size_t fewestThreatsAfter(const ThreatField& field, const std::vector<ThreatChange>& changes) {
+  size_t removable = 0;
+  for (const ThreatChange& c : changes) {
+    if (c.kind != ThreatChange::Kind::Remove) continue;
+    removable += std::count_if(field.radars.begin(), field.radars.end(),
+                               [&](const Radar& r) { return r.id == c.id; });
+    removable += std::count_if(field.sams.begin(), field.sams.end(),
+                               [&](const SamSite& s) { return s.id == c.id; });
+  }
+  return field.threatCount() - std::min(removable, field.threatCount());
+}
+
 }  // namespace
 
 ThreatUpdate Planner::apply(const std::vector<ThreatChange>& changes) {
   ThreatUpdate done;
   if (changes.empty()) return done;
+  const size_t exactUpTo = ThreatSumOptions{}.exactUpTo;
   // Small after the changes (or exact now): one rebuild, exactly as a new planner would be.
-  ThreatField after = field_;
-  for (const ThreatChange& c : changes) {
-    if (c.kind == ThreatChange::Kind::Remove && !hasThreat(after, c.id)) ++done.unknown;
-    applyToField(c, after);
-  }
-  if (sums_.exact() || after.threatCount() <= ThreatSumOptions{}.exactUpTo) {
-    field_ = std::move(after);
-    rebuild();
-    ++done.rebuilds;
-    return done;
+  // Decided on a copy of the field only when it may end small: at scale a copy of every threat
+  // would be most of a pop-up's cost.
+  if (sums_.exact() || fewestThreatsAfter(field_, changes) <= exactUpTo) {
+    ThreatField after = field_;
+    for (const ThreatChange& c : changes) {
+      if (c.kind == ThreatChange::Kind::Remove && !hasThreat(after, c.id)) ++done.unknown;
+      applyToField(c, after);
+    }
+    if (sums_.exact() || after.threatCount() <= exactUpTo) {
+      field_ = std::move(after);
+      rebuild();
+      ++done.rebuilds;
+      return done;
+    }
+    done.unknown = 0;  // counted again below, as the changes are made
   }
   for (const ThreatChange& c : changes) {
     bool inPlace = true;
@@ -83,6 +103,7 @@ ThreatUpdate Planner::apply(const std::vector<ThreatChange>& changes) {
         inPlace = addInPlace(c.sam);
         break;
       case ThreatChange::Kind::Remove:
+        if (!hasThreat(field_, c.id)) ++done.unknown;
         while (hasThreat(field_, c.id)) inPlace = removeInPlace(c.id) && inPlace;
         break;
     }
