@@ -12,20 +12,14 @@ CostParts segmentCost(const ThreatField& field, const Vec2& a, const Vec2& b) {
 
   double radarSum = 0.0;
   for (const Radar& r : field.radars) {
-    for (double f : kSampleFractions) {
-      const double d2 = (a + f * ab - r.position).squaredNorm();
-      radarSum += r.gain / (d2 * d2);  // d2 > 0 unless lethal (r0 > 0) or r0 == 0 on the radar
-    }
+    // d > 0 unless lethal (r0 > 0) or r0 == 0 on the radar
+    for (double f : kSampleFractions) radarSum += radarTerm(r, a + f * ab);
   }
   c.radar = c.fuel / 3.0 * radarSum;
   if (!std::isfinite(c.radar)) c.lethal = true;  // a sample exactly on a radar of r0 = 0
 
   for (const SamSite& s : field.sams) {
-    for (double f : kSampleFractions) {
-      const double ground = (a + f * ab - s.position).norm();
-      const double slant = std::hypot(ground, s.relativeHeight);
-      if (slant > 0.0) c.sam += s.gain * s.relativeHeight / slant;
-    }
+    for (double f : kSampleFractions) c.sam += samTerm(s, a + f * ab);
   }
   return c;
 }

@@ -15,20 +15,14 @@ namespace {
 double radarShare(const Radar& r, const Vec2& a, const Vec2& b) {
   const Vec2 ab = b - a;
   double sum = 0.0;
-  for (double f : kSampleFractions) {
-    const double d2 = (a + f * ab - r.position).squaredNorm();
-    sum += r.gain / (d2 * d2);
-  }
+  for (double f : kSampleFractions) sum += radarTerm(r, a + f * ab);
   return ab.norm() / 3.0 * sum;
 }
 
 double samShare(const SamSite& s, const Vec2& a, const Vec2& b) {
   const Vec2 ab = b - a;
   double sum = 0.0;
-  for (double f : kSampleFractions) {
-    const double slant = std::hypot((a + f * ab - s.position).norm(), s.relativeHeight);
-    if (slant > 0.0) sum += s.gain * s.relativeHeight / slant;
-  }
+  for (double f : kSampleFractions) sum += samTerm(s, a + f * ab);
   return sum;
 }
 

@@ -96,8 +96,6 @@ class SplitSum {
   /// subtracted at every query, so no query near p cancels two large terms. False when there is
   /// no such point.
   bool remove(const Vec2& p, double w);
-  /// Points added or removed since construction (each costs every query a kernel evaluation).
-  size_t changes() const { return addedPoints_.size() + removedPoints_.size(); }
 
   /// The long-range part alone at q, from the grid; false when q is off it.
   bool farPart(const Vec2& q, double& out) const { return farSum(q, out); }

@@ -1,5 +1,6 @@
 #pragma once
 /// The known threats of a battlefield: radars with a kill zone and surface-to-air missile sites.
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,19 @@ struct SamSite {
   double gain = 1.0;            ///< K in equation (2), dimensionless
   double range = 0.0;           ///< engagement range, km: drawn, and repels the APF connectors
 };
+
+/// Radar r's term of equation (1) at q: gain / d^4, d the distance to the radar (+infinity on it).
+inline double radarTerm(const Radar& r, const Vec2& q) {
+  const double d2 = (q - r.position).squaredNorm();
+  return r.gain / (d2 * d2);
+}
+
+/// SAM site s's term of equation (2) at q: K dh / d, d the 3-D slant distance to the site
+/// (0 on a site of dh = 0, where d = 0).
+inline double samTerm(const SamSite& s, const Vec2& q) {
+  const double slant = std::hypot((q - s.position).norm(), s.relativeHeight);
+  return slant > 0.0 ? s.gain * s.relativeHeight / slant : 0.0;
+}
 
 /// Radars and SAM sites in a battlefield rectangle. A plain value: the planner copies it.
 struct ThreatField {

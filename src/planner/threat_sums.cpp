@@ -99,35 +99,23 @@ ThreatSums& ThreatSums::operator=(ThreatSums&&) noexcept = default;
 double ThreatSums::radar(const Vec2& q) const {
   if (exact_) {
     double sum = 0.0;
-    for (const Radar& r : exactField_.radars) {
-      const double d2 = (q - r.position).squaredNorm();
-      sum += r.gain / (d2 * d2);
-    }
+    for (const Radar& r : exactField_.radars) sum += radarTerm(r, q);
     return sum;
   }
   double sum = split_->radars ? (*split_->radars)(q) : 0.0;
-  for (const Radar& r : split_->looseRadars) {
-    const double d2 = (q - r.position).squaredNorm();
-    sum += r.gain / (d2 * d2);
-  }
+  for (const Radar& r : split_->looseRadars) sum += radarTerm(r, q);
   return sum;
 }
 
 double ThreatSums::sam(const Vec2& q) const {
   if (exact_) {
     double sum = 0.0;
-    for (const SamSite& s : exactField_.sams) {
-      const double slant = std::hypot((q - s.position).norm(), s.relativeHeight);
-      if (slant > 0.0) sum += s.gain * s.relativeHeight / slant;
-    }
+    for (const SamSite& s : exactField_.sams) sum += samTerm(s, q);
     return sum;
   }
   double sum = 0.0;
   for (const auto& group : split_->samGroups) sum += group(q);
-  for (const SamSite& s : split_->looseSams) {
-    const double slant = std::hypot((q - s.position).norm(), s.relativeHeight);
-    if (slant > 0.0) sum += s.gain * s.relativeHeight / slant;
-  }
+  for (const SamSite& s : split_->looseSams) sum += samTerm(s, q);
   return sum;
 }
 

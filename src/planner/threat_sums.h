@@ -50,7 +50,7 @@ class ThreatSums {
   bool remove(const Radar& r);
   bool remove(const SamSite& s);
   /// Threats added or removed since construction; each makes every query a little slower, so
-  /// the owner rebuilds after many (Planner::kSumChangesBeforeRebuild).
+  /// the owner rebuilds after many (Planner::kChangesBeforeRebuild).
   size_t changes() const { return changes_; }
 
  private:

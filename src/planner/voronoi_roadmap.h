@@ -64,7 +64,6 @@ class VoronoiUpdater {
     /// popped; {kAppended, id} appended edge id.
     std::vector<std::pair<uint32_t, uint32_t>> moves;
     static constexpr uint32_t kAppended = UINT32_MAX;
-    size_t removed = 0;           ///< edges taken out
     std::vector<uint32_t> added;  ///< ids (after all moves) of the edges computed anew
     /// Edges kept whose end node moved by a rounding (a node is the least of the end points
     /// merged into it, and those changed): their geometry is the same to 1e-12, not bit for bit.

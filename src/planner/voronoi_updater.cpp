@@ -127,7 +127,6 @@ struct VoronoiUpdater::Impl {
     keyOf.pop_back();
     rawOf.pop_back();
     changes.moves.emplace_back(last, id);
-    ++changes.removed;
     // Ids listed from an earlier step of the same change follow the move.
     for (auto* list : {&changes.added, &changes.reshaped}) {
       std::erase(*list, id);
