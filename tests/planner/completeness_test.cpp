@@ -182,5 +182,64 @@ TEST(Completeness, AnEnclosedStartHasNoSafePathAndTheReasonNamesTheWall) {
   }
 }
 
+// The smallest fields: none, one, two and collinear threats (no Voronoi vertex at all, so the
+// roadmap is a few parallel lines or empty). Both methods fly around the kill zones.
+TEST(Completeness, NoneOneTwoAndCollinearThreatsArePlannedByBothMethods) {
+  const Vec2 s(100.0, 500.0), g(900.0, 500.0);
+  std::vector<std::pair<std::string, std::vector<Radar>>> cases = {
+      {"no threats", {}},
+      {"one", {{"A", {500, 500}, 80, 1e9}}},
+      {"two", {{"A", {500, 420}, 60, 1e9}, {"B", {500, 580}, 60, 1e9}}},
+      {"collinear", {}},
+  };
+  for (int i = 0; i < 5; ++i)
+    cases[3].second.push_back({"C" + std::to_string(i), {300.0 + 100.0 * i, 500.0}, 40, 1e9});
+  for (const auto& [name, radars] : cases) {
+    ThreatField f;
+    f.battlefield = Rect{{0, 0}, {1000, 1000}};
+    f.radars = radars;
+    for (Method m : {Method::Paper, Method::Refined})
+      expectSafe(f, planWith(m, f, s, g), s, g, name + " (" + std::string(toString(m)) + ")");
+  }
+}
+
+// Two radars a hair apart (down to 1e-12 km: CGAL sees them distinct, every ratio of their
+// bisector is ill-conditioned) inside a field of others: the plans are still safe and finite.
+TEST(Completeness, NearlyCoincidentThreatsArePlannedByBothMethods) {
+  const Vec2 s(50.0, 50.0), g(950.0, 950.0);
+  for (double gap : {0.0, 1e-12, 1e-9, 1e-6, 1e-3, 1.0}) {
+    ThreatField f;
+    f.battlefield = Rect{{0, 0}, {1000, 1000}};
+    f.radars = {{"A", {500, 500}, 100, 1e9},
+                {"B", {500 + gap, 500}, 100, 1e9},
+                {"C", {250, 700}, 60, 1e9},
+                {"D", {700, 250}, 60, 1e9},
+                {"E", {800, 800}, 50, 1e9}};
+    for (Method m : {Method::Paper, Method::Refined}) {
+      const std::string what = "gap " + std::to_string(gap) + " (" + std::string(toString(m)) + ")";
+      const Plan plan = planWith(m, f, s, g);
+      expectSafe(f, plan, s, g, what);
+      EXPECT_TRUE(std::isfinite(plan.total)) << what;
+    }
+  }
+}
+
+// A regular grid of radars: every Voronoi vertex has four co-circular generators (CGAL's
+// degenerate case). The way runs along the grid lines between the kill discs.
+TEST(Completeness, ACoCircularGridIsPlannedByBothMethods) {
+  ThreatField f;
+  f.battlefield = Rect{{0, 0}, {1000, 1000}};
+  for (int i = 0; i < 8; ++i)
+    for (int j = 0; j < 8; ++j)
+      f.radars.push_back({"G" + std::to_string(8 * i + j), {62.5 + 125.0 * i, 62.5 + 125.0 * j},
+                          45.0, 1e9});
+  const Vec2 s(125.0, 0.0), g(875.0, 1000.0);
+  for (Method m : {Method::Paper, Method::Refined}) {
+    const Plan plan = planWith(m, f, s, g);
+    expectSafe(f, plan, s, g, std::string(toString(m)));
+    EXPECT_TRUE(std::isfinite(plan.total)) << toString(m);
+  }
+}
+
 }  // namespace
 }  // namespace uav::planner

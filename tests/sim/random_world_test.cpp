@@ -96,57 +96,110 @@ Scenario randomScenario(uint64_t seed) {
   return sc;
 }
 
-TEST(RandomWorld, EveryRunEndsSafelyWithinTheTurnLimit) {
-  int hitAll = 0, noPath = 0, timeLimit = 0, destroyed = 0;
-  for (uint64_t seed = 1; seed <= 40; ++seed) {
-    World w(randomScenario(seed));
-    const double limit = w.scenario().uav.maxTurnRad;
-    Vec2 prev = w.uav().position;
-    size_t guard = 0;
-    while (!w.done()) {
-      ASSERT_LT(++guard, 100000u) << "seed " << seed << " does not end";
-      const bool poppedUpOnUs = w.threats().inKillZone(w.uav().position);
-      w.step();
-      // A radar that pops up over the UAV destroys it: the run ends there.
-      if (poppedUpOnUs || w.threats().inKillZone(prev)) continue;
-      EXPECT_GT(w.threats().radarMargin(prev, w.uav().position), 0.0)
-          << "seed " << seed << " t=" << w.time();
-      prev = w.uav().position;
-    }
-    EXPECT_LE(w.maxTurnPerKm(), limit + 1e-9) << "seed " << seed;
-    switch (w.outcome()) {
-      case Outcome::AllTargetsHit:
-        ++hitAll;
-        break;
-      case Outcome::NoSafePath:
-        ++noPath;
-        EXPECT_FALSE(w.recording().outcomeReason.empty());
-        break;
-      case Outcome::TimeLimit:
-        ++timeLimit;
-        // A long mission, not a stuck UAV: it flew at its speed the whole time.
-        EXPECT_GE(w.distanceFlown(), 0.9 * w.scenario().uav.speed * w.time()) << "seed " << seed;
-        break;
-      case Outcome::Destroyed:
-        ++destroyed;
-        EXPECT_TRUE(w.recording().destroyed.has_value()) << "seed " << seed;
-        EXPECT_TRUE(w.threats().inKillZone(w.uav().position)) << "seed " << seed;
-        break;
-      case Outcome::Running:
-      case Outcome::Interrupted:
-        ADD_FAILURE() << "seed " << seed << " ended as " << toString(w.outcome());
-        break;
-    }
-  }
-  // Most random missions are feasible; the others must say why they are not.
-  EXPECT_GE(hitAll, 25) << "no safe path " << noPath << ", time limit " << timeLimit;
-  std::printf("random missions: %d all hit, %d no safe path, %d time limit, %d destroyed\n",
-              hitAll, noPath, timeLimit, destroyed);
+// Seeds alternate between the two methods: odd seeds the paper's, even seeds the refined one.
+planner::Method methodOf(uint64_t seed) {
+  return seed % 2 ? planner::Method::Paper : planner::Method::Refined;
 }
 
+struct Tally {
+  int hitAll = 0, noPath = 0, timeLimit = 0, destroyed = 0;
+};
+
+// Runs one mission step by step and checks what must hold whatever the draw.
+void checkMission(uint64_t seed, Tally& tally) {
+  Scenario sc = randomScenario(seed);
+  sc.planner.method = methodOf(seed);
+  World w(sc);
+  const std::string what = "seed " + std::to_string(seed) + " (" +
+                           std::string(planner::toString(sc.planner.method)) + ")";
+  std::vector<bool> wasHit(sc.targets.size(), false);
+  size_t guard = 0;
+  while (!w.done()) {
+    ASSERT_LT(++guard, 100000u) << what << " does not end";
+    w.step();
+    // Checked apart from the world's own accounting: the UAV's position after every step is
+    // outside every kill zone, unless a radar popped up on it and the run ended there.
+    if (w.outcome() != Outcome::Destroyed) {
+      ASSERT_FALSE(w.threats().inKillZone(w.uav().position)) << what << " t=" << w.time();
+    }
+    // A hit is claimed only with the UAV within the hit radius of the target's true position.
+    for (size_t i = 0; i < wasHit.size(); ++i) {
+      const TargetState& t = w.targets()[i];
+      if (t.hit && !wasHit[i]) {
+        EXPECT_LE((t.position - w.uav().position).norm(), sc.uav.hitRadius + 1e-9)
+            << what << " target " << i;
+        EXPECT_EQ(t.hitTime, w.time()) << what;
+      }
+      wasHit[i] = t.hit;
+    }
+  }
+  // Every flown sub-step (the track between step ends curves, so the chord is no test) kept
+  // out of the kill zones of the field of its time.
+  EXPECT_GT(w.minRadarMargin(), 0.0) << what;
+  EXPECT_LE(w.maxTurnPerKm(), sc.uav.maxTurnRad + 1e-9) << what;
+  switch (w.outcome()) {
+    case Outcome::AllTargetsHit:
+      ++tally.hitAll;
+      for (size_t i = 0; i < wasHit.size(); ++i) EXPECT_TRUE(wasHit[i]) << what;
+      break;
+    case Outcome::NoSafePath:
+      ++tally.noPath;
+      EXPECT_FALSE(w.recording().outcomeReason.empty()) << what;
+      break;
+    case Outcome::TimeLimit:
+      ++tally.timeLimit;
+      // A long mission, not a stuck UAV: it flew at its speed the whole time.
+      EXPECT_GE(w.distanceFlown(), 0.9 * sc.uav.speed * w.time()) << what;
+      break;
+    case Outcome::Destroyed:
+      ++tally.destroyed;
+      EXPECT_TRUE(w.recording().destroyed.has_value()) << what;
+      EXPECT_TRUE(w.threats().inKillZone(w.uav().position)) << what;
+      break;
+    case Outcome::Running:
+    case Outcome::Interrupted:
+      ADD_FAILURE() << what << " ended as " << toString(w.outcome());
+      break;
+  }
+}
+
+// 1,000 missions, 500 per method: every run ends, safely, within the turn limit, and every
+// hit is real.
+TEST(RandomWorld, AThousandMissionsEndSafelyWithinTheTurnLimit) {
+  Tally tally;
+  for (uint64_t seed = 1; seed <= 1000; ++seed) {
+    checkMission(seed, tally);
+    if (HasFatalFailure()) return;
+  }
+  // Most random missions are feasible (983 of these hit every target when this was written);
+  // the others must say why they are not.
+  EXPECT_GE(tally.hitAll, 900) << "no safe path " << tally.noPath << ", time limit "
+                               << tally.timeLimit << ", destroyed " << tally.destroyed;
+  std::printf("random missions: %d all hit, %d no safe path, %d time limit, %d destroyed\n",
+              tally.hitAll, tally.noPath, tally.timeLimit, tally.destroyed);
+}
+
+// The same scenario gives the same run twice, with either method.
 TEST(RandomWorld, RunsAreDeterministic) {
-  for (uint64_t seed = 41; seed <= 46; ++seed) {
-    World a(randomScenario(seed)), b(randomScenario(seed));
+  for (uint64_t seed = 1001; seed <= 1060; ++seed) {
+    Scenario sc = randomScenario(seed);
+    sc.planner.method = methodOf(seed);
+    World a(sc), b(sc);
+    a.run();
+    b.run();
+    EXPECT_EQ(a.recording().stateHashes, b.recording().stateHashes) << "seed " << seed;
+  }
+}
+
+// The refined method refines its candidates in parallel: one thread or two, the same run.
+TEST(RandomWorld, RefinedRunsDoNotDependOnTheThreadCount) {
+  for (uint64_t seed = 1102; seed <= 1160; seed += 2) {
+    Scenario one = randomScenario(seed);
+    one.planner.method = planner::Method::Refined;
+    Scenario two = one;
+    one.planner.refined.threads = 1;
+    two.planner.refined.threads = 2;
+    World a(one), b(two);
     a.run();
     b.run();
     EXPECT_EQ(a.recording().stateHashes, b.recording().stateHashes) << "seed " << seed;
