@@ -31,10 +31,11 @@ class PathFollower {
   /// Flies `distance` km from `state` (in sub-steps), never entering a radar's kill zone when a
   /// safe heading within the turn limit exists. `onSubStep(prev, next, turn, km)` is called
   /// after each sub-step with the heading change it made (rad) and the distance it flew (km), so
-  /// callers can check and record.
+  /// callers can check and record; it returns false to stop the flight there (the UAV was
+  /// destroyed). Returns the distance flown, km.
   template <typename OnSubStep>
-  void fly(FlightState& state, double distance, const FlightLimits& limits,
-           const planner::ThreatIndex& threats, OnSubStep&& onSubStep);
+  double fly(FlightState& state, double distance, const FlightLimits& limits,
+             const planner::ThreatIndex& threats, OnSubStep&& onSubStep);
 
   /// True once the UAV has reached the last point of the path (within one sub-step).
   bool finished() const { return finished_; }
@@ -61,15 +62,18 @@ class PathFollower {
 };
 
 template <typename OnSubStep>
-void PathFollower::fly(FlightState& state, double distance, const FlightLimits& limits,
-                       const planner::ThreatIndex& threats, OnSubStep&& onSubStep) {
+double PathFollower::fly(FlightState& state, double distance, const FlightLimits& limits,
+                         const planner::ThreatIndex& threats, OnSubStep&& onSubStep) {
+  double flown = 0.0;
   while (distance > 1e-12 && !finished_) {
     const double ds = std::min(limits.subStep, distance);
     const FlightState before = state;
     const SubStep step = subStep(state, ds, limits, threats);
-    onSubStep(before, state, step.turn, step.length);
+    flown += step.length;
     distance -= ds;
+    if (!onSubStep(before, state, step.turn, step.length)) break;
   }
+  return flown;
 }
 
 }  // namespace uav::sim

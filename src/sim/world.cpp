@@ -131,9 +131,12 @@ void World::step(double dt) {
   timed(Phase::Sensing, [&] { sense(); });
   timed(Phase::Planning, [&] { planIfNeeded(); });
   if (!done()) {  // no safe path: the UAV holds where it is, outside every kill zone
-    timed(Phase::Motion, [&] { flyUav(dt); });
-    time_ += dt;  // motion spans [t, t + dt]; hits and the sample are at its end
-    timed(Phase::Hits, [&] { detectHits(); });
+    bool destroyed = false;
+    timed(Phase::Motion, [&] { destroyed = flyUav(dt); });
+    if (!destroyed) {  // destroyed: the run ended mid-step, where the UAV flew into a zone
+      time_ += dt;  // motion spans [t, t + dt]; hits and the sample are at its end
+      timed(Phase::Hits, [&] { detectHits(); });
+    }
   }
   timed(Phase::Recording, [&] { record(); });
   ++steps_;
@@ -207,7 +210,7 @@ void World::interrupt(const std::string& why) {
   finish(Outcome::Interrupted, what);
 }
 
-bool World::checkDestroyed() {
+const planner::Radar* World::killZoneAroundUav() const {
   // Strictly inside, beyond rounding: a UAV on a kill circle plans away from it, as a start on
   // a circle does (plan.h, endsInKillZone).
   const planner::ThreatField& field = planner_->field();
@@ -221,22 +224,30 @@ bool World::checkDestroyed() {
       by = &r;
     }
   }
+  return by;
+}
+
+bool World::checkDestroyed() {
+  const planner::Radar* by = killZoneAroundUav();
   if (by == nullptr) return false;
-  DestructionRecord d;
-  d.time = time_;
-  d.threat = by->id;
-  d.position = uav_.position;
-  d.distance = (uav_.position - by->position).norm();
-  d.killRadius = by->killRadius;
-  recording_.destroyed = d;
-  char what[256];
-  std::snprintf(what, sizeof what,
-                "the UAV was destroyed at t = %.0f s: radar %s appeared with the UAV inside its "
-                "kill zone (%.3f km from it, kill radius %.3f km)",
-                time_, by->id.c_str(), d.distance, by->killRadius);
-  recording_.events.push_back({time_, what});
-  finish(Outcome::Destroyed, what);
+  destroy(*by, time_, "radar " + by->id + " appeared with the UAV inside its kill zone");
   return true;
+}
+
+void World::destroy(const planner::Radar& by, double when, const std::string& how) {
+  DestructionRecord d;
+  d.time = when;
+  d.threat = by.id;
+  d.position = uav_.position;
+  d.distance = (uav_.position - by.position).norm();
+  d.killRadius = by.killRadius;
+  recording_.destroyed = d;
+  char what[320];
+  std::snprintf(what, sizeof what,
+                "the UAV was destroyed at t = %.0f s: %s (%.3f km from it, kill radius %.3f km)",
+                when, how.c_str(), d.distance, by.killRadius);
+  recording_.events.push_back({when, what});
+  finish(Outcome::Destroyed, what);
 }
 
 void World::moveTargets() {
@@ -348,8 +359,12 @@ void World::replan(ReplanReason reason) {
   finish(Outcome::NoSafePath, "no safe path to any remaining target (" + failures + ")");
 }
 
-void World::flyUav(double dt) {
+bool World::flyUav(double dt) {
   const double distance = scenario_.uav.speed * dt;
+  const double tol = 1e-9 * std::max(1.0, planner_->field().battlefield.diagonal());
+  double flown = 0.0;
+  std::optional<double> enteredAfter;
+  const planner::Radar* enteredZone = nullptr;
   const planner::CostModel model = planner_->costModel();
   const double piece = planner_->costPieceLength();
   const planner::ThreatIndex& index = planner_->threatIndex();
@@ -359,11 +374,27 @@ void World::flyUav(double dt) {
                   planner::CostParts c = model.segment(a.position, b.position);
                   c.sam *= ds / piece;  // a flown piece of `piece` km carries one SAM term
                   flownCost_ += c;
-                  minRadarMargin_ =
-                      std::min(minRadarMargin_, index.radarMargin(a.position, b.position));
+                  const double margin = index.radarMargin(a.position, b.position);
+                  minRadarMargin_ = std::min(minRadarMargin_, margin);
                   // The turn rate of this sub-step, rad per km flown (the limit is per km).
                   if (ds > 1e-9) maxTurnPerKm_ = std::max(maxTurnPerKm_, std::abs(turn) / ds);
+                  flown += ds;
+                  // The follower keeps out whenever a heading within the turn limit does; when
+                  // none does (a radar popped up too close ahead), the UAV is inside now. (b is
+                  // uav_ itself, which killZoneAroundUav looks at.)
+                  if (margin >= -tol || index.radarMargin(b.position, b.position) >= -tol) return true;
+                  enteredZone = killZoneAroundUav();
+                  if (enteredZone == nullptr) return true;
+                  enteredAfter = flown / scenario_.uav.speed;
+                  return false;
                 });
+  if (enteredAfter) {
+    time_ += *enteredAfter;
+    destroy(*enteredZone, time_,
+            "it flew into the kill zone of radar " + enteredZone->id +
+                ", which lay too close ahead to turn away from");
+  }
+  return enteredAfter.has_value();
 }
 
 void World::detectHits() {

@@ -82,10 +82,17 @@ class World {
   void applyEvents();
   /// After threat changes: a UAV inside a kill zone is destroyed (Outcome::Destroyed).
   bool checkDestroyed();
+  /// The radar whose kill zone holds the UAV deepest, strictly beyond rounding; null if none.
+  const planner::Radar* killZoneAroundUav() const;
+  /// Ends the run with Outcome::Destroyed by `by` at `when` (s), the UAV where it is now.
+  void destroy(const planner::Radar& by, double when, const std::string& how);
   void moveTargets();
   void sense();
   void planIfNeeded();
-  void flyUav(double dt);
+  /// Flies dt seconds along the plan. Returns true when the UAV flew into a kill zone it could
+  /// not turn away from (a pop-up too close ahead): the run then ended there, time_ is the
+  /// moment it entered.
+  bool flyUav(double dt);
   void detectHits();
   void record();
 

@@ -339,6 +339,42 @@ TEST(World, APopUpRadarWithTheUavOnItsKillCircleDoesNotDestroyIt) {
   EXPECT_GT(w.time(), 2000.0);
 }
 
+// A radar that pops up with its kill circle 300 m ahead of the UAV, across its heading and far
+// wider than a turn: no heading within the turn limit keeps out, so the UAV flies in and is
+// destroyed there, in the middle of the step (not flown on through the zone).
+TEST(World, APopUpRadarTooCloseAheadToTurnAwayFromDestroysTheUavWhereItEnters) {
+  Scenario sc = load("scenarios/paper-fig4.json");
+  sc.events.clear();
+  World probe(sc);
+  while (probe.time() < 2000.0 - 1e-9) probe.step();
+  const Vec2 at = probe.uav().position;
+  const double h = probe.uav().heading;
+  ThreatEvent pop;
+  pop.kind = ThreatEvent::Kind::AddRadar;
+  pop.atTime = 2000.0;
+  pop.radar.id = "WALL";
+  pop.radar.killRadius = 200.0;
+  pop.radar.position = at + (200.0 + 0.3) * Vec2(std::cos(h), std::sin(h));
+  pop.radar.gain = kDefaultRadarGainKm4;
+  sc.events = {pop};
+  World w(sc);
+  w.run();
+  ASSERT_EQ(w.outcome(), Outcome::Destroyed) << w.recording().outcomeReason;
+  ASSERT_TRUE(w.recording().destroyed.has_value());
+  const DestructionRecord& d = *w.recording().destroyed;
+  EXPECT_EQ(d.threat, "WALL");
+  EXPECT_GT(d.time, 2000.0);
+  EXPECT_LE(d.time, 2000.0 + sc.sim.dt);
+  EXPECT_DOUBLE_EQ(w.time(), d.time) << "the run ends where the UAV entered";
+  EXPECT_EQ(d.position, w.uav().position);
+  EXPECT_LT(d.distance, d.killRadius);
+  // It entered within one sub-step of the circle: it did not fly on inside.
+  EXPECT_GT(d.distance, d.killRadius - 1.0);
+  EXPECT_NE(w.recording().outcomeReason.find("flew into the kill zone of radar WALL"),
+            std::string::npos)
+      << w.recording().outcomeReason;
+}
+
 // Awkward but legal geometry (docs/errors.md): each has a defined outcome.
 TEST(World, ATargetThatMovesIntoAKillZoneIsLeftAndTheMissionGoesOn) {
   Scenario sc = load("scenarios/paper-fig4.json");
