@@ -20,6 +20,31 @@ if(CCACHE_PROGRAM)
 endif()
 
 option(UAVSIM_BUILD_TESTS "Build the GoogleTest suites" ON)
+# A sanitized build for the tests (scripts/test-sanitized.sh builds build-asan with
+# "address,undefined"): every object, ours and the tests', is instrumented, and the first report
+# aborts the test (-fno-sanitize-recover), so a finding fails CI instead of scrolling past.
+set(UAVSIM_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined")
+if(UAVSIM_SANITIZE)
+  add_compile_options(-fsanitize=${UAVSIM_SANITIZE} -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer -g1)
+  add_link_options(-fsanitize=${UAVSIM_SANITIZE})
+endif()
+# The sanitizers' options and suppressions, compiled into an executable of a sanitized build.
+function(uavsim_sanitizer_defaults target)
+  if(UAVSIM_SANITIZE)
+    target_sources(${target} PRIVATE ${PROJECT_SOURCE_DIR}/cmake/sanitizer_defaults.cpp)
+  endif()
+endfunction()
+# libFuzzer targets (tests/fuzz, scripts/fuzz.sh): clang only. Everything is built with the
+# fuzzer's coverage instrumentation; only the fuzz_* binaries link libFuzzer's main.
+option(UAVSIM_FUZZ "Build the libFuzzer targets (clang, with UAVSIM_SANITIZE)" OFF)
+if(UAVSIM_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "UAVSIM_FUZZ needs clang (libFuzzer): configure with "
+                        "-DCMAKE_CXX_COMPILER=clang++-14, as scripts/fuzz.sh does")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 option(UAVSIM_BUILD_BENCH "Build the Google Benchmark programs" ON)
 
 # Warnings for our code only; determinism: no FMA contraction, no fast-math, so the same
@@ -42,6 +67,7 @@ find_package(ompl REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
 
+add_subdirectory(src/io)
 add_subdirectory(src/planner)
 add_subdirectory(src/sim)
 add_subdirectory(src/render)

@@ -2,6 +2,7 @@
 function(uavsim_test name label)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE GTest::gtest_main uavsim_options)
+  uavsim_sanitizer_defaults(${name})
   gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60
                        WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endfunction()
@@ -13,3 +14,4 @@ add_subdirectory(figure)
 add_subdirectory(cli)
 add_subdirectory(compare)
 add_subdirectory(viewer)
+add_subdirectory(fuzz)

@@ -12,3 +12,4 @@ add_executable(uavsim
   render_options.cpp
 )
 target_link_libraries(uavsim PRIVATE uavsim_viewer uavsim_figure uavsim_sim uavsim_planner CLI11::CLI11 nlohmann_json::nlohmann_json uavsim_options)
+uavsim_sanitizer_defaults(uavsim)

@@ -13,7 +13,7 @@
 #include "planner/fine_cost.h"
 #include "render/figure_renderer.h"
 #include "render/png_writer.h"
-#include "sim/atomic_file.h"
+#include "io/atomic_file.h"
 #include "sim/json_report.h"
 #include "sim/scenario.h"
 
@@ -131,8 +131,8 @@ Runner addCompareCommand(CLI::App& app) {
                                  {"corridor_graph_ms", corridorMs},
                                  {"best_method", best.empty() ? nlohmann::json(nullptr) : nlohmann::json(best)},
                                  {"plans", rows}};
-    sim::ensureDirectory(opt->out);
-    sim::writeFileAtomically(opt->out + "/compare.json", summary.dump(2) + "\n");
+    io::ensureDirectory(opt->out);
+    io::writeFileAtomically(opt->out + "/compare.json", summary.dump(2) + "\n");
     std::string error;
     if (!render::writePng(opt->out + "/compare.png", image, &error)) {
       std::cerr << opt->out << "/compare.png: " << error << "\n";

@@ -5,6 +5,7 @@
 #include "cli/method_option.h"
 #include "cli/render_options.h"
 #include "figure/mission_scene.h"
+#include "io/atomic_file.h"
 #include "render/figure_renderer.h"
 #include "render/png_writer.h"
 #include "sim/scenario.h"
@@ -39,11 +40,15 @@ Runner addRenderCommand(CLI::App& app) {
     opt->draw.resolve(world.scenario().render, width, height, fig);
     while (!world.done() && world.time() < opt->at - 1e-9) world.step();
     render::FigureRenderer renderer(width, height);
-    std::string error;
-    if (!render::writePng(opt->out, renderer.render(figure::missionScene(world, fig)), &error)) {
-      std::cerr << opt->out << ": " << error << "\n";
+    // Encoded here and written whole: an output that cannot be written (a full disk) is an
+    // io::OutputError naming it, exit 2 (main.cpp).
+    const std::vector<unsigned char> png =
+        render::encodePng(renderer.render(figure::missionScene(world, fig)));
+    if (png.empty()) {
+      std::cerr << opt->out << ": PNG encoding failed\n";
       return int(kFailed);
     }
+    io::writeFileAtomically(opt->out, png.data(), png.size());
     std::cout << opt->out << ": " << world.scenario().name << " at t = " << world.time() << " s\n";
     return int(kOk);
   };

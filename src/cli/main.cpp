@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "cli/commands.h"
-#include "sim/atomic_file.h"
+#include "io/atomic_file.h"
 #include "sim/scenario.h"
 
 int main(int argc, char** argv) {
@@ -37,7 +37,7 @@ int main(int argc, char** argv) {
   } catch (const uav::sim::ScenarioError& e) {
     uav::cli::printProblems(e.problems(), std::cerr);
     return uav::cli::kBadInput;
-  } catch (const uav::sim::OutputError& e) {  // --out, --video, ...: cannot be written
+  } catch (const uav::io::OutputError& e) {  // --out, --video, ...: cannot be written
     std::cerr << "uavsim: " << e.what() << "\n";
     return uav::cli::kBadInput;
   } catch (const CLI::Error& e) {  // an option whose value is checked after parsing

@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <stdexcept>
 
-#include "sim/atomic_file.h"
+#include "io/atomic_file.h"
 
 namespace uav::figure {
 
@@ -19,8 +19,8 @@ RunRenderer::RunRenderer(const std::string& outDir, RunRenderOptions options, do
       pngs_(2, 4) {
   options_.figure.widthPx = options_.width;
   options_.figure.heightPx = options_.height;
-  sim::ensureDirectory(outDir_);
-  if (options_.frames) sim::ensureDirectory(outDir_ + "/frames");
+  io::ensureDirectory(outDir_);
+  if (options_.frames) io::ensureDirectory(outDir_ + "/frames");
   if (!options_.video.empty()) {
     render::VideoOptions v;
     v.fps = options_.fps;
@@ -42,7 +42,7 @@ bool RunRenderer::wantFrame(const sim::World& world) const {
 void RunRenderer::frame(const sim::World& world) {
   render::Image image = renderer_.render(missionScene(world, options_.figure));
   if (video_ && !video_->addFrame(image)) {
-    throw sim::OutputError(options_.video + ": ffmpeg stopped reading frames (" +
+    throw io::OutputError(options_.video + ": ffmpeg stopped reading frames (" +
                              video_->close().error + ")");
   }
   if (options_.frames) {
@@ -88,10 +88,10 @@ size_t RunRenderer::finish(const sim::World& world) {
   }
   const render::PngWriteStatus status = pngs_.finish();
   progressLine(world, true);
-  if (!status.ok) throw sim::OutputError("writing PNGs: " + status.firstError);
+  if (!status.ok) throw io::OutputError("writing PNGs: " + status.firstError);
   if (video_) {
     const render::VideoResult v = video_->close();
-    if (!v.ok) throw sim::OutputError(options_.video + ": " + v.error);
+    if (!v.ok) throw io::OutputError(options_.video + ": " + v.error);
   }
   return frames_;
 }

@@ -54,4 +54,4 @@ target_include_directories(uavsim_render PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_include_directories(uavsim_render PRIVATE /usr/include/imgui/backends)
 target_link_libraries(uavsim_render
   PUBLIC Eigen3::Eigen Threads::Threads
-  PRIVATE PkgConfig::IMGUI PkgConfig::OSMESA ZLIB::ZLIB uavsim_options)
+  PRIVATE uavsim_io PkgConfig::IMGUI PkgConfig::OSMESA ZLIB::ZLIB uavsim_options)

@@ -8,6 +8,8 @@
 #include <cstring>
 #include <filesystem>
 
+#include "io/atomic_file.h"
+
 namespace {
 
 // Deflate for stb_image_write: zlib at level 3 is about four times faster than stb's own
@@ -77,22 +79,10 @@ bool writePng(const std::string& path, const Image& image, std::string* error) {
   }
   const std::vector<unsigned char> bytes = encodePng(image);
   if (bytes.empty()) return fail(error, "writePng " + path + ": PNG encoding failed");
-  const std::string tmp = path + ".tmp";
-  std::FILE* file = std::fopen(tmp.c_str(), "wb");
-  if (file == nullptr) {
-    return fail(error, "writePng: cannot open " + tmp + ": " + std::strerror(errno));
-  }
-  const bool written = std::fwrite(bytes.data(), 1, bytes.size(), file) == bytes.size();
-  const bool closed = std::fclose(file) == 0;
-  if (!written || !closed) {
-    std::remove(tmp.c_str());
-    return fail(error, "writePng: cannot write " + tmp + ": " + std::strerror(errno));
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::remove(tmp.c_str());
-    return fail(error, "writePng: cannot rename " + tmp + " to " + path + ": " + ec.message());
+  try {
+    io::writeFileAtomically(path, bytes.data(), bytes.size());
+  } catch (const io::OutputError& e) {
+    return fail(error, e.what());
   }
   return true;
 }

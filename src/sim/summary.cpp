@@ -2,7 +2,7 @@
 
 #include <cstdio>
 
-#include "sim/atomic_file.h"
+#include "io/atomic_file.h"
 #include "sim/json_report.h"
 
 namespace uav::sim {
@@ -146,10 +146,10 @@ json plansJson(const World& w) {
 }
 
 void writeRunOutputs(const World& world, const std::string& dir) {
-  ensureDirectory(dir);
-  writeFileAtomically(dir + "/summary.json", summaryJson(world).dump(2) + "\n");
-  writeFileAtomically(dir + "/track.csv", trackCsv(world));
-  writeFileAtomically(dir + "/plans.json", plansJson(world).dump() + "\n");
+  io::ensureDirectory(dir);
+  io::writeFileAtomically(dir + "/summary.json", summaryJson(world).dump(2) + "\n");
+  io::writeFileAtomically(dir + "/track.csv", trackCsv(world));
+  io::writeFileAtomically(dir + "/plans.json", plansJson(world).dump() + "\n");
 }
 
 }  // namespace uav::sim

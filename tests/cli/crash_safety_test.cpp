@@ -1,0 +1,159 @@
+// Crash-safe outputs: a run killed with SIGKILL at any moment leaves only whole files (each
+// present output parses), an existing output is either the old one or the new one, and a full
+// disk is bad input (exit 2) with nothing half-written.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <nlohmann/json.hpp>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "render/png_reader.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// A frame-writing run of the paper mission: many files over its whole length.
+std::vector<std::string> runArgs(const fs::path& out) {
+  return {UAVSIM_EXE, "run",    "scenarios/paper-fig4.json", "--out", out.string(), "--frames",
+          "--frame-every", "25", "--size", "320x240", "--quiet"};
+}
+
+// Starts uavsim with `args`; optionally with a file size limit (bytes, SIGXFSZ ignored so a
+// write past it fails with EFBIG, as on a full disk).
+pid_t start(const std::vector<std::string>& args, long fileSizeLimit = -1) {
+  const pid_t pid = fork();
+  if (pid != 0) return pid;
+  if (!std::freopen("/dev/null", "w", stdout)) _exit(126);
+  if (fileSizeLimit >= 0) {
+    signal(SIGXFSZ, SIG_IGN);
+    const rlimit lim{static_cast<rlim_t>(fileSizeLimit), static_cast<rlim_t>(fileSizeLimit)};
+    setrlimit(RLIMIT_FSIZE, &lim);
+  }
+  std::vector<char*> argv;
+  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  execv(argv[0], argv.data());
+  _exit(127);
+}
+
+int wait(pid_t pid) {
+  int raw = 0;
+  waitpid(pid, &raw, 0);
+  return raw;
+}
+
+// Every file under `dir` is an output uavsim names and is whole: JSON parses, the CSV has its
+// header's columns on every line and ends with a newline, PNGs decode.
+void expectWholeOutputs(const fs::path& dir, const std::string& what) {
+  if (!fs::exists(dir)) return;  // killed before it made the folder: nothing, which is whole
+  for (const auto& e : fs::recursive_directory_iterator(dir)) {
+    if (e.is_directory()) continue;
+    const std::string name = e.path().filename().string();
+    const std::string ext = e.path().extension().string();
+    const std::string body = slurp(e.path());
+    SCOPED_TRACE(what + ": " + e.path().string());
+    EXPECT_NE(name.front(), '.') << "a temporary file left behind";
+    if (ext == ".json") {
+      EXPECT_TRUE(nlohmann::json::accept(body));
+    } else if (ext == ".csv") {
+      ASSERT_FALSE(body.empty());
+      EXPECT_EQ(body.back(), '\n');
+      std::istringstream lines(body);
+      std::string header, line;
+      std::getline(lines, header);
+      const auto columns = std::count(header.begin(), header.end(), ',');
+      while (std::getline(lines, line)) EXPECT_EQ(std::count(line.begin(), line.end(), ','), columns);
+    } else if (ext == ".png") {
+      std::string error;
+      EXPECT_TRUE(uav::render::readPng(e.path().string(), &error).has_value()) << error;
+    } else {
+      ADD_FAILURE() << "not an output of uavsim run";
+    }
+  }
+}
+
+TEST(CrashSafety, SigkillAtAnyMomentLeavesOnlyWholeFiles) {
+  const fs::path base = fs::temp_directory_path() / "uavsim-crash-safety";
+  fs::remove_all(base);
+  // How long a whole run takes here, so the kills spread over all of it.
+  const fs::path full = base / "full";
+  const auto t0 = Clock::now();
+  ASSERT_EQ(WEXITSTATUS(wait(start(runArgs(full)))), 0);
+  const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+  expectWholeOutputs(full, "an unkilled run");
+  const std::string oldSummary = slurp(full / "summary.json");
+
+  std::mt19937_64 rng(20261215);
+  std::uniform_real_distribution<double> when(0.0, 1.1 * seconds);
+  for (int i = 0; i < 10; ++i) {
+    // Even kills: a fresh folder. Odd kills: over a folder of a finished run's outputs, which
+    // must each stay the old file or become the new one, never a part.
+    const fs::path out = base / ("kill-" + std::to_string(i));
+    if (i % 2) fs::copy(full, out, fs::copy_options::recursive);
+    const double at = when(rng);
+    const pid_t pid = start(runArgs(out));
+    usleep(static_cast<useconds_t>(at * 1e6));
+    kill(pid, SIGKILL);
+    wait(pid);
+    const std::string what = "killed after " + std::to_string(at) + " s";
+    expectWholeOutputs(out, what);
+    if (i % 2) {
+      EXPECT_TRUE(fs::exists(out / "summary.json")) << what;
+      // The summary of a deterministic run: old and new are the same bytes but for timings, so
+      // a whole one is what matters (parsed above); its outcome is the run's.
+      const nlohmann::json j = nlohmann::json::parse(slurp(out / "summary.json"));
+      EXPECT_EQ(j["outcome"], nlohmann::json::parse(oldSummary)["outcome"]) << what;
+    }
+  }
+  fs::remove_all(base);
+}
+
+TEST(CrashSafety, AFullDiskIsBadInputAndLeavesNothingHalfWritten) {
+  // The device that is always full: a frame written to it fails, exit 2, the path named.
+  std::string out;
+  {
+    const std::string cmd = std::string(UAVSIM_EXE) +
+                            " render scenarios/paper-fig4.json --at 0 --size 64x64 --out "
+                            "/dev/full 2>&1";
+    FILE* p = popen(cmd.c_str(), "r");
+    ASSERT_NE(p, nullptr);
+    char buf[4096];
+    for (size_t n; (n = fread(buf, 1, sizeof buf, p)) > 0;) out.append(buf, n);
+    const int raw = pclose(p);
+    EXPECT_EQ(WEXITSTATUS(raw), 2) << out;
+  }
+  EXPECT_NE(out.find("/dev/full"), std::string::npos) << out;
+  EXPECT_NE(out.find("disk full?"), std::string::npos) << out;
+
+  // A disk that fills up during a run (a 20 kB file size limit: the summary fits, the figures
+  // do not): exit 2 naming the file, and every file left is whole.
+  const fs::path dir = fs::temp_directory_path() / "uavsim-full-disk";
+  fs::remove_all(dir);
+  const int raw = wait(start({UAVSIM_EXE, "run", "scenarios/paper-fig4.json", "--out",
+                              dir.string(), "--size", "320x240", "--quiet"},
+                             20000));
+  ASSERT_TRUE(WIFEXITED(raw));
+  EXPECT_EQ(WEXITSTATUS(raw), 2);
+  expectWholeOutputs(dir, "a full disk");
+  EXPECT_FALSE(fs::exists(dir / "figure.png")) << "the figure does not fit: not there at all";
+  fs::remove_all(dir);
+}
+
+}  // namespace
