@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages uavsim needs, skipping those already present.
 # Idempotent: safe to run on every build. Needs root (or sudo) only when something is missing.
+# Usage: install-deps.sh [fuzz]; "fuzz" adds clang 14 and its libFuzzer runtime (scripts/fuzz.sh).
 set -euo pipefail
 
 packages=(
@@ -12,6 +13,9 @@ packages=(
   ffmpeg zlib1g-dev
   libx11-dev xvfb xauth
 )
+if [ "${1:-}" = fuzz ]; then
+  packages+=(clang-14 libclang-rt-14-dev)
+fi
 
 missing=()
 for p in "${packages[@]}"; do

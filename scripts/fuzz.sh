@@ -1,0 +1,51 @@
+#!/usr/bin/env bash
+# Coverage-guided fuzzing with libFuzzer (Debian's clang 14, with AddressSanitizer and
+# UndefinedBehaviorSanitizer): builds the targets of tests/fuzz into build-fuzz/ and runs each
+# for a bounded time, from its seed corpus and its regressions (docs/fuzzing.md).
+#
+#   scripts/fuzz.sh [SECONDS_PER_TARGET [TARGET...]]     default: 60 s each, loader planner world
+#
+# A finding (a crash, a sanitizer report, a failed invariant, an input slower than 20 s or one
+# that takes more than 2.5 GB) stops that target, is saved under build-fuzz/findings/TARGET/,
+# and makes the script fail once every target has run. New inputs go to build-fuzz/corpus/.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+seconds="${1:-60}"
+shift || true
+targets=("$@")
+[ ${#targets[@]} -gt 0 ] || targets=(loader planner world)
+
+scripts/install-deps.sh fuzz
+cmake -S . -B build-fuzz -G Ninja -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_BUILD_TYPE=Release \
+  -DCMAKE_CXX_FLAGS_RELEASE="-O1 -DNDEBUG" -DUAVSIM_SANITIZE=address,undefined -DUAVSIM_FUZZ=ON \
+  -DUAVSIM_BUILD_BENCH=OFF
+cmake --build build-fuzz -j "$(nproc)" --target "${targets[@]/#/fuzz_}"
+
+declare -A max_len=([loader]=8192 [planner]=512 [world]=1024)
+failed=()
+for t in "${targets[@]}"; do
+  work="build-fuzz/corpus/$t" findings="build-fuzz/findings/$t"
+  mkdir -p "$work" "$findings"
+  dict=()
+  [ -f "tests/fuzz/$t.dict" ] && dict=(-dict="tests/fuzz/$t.dict")
+  echo "fuzz: $t for $seconds s"
+  if ! "build-fuzz/fuzz_$t" -max_total_time="$seconds" -timeout=20 -rss_limit_mb=2560 \
+      -max_len="${max_len[$t]:-4096}" -print_final_stats=1 -artifact_prefix="$findings/" \
+      "${dict[@]}" "$work" "tests/fuzz/corpus/$t" "tests/fuzz/regressions/$t" \
+      > "build-fuzz/fuzz-$t.log" 2>&1; then
+    failed+=("$t")
+    tail -n 60 "build-fuzz/fuzz-$t.log"
+    echo "fuzz: $t FOUND a problem; the input is in $findings/:"
+    ls -l "$findings"
+    echo "  reproduce: build-fuzz/fuzz_$t $findings/<file>"
+    echo "  once fixed, add the input to tests/fuzz/regressions/$t/ (docs/fuzzing.md)"
+  else
+    grep -E "^stat::(number_of_executed_units|peak_rss_mb)|Done [0-9]+ runs" \
+      "build-fuzz/fuzz-$t.log" | sed "s/^/fuzz: $t: /"
+  fi
+done
+if [ ${#failed[@]} -gt 0 ]; then
+  echo "fuzz: findings in ${failed[*]}"
+  exit 1
+fi
+echo "fuzz: ${targets[*]}: no findings"
