@@ -21,3 +21,8 @@ target_include_directories(bench_scale PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PRO
 add_executable(scale_scenario scale_scenario.cpp)
 target_link_libraries(scale_scenario PRIVATE uavsim_planner nlohmann_json::nlohmann_json uavsim_options)
 target_include_directories(scale_scenario PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+
+# Soak: the paper mission 1,000 times in one process, memory flat (docs/performance.md, "Soak").
+add_executable(soak soak.cpp)
+target_link_libraries(soak PRIVATE uavsim_figure uavsim_render uavsim_sim uavsim_planner uavsim_options)
+target_compile_definitions(soak PRIVATE UAVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -17,7 +17,7 @@ targets=("$@")
 
 scripts/install-deps.sh fuzz
 cmake -S . -B build-fuzz -G Ninja -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_BUILD_TYPE=Release \
-  -DCMAKE_CXX_FLAGS_RELEASE="-O1 -DNDEBUG" -DUAVSIM_SANITIZE=address,undefined -DUAVSIM_FUZZ=ON \
+  -DCMAKE_CXX_FLAGS_RELEASE="-O2 -DNDEBUG" -DUAVSIM_SANITIZE=address,undefined -DUAVSIM_FUZZ=ON \
   -DUAVSIM_BUILD_BENCH=OFF
 cmake --build build-fuzz -j "$(nproc)" --target "${targets[@]/#/fuzz_}"
 

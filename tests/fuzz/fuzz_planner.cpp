@@ -24,6 +24,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   params.allowDirect = in.flag();
   params.rrtstar.iterations = 300;  // a budget, not logic: kept small
   params.grid.cellKm = extent / 48;
+  uav::fuzz::scaleApfToField(params.apf, extent);
   const double heading = in.flag() ? NAN : in.in(-M_PI, M_PI);
 
   const Planner planner(field, params);

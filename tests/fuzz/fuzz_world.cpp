@@ -37,6 +37,7 @@ bool decodeScenario(ByteReader& in, Scenario& sc) {
   sc.planner.k = in.unit();
   sc.planner.rrtstar.iterations = 300;
   sc.planner.grid.cellKm = size / 48;
+  uav::fuzz::scaleApfToField(sc.planner.apf, size);
   sc.planner.apf.maxTurn = std::min(M_PI, sc.uav.maxTurnRad * sc.planner.apf.step);
   for (int i = 0, n = 1 + in.below(3); i < n; ++i) {
     TargetSpec t;

@@ -10,6 +10,7 @@
 #include "planner/paper_method.h"
 #include "planner/planner.h"
 #include "random_field.h"
+#include "sanitized.h"
 
 namespace uav::planner {
 namespace {
@@ -38,7 +39,10 @@ void expectSafe(const ThreatField& f, const Plan& plan, const Vec2& s, const Vec
 TEST(Completeness, BothMethodsFindAWayWheneverTheFiveKmGridDoes) {
   const double size = 4000.0;
   int grid = 0, enclosed = 0, paperFallbacks = 0;
-  for (int i = 0; i < 200; ++i) {
+  // A sanitized build takes every 11th field (11 is prime to the 10 radar counts and the 20
+  // coverages, so all of both still come up) and checks each, not the counts below.
+  const int stride = kSanitizedBuild ? 11 : 1;
+  for (int i = 0; i < 200; i += stride) {
     const int radars = 10 + (i % 10) * 25;
     const double coverage = 0.05 + 1.55 * ((i / 10) % 20) / 19.0;  // sum of disc areas / field
     const double r = std::sqrt(coverage * size * size / (radars * M_PI));
@@ -68,10 +72,11 @@ TEST(Completeness, BothMethodsFindAWayWheneverTheFiveKmGridDoes) {
       EXPECT_EQ(paper.reason, refined.reason) << what;
     }
   }
-  EXPECT_GE(grid, 100);
-  EXPECT_GE(enclosed, 30) << "dense fields enclose many points";
   std::printf("%d of 200 joined by the grid, %d enclosed, %d paper plans by a fallback\n", grid,
               enclosed, paperFallbacks);
+  if (kSanitizedBuild) return;
+  EXPECT_GE(grid, 100);
+  EXPECT_GE(enclosed, 30) << "dense fields enclose many points";
   EXPECT_GE(paperFallbacks, 1) << "the paper's own pipeline fails somewhere and is completed";
 }
 

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <random>
 
+#include "sanitized.h"
 #include "sim/summary.h"
 #include "sim/world.h"
 
@@ -165,17 +166,18 @@ void checkMission(uint64_t seed, Tally& tally) {
   }
 }
 
-// 1,000 missions, 500 per method: every run ends, safely, within the turn limit, and every
-// hit is real.
+// 1,000 missions, 500 per method (100 in a sanitized build, tests/sanitized.h): every run
+// ends, safely, within the turn limit, and every hit is real.
 TEST(RandomWorld, AThousandMissionsEndSafelyWithinTheTurnLimit) {
   Tally tally;
-  for (uint64_t seed = 1; seed <= 1000; ++seed) {
+  const int missions = volumeCases(1000);
+  for (uint64_t seed = 1; seed <= static_cast<uint64_t>(missions); ++seed) {
     checkMission(seed, tally);
     if (HasFatalFailure()) return;
   }
-  // Most random missions are feasible (983 of these hit every target when this was written);
+  // Most random missions are feasible (983 of 1,000 hit every target when this was written);
   // the others must say why they are not.
-  EXPECT_GE(tally.hitAll, 900) << "no safe path " << tally.noPath << ", time limit "
+  EXPECT_GE(tally.hitAll, 0.9 * missions) << "no safe path " << tally.noPath << ", time limit "
                                << tally.timeLimit << ", destroyed " << tally.destroyed;
   std::printf("random missions: %d all hit, %d no safe path, %d time limit, %d destroyed\n",
               tally.hitAll, tally.noPath, tally.timeLimit, tally.destroyed);
@@ -183,7 +185,7 @@ TEST(RandomWorld, AThousandMissionsEndSafelyWithinTheTurnLimit) {
 
 // The same scenario gives the same run twice, with either method.
 TEST(RandomWorld, RunsAreDeterministic) {
-  for (uint64_t seed = 1001; seed <= 1060; ++seed) {
+  for (uint64_t seed = 1001; seed <= 1000 + static_cast<uint64_t>(volumeCases(60)); ++seed) {
     Scenario sc = randomScenario(seed);
     sc.planner.method = methodOf(seed);
     World a(sc), b(sc);
@@ -195,7 +197,7 @@ TEST(RandomWorld, RunsAreDeterministic) {
 
 // The refined method refines its candidates in parallel: one thread or two, the same run.
 TEST(RandomWorld, RefinedRunsDoNotDependOnTheThreadCount) {
-  for (uint64_t seed = 1102; seed <= 1160; seed += 2) {
+  for (uint64_t seed = 1102; seed <= 1100 + 2 * static_cast<uint64_t>(volumeCases(30)); seed += 2) {
     Scenario one = randomScenario(seed);
     one.planner.method = planner::Method::Refined;
     Scenario two = one;
