@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "render/png_reader.h"
+#include "sanitized.h"
 
 namespace {
 
@@ -102,7 +103,9 @@ TEST(CrashSafety, SigkillAtAnyMomentLeavesOnlyWholeFiles) {
 
   std::mt19937_64 rng(20261215);
   std::uniform_real_distribution<double> when(0.0, 1.1 * seconds);
-  for (int i = 0; i < 10; ++i) {
+  // Three kills in a sanitized build, where a run takes ten times as long (tests/sanitized.h).
+  const int kills = kSanitizedBuild ? 3 : 10;
+  for (int i = 0; i < kills; ++i) {
     // Even kills: a fresh folder. Odd kills: over a folder of a finished run's outputs, which
     // must each stay the old file or become the new one, never a part.
     const fs::path out = base / ("kill-" + std::to_string(i));
