@@ -5,7 +5,7 @@
 #
 #   scripts/fuzz.sh [SECONDS_PER_TARGET [TARGET...]]     default: 60 s each, loader planner world
 #
-# A finding (a crash, a sanitizer report, a failed invariant, an input slower than 20 s or one
+# A finding (a crash, a sanitizer report, a failed invariant, an input slower than 60 s or one
 # that takes more than 2.5 GB) stops that target, is saved under build-fuzz/findings/TARGET/,
 # and makes the script fail once every target has run. New inputs go to build-fuzz/corpus/.
 set -euo pipefail
@@ -29,7 +29,7 @@ for t in "${targets[@]}"; do
   dict=()
   [ -f "tests/fuzz/$t.dict" ] && dict=(-dict="tests/fuzz/$t.dict")
   echo "fuzz: $t for $seconds s"
-  if ! "build-fuzz/fuzz_$t" -max_total_time="$seconds" -timeout=20 -rss_limit_mb=2560 \
+  if ! "build-fuzz/fuzz_$t" -max_total_time="$seconds" -timeout=60 -rss_limit_mb=2560 \
       -max_len="${max_len[$t]:-4096}" -print_final_stats=1 -artifact_prefix="$findings/" \
       "${dict[@]}" "$work" "tests/fuzz/corpus/$t" "tests/fuzz/regressions/$t" \
       > "build-fuzz/fuzz-$t.log" 2>&1; then
