@@ -18,8 +18,10 @@ int main(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     const fs::path p(argv[i]);
     if (fs::is_directory(p)) {
+      // Hidden files are not inputs: .gitkeep holds an empty folder in git.
       for (const auto& e : fs::directory_iterator(p))
-        if (e.is_regular_file()) files.push_back(e.path());
+        if (e.is_regular_file() && e.path().filename().string().front() != '.')
+          files.push_back(e.path());
     } else if (fs::is_regular_file(p)) {
       files.push_back(p);
     } else {
