@@ -4,6 +4,18 @@
 #include <cmath>
 
 namespace uav::planner {
+namespace {
+
+// The bucket of t (a coordinate in cells from the origin), clamped to [0, n), converted only
+// once in range: a point far from the radars' box (a row of radars has cells a billionth of its
+// length) is beyond any int, and that conversion would be undefined (found by fuzz_planner).
+int clampedCell(double t, int n) {
+  if (!(t > 0.0)) return 0;  // NaN too
+  if (t >= static_cast<double>(n - 1)) return n - 1;
+  return static_cast<int>(t);
+}
+
+}  // namespace
 
 int windingNumber(const Polyline& loop, const Vec2& p) {
   // Sunday's crossing rule: +1 for an upward edge with p on its left, -1 for a downward edge
@@ -42,8 +54,8 @@ HomotopyChecker::HomotopyChecker(std::vector<Vec2> radarPositions)
   ny_ = std::min(ny_, 4096);
   buckets_.assign(static_cast<size_t>(nx_) * ny_, {});
   for (uint32_t i = 0; i < points_.size(); ++i) {
-    const int x = std::clamp(static_cast<int>((points_[i].x() - origin_.x()) / cell_), 0, nx_ - 1);
-    const int y = std::clamp(static_cast<int>((points_[i].y() - origin_.y()) / cell_), 0, ny_ - 1);
+    const int x = clampedCell((points_[i].x() - origin_.x()) / cell_, nx_);
+    const int y = clampedCell((points_[i].y() - origin_.y()) / cell_, ny_);
     buckets_[static_cast<size_t>(y) * nx_ + x].push_back(i);
   }
 }
@@ -65,9 +77,7 @@ bool HomotopyChecker::sameClass(const Polyline& a, const Polyline& b) const {
     lo = lo.cwiseMin(p);
     hi = hi.cwiseMax(p);
   }
-  auto bucket = [&](double v, double o, int n) {
-    return std::clamp(static_cast<int>(std::floor((v - o) / cell_)), 0, n - 1);
-  };
+  auto bucket = [&](double v, double o, int n) { return clampedCell((v - o) / cell_, n); };
   const int x0 = bucket(lo.x(), origin_.x(), nx_), x1 = bucket(hi.x(), origin_.x(), nx_);
   const int y0 = bucket(lo.y(), origin_.y(), ny_), y1 = bucket(hi.y(), origin_.y(), ny_);
   for (int y = y0; y <= y1; ++y) {

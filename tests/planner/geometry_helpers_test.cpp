@@ -57,6 +57,22 @@ TEST(Homotopy, TwoWaysRoundARadarAreTwoClassesAndOneWayIsOne) {
   EXPECT_EQ(windingNumber({{2, 2}, {3, 2}, {3, 3}}, {0, 0}), 0);
 }
 
+// A row of radars (its bucket grid a billionth of its length high) and ways that pass a
+// million km off it: the buckets are clamped before they become ints (fuzz_planner found the
+// conversion overflowing; tests/fuzz/regressions/planner/homotopy-cell-index-overflow), and the
+// classes still come out right.
+TEST(Homotopy, ARowOfRadarsAndWaysFarOffItAreClassedRight) {
+  const HomotopyChecker check({{0, 0}, {50, 0}, {100, 0}});
+  const Polyline over{{-10, 0}, {50, 1e6}, {110, 0}};
+  const Polyline overHigher{{-10, 0}, {40, 3e6}, {60, 2e6}, {110, 0}};
+  const Polyline under{{-10, 0}, {50, -1e6}, {110, 0}};
+  EXPECT_TRUE(check.sameClass(over, overHigher));
+  EXPECT_FALSE(check.sameClass(over, under));
+  const Polyline farAway{{1e6, 1e6}, {2e6, 1e6}};
+  const Polyline farAway2{{1e6, 1e6}, {1.5e6, 2e6}, {2e6, 1e6}};
+  EXPECT_TRUE(check.sameClass(farAway, farAway2)) << "no radar between them";
+}
+
 TEST(LeadIn, StartsAlongTheHeadingTurnsWithinTheLimitAndJoinsThePath) {
   const Polyline path{{0, 0}, {100, 0}};
   const double turn = M_PI / 3.0;  // rad per km
