@@ -37,10 +37,8 @@ GridResult planGrid(const ThreatField& field, const Vec2& start, const Vec2& goa
                 box.min.y() + (static_cast<double>(c / nx) + 0.5) * r.cellHeight);
   };
   auto cellOf = [&](const Vec2& p) {
-    const int i =
-        std::clamp(static_cast<int>(std::floor((p.x() - box.min.x()) / r.cellWidth)), 0, nx - 1);
-    const int j =
-        std::clamp(static_cast<int>(std::floor((p.y() - box.min.y()) / r.cellHeight)), 0, ny - 1);
+    const int i = clampedCell((p.x() - box.min.x()) / r.cellWidth, nx);
+    const int j = clampedCell((p.y() - box.min.y()) / r.cellHeight, ny);
     return static_cast<uint32_t>(j * nx + i);
   };
   auto cost = [&](const Vec2& a, const Vec2& b) {

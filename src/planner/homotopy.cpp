@@ -4,19 +4,6 @@
 #include <cmath>
 
 namespace uav::planner {
-namespace {
-
-// The bucket of t (a coordinate in cells from the origin), clamped to [0, n), converted only
-// once in range: a point far from the radars' box (a row of radars has cells a billionth of its
-// length) is beyond any int, and that conversion would be undefined (found by fuzz_planner).
-int clampedCell(double t, int n) {
-  if (!(t > 0.0)) return 0;  // NaN too
-  if (t >= static_cast<double>(n - 1)) return n - 1;
-  return static_cast<int>(t);
-}
-
-}  // namespace
-
 int windingNumber(const Polyline& loop, const Vec2& p) {
   // Sunday's crossing rule: +1 for an upward edge with p on its left, -1 for a downward edge
   // with p on its right.

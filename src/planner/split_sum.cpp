@@ -156,8 +156,8 @@ SplitSum<Kernel>::SplitSum(Kernel kernel, std::vector<Vec2> points, std::vector<
   binsY_ = binsAlong(box.height());
   binSize_ = std::max({binSize_, box.width() / binsX_, box.height() / binsY_});  // cap on bins
   const auto binOf = [&](const Vec2& p) {
-    const int ix = std::clamp(static_cast<int>((p.x() - binOrigin_.x()) / binSize_), 0, binsX_ - 1);
-    const int iy = std::clamp(static_cast<int>((p.y() - binOrigin_.y()) / binSize_), 0, binsY_ - 1);
+    const int ix = clampedCell((p.x() - binOrigin_.x()) / binSize_, binsX_);
+    const int iy = clampedCell((p.y() - binOrigin_.y()) / binSize_, binsY_);
     return static_cast<size_t>(ix) * binsY_ + iy;
   };
   binStart_.assign(static_cast<size_t>(binsX_) * binsY_ + 1, 0);
@@ -332,8 +332,8 @@ bool SplitSum<Kernel>::remove(const Vec2& p, double w) {
     j = std::find_if(j + 1, points_.end(), [&](const Vec2& x) { return x == p; });
   if (j == points_.end()) return false;
   *j = gone;
-  const int ix = std::clamp(static_cast<int>((p.x() - binOrigin_.x()) / binSize_), 0, binsX_ - 1);
-  const int iy = std::clamp(static_cast<int>((p.y() - binOrigin_.y()) / binSize_), 0, binsY_ - 1);
+  const int ix = clampedCell((p.x() - binOrigin_.x()) / binSize_, binsX_);
+  const int iy = clampedCell((p.y() - binOrigin_.y()) / binSize_, binsY_);
   const size_t bin = static_cast<size_t>(ix) * binsY_ + iy;
   for (uint32_t k = binStart_[bin]; k < binStart_[bin + 1]; ++k) {
     if (binnedPoints_[k] == p && binnedWeights_[k] == w) {

@@ -252,8 +252,8 @@ template <Derivatives Want>
 DensityValue ThreatDensity::split(const Vec2& p) const {
   DensityValue v;
   const Vec2 q = (p - bucketOrigin_) / split_;
-  const int bx = std::clamp(static_cast<int>(std::floor(q.x())), 0, bucketNx_ - 1);
-  const int by = std::clamp(static_cast<int>(std::floor(q.y())), 0, bucketNy_ - 1);
+  const int bx = clampedCell(q.x(), bucketNx_);
+  const int by = clampedCell(q.y(), bucketNy_);
   const double reach2 = kStepEnd * kStepEnd * split_ * split_;
   for (uint32_t i : buckets_[static_cast<size_t>(by) * bucketNx_ + bx]) {
     if ((p - sources_[i].position).squaredNorm() >= reach2) continue;

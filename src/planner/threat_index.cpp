@@ -12,8 +12,8 @@ constexpr size_t kMaxCells = 1 << 20;
 /// The cells [first, last] of a row of n cells of size `cell` from `origin` that cover
 /// [lo, hi], clamped to the row.
 void cellSpan(double lo, double hi, double origin, double cell, int n, int& first, int& last) {
-  first = std::clamp(static_cast<int>(std::floor((lo - origin) / cell)), 0, n - 1);
-  last = std::clamp(static_cast<int>(std::floor((hi - origin) / cell)), 0, n - 1);
+  first = clampedCell((lo - origin) / cell, n);
+  last = clampedCell((hi - origin) / cell, n);
 }
 }  // namespace
 

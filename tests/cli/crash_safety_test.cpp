@@ -128,6 +128,38 @@ TEST(CrashSafety, SigkillAtAnyMomentLeavesOnlyWholeFiles) {
   fs::remove_all(base);
 }
 
+// A video is written by ffmpeg as it goes. When uavsim is killed, ffmpeg (in a session of its
+// own) sees its input end and closes the file: a playable video of the frames so far.
+TEST(CrashSafety, AVideoOfAKilledRunIsClosedAndPlayable) {
+  const fs::path out = fs::temp_directory_path() / "uavsim-crash-video";
+  fs::remove_all(out);
+  const fs::path video = out / "mission.mp4";
+  const pid_t pid = start({UAVSIM_EXE, "run", "scenarios/paper-fig4.json", "--out", out.string(),
+                           "--no-figures", "--video", video.string(), "--frame-every", "1",
+                           "--size", "320x240", "--quiet"});
+  for (int i = 0; i < 600 && !(fs::exists(video) && fs::file_size(video) > 0); ++i) usleep(50000);
+  usleep(500000);
+  kill(pid, SIGKILL);
+  wait(pid);
+  // ffmpeg finishes on its own; until then the file is still being written.
+  std::string duration;
+  for (int i = 0; i < 100 && duration.empty(); ++i) {
+    usleep(100000);
+    FILE* p = popen(("ffprobe -v quiet -show_entries format=duration -of csv=p=0 " +
+                     video.string() + " 2>/dev/null")
+                        .c_str(),
+                    "r");
+    ASSERT_NE(p, nullptr);
+    char buf[256] = {0};
+    const size_t n = fread(buf, 1, sizeof buf - 1, p);
+    const int raw = pclose(p);
+    if (WIFEXITED(raw) && WEXITSTATUS(raw) == 0 && n > 0 && std::atof(buf) > 0.0) duration = buf;
+  }
+  EXPECT_FALSE(duration.empty()) << "ffprobe never read " << video;
+  EXPECT_FALSE(fs::exists(out / "summary.json")) << "killed before the end: no summary yet";
+  fs::remove_all(out);
+}
+
 TEST(CrashSafety, AFullDiskIsBadInputAndLeavesNothingHalfWritten) {
   // The device that is always full: a frame written to it fails, exit 2, the path named.
   std::string out;
