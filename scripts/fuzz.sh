@@ -8,6 +8,8 @@
 # A finding (a crash, a sanitizer report, a failed invariant, an input slower than 60 s or one
 # that takes more than 2.5 GB) stops that target, is saved under build-fuzz/findings/TARGET/,
 # and makes the script fail once every target has run. New inputs go to build-fuzz/corpus/.
+# libFuzzer's seed is UAVSIM_FUZZ_SEED (default 1: CI mutates the same way on every run, so a
+# finding there is one of the code, not of the draw); UAVSIM_FUZZ_SEED=0 draws a new one.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds="${1:-60}"
@@ -29,7 +31,7 @@ for t in "${targets[@]}"; do
   dict=()
   [ -f "tests/fuzz/$t.dict" ] && dict=(-dict="tests/fuzz/$t.dict")
   echo "fuzz: $t for $seconds s"
-  if ! "build-fuzz/fuzz_$t" -max_total_time="$seconds" -timeout=60 -rss_limit_mb=2560 \
+  if ! "build-fuzz/fuzz_$t" -seed="${UAVSIM_FUZZ_SEED:-1}" -max_total_time="$seconds" -timeout=60 -rss_limit_mb=2560 \
       -max_len="${max_len[$t]:-4096}" -print_final_stats=1 -artifact_prefix="$findings/" \
       "${dict[@]}" "$work" "tests/fuzz/corpus/$t" "tests/fuzz/regressions/$t" \
       > "build-fuzz/fuzz-$t.log" 2>&1; then
