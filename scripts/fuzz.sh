@@ -3,17 +3,26 @@
 # UndefinedBehaviorSanitizer): builds the targets of tests/fuzz into build-fuzz/ and runs each
 # for a bounded time, from its seed corpus and its regressions (docs/fuzzing.md).
 #
-#   scripts/fuzz.sh [SECONDS_PER_TARGET [TARGET...]]     default: 60 s each, loader planner world
+#   scripts/fuzz.sh                              CI's run: libFuzzer seed 1 and a fixed number of
+#                                                inputs per target (about a minute each here), so
+#                                                every machine fuzzes the same inputs
+#   scripts/fuzz.sh SECONDS [TARGET...]          SECONDS per target, seed UAVSIM_FUZZ_SEED (0:
+#                                                a new one each run, the default)
 #
 # A finding (a crash, a sanitizer report, a failed invariant, an input slower than 60 s or one
 # that takes more than 2.5 GB) stops that target, is saved under build-fuzz/findings/TARGET/,
 # and makes the script fail once every target has run. New inputs go to build-fuzz/corpus/.
-# libFuzzer's seed is UAVSIM_FUZZ_SEED (default 1: CI mutates the same way on every run, so a
-# finding there is one of the code, not of the draw); UAVSIM_FUZZ_SEED=0 draws a new one.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-seconds="${1:-60}"
-shift || true
+declare -A ci_runs=([loader]=100000 [planner]=400 [world]=150)
+ci=0
+if [ $# -eq 0 ]; then
+  ci=1
+  seconds=180  # a cap only: the runs above end each target first
+else
+  seconds="$1"
+  shift
+fi
 targets=("$@")
 [ ${#targets[@]} -gt 0 ] || targets=(loader planner world)
 
@@ -30,8 +39,10 @@ for t in "${targets[@]}"; do
   mkdir -p "$work" "$findings"
   dict=()
   [ -f "tests/fuzz/$t.dict" ] && dict=(-dict="tests/fuzz/$t.dict")
-  echo "fuzz: $t for $seconds s"
-  if ! "build-fuzz/fuzz_$t" -seed="${UAVSIM_FUZZ_SEED:-1}" -max_total_time="$seconds" -timeout=60 -rss_limit_mb=2560 \
+  echo "fuzz: $t ($([ "$ci" = 1 ] && echo "${ci_runs[$t]} inputs, seed 1" || echo "$seconds s"))"
+  budget=(-seed="${UAVSIM_FUZZ_SEED:-0}")
+  [ "$ci" = 1 ] && budget=(-seed=1 -runs="${ci_runs[$t]}")
+  if ! "build-fuzz/fuzz_$t" "${budget[@]}" -max_total_time="$seconds" -timeout=60 -rss_limit_mb=2560 \
       -max_len="${max_len[$t]:-4096}" -print_final_stats=1 -artifact_prefix="$findings/" \
       "${dict[@]}" "$work" "tests/fuzz/corpus/$t" "tests/fuzz/regressions/$t" \
       > "build-fuzz/fuzz-$t.log" 2>&1; then

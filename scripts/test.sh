@@ -2,7 +2,7 @@
 # Install, build, and run every test: the ordinary build's ctest suite (unit, sim, cli, render,
 # golden, viewer, fuzz replays), then the same suite under AddressSanitizer and
 # UndefinedBehaviorSanitizer (scripts/test-sanitized.sh), then coverage-guided fuzzing of each
-# libFuzzer target for UAVSIM_FUZZ_SECONDS (default 60) seconds (scripts/fuzz.sh). Any failure,
+# libFuzzer target, a fixed number of inputs from seed 1 (scripts/fuzz.sh). Any failure,
 # sanitizer report or fuzzing finding fails the script. docs/fuzzing.md says more.
 #
 # Extra arguments go to both ctest runs (e.g. -L unit). UAVSIM_TEST_QUICK=1 runs the ordinary
@@ -16,4 +16,4 @@ if [ "${UAVSIM_TEST_QUICK:-0}" = 1 ]; then
   exit 0
 fi
 scripts/test-sanitized.sh "$@"
-scripts/fuzz.sh "${UAVSIM_FUZZ_SECONDS:-60}"
+scripts/fuzz.sh

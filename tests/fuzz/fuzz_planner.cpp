@@ -62,8 +62,12 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   for (const Vec2& p : plan.path) {
     FUZZ_CHECK(std::isfinite(p.x()) && std::isfinite(p.y()), "a point not finite: %s",
                what.c_str());
-    FUZZ_CHECK(field.battlefield.contains(p), "(%g, %g) outside the battlefield: %s", p.x(),
-               p.y(), what.c_str());
+    // Inside to rounding (1e-9 of the diagonal), as finishPlan defines it: a point on the
+    // border may come out 1e-20 km beyond it.
+    const Rect& r = field.battlefield;
+    FUZZ_CHECK(p.x() >= r.min.x() - tol && p.x() <= r.max.x() + tol && p.y() >= r.min.y() - tol &&
+                   p.y() <= r.max.y() + tol,
+               "(%g, %g) outside the battlefield: %s", p.x(), p.y(), what.c_str());
   }
   // Recomputed here, brute force, not read from the plan.
   FUZZ_CHECK(clearMargin(field, plan.path) > 0.0, "a found path enters a kill zone: %s",
