@@ -13,28 +13,15 @@
 #include <nlohmann/json.hpp>
 #include <vector>
 
+#include "cli/run_command.h"
 #include "render/png_reader.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-  int status = -1;
-  std::string out;  ///< stdout and stderr together
-};
-
-/// Runs a shell command; its stdout and stderr together.
-Result runCommand(const std::string& command) {
-  Result r;
-  FILE* p = popen((command + " 2>&1").c_str(), "r");
-  if (!p) return r;
-  char buf[4096];
-  for (size_t n; (n = fread(buf, 1, sizeof buf, p)) > 0;) r.out.append(buf, n);
-  const int raw = pclose(p);
-  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  return r;
-}
+using Result = uav::test::CommandResult;
+using uav::test::runCommand;
 
 Result run(const std::string& args) { return runCommand(std::string(UAVSIM_EXE) + " " + args); }
 

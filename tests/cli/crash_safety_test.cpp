@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "cli/run_command.h"
 #include "render/png_reader.h"
 #include "sanitized.h"
 
@@ -145,15 +146,9 @@ TEST(CrashSafety, AVideoOfAKilledRunIsClosedAndPlayable) {
   std::string duration;
   for (int i = 0; i < 100 && duration.empty(); ++i) {
     usleep(100000);
-    FILE* p = popen(("ffprobe -v quiet -show_entries format=duration -of csv=p=0 " +
-                     video.string() + " 2>/dev/null")
-                        .c_str(),
-                    "r");
-    ASSERT_NE(p, nullptr);
-    char buf[256] = {0};
-    const size_t n = fread(buf, 1, sizeof buf - 1, p);
-    const int raw = pclose(p);
-    if (WIFEXITED(raw) && WEXITSTATUS(raw) == 0 && n > 0 && std::atof(buf) > 0.0) duration = buf;
+    const uav::test::CommandResult probe = uav::test::runCommand(
+        "ffprobe -v quiet -show_entries format=duration -of csv=p=0 " + video.string());
+    if (probe.status == 0 && std::atof(probe.out.c_str()) > 0.0) duration = probe.out;
   }
   EXPECT_FALSE(duration.empty()) << "ffprobe never read " << video;
   EXPECT_FALSE(fs::exists(out / "summary.json")) << "killed before the end: no summary yet";
@@ -162,18 +157,10 @@ TEST(CrashSafety, AVideoOfAKilledRunIsClosedAndPlayable) {
 
 TEST(CrashSafety, AFullDiskIsBadInputAndLeavesNothingHalfWritten) {
   // The device that is always full: a frame written to it fails, exit 2, the path named.
-  std::string out;
-  {
-    const std::string cmd = std::string(UAVSIM_EXE) +
-                            " render scenarios/paper-fig4.json --at 0 --size 64x64 --out "
-                            "/dev/full 2>&1";
-    FILE* p = popen(cmd.c_str(), "r");
-    ASSERT_NE(p, nullptr);
-    char buf[4096];
-    for (size_t n; (n = fread(buf, 1, sizeof buf, p)) > 0;) out.append(buf, n);
-    const int raw = pclose(p);
-    EXPECT_EQ(WEXITSTATUS(raw), 2) << out;
-  }
+  const uav::test::CommandResult full = uav::test::runCommand(
+      std::string(UAVSIM_EXE) + " render scenarios/paper-fig4.json --at 0 --size 64x64 --out /dev/full");
+  const std::string& out = full.out;
+  EXPECT_EQ(full.status, 2) << out;
   EXPECT_NE(out.find("/dev/full"), std::string::npos) << out;
   EXPECT_NE(out.find("disk full?"), std::string::npos) << out;
 
