@@ -1,5 +1,8 @@
 #include "render/gl_context.h"
 
+#include <unistd.h>
+
+#include <atomic>
 #include <cstring>
 #include <stdexcept>
 #include <vector>
@@ -16,8 +19,21 @@ struct OsmesaContext::Impl {
   std::vector<std::uint8_t> scratch;  // glReadPixels target, RGBA8, rows bottom-up
 };
 
+namespace {
+/// The process that first made a context. Mesa's llvmpipe starts rasterizer threads with its
+/// first context, and fork() copies none of them: a child would wait for them for ever.
+std::atomic<pid_t> mesaProcess{0};
+}  // namespace
+
 OsmesaContext::OsmesaContext(int width, int height)
     : impl_(std::make_unique<Impl>()), width_(width), height_(height) {
+  pid_t none = 0;
+  if (!mesaProcess.compare_exchange_strong(none, ::getpid()) && none != ::getpid()) {
+    throw std::runtime_error(
+        "OsmesaContext: this process was forked from one that had already rendered with Mesa, "
+        "whose threads do not survive fork(); render in a fresh process (or fork before the "
+        "first rendering)");
+  }
   if (width <= 0 || height <= 0) {
     throw std::runtime_error("OsmesaContext: invalid framebuffer size " + std::to_string(width) +
                              "x" + std::to_string(height) + " (both must be > 0)");
