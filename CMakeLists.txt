@@ -73,6 +73,7 @@ add_subdirectory(src/sim)
 add_subdirectory(src/render)
 add_subdirectory(src/figure)
 add_subdirectory(src/viewer)
+add_subdirectory(src/campaign)
 add_subdirectory(src/cli)
 
 if(UAVSIM_BUILD_TESTS)

@@ -30,5 +30,8 @@ Runner addRenderCommand(CLI::App& app);
 Runner addSweepCommand(CLI::App& app);
 Runner addViewCommand(CLI::App& app);
 Runner addCompareCommand(CLI::App& app);
+Runner addGenerateCommand(CLI::App& app);
+Runner addCampaignCommand(CLI::App& app);
+Runner addReportCommand(CLI::App& app);
 
 }  // namespace uav::cli

@@ -18,6 +18,9 @@ int main(int argc, char** argv) {
       {"run", uav::cli::addRunCommand(app)},     {"render", uav::cli::addRenderCommand(app)},
       {"sweep", uav::cli::addSweepCommand(app)}, {"view", uav::cli::addViewCommand(app)},
       {"compare", uav::cli::addCompareCommand(app)},
+      {"generate", uav::cli::addGenerateCommand(app)},
+      {"campaign", uav::cli::addCampaignCommand(app)},
+      {"report", uav::cli::addReportCommand(app)},
   };
 
   try {
