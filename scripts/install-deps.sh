@@ -12,6 +12,7 @@ packages=(
   libosmesa6-dev libgl-dev libimgui-dev libstb-dev fonts-dejavu-core
   ffmpeg zlib1g-dev
   libx11-dev xvfb xauth
+  slurm-wlm munge python3-matplotlib
 )
 if [ "${1:-}" = fuzz ]; then
   packages+=(clang-14 libclang-rt-14-dev)
