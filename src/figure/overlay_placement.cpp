@@ -36,9 +36,11 @@ std::vector<Item> itemsOf(const render::Scene& scene, bool& dense) {
   // Markers (targets and the UAV above all, then threats) matter most, then circles; lines by
   // how much of them lies inside.
   for (const render::Marker& m : scene.markers) {
-    const bool key = m.shape == MarkerShape::Diamond || m.shape == MarkerShape::Aircraft ||
-                     m.shape == MarkerShape::Star;
     const bool threat = m.fill == pal::radarMarkerFill || m.fill == pal::samMarkerFill;
+    // The start (a square that is not a threat's) too: a mission walled in at its start is a
+    // figure of the start alone.
+    const bool key = m.shape == MarkerShape::Diamond || m.shape == MarkerShape::Aircraft ||
+                     m.shape == MarkerShape::Star || (m.shape == MarkerShape::Square && !threat);
     items.push_back({m.positionKm, key ? 40.0 : 10.0, key, threat});
   }
   for (const render::Circle& cc : scene.circles) items.push_back({cc.centreKm, 6.0, false, true});

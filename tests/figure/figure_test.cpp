@@ -164,6 +164,26 @@ TEST(OverlayPlacement, NeitherBoxHidesATargetOrTheUav) {
   EXPECT_NE(s.legend.position, s.hud.corner);
 }
 
+// The start is a square like a SAM site's but is no threat: a mission walled in at its start has
+// nothing else to show, and the legend once hid it (a campaign's figure of a failure).
+TEST(OverlayPlacement, TheLegendDoesNotHideTheStart) {
+  render::Scene s = overlaysOnly();
+  render::Marker start = markerAt(960, 960, render::MarkerShape::Square);
+  start.fill = pal::startFill;
+  s.markers.push_back(start);
+  // Three SAM sites in each other corner: more clutter there than the start alone.
+  for (const auto& [x, y] : {std::pair{40.0, 40.0}, {40.0, 960.0}, {960.0, 40.0}}) {
+    for (int i = 0; i < 3; ++i) {
+      render::Marker sam = markerAt(x + 10 * i, y, render::MarkerShape::Square);
+      sam.fill = pal::samMarkerFill;
+      s.markers.push_back(sam);
+    }
+  }
+  placeOverlays(s, 1024, 1024);
+  EXPECT_NE(s.legend.position, render::LegendPosition::NorthEast);
+  EXPECT_NE(s.hud.corner, render::LegendPosition::NorthEast);
+}
+
 TEST(MissionScene, LegsFollowTheTargetsInOrder) {
   const sim::World w = testing::finishedWorld("scenarios/paper-fig4.json");
   const std::vector<Leg> legs = missionLegs(w);
