@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <csignal>
 #include <filesystem>
 #include <fstream>
@@ -115,6 +116,27 @@ TEST_F(CampaignRun, AnInterruptedRunLeavesNoSummaryAndIsRunLater) {
   const CampaignTotals rest = run("out", 2);
   EXPECT_EQ(rest.skipped, 3u);
   EXPECT_EQ(rest.done, 9u);
+}
+
+TEST_F(CampaignRun, KeepsTheFiguresOfFailedMissionsOnly) {
+  // A field of 40 radars of 25-35 km in 300 km walls some targets in (4 of these 6).
+  std::ofstream(campaignPath_) << R"({"name": "dense",
+    "generate": {"family": "uniform", "count": 6, "seed": 5, "size_km": 300, "radars": 40,
+                 "sams": 0, "kill_radius_km": [25, 35], "targets": 1, "moves": 0},
+    "keep": {"figures_of_failures": true}})";
+  ASSERT_EQ(run("out", 2).done, 6u);
+  ReportTotals totals;
+  const ResultsTable t = gatherResults((dir_ / "out").string(), totals);
+  const size_t outcome = size_t(std::find(t.header.begin(), t.header.end(), "outcome") - t.header.begin());
+  ASSERT_LT(outcome, t.header.size());
+  size_t failures = 0;
+  for (const auto& row : t.rows) {
+    const bool failed = row[outcome] != "all_targets_hit";
+    failures += failed;
+    EXPECT_EQ(fs::exists(dir_ / "out/runs" / row[0] / "figure.png"), failed) << row[0] << " " << row[outcome];
+  }
+  EXPECT_GT(failures, 0u);
+  EXPECT_LT(failures, 6u);
 }
 
 TEST_F(CampaignRun, RefusesAFolderOfAnotherCampaign) {

@@ -166,6 +166,32 @@ TEST(CampaignCli, AKilledCampaignResumesWithoutRedoingFinishedRuns) {
   fs::remove_all(d);
 }
 
+TEST(CampaignCli, SigtermToTheCampaignAloneStopsItsWorkersBetweenStepsAndSaysSo) {
+  const fs::path d = scratch("term");
+  const fs::path out = d / "out";
+  const pid_t pid = uav::test::startQuietly({"/bin/sh", "-c",
+      std::string(UAVSIM_EXE) + " campaign " + writeCampaign(d).string() + " --out " + out.string() +
+      " --jobs 2 > " + (d / "log").string() + " 2>&1"});
+  for (int i = 0; i < 1200 && !fs::exists(out / "runs/000002/summary.json"); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  // The shell's child is uavsim: signal it alone (not its process group), as a scheduler may.
+  const CommandResult pids = runCommand("pgrep -P " + std::to_string(pid));
+  ASSERT_EQ(pids.status, 0) << pids.out;
+  kill(std::stoi(pids.out), SIGTERM);
+  int raw = 0;
+  waitpid(pid, &raw, 0);
+  ASSERT_TRUE(WIFEXITED(raw));
+  EXPECT_EQ(WEXITSTATUS(raw), 128 + SIGTERM) << slurp(d / "log");
+  EXPECT_NE(slurp(d / "log").find("SIGTERM: stopped;"), std::string::npos) << slurp(d / "log");
+  // [c]: the pattern does not match the shell running pgrep.
+  EXPECT_EQ(runCommand("pgrep -f '[c]ampaign " + (d / "quick.json").string() + "'").status, 1)
+      << "a worker outlived the campaign";
+  const CommandResult resumed = uavsim("campaign " + (d / "quick.json").string() + " --out " + out.string());
+  EXPECT_EQ(resumed.status, 0) << resumed.out;
+  EXPECT_NE(resumed.out.find("done before"), std::string::npos) << resumed.out;
+  fs::remove_all(d);
+}
+
 TEST(CampaignCli, ReportWritesTheTableTheSummaryAndTheFigure) {
   const fs::path d = scratch("report");
   ASSERT_EQ(uavsim("campaign " + writeCampaign(d).string() + " --out " + (d / "out").string() + " --quiet --shard 0/2").status, 0);

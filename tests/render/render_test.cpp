@@ -1,5 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -408,6 +411,34 @@ TEST(Video, GifAndOddSizes) {
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("ffmpeg not found"), std::string::npos) << e.what();
   }
+}
+
+}  // namespace
+}  // namespace uav::render
+
+namespace uav::render {
+namespace {
+
+// Mesa's rasterizer threads are not copied by fork(): a child of a process that has rendered
+// would wait for them for ever in its first frame. It gets a clear error instead (a campaign's
+// workers are forked by a process that never renders, see src/campaign/campaign_runner.cpp).
+TEST(Render, AContextInAChildForkedAfterRenderingIsAnErrorNotAHang) {
+  (void)renderer().render(emptyScene());  // this process has rendered
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    alarm(30);  // a hang ends the child with SIGALRM, which fails the test
+    try {
+      FigureRenderer child(64, 64);
+      _exit(1);
+    } catch (const std::runtime_error& e) {
+      _exit(std::string(e.what()).find("forked") != std::string::npos ? 0 : 2);
+    }
+  }
+  int status = 0;
+  ASSERT_EQ(waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFEXITED(status)) << "the child was killed by signal " << WTERMSIG(status);
+  EXPECT_EQ(WEXITSTATUS(status), 0);
 }
 
 }  // namespace
