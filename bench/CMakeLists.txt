@@ -26,3 +26,8 @@ target_include_directories(scale_scenario PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 add_executable(soak soak.cpp)
 target_link_libraries(soak PRIVATE uavsim_figure uavsim_render uavsim_sim uavsim_planner uavsim_options)
 target_compile_definitions(soak PRIVATE UAVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Campaign throughput: paper-sized missions per minute on 1 and 2 workers (docs/performance.md).
+add_executable(bench_campaign bench_campaign.cpp)
+target_link_libraries(bench_campaign PRIVATE uavsim_campaign benchmark::benchmark uavsim_options)
+target_compile_definitions(bench_campaign PRIVATE UAVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

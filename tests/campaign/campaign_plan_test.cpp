@@ -175,3 +175,25 @@ TEST(SetAtPath, SetsCreatesAndExplainsWhatItCannot) {
 
 }  // namespace
 }  // namespace uav::campaign
+
+namespace uav::campaign {
+namespace {
+
+// The campaigns shipped in campaigns/ load, and the one the issue asks for is what it says.
+TEST(ShippedCampaigns, LoadAndKMethodDensityVariesAllThreeOverAtLeast500Runs) {
+  size_t files = 0;
+  for (const auto& e : std::filesystem::directory_iterator("campaigns")) {
+    if (e.path().extension() != ".json") continue;
+    ++files;
+    EXPECT_NO_THROW((void)CampaignPlan(loadCampaign(e.path().string()))) << e.path();
+  }
+  EXPECT_GE(files, 2u);
+  const CampaignPlan plan(loadCampaign("campaigns/k-method-density.json"));
+  EXPECT_GE(plan.runs().size(), 500u);
+  std::set<std::string> keys;
+  for (const VariedParameter& p : plan.spec().vary) keys.insert(p.key);
+  EXPECT_EQ(keys, (std::set<std::string>{"planner.k", "planner.method", "generate.radars"}));
+}
+
+}  // namespace
+}  // namespace uav::campaign
