@@ -131,7 +131,8 @@ TEST(CampaignCli, AKilledCampaignResumesWithoutRedoingFinishedRuns) {
       for (const auto& e : fs::directory_iterator(out / "runs")) n += fs::exists(e.path() / "summary.json");
     return n;
   };
-  for (int i = 0; i < 1200 && finished() < 8; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  // Up to a minute: the sanitized build runs missions 10-30 times slower.
+  for (int i = 0; i < 12000 && finished() < 8; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(5));
   kill(pid, SIGKILL);
   int raw = 0;
   waitpid(pid, &raw, 0);
@@ -172,7 +173,7 @@ TEST(CampaignCli, SigtermToTheCampaignAloneStopsItsWorkersBetweenStepsAndSaysSo)
   const pid_t pid = uav::test::startQuietly({"/bin/sh", "-c",
       std::string(UAVSIM_EXE) + " campaign " + writeCampaign(d).string() + " --out " + out.string() +
       " --jobs 2 > " + (d / "log").string() + " 2>&1"});
-  for (int i = 0; i < 1200 && !fs::exists(out / "runs/000002/summary.json"); ++i)
+  for (int i = 0; i < 12000 && !fs::exists(out / "runs/000002/summary.json"); ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   // The shell's child is uavsim: signal it alone (not its process group), as a scheduler may.
   const CommandResult pids = runCommand("pgrep -P " + std::to_string(pid));
