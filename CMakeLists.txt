@@ -46,6 +46,28 @@ if(UAVSIM_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 option(UAVSIM_BUILD_BENCH "Build the Google Benchmark programs" ON)
+# The Python module (src/python, docs/python.md): build/python/uavsim*.so. Not in the sanitized
+# or fuzzing builds (Debian's python3 is not instrumented). Its static libraries must be
+# position-independent to link into a shared module; -fno-semantic-interposition keeps the
+# inlining of a non-PIC build (the results are the same bits either way: no FMA, no fast-math).
+if(UAVSIM_SANITIZE OR UAVSIM_FUZZ)
+  set(uavsim_python_default OFF)
+else()
+  set(uavsim_python_default ON)
+endif()
+option(UAVSIM_PYTHON "Build the uavsim Python module (pybind11)" ${uavsim_python_default})
+if(UAVSIM_PYTHON)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  add_compile_options(-fno-semantic-interposition)
+  # Debian's /usr/bin/python3 (the one with python3-numpy, -pytest and -matplotlib), not
+  # whatever python3 comes first on PATH (a pyenv, a venv).
+  if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(pybind11 CONFIG REQUIRED)
+endif()
 
 # Warnings for our code only; determinism: no FMA contraction, no fast-math, so the same
 # scenario gives the same bits on every machine of this kind.
@@ -74,7 +96,11 @@ add_subdirectory(src/render)
 add_subdirectory(src/figure)
 add_subdirectory(src/viewer)
 add_subdirectory(src/campaign)
+add_subdirectory(src/geo)
 add_subdirectory(src/cli)
+if(UAVSIM_PYTHON)
+  add_subdirectory(src/python)
+endif()
 
 if(UAVSIM_BUILD_TESTS)
   enable_testing()
