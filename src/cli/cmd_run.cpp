@@ -1,10 +1,15 @@
 // `uavsim run SCENARIO --out DIR`: runs the mission headlessly and writes its record and
-// figures (summary.json, track.csv, plans.json, figure.png, leg-N.png; frames and video on request).
+// figures (summary.json, track.csv, plans.json, scenario.json, figure.png, leg-N.png; frames and video on request).
 #include <unistd.h>
 
+#include <algorithm>
+#include <fstream>
 #include <iostream>
+#include <sstream>
 
 #include "cli/commands.h"
+#include "cli/export_options.h"
+#include "io/atomic_file.h"
 #include "cli/interrupt.h"
 #include "cli/method_option.h"
 #include "cli/render_options.h"
@@ -15,6 +20,13 @@
 
 namespace uav::cli {
 namespace {
+
+std::string readScenarioText(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
 
 struct RunOptions {
   std::string scenario;
@@ -29,7 +41,21 @@ struct RunOptions {
   bool progress = false;
   DrawOptions draw;
   std::string method;
+  std::vector<std::string> exports;  ///< FORMAT=FILE
+  ExportOptions exportOptions;
 };
+
+/// "geojson=out/run.geojson" -> {geojson, out/run.geojson}; a bad one is an option error.
+ExportRequest parseExport(const std::string& text) {
+  const size_t eq = text.find('=');
+  ExportRequest r;
+  if (eq != std::string::npos) r = {text.substr(0, eq), text.substr(eq + 1)};
+  const auto& formats = exportFormats();
+  if (eq == std::string::npos || r.out.empty() ||
+      std::find(formats.begin(), formats.end(), r.format) == formats.end())
+    throw CLI::ValidationError("--export", "\"" + text + "\" is not FORMAT=FILE with FORMAT one of geojson, kml, qgc-plan");
+  return r;
+}
 
 }  // namespace
 
@@ -55,11 +81,22 @@ Runner addRunCommand(CLI::App& app) {
                 "Progress line on stderr even when it is not a terminal");
   addDrawOptions(*cmd, opt->draw);
   addMethodOption(*cmd, opt->method);
+  cmd->add_option("--export", opt->exports,
+                  "FORMAT=FILE (geojson, kml, qgc-plan), repeatable: export the run when it ends "
+                  "(the scenario needs geo; docs/export.md)");
+  opt->exportOptions.add(*cmd);
 
   return [opt]() {
     // Validate everything before writing anything: a bad scenario or option leaves no folder.
     sim::Scenario scenario = sim::loadScenario(opt->scenario);
     applyMethod(opt->method, scenario);
+    std::vector<ExportRequest> exports;
+    for (const std::string& e : opt->exports) exports.push_back(parseExport(e));
+    if (!exports.empty() && !scenario.geo)
+      throw sim::ScenarioError({opt->scenario + ": geo: missing: --export needs the scenario's "
+                                "geo origin, \"geo\": {\"origin_deg\": [LAT, LON]} "
+                                "(docs/scenario-format.md)"});
+    const std::string scenarioText = readScenarioText(opt->scenario);
     sim::World world(std::move(scenario));
     figure::RunRenderOptions ro;
     opt->draw.resolve(world.scenario().render, ro.width, ro.height, ro.figure);
@@ -95,7 +132,11 @@ Runner addRunCommand(CLI::App& app) {
       if (renderer) renderer->afterStep(world);
     }
     sim::writeRunOutputs(world, opt->out);
+    // The scenario as run, beside its record: `uavsim export RUNDIR` reads both.
+    io::writeFileAtomically(opt->out + "/scenario.json", scenarioText);
     const size_t frames = renderer ? renderer->finish(world) : 0;
+    std::vector<std::string> exported;
+    for (const ExportRequest& e : exports) exported.push_back(exportRun(opt->out, e, opt->exportOptions));
 
     if (!opt->quiet) {
       int hits = 0;
@@ -103,12 +144,13 @@ Runner addRunCommand(CLI::App& app) {
       std::cout << world.scenario().name << ": " << toString(world.outcome()) << " after "
                 << world.time() << " s (" << world.steps() << " steps), " << hits << "/"
                 << world.targets().size() << " targets hit, " << world.recording().replans.size()
-                << " plans; wrote " << opt->out << "/summary.json, track.csv, plans.json";
+                << " plans; wrote " << opt->out << "/summary.json, track.csv, plans.json, scenario.json";
       if (ro.figures)
         std::cout << ", figure.png, " << figure::missionLegs(world).size() << " leg figures";
       if (ro.frames) std::cout << ", " << frames << " frames";
       if (!ro.video.empty()) std::cout << ", " << ro.video << " (" << frames << " frames)";
       std::cout << "\n";
+      for (const std::string& line : exported) std::cout << line << "\n";
     }
     if (const int signal = interrupts.received()) {
       std::cerr << "uavsim: " << InterruptGuard::name(signal) << ": stopped at t = "

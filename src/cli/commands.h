@@ -33,5 +33,7 @@ Runner addCompareCommand(CLI::App& app);
 Runner addGenerateCommand(CLI::App& app);
 Runner addCampaignCommand(CLI::App& app);
 Runner addReportCommand(CLI::App& app);
+Runner addExportCommand(CLI::App& app);
+Runner addImportThreatsCommand(CLI::App& app);
 
 }  // namespace uav::cli

@@ -21,6 +21,8 @@ int main(int argc, char** argv) {
       {"generate", uav::cli::addGenerateCommand(app)},
       {"campaign", uav::cli::addCampaignCommand(app)},
       {"report", uav::cli::addReportCommand(app)},
+      {"export", uav::cli::addExportCommand(app)},
+      {"import-threats", uav::cli::addImportThreatsCommand(app)},
   };
 
   try {

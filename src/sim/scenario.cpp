@@ -582,6 +582,23 @@ void readRender(ObjectReader& root, Draft& draft) {
   section->finish();
 }
 
+void readGeo(ObjectReader& root, Draft& draft) {
+  auto section = root.object("geo", kOptional);
+  if (!section) return;
+  if (auto p = section->point("origin_deg", kRequired, "degrees")) {
+    const double lat = (*p)[0], lon = (*p)[1];
+    if (lat < -90.0 || lat > 90.0 || lon < -180.0 || lon > 180.0) {
+      section->problems().add(section->pathOf("origin_deg"),
+                              "[" + json::formatNumber(lat) + ", " + json::formatNumber(lon) +
+                                  "] is not [latitude, longitude] with latitude in [-90, 90] and "
+                                  "longitude in [-180, 180]");
+    } else {
+      draft.scenario.geo = GeoSpec{lat, lon};
+    }
+  }
+  section->finish();
+}
+
 // ---------------------------------------------------------------------------------------------
 // Checks across sections
 
@@ -781,6 +798,7 @@ Scenario parseScenario(const std::string& jsonText, const std::string& sourceNam
   readEvents(root, draft);
   readSim(root, draft);
   readRender(root, draft);
+  readGeo(root, draft);
   root.finish();
 
   applyDefaultGains(draft);

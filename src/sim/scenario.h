@@ -62,6 +62,13 @@ struct RenderSpec {
   std::string title;  ///< empty = the scenario name
 };
 
+/// Where the battlefield lies on the Earth (optional): its origin (0, 0) km at a latitude and
+/// longitude on WGS84, x east and y north (src/geo maps km to degrees and back).
+struct GeoSpec {
+  double latDeg = 0.0;
+  double lonDeg = 0.0;
+};
+
 struct Scenario {
   std::string name;
   std::string description;
@@ -75,6 +82,7 @@ struct Scenario {
   std::vector<ThreatEvent> events;  ///< sorted by time, stable
   SimSpec sim;
   RenderSpec render;
+  std::optional<GeoSpec> geo;  ///< "geo": for export to GIS and autopilot tools
 };
 
 /// The most radars and SAM sites a scenario may hold (together): loading, planning and drawing

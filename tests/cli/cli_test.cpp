@@ -99,7 +99,7 @@ TEST(Cli, FilesInTheOutputFolderThatUavsimDidNotWriteAreLeftAlone) {
   for (const auto& entry : fs::directory_iterator(out)) {
     const std::string name = entry.path().filename().string();
     EXPECT_TRUE(name == "notes.txt" || name == "summary.json" || name == "track.csv" ||
-                name == "plans.json")
+                name == "plans.json" || name == "scenario.json")
         << "unexpected " << name << " (a temporary file left behind?)";
   }
 }

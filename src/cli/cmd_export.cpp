@@ -1,0 +1,66 @@
+// `uavsim export RUNDIR --format geojson|kml|qgc-plan --out FILE`: a run for GIS and autopilot
+// tools (docs/export.md); `uavsim import-threats FILE.geojson --origin LAT,LON`: a GIS layer of
+// points into a scenario's "threats".
+#include <cstdio>
+#include <iostream>
+
+#include "cli/commands.h"
+#include "cli/export_options.h"
+#include "io/atomic_file.h"
+#include "geo/threat_import.h"
+
+namespace uav::cli {
+
+Runner addExportCommand(CLI::App& app) {
+  auto* cmd = app.add_subcommand(
+      "export", "Export a run folder as GeoJSON, KML or a QGroundControl .plan (needs geo)");
+  struct Options {
+    std::string runDir;
+    ExportRequest request;
+    ExportOptions options;
+  };
+  auto opt = std::make_shared<Options>();
+  cmd->add_option("rundir", opt->runDir, "The --out folder of uavsim run")->required();
+  cmd->add_option("--format", opt->request.format, "geojson, kml or qgc-plan")
+      ->required()
+      ->check(CLI::IsMember(exportFormats()));
+  cmd->add_option("--out", opt->request.out, "Output file")->required();
+  opt->options.add(*cmd);
+  return [opt]() {
+    std::cout << exportRun(opt->runDir, opt->request, opt->options) << "\n";
+    return int(kOk);
+  };
+}
+
+Runner addImportThreatsCommand(CLI::App& app) {
+  auto* cmd = app.add_subcommand(
+      "import-threats", "Turn a GeoJSON layer of points into a scenario's \"threats\" object");
+  struct Options {
+    std::string file;
+    std::string origin;
+    std::string out;
+  };
+  auto opt = std::make_shared<Options>();
+  cmd->add_option("file", opt->file, "GeoJSON FeatureCollection of Points")->required();
+  cmd->add_option("--origin", opt->origin, "LAT,LON of the battlefield's (0, 0) km")->required();
+  cmd->add_option("--out", opt->out, "Write the threats object here (default: stdout)");
+  return [opt]() {
+    double lat = 0, lon = 0;
+    char comma = 0, rest = 0;
+    if (std::sscanf(opt->origin.c_str(), "%lf%c%lf%c", &lat, &comma, &lon, &rest) != 3 ||
+        comma != ',' || lat < -90 || lat > 90 || lon < -180 || lon > 180)
+      throw CLI::ValidationError("--origin", "\"" + opt->origin +
+                                                 "\" is not LAT,LON in degrees (latitude in "
+                                                 "[-90, 90], longitude in [-180, 180])");
+    const nlohmann::json threats = geo::importThreats(opt->file, sim::GeoSpec{lat, lon});
+    const std::string text = threats.dump(2) + "\n";
+    if (opt->out.empty()) {
+      std::cout << text;
+    } else {
+      io::writeFileAtomically(opt->out, text);
+    }
+    return int(kOk);
+  };
+}
+
+}  // namespace uav::cli

@@ -1,0 +1,10 @@
+# The battlefield on the Earth, and exports to GIS and autopilot tools (docs/export.md).
+find_library(GEOGRAPHICLIB_LIBRARY GeographicLib REQUIRED)
+add_library(uavsim_geo STATIC
+  export.cpp
+  geo_reference.cpp
+  run_record.cpp
+  threat_import.cpp
+)
+target_include_directories(uavsim_geo PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(uavsim_geo PUBLIC uavsim_sim PRIVATE ${GEOGRAPHICLIB_LIBRARY} uavsim_options)

@@ -1,0 +1,36 @@
+#pragma once
+/// A run exported for GIS and autopilot tools (docs/export.md): GeoJSON (RFC 7946), KML for
+/// Google Earth, and a QGroundControl mission (.plan) of waypoints along the track.
+#include <string>
+#include <vector>
+
+#include "geo/geo_reference.h"
+#include "geo/run_record.h"
+
+namespace uav::geo {
+
+/// GeoJSON: the flown track and every plan as LineStrings (reason, time, costs as properties),
+/// radars and SAM sites as Points, kill zones as Polygons, targets, their moves and the hits as
+/// Points. Coordinates [longitude, latitude] in degrees, to 1e-7 (about a centimetre).
+std::string exportGeoJson(const RunRecord& run, const GeoReference& geo);
+
+/// KML 2.2: the same features as Placemarks, styled like the figures (green initial, red
+/// replanned plans, the flown track, translucent red kill zones).
+std::string exportKml(const RunRecord& run, const GeoReference& geo);
+
+struct QgcOptions {
+  double altitudeM = 100.0;   ///< of every waypoint, above the home position
+  double toleranceM = 50.0;   ///< the track lies within this of the waypoints' polyline
+  bool plannedTrack = false;  ///< the first plan instead of the flown track
+};
+
+/// Douglas-Peucker: the indices of the points kept, so that every point of `line` lies within
+/// `toleranceKm` of the polyline through the kept ones (the first and last always kept).
+std::vector<size_t> thin(const std::vector<planner::Vec2>& line, double toleranceKm);
+
+/// A QGroundControl .plan (fileType "Plan", mission version 2): the track thinned to waypoints
+/// (MAV_CMD_NAV_WAYPOINT, 16) at an altitude, home at the start. `waypoints` gets their count.
+std::string exportQgcPlan(const RunRecord& run, const GeoReference& geo, const QgcOptions& options,
+                          size_t& waypoints);
+
+}  // namespace uav::geo
