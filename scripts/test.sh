@@ -6,7 +6,7 @@
 # sanitizer report or fuzzing finding fails the script. docs/fuzzing.md says more.
 #
 # Extra arguments go to both ctest runs (e.g. -L unit). UAVSIM_TEST_QUICK=1 runs the ordinary
-# suite only: a few minutes instead of about half an hour on two cores.
+# suite only: a few minutes instead of about 40 minutes on two cores.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/build.sh
