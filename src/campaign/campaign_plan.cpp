@@ -5,6 +5,7 @@
 #include <set>
 #include <sstream>
 
+#include "io/read_file.h"
 #include "sim/json_reader.h"
 
 namespace uav::campaign {
@@ -19,13 +20,6 @@ constexpr size_t kMaxReported = 100;
 uint64_t fnv1a(uint64_t h, const std::string& bytes) {
   for (unsigned char c : bytes) h = (h ^ c) * 0x100000001B3ull;
   return h;
-}
-
-std::string readText(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
 }
 
 /// A value for messages: 0.3, "refined".
@@ -70,7 +64,7 @@ CampaignPlan::CampaignPlan(CampaignSpec spec) : spec_(std::move(spec)) {
 
   uint64_t hash = fnv1a(0xCBF29CE484222325ull, spec_.document.dump());
   for (const ScenarioFile& f : spec_.scenarioFiles) {
-    const std::string text = readText(f.path);
+    const std::string text = io::readWholeFile(f.path).value_or("");
     hash = fnv1a(fnv1a(hash, f.label + '\0'), text + '\0');
     sim::json::Problems p(f.path);
     auto doc = sim::json::parseJson(text, p);
@@ -97,7 +91,8 @@ CampaignPlan::CampaignPlan(CampaignSpec spec) : spec_(std::move(spec)) {
   for (size_t c = 0; c < combinations_.size(); ++c) {
     int generated = 0;
     if (spec_.family) {
-      const FamilySpec family = familyOf(c);
+      families_.push_back(buildFamily(c));
+      const FamilySpec& family = families_.back();
       sim::json::Problems p(spec_.sourcePath);
       checkFamily(family, "generate", p);
       for (const std::string& line : p.list()) {
@@ -158,7 +153,7 @@ CampaignPlan::CampaignPlan(CampaignSpec spec) : spec_(std::move(spec)) {
   }
 }
 
-FamilySpec CampaignPlan::familyOf(size_t combination) const {
+FamilySpec CampaignPlan::buildFamily(size_t combination) const {
   // The family with its varied keys applied, read back through the same reader as the file's.
   json doc = familyToJson(*spec_.family);
   for (size_t k = 0; k < spec_.vary.size(); ++k)
@@ -175,7 +170,7 @@ const std::vector<json>& CampaignPlan::values(const RunSpec& run) const {
 
 std::string CampaignPlan::sourceLabel(const RunSpec& run) const {
   if (run.fileIndex >= 0) return spec_.scenarioFiles[size_t(run.fileIndex)].label;
-  return scenarioName(familyOf(run.combination), run.familyIndex);
+  return scenarioName(families_[run.combination], run.familyIndex);
 }
 
 std::string CampaignPlan::describe(const RunSpec& run) const {
@@ -188,7 +183,7 @@ std::string CampaignPlan::describe(const RunSpec& run) const {
 
 ordered_json CampaignPlan::scenarioJson(const RunSpec& run) const {
   ordered_json doc = run.fileIndex >= 0 ? files_[size_t(run.fileIndex)]
-                                        : generateScenario(familyOf(run.combination), run.familyIndex);
+                                        : generateScenario(families_[run.combination], run.familyIndex);
   for (size_t k = 0; k < spec_.vary.size(); ++k) {
     if (spec_.vary[k].ofFamily()) continue;
     const std::string why = setAtPath(doc, spec_.vary[k].key, values(run)[k]);

@@ -53,11 +53,13 @@ class CampaignPlan {
 
  private:
   nlohmann::ordered_json scenarioJson(const RunSpec& run) const;
-  FamilySpec familyOf(size_t combination) const;
+  /// The family with a combination's generate.* values applied (built once per combination).
+  FamilySpec buildFamily(size_t combination) const;
 
   CampaignSpec spec_;
   std::vector<nlohmann::ordered_json> files_;           ///< each scenario file, parsed
   std::vector<std::vector<nlohmann::json>> combinations_;
+  std::vector<FamilySpec> families_;  ///< one per combination, when the campaign generates
   std::vector<RunSpec> runs_;
   std::string fingerprint_;
 };

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "io/atomic_file.h"
+#include "io/read_file.h"
 
 namespace uav::campaign {
 
@@ -16,11 +17,9 @@ using nlohmann::json;
 namespace {
 
 json readJson(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return nullptr;
-  std::stringstream text;
-  text << in.rdbuf();
-  return json::parse(text.str(), nullptr, false);  // discarded (is_discarded) when malformed
+  const std::optional<std::string> text = io::readWholeFile(path);
+  if (!text) return nullptr;
+  return json::parse(*text, nullptr, false);  // discarded (is_discarded) when malformed
 }
 
 /// A cell: strings as they are, numbers as JSON writes them (the shortest text that reads
@@ -128,6 +127,7 @@ ResultsTable gatherResults(const std::string& dir, ReportTotals& totals) {
                         "replans", "planning_ms", "sim_time_s"})
     table.header.push_back(c);
 
+  totals.campaign = cell(record.value("name", json(nullptr)));
   totals.runs = record["runs"].get<size_t>();
   for (size_t i = 0; i < totals.runs; ++i) {
     const std::string id = runId(i, width);
@@ -225,9 +225,8 @@ std::string reportMarkdown(const std::string& name, const ResultsTable& table,
 ReportTotals writeReport(const std::string& dir) {
   ReportTotals totals;
   const ResultsTable table = gatherResults(dir, totals);
-  const json record = readJson(dir + "/campaign.json");
   io::writeFileAtomically(dir + "/results.csv", table.csv());
-  io::writeFileAtomically(dir + "/report.md", reportMarkdown(cell(record["name"]), table, totals));
+  io::writeFileAtomically(dir + "/report.md", reportMarkdown(totals.campaign, table, totals));
   return totals;
 }
 

@@ -9,6 +9,7 @@
 namespace uav::campaign {
 
 struct ReportTotals {
+  std::string campaign;              ///< its name
   size_t runs = 0;                   ///< in the campaign
   size_t present = 0;                ///< with a finished summary
   std::vector<std::string> missing;  ///< run ids without one

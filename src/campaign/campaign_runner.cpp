@@ -19,6 +19,7 @@
 #include "campaign/progress_line.h"
 #include "figure/run_renderer.h"
 #include "io/atomic_file.h"
+#include "io/read_file.h"
 #include "sim/summary.h"
 #include "sim/world.h"
 
@@ -141,10 +142,7 @@ void prepareOutput(const CampaignPlan& plan, const CampaignOptions& options) {
   const std::string recordPath = options.outDir + "/campaign.json";
   std::error_code ec;
   if (fs::exists(recordPath, ec)) {
-    std::ifstream in(recordPath);
-    std::stringstream text;
-    text << in.rdbuf();
-    const json old = json::parse(text.str(), nullptr, false);
+    const json old = json::parse(io::readWholeFile(recordPath).value_or(""), nullptr, false);
     const std::string fingerprint =
         old.is_object() && old.contains("fingerprint") && old["fingerprint"].is_string()
             ? old["fingerprint"].get<std::string>()
@@ -174,11 +172,9 @@ CampaignTotals totalsOf(const SharedState& s, size_t runs) {
 }  // namespace
 
 json finishedSummary(const CampaignPlan& plan, const RunSpec& run, const std::string& runDir) {
-  std::ifstream in(runDir + "/summary.json");
-  if (!in) return nullptr;
-  std::stringstream text;
-  text << in.rdbuf();
-  json summary = json::parse(text.str(), nullptr, false);
+  const std::optional<std::string> text = io::readWholeFile(runDir + "/summary.json");
+  if (!text) return nullptr;
+  json summary = json::parse(*text, nullptr, false);
   if (!summary.is_object() || !summary.contains("campaign")) return nullptr;
   const json& c = summary["campaign"];
   if (!c.is_object() || c.value("fingerprint", "") != plan.fingerprint() || c.value("run", "") != run.id)

@@ -10,6 +10,7 @@
 #include <set>
 #include <sstream>
 
+#include "io/read_file.h"
 #include "sim/json_reader.h"
 #include "sim/scenario.h"
 
@@ -203,14 +204,12 @@ CampaignSpec parseCampaign(const std::string& text, const std::string& sourcePat
 }
 
 CampaignSpec loadCampaign(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
+  const std::optional<std::string> text = io::readWholeFile(path);
   std::error_code ec;
-  if (!in || fs::is_directory(path, ec))
+  if (!text)
     throw sim::ScenarioError({path + ": cannot read the campaign file (" +
                               (fs::exists(path, ec) ? "not a readable file" : "no such file") + ")"});
-  std::stringstream text;
-  text << in.rdbuf();
-  return parseCampaign(text.str(), path);
+  return parseCampaign(*text, path);
 }
 
 }  // namespace uav::campaign

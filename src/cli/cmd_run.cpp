@@ -3,13 +3,12 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <fstream>
 #include <iostream>
-#include <sstream>
 
 #include "cli/commands.h"
 #include "cli/export_options.h"
 #include "io/atomic_file.h"
+#include "io/read_file.h"
 #include "cli/interrupt.h"
 #include "cli/method_option.h"
 #include "cli/render_options.h"
@@ -21,12 +20,6 @@
 namespace uav::cli {
 namespace {
 
-std::string readScenarioText(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 struct RunOptions {
   std::string scenario;
@@ -88,7 +81,11 @@ Runner addRunCommand(CLI::App& app) {
 
   return [opt]() {
     // Validate everything before writing anything: a bad scenario or option leaves no folder.
-    sim::Scenario scenario = sim::loadScenario(opt->scenario);
+    // Read once: the text run is the text written to scenario.json. loadScenario says why a
+    // file cannot be read.
+    const std::optional<std::string> scenarioText = io::readWholeFile(opt->scenario);
+    sim::Scenario scenario = scenarioText ? sim::parseScenario(*scenarioText, opt->scenario)
+                                          : sim::loadScenario(opt->scenario);
     applyMethod(opt->method, scenario);
     std::vector<ExportRequest> exports;
     for (const std::string& e : opt->exports) exports.push_back(parseExport(e));
@@ -96,7 +93,6 @@ Runner addRunCommand(CLI::App& app) {
       throw sim::ScenarioError({opt->scenario + ": geo: missing: --export needs the scenario's "
                                 "geo origin, \"geo\": {\"origin_deg\": [LAT, LON]} "
                                 "(docs/scenario-format.md)"});
-    const std::string scenarioText = readScenarioText(opt->scenario);
     sim::World world(std::move(scenario));
     figure::RunRenderOptions ro;
     opt->draw.resolve(world.scenario().render, ro.width, ro.height, ro.figure);
@@ -133,7 +129,7 @@ Runner addRunCommand(CLI::App& app) {
     }
     sim::writeRunOutputs(world, opt->out);
     // The scenario as run, beside its record: `uavsim export RUNDIR` reads both.
-    io::writeFileAtomically(opt->out + "/scenario.json", scenarioText);
+    io::writeFileAtomically(opt->out + "/scenario.json", *scenarioText);
     const size_t frames = renderer ? renderer->finish(world) : 0;
     std::vector<std::string> exported;
     for (const ExportRequest& e : exports) exported.push_back(exportRun(opt->out, e, opt->exportOptions));

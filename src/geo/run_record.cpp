@@ -1,6 +1,8 @@
 #include "geo/run_record.h"
 
 #include <cstdio>
+
+#include "io/read_file.h"
 #include <fstream>
 #include <sstream>
 
@@ -9,12 +11,10 @@ namespace uav::geo {
 namespace {
 
 std::string readFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in)
+  std::optional<std::string> text = io::readWholeFile(path);
+  if (!text)
     throw sim::ScenarioError({path + ": cannot read it (is this the --out folder of uavsim run?)"});
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
+  return std::move(*text);
 }
 
 nlohmann::json readJson(const std::string& path) {

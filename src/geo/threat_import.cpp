@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "geo/geo_reference.h"
+#include "io/read_file.h"
 #include "sim/json_reader.h"
 
 namespace uav::geo {
@@ -22,12 +23,10 @@ double millimetres(double km) { return std::round(km * 1e6) / 1e6; }
 }  // namespace
 
 ordered_json importThreats(const std::string& path, const sim::GeoSpec& origin) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw sim::ScenarioError({path + ": cannot read the file"});
-  std::stringstream text;
-  text << in.rdbuf();
+  const std::optional<std::string> text = io::readWholeFile(path);
+  if (!text) throw sim::ScenarioError({path + ": cannot read the file"});
   sim::json::Problems problems(path);
-  const auto doc = sim::json::parseJson(text.str(), problems);
+  const auto doc = sim::json::parseJson(*text, problems);
   if (!doc) throw sim::ScenarioError(problems.list());
   const GeoReference geo(origin);
   ordered_json radars = ordered_json::array(), sams = ordered_json::array();

@@ -1,4 +1,4 @@
-# Output files that appear whole or not at all; no dependencies, used by sim and render.
-add_library(uavsim_io STATIC atomic_file.cpp)
+# Output files that appear whole or not at all, and whole input files; no dependencies.
+add_library(uavsim_io STATIC atomic_file.cpp read_file.cpp)
 target_include_directories(uavsim_io PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(uavsim_io PRIVATE uavsim_options)
