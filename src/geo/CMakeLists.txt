@@ -3,6 +3,7 @@ find_library(GEOGRAPHICLIB_LIBRARY GeographicLib REQUIRED)
 add_library(uavsim_geo STATIC
   export.cpp
   geo_reference.cpp
+  record_fields.cpp
   run_record.cpp
   threat_import.cpp
 )

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 #include "geo/export.h"
 #include "geo/geo_reference.h"
@@ -74,7 +75,9 @@ class PaperRun : public ::testing::Test {
     fs::copy_file("scenarios/paper-fig4.json", *dir_ / "scenario.json");
     sim::World w(sim::loadScenario((*dir_ / "scenario.json").string()));
     w.run();
-    sim::writeRunOutputs(w, dir_->string());
+    // As uavsim run writes it: summary.json records scenario.json's fingerprint.
+    std::ifstream scenario(*dir_ / "scenario.json", std::ios::binary);
+    writeRunRecord(w, dir_->string(), std::string(std::istreambuf_iterator<char>(scenario), {}));
   }
   static void TearDownTestSuite() {
     fs::remove_all(*dir_);

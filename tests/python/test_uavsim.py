@@ -91,6 +91,8 @@ def test_a_world_stepped_from_python_gives_the_summary_of_uavsim_run(tmp_path):
     subprocess.run([EXE, "run", PAPER, "--out", str(tmp_path), "--no-figures", "--quiet"], check=True)
     with open(tmp_path / "summary.json") as f:
         cli = json.load(f)
+    # The run folder's record adds the fingerprint of the scenario.json it wrote beside it.
+    assert len(cli.pop("scenario_fingerprint")) == 16
     assert masked(world.summary()) == masked(cli)
     assert len(world.replans) == len(cli["replans"]) == 6
 
