@@ -27,6 +27,7 @@ Runner addExportCommand(CLI::App& app) {
   cmd->add_option("--out", opt->request.out, "Output file")->required();
   opt->options.add(*cmd);
   return [opt]() {
+    checkExportPaths(opt->runDir, {opt->request}, {}, "--out");
     std::cout << exportRun(opt->runDir, opt->request, opt->options) << "\n";
     return int(kOk);
   };

@@ -7,14 +7,15 @@
 
 #include "cli/commands.h"
 #include "cli/export_options.h"
-#include "io/atomic_file.h"
-#include "io/read_file.h"
 #include "cli/interrupt.h"
 #include "cli/method_option.h"
 #include "cli/render_options.h"
 #include "figure/run_renderer.h"
+#include "geo/run_record.h"
+#include "io/atomic_file.h"
+#include "io/read_file.h"
+#include "io/run_folder.h"
 #include "sim/scenario.h"
-#include "sim/summary.h"
 #include "sim/world.h"
 
 namespace uav::cli {
@@ -36,6 +37,7 @@ struct RunOptions {
   std::string method;
   std::vector<std::string> exports;  ///< FORMAT=FILE
   ExportOptions exportOptions;
+  bool force = false;  ///< clear a folder holding another run's files
 };
 
 /// "geojson=out/run.geojson" -> {geojson, out/run.geojson}; a bad one is an option error.
@@ -48,6 +50,23 @@ ExportRequest parseExport(const std::string& text) {
       std::find(formats.begin(), formats.end(), r.format) == formats.end())
     throw CLI::ValidationError("--export", "\"" + text + "\" is not FORMAT=FILE with FORMAT one of geojson, kml, qgc-plan");
   return r;
+}
+
+/// A run folder holds one run: another run's files in `dir` are refused, or with --force removed
+/// (only the files uavsim writes). Called with the folder's lock held.
+void takeOverRunFolder(const std::string& dir, bool force) {
+  const std::vector<std::string> old = io::runOutputsIn(dir);
+  if (old.empty()) return;
+  if (!force) {
+    std::string names;
+    for (size_t i = 0; i < old.size() && i < 3; ++i) names += (i ? ", " : "") + old[i];
+    if (old.size() > 3) names += " and " + std::to_string(old.size() - 3) + " more";
+    throw io::OutputError(dir + " holds another run's files (" + names +
+                          "): a run folder holds one run; choose another --out, or add --force "
+                          "to remove those files first (only files uavsim writes; "
+                          "docs/run-output.md)");
+  }
+  io::removeRunOutputs(dir);
 }
 
 }  // namespace
@@ -78,6 +97,9 @@ Runner addRunCommand(CLI::App& app) {
                   "FORMAT=FILE (geojson, kml, qgc-plan), repeatable: export the run when it ends "
                   "(the scenario needs geo; docs/export.md)");
   opt->exportOptions.add(*cmd);
+  cmd->add_flag("--force", opt->force,
+                "Run into a --out folder that holds another run's files, removing them first "
+                "(only the files uavsim writes; docs/run-output.md)");
 
   return [opt]() {
     // Validate everything before writing anything: a bad scenario or option leaves no folder.
@@ -93,6 +115,10 @@ Runner addRunCommand(CLI::App& app) {
       throw sim::ScenarioError({opt->scenario + ": geo: missing: --export needs the scenario's "
                                 "geo origin, \"geo\": {\"origin_deg\": [LAT, LON]} "
                                 "(docs/scenario-format.md)"});
+    checkExportPaths(
+        opt->out, exports,
+        {{"the --video file", opt->video}, {"the scenario file being run", opt->scenario}},
+        "--export");
     sim::World world(std::move(scenario));
     figure::RunRenderOptions ro;
     opt->draw.resolve(world.scenario().render, ro.width, ro.height, ro.figure);
@@ -112,6 +138,11 @@ Runner addRunCommand(CLI::App& app) {
     const bool drawing = ro.frames || !ro.video.empty();
     ro.progress = drawing && (opt->progress || (!opt->quiet && isatty(STDERR_FILENO)));
 
+    // One process writes into a folder, and it holds one run (docs/run-output.md).
+    io::ensureDirectory(opt->out);
+    const io::RunFolderLock lock(opt->out);
+    takeOverRunFolder(opt->out, opt->force);
+
     std::unique_ptr<figure::RunRenderer> renderer;
     if (ro.figures || drawing) {
       renderer = std::make_unique<figure::RunRenderer>(opt->out, ro, world.scenario().sim.timeLimit,
@@ -127,9 +158,8 @@ Runner addRunCommand(CLI::App& app) {
       world.step();
       if (renderer) renderer->afterStep(world);
     }
-    sim::writeRunOutputs(world, opt->out);
-    // The scenario as run, beside its record: `uavsim export RUNDIR` reads both.
-    io::writeFileAtomically(opt->out + "/scenario.json", *scenarioText);
+    // The record, and beside it the scenario as run: `uavsim export RUNDIR` reads both.
+    geo::writeRunRecord(world, opt->out, *scenarioText);
     const size_t frames = renderer ? renderer->finish(world) : 0;
     std::vector<std::string> exported;
     for (const ExportRequest& e : exports) exported.push_back(exportRun(opt->out, e, opt->exportOptions));

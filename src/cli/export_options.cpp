@@ -1,10 +1,38 @@
 #include "cli/export_options.h"
 
+#include <filesystem>
+#include <system_error>
+
 #include "geo/run_record.h"
 #include "io/atomic_file.h"
+#include "io/run_folder.h"
 #include "sim/json_reader.h"
 
 namespace uav::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The path as the file system resolves it: absolute, symbolic links of its existing part
+// followed, "." and ".." gone.
+fs::path resolved(const std::string& path) {
+  std::error_code ec;
+  const fs::path absolute = fs::absolute(path, ec);
+  if (ec) return fs::path(path).lexically_normal();
+  const fs::path canonical = fs::weakly_canonical(absolute, ec);
+  return ec ? absolute.lexically_normal() : canonical;
+}
+
+// What of the run folder's record `file` would replace, or "" when none.
+std::string recordFileAt(const fs::path& runDir, const fs::path& file) {
+  const fs::path inside = file.lexically_relative(runDir);
+  if (inside.empty() || *inside.begin() == "..") return "";
+  const std::string name = inside.generic_string();
+  if (name == io::kRunLockName) return "lock file";
+  return io::isRunOutputName(name) ? name : "";
+}
+
+}  // namespace
 
 const std::vector<std::string>& exportFormats() {
   static const std::vector<std::string> formats{"geojson", "kml", "qgc-plan"};
@@ -12,7 +40,8 @@ const std::vector<std::string>& exportFormats() {
 }
 
 void ExportOptions::add(CLI::App& cmd) {
-  cmd.add_option("--altitude-m", qgc.altitudeM, "qgc-plan: waypoint altitude above home, m (default 100)")
+  cmd.add_option("--altitude-m", qgc.altitudeM,
+                 "qgc-plan: waypoint altitude above home, m (default 100)")
       ->check(CLI::Range(0.0, 100000.0));
   cmd.add_option("--tolerance-m", qgc.toleranceM,
                  "qgc-plan: the track lies within this of the waypoints, m (default 50)")
@@ -21,13 +50,43 @@ void ExportOptions::add(CLI::App& cmd) {
       ->check(CLI::IsMember({"flown", "planned"}));
 }
 
+void checkExportPaths(const std::string& runDir, const std::vector<ExportRequest>& requests,
+                      const std::vector<OtherFile>& others, const std::string& option) {
+  const fs::path dir = resolved(runDir);
+  std::vector<fs::path> seen;
+  for (size_t i = 0; i < requests.size(); ++i) {
+    const ExportRequest& r = requests[i];
+    const std::string named = option == "--export" ? "\"" + r.format + "=" + r.out + "\"" : r.out;
+    const fs::path file = resolved(r.out);
+    std::error_code ec;
+    if (file == dir || fs::is_directory(file, ec))
+      throw CLI::ValidationError(option, named + " is a folder, expected a file");
+    const std::string record = recordFileAt(dir, file);
+    if (!record.empty())
+      throw CLI::ValidationError(option, named + " would replace the run's " + record + " in " +
+                                             runDir +
+                                             ": write the export outside the run's "
+                                             "record (another name, or another folder)");
+    for (const OtherFile& other : others)
+      if (!other.path.empty() && file == resolved(other.path))
+        throw CLI::ValidationError(option,
+                                   named + " would replace " + other.what + ", " + other.path);
+    for (size_t j = 0; j < seen.size(); ++j)
+      if (seen[j] == file)
+        throw CLI::ValidationError(option, "\"" + requests[j].format + "=" + requests[j].out +
+                                               "\" and " + named + " are one file (" +
+                                               file.string() + "): give each export its own");
+    seen.push_back(file);
+  }
+}
+
 std::string exportRun(const std::string& runDir, const ExportRequest& request,
                       const ExportOptions& options) {
   const geo::RunRecord run = geo::loadRunRecord(runDir);
   if (!run.scenario.geo)
     throw sim::ScenarioError({runDir + "/scenario.json: geo: missing: the scenario has no geo "
-                              "origin, so its km have no place on the Earth; add \"geo\": "
-                              "{\"origin_deg\": [LAT, LON]} (docs/scenario-format.md)"});
+                                       "origin, so its km have no place on the Earth; add \"geo\": "
+                                       "{\"origin_deg\": [LAT, LON]} (docs/scenario-format.md)"});
   const geo::GeoReference reference(*run.scenario.geo);
   std::string text, what;
   if (request.format == "geojson") {

@@ -23,8 +23,24 @@ struct ExportOptions {
 /// The formats, for option checks.
 const std::vector<std::string>& exportFormats();
 
+/// A file a command writes or reads besides its exports, which no export may replace.
+struct OtherFile {
+  std::string what;  ///< for the message: "the --video file", "the scenario file being run"
+  std::string path;
+};
+
+/// Checks, before anything is run or written, that no export would replace a file of RUNDIR's
+/// record (summary.json, track.csv, plans.json, scenario.json, figure.png, leg-N.png,
+/// frames/frame-N.png, its lock), a folder, one of `others`, or another export: paths are
+/// compared made absolute and canonical (a/./b, a/../a/b and a symbolic link to a are a/b).
+/// `option` names the option in messages ("--export" or "--out"). Throws CLI::ValidationError
+/// (exit 2) naming the option and the file.
+void checkExportPaths(const std::string& runDir, const std::vector<ExportRequest>& requests,
+                      const std::vector<OtherFile>& others, const std::string& option);
+
 /// Writes RUNDIR's run as `format` into `out` (whole or not at all); returns a line for people.
-/// Throws sim::ScenarioError (exit 2) when the scenario has no `geo` origin or a file is bad.
+/// Throws sim::ScenarioError (exit 2) when the scenario has no `geo` origin or a file of RUNDIR is
+/// bad (geo::loadRunRecord says which and where).
 std::string exportRun(const std::string& runDir, const ExportRequest& request,
                       const ExportOptions& options);
 

@@ -1,6 +1,6 @@
 // Crash-safe outputs: a run killed with SIGKILL at any moment leaves only whole files (each
-// present output parses), an existing output is either the old one or the new one, and a full
-// disk is bad input (exit 2) with nothing half-written.
+// present output parses), a folder cleared with --force holds the old run's files or the new
+// run's, never both, and a full disk is bad input (exit 2) with nothing half-written.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/resource.h>
@@ -33,8 +33,10 @@ std::string slurp(const fs::path& p) {
 
 // A frame-writing run of the paper mission: many files over its whole length.
 std::vector<std::string> runArgs(const fs::path& out) {
-  return {UAVSIM_EXE, "run",    "scenarios/paper-fig4.json", "--out", out.string(), "--frames",
-          "--frame-every", "25", "--size", "320x240", "--quiet"};
+  return {UAVSIM_EXE,      "run",        "scenarios/paper-fig4.json",
+          "--out",         out.string(), "--frames",
+          "--frame-every", "25",         "--size",
+          "320x240",       "--quiet"};
 }
 
 // Starts uavsim with `args`; optionally with a file size limit (bytes, SIGXFSZ ignored so a
@@ -71,6 +73,11 @@ void expectWholeOutputs(const fs::path& dir, const std::string& what) {
     const std::string ext = e.path().extension().string();
     const std::string body = slurp(e.path());
     SCOPED_TRACE(what + ": " + e.path().string());
+    // The lock a killed run leaves, unlocked, with its pid (docs/run-output.md).
+    if (name == ".uavsim.lock") {
+      EXPECT_TRUE(body.empty() || body.back() == '\n') << body;
+      continue;
+    }
     EXPECT_NE(name.front(), '.') << "a temporary file left behind";
     if (ext == ".json") {
       EXPECT_TRUE(nlohmann::json::accept(body));
@@ -81,7 +88,8 @@ void expectWholeOutputs(const fs::path& dir, const std::string& what) {
       std::string header, line;
       std::getline(lines, header);
       const auto columns = std::count(header.begin(), header.end(), ',');
-      while (std::getline(lines, line)) EXPECT_EQ(std::count(line.begin(), line.end(), ','), columns);
+      while (std::getline(lines, line))
+        EXPECT_EQ(std::count(line.begin(), line.end(), ','), columns);
     } else if (ext == ".png") {
       std::string error;
       EXPECT_TRUE(uav::render::readPng(e.path().string(), &error).has_value()) << error;
@@ -107,23 +115,39 @@ TEST(CrashSafety, SigkillAtAnyMomentLeavesOnlyWholeFiles) {
   // Three kills in a sanitized build, where a run takes ten times as long (tests/sanitized.h).
   const int kills = kSanitizedBuild ? 3 : 10;
   for (int i = 0; i < kills; ++i) {
-    // Even kills: a fresh folder. Odd kills: over a folder of a finished run's outputs, which
-    // must each stay the old file or become the new one, never a part.
+    // Even kills: a fresh folder. Odd kills: with --force over a folder of a finished run's
+    // outputs, dated an hour back, which go before any new file comes: never both runs' files.
     const fs::path out = base / ("kill-" + std::to_string(i));
-    if (i % 2) fs::copy(full, out, fs::copy_options::recursive);
+    const auto anHourAgo = fs::file_time_type::clock::now() - std::chrono::hours(1);
+    if (i % 2) {
+      fs::copy(full, out, fs::copy_options::recursive);
+      for (const auto& e : fs::recursive_directory_iterator(out))
+        if (!e.is_directory()) fs::last_write_time(e.path(), anHourAgo);
+    }
     const double at = when(rng);
-    const pid_t pid = start(runArgs(out));
+    std::vector<std::string> args = runArgs(out);
+    if (i % 2) args.push_back("--force");
+    const pid_t pid = start(args);
     usleep(static_cast<useconds_t>(at * 1e6));
     kill(pid, SIGKILL);
     wait(pid);
     const std::string what = "killed after " + std::to_string(at) + " s";
     expectWholeOutputs(out, what);
     if (i % 2) {
-      EXPECT_TRUE(fs::exists(out / "summary.json")) << what;
+      size_t oldFiles = 0, newFiles = 0;
+      for (const auto& e : fs::recursive_directory_iterator(out)) {
+        if (e.is_directory() || e.path().filename() == ".uavsim.lock") continue;
+        (fs::last_write_time(e.path()) < anHourAgo + std::chrono::minutes(1) ? oldFiles
+                                                                             : newFiles)++;
+      }
+      EXPECT_TRUE(oldFiles == 0 || newFiles == 0)
+          << what << ": " << oldFiles << " files of the old run beside " << newFiles << " new";
       // The summary of a deterministic run: old and new are the same bytes but for timings, so
       // a whole one is what matters (parsed above); its outcome is the run's.
-      const nlohmann::json j = nlohmann::json::parse(slurp(out / "summary.json"));
-      EXPECT_EQ(j["outcome"], nlohmann::json::parse(oldSummary)["outcome"]) << what;
+      if (fs::exists(out / "summary.json")) {
+        const nlohmann::json j = nlohmann::json::parse(slurp(out / "summary.json"));
+        EXPECT_EQ(j["outcome"], nlohmann::json::parse(oldSummary)["outcome"]) << what;
+      }
     }
   }
   fs::remove_all(base);
@@ -135,9 +159,9 @@ TEST(CrashSafety, AVideoOfAKilledRunIsClosedAndPlayable) {
   const fs::path out = fs::temp_directory_path() / "uavsim-crash-video";
   fs::remove_all(out);
   const fs::path video = out / "mission.mp4";
-  const pid_t pid = start({UAVSIM_EXE, "run", "scenarios/paper-fig4.json", "--out", out.string(),
-                           "--no-figures", "--video", video.string(), "--frame-every", "1",
-                           "--size", "320x240", "--quiet"});
+  const pid_t pid =
+      start({UAVSIM_EXE, "run", "scenarios/paper-fig4.json", "--out", out.string(), "--no-figures",
+             "--video", video.string(), "--frame-every", "1", "--size", "320x240", "--quiet"});
   for (int i = 0; i < 600 && !(fs::exists(video) && fs::file_size(video) > 0); ++i) usleep(50000);
   usleep(500000);
   kill(pid, SIGKILL);
@@ -158,7 +182,8 @@ TEST(CrashSafety, AVideoOfAKilledRunIsClosedAndPlayable) {
 TEST(CrashSafety, AFullDiskIsBadInputAndLeavesNothingHalfWritten) {
   // The device that is always full: a frame written to it fails, exit 2, the path named.
   const uav::test::CommandResult full = uav::test::runCommand(
-      std::string(UAVSIM_EXE) + " render scenarios/paper-fig4.json --at 0 --size 64x64 --out /dev/full");
+      std::string(UAVSIM_EXE) +
+      " render scenarios/paper-fig4.json --at 0 --size 64x64 --out /dev/full");
   const std::string& out = full.out;
   EXPECT_EQ(full.status, 2) << out;
   EXPECT_NE(out.find("/dev/full"), std::string::npos) << out;
@@ -168,8 +193,8 @@ TEST(CrashSafety, AFullDiskIsBadInputAndLeavesNothingHalfWritten) {
   // do not): exit 2 naming the file, and every file left is whole.
   const fs::path dir = fs::temp_directory_path() / "uavsim-full-disk";
   fs::remove_all(dir);
-  const int raw = wait(start({UAVSIM_EXE, "run", "scenarios/paper-fig4.json", "--out",
-                              dir.string(), "--size", "320x240", "--quiet"},
+  const int raw = wait(start({UAVSIM_EXE, "run", "scenarios/paper-fig4.json", "--out", dir.string(),
+                              "--size", "320x240", "--quiet"},
                              20000));
   ASSERT_TRUE(WIFEXITED(raw));
   EXPECT_EQ(WEXITSTATUS(raw), 2);
