@@ -6,5 +6,5 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/build.sh
 mkdir -p out/paper-fig4
-build/uavsim run scenarios/paper-fig4.json --out out/paper-fig4 \
+build/uavsim run scenarios/paper-fig4.json --out out/paper-fig4 --force \
   --video out/paper-fig4/mission.mp4 --frame-every 50
