@@ -29,6 +29,7 @@ std::string recordFileAt(const fs::path& runDir, const fs::path& file) {
   if (inside.empty() || *inside.begin() == "..") return "";
   const std::string name = inside.generic_string();
   if (name == io::kRunLockName) return "lock file";
+  if (name == "frames") return "frames/ folder";
   return io::isRunOutputName(name) ? name : "";
 }
 

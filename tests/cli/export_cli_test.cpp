@@ -136,7 +136,8 @@ TEST(ExportCli, AnExportThatWouldReplaceTheRunsRecordOrAnotherExportIsRefusedBef
        {"geojson=" + d + "/summary.json", "kml=" + d + "/./track.csv",
         "qgc-plan=" + d + "/../run/plans.json", "geojson=" + d + "/scenario.json",
         "kml=" + d + "/figure.png", "geojson=" + d + "/leg-2.png",
-        "kml=" + d + "/frames/frame-00007.png", "kml=" + d + "/.uavsim.lock"}) {
+        "kml=" + d + "/frames/frame-00007.png", "kml=" + d + "/.uavsim.lock",
+        "kml=" + d + "/frames"}) {
     const CommandResult r = uavsim(run + " --export " + e);
     EXPECT_EQ(r.status, 2) << e << "\n" << r.out;
     EXPECT_NE(r.out.find("uavsim: --export: \"" + e + "\" would replace the run's "),
