@@ -88,22 +88,25 @@ CampaignPlan::CampaignPlan(CampaignSpec spec) : spec_(std::move(spec)) {
     combinations_ = std::move(next);
   }
 
+  // A varied generate.* value is checked as the file's "generate" is (readFamilyValue), and a
+  // problem is reported with the runs it makes: once for all the combinations that share the
+  // family's values (its runs at every planner.k, say). Such a family makes no runs.
+  std::set<std::string> familyProblems;
   for (size_t c = 0; c < combinations_.size(); ++c) {
     int generated = 0;
     if (spec_.family) {
-      families_.push_back(buildFamily(c));
-      const FamilySpec& family = families_.back();
       sim::json::Problems p(spec_.sourcePath);
-      checkFamily(family, "generate", p);
-      for (const std::string& line : p.list()) {
-        std::string with;
-        for (size_t k = 0; k < spec_.vary.size(); ++k)
-          if (spec_.vary[k].ofFamily())
-            with += (with.empty() ? " (with " : ", ") + spec_.vary[k].key + " = " +
+      families_.push_back(buildFamily(c, p));
+      std::string values;
+      for (size_t k = 0; k < spec_.vary.size(); ++k)
+        if (spec_.vary[k].ofFamily())
+          values += (values.empty() ? "" : ", ") + spec_.vary[k].key + " = " +
                     shortValue(combinations_[c][k]);
-        report(line + (with.empty() ? "" : with + ")"));
+      for (const std::string& line : p.list()) {
+        const std::string problem = line + " (in the runs with " + values + ")";
+        if (familyProblems.insert(problem).second) report(problem);
       }
-      generated = p.empty() ? family.count : 0;
+      generated = p.empty() ? families_.back().count : 0;
     }
     auto add = [&](int file, int member) {
       for (int r = 0; r < spec_.repetitions; ++r) {
@@ -153,15 +156,14 @@ CampaignPlan::CampaignPlan(CampaignSpec spec) : spec_(std::move(spec)) {
   }
 }
 
-FamilySpec CampaignPlan::buildFamily(size_t combination) const {
-  // The family with its varied keys applied, read back through the same reader as the file's.
-  json doc = familyToJson(*spec_.family);
+FamilySpec CampaignPlan::buildFamily(size_t combination, sim::json::Problems& problems) const {
+  // The file's "generate" as written (a default such as the kill radius, 3 % to 6 % of the
+  // size, then follows a varied size_km) with the varied keys set, read by the file's reader.
+  json doc = spec_.document.at("generate");
   for (size_t k = 0; k < spec_.vary.size(); ++k)
     if (spec_.vary[k].ofFamily()) doc[spec_.vary[k].key.substr(9)] = combinations_[combination][k];
-  sim::json::Problems ignored(spec_.sourcePath);  // reported by checkFamily in the constructor
-  sim::json::ObjectReader r(doc, "generate", ignored);
-  FamilySpec family = familyFromJson(r);
-  return family;
+  sim::json::ObjectReader r(doc, "generate", problems);
+  return familyFromJson(r);
 }
 
 const std::vector<json>& CampaignPlan::values(const RunSpec& run) const {

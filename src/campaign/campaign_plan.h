@@ -53,8 +53,9 @@ class CampaignPlan {
 
  private:
   nlohmann::ordered_json scenarioJson(const RunSpec& run) const;
-  /// The family with a combination's generate.* values applied (built once per combination).
-  FamilySpec buildFamily(size_t combination) const;
+  /// The family with a combination's generate.* values applied (built once per combination);
+  /// a value the family's reader refuses is added to `problems`.
+  FamilySpec buildFamily(size_t combination, sim::json::Problems& problems) const;
 
   CampaignSpec spec_;
   std::vector<nlohmann::ordered_json> files_;           ///< each scenario file, parsed

@@ -27,14 +27,6 @@ namespace {
 
 constexpr int64_t kMaxValuesPerKey = 1000000;
 
-/// The keys of "generate" a "generate.KEY" parameter may vary.
-const std::vector<std::string>& familyKeys() {
-  static const std::vector<std::string> keys{"family", "seed",   "count",          "size_km",
-                                             "radars", "sams",   "kill_radius_km", "targets",
-                                             "moves",  "popups", "method"};
-  return keys;
-}
-
 bool hasGlobCharacters(const std::string& s) { return s.find_first_of("*?[") != std::string::npos; }
 
 /// "scenarios": files and globs, relative to the campaign file's folder.

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <stdexcept>
 
 #include "campaign/portable_random.h"
@@ -252,13 +253,41 @@ const std::vector<std::string>& familyNames() {
   return names;
 }
 
-void checkFamily(const FamilySpec& s, const std::string& path, sim::json::Problems& problems) {
-  auto bad = [&](const char* key, const std::string& what) {
-    problems.add(sim::json::childPath(path, key), what);
-  };
-  const auto& names = familyNames();
-  if (std::find(names.begin(), names.end(), s.family) == names.end())
-    bad("family", "expected one of " + sim::json::quotedList(names) + ", got \"" + s.family + "\"");
+const std::vector<std::string>& familyKeys() {
+  static const std::vector<std::string> keys{"family", "seed",   "count",          "size_km",
+                                             "radars", "sams",   "kill_radius_km", "targets",
+                                             "moves",  "popups", "method"};
+  return keys;
+}
+
+FamilyKeyNames FamilyKeyNames::inFile(std::string path) {
+  FamilyKeyNames names;
+  names.path_ = std::move(path);
+  return names;
+}
+
+FamilyKeyNames FamilyKeyNames::asOptions() {
+  FamilyKeyNames names;
+  names.options_ = true;
+  return names;
+}
+
+std::string FamilyKeyNames::operator()(const std::string& key) const {
+  if (!options_) return sim::json::childPath(path_, key);
+  if (key == "family") return "FAMILY";
+  std::string option = "--" + key;
+  std::replace(option.begin(), option.end(), '_', '-');
+  return option;
+}
+
+void checkFamily(const FamilySpec& s, const FamilyKeyNames& names, sim::json::Problems& problems) {
+  auto bad = [&](const char* key, const std::string& what) { problems.add(names(key), what); };
+  const auto& familyList = familyNames();
+  if (std::find(familyList.begin(), familyList.end(), s.family) == familyList.end())
+    bad("family",
+        "expected one of " + sim::json::quotedList(familyList) + ", got \"" + s.family + "\"");
+  if (s.seed > uint64_t(kMaxSeed))
+    bad("seed", "expected 0 .. " + std::to_string(kMaxSeed) + ", got " + std::to_string(s.seed));
   if (s.count < 1 || s.count > kMaxCount)
     bad("count", "expected 1 .. " + std::to_string(kMaxCount) + ", got " + std::to_string(s.count));
   if (!(s.sizeKm >= 1.0 && s.sizeKm <= 1.0e6))
@@ -269,7 +298,7 @@ void checkFamily(const FamilySpec& s, const std::string& path, sim::json::Proble
                       std::to_string(s.sams));
   const double rMin = killRadiusMin(s), rMax = killRadiusMax(s);
   if (!(rMin > 0 && rMin <= rMax && rMax <= 0.25 * s.sizeKm))
-    bad("kill_radius_km", "expected 0 < MIN <= MAX <= a quarter of size_km, got " +
+    bad("kill_radius_km", "expected 0 < MIN <= MAX <= a quarter of " + names("size_km") + ", got " +
                               sim::json::formatPoint(rMin, rMax));
   if (s.targetsMin < 1 || s.targetsMin > s.targetsMax || s.targetsMax > kMaxTargets)
     bad("targets", "expected 1 <= MIN <= MAX <= " + std::to_string(kMaxTargets) + ", got " +
@@ -289,47 +318,112 @@ void checkFamily(const FamilySpec& s, const std::string& path, sim::json::Proble
 
 namespace {
 
-/// "kill_radius_km": [MIN, MAX] or "targets": [MIN, MAX]; one number means both.
-void readRange(sim::json::ObjectReader& r, const char* key, double& lo, double& hi, bool whole) {
-  const json* v = r.get(key, sim::json::Presence::Optional, "a number or [MIN, MAX]");
-  if (!v) return;
-  auto ok = [&](const json& x) { return whole ? x.is_number_integer() : x.is_number(); };
-  if (ok(*v)) {
-    lo = hi = v->get<double>();
-  } else if (v->is_array() && v->size() == 2 && ok((*v)[0]) && ok((*v)[1])) {
-    lo = (*v)[0].get<double>();
-    hi = (*v)[1].get<double>();
-  } else {
-    r.problems().add(r.pathOf(key), std::string("expected ") +
-                                        (whole ? "a whole number" : "a number") +
-                                        " or [MIN, MAX], got " + sim::json::describeValue(*v));
+/// A name among `options`, in the words of the loader's ObjectReader::choice.
+bool readChoice(const json& v, const std::string& name, sim::json::Problems& problems,
+                const std::vector<std::string>& options, std::string& out) {
+  const std::string expected = "one of " + sim::json::quotedList(options);
+  if (!v.is_string()) {
+    problems.add(name, "expected " + expected + ", got " + sim::json::describeValue(v));
+    return false;
   }
+  const std::string s = v.get<std::string>();
+  if (std::find(options.begin(), options.end(), s) == options.end()) {
+    std::string what = "\"" + s + "\" is not allowed, expected " + expected;
+    const std::string suggestion = sim::json::closestMatch(s, options);
+    if (!suggestion.empty()) what += " (did you mean \"" + suggestion + "\"?)";
+    problems.add(name, what);
+    return false;
+  }
+  out = s;
+  return true;
+}
+
+/// A whole number in [lo, hi] into an int.
+bool readCount(const json& v, const std::string& name, sim::json::Problems& problems, int64_t lo,
+               int64_t hi, int& out) {
+  const auto n = sim::json::readInteger(v, name, problems, lo, hi);
+  if (n) out = int(*n);
+  return bool(n);
+}
+
+/// "kill_radius_km": a number > 0 or [MIN, MAX]; "targets": a whole number in [1, 5] or
+/// [MIN, MAX]. One number means both. MIN <= MAX is checked by checkFamily.
+bool readRange(const json& v, const std::string& name, sim::json::Problems& problems, bool whole,
+               double& lo, double& hi) {
+  auto one = [&](const json& x, const std::string& path) -> std::optional<double> {
+    if (whole) {
+      const auto n = sim::json::readInteger(x, path, problems, 1, kMaxTargets);
+      return n ? std::optional<double>(double(*n)) : std::nullopt;
+    }
+    return sim::json::readNumber(x, path, problems, sim::json::Range::above(0));
+  };
+  if (v.is_number()) {
+    const auto x = one(v, name);
+    if (x) lo = hi = *x;
+    return bool(x);
+  }
+  if (v.is_array() && v.size() == 2) {
+    const auto a = one(v[0], sim::json::indexPath(name, 0));
+    const auto b = one(v[1], sim::json::indexPath(name, 1));
+    if (a && b) {
+      lo = *a;
+      hi = *b;
+    }
+    return a && b;
+  }
+  problems.add(name, std::string("expected ") + (whole ? "a whole number" : "a number") +
+                         " or [MIN, MAX], got " + sim::json::describeValue(v));
+  return false;
 }
 
 }  // namespace
+
+bool readFamilyValue(const std::string& key, const json& v, const std::string& name,
+                     sim::json::Problems& problems, FamilySpec& s) {
+  if (key == "family") return readChoice(v, name, problems, familyNames(), s.family);
+  if (key == "method") return readChoice(v, name, problems, planner::methodNames(), s.method);
+  if (key == "seed") {
+    const auto n = sim::json::readInteger(v, name, problems, 0, kMaxSeed);
+    if (n) s.seed = uint64_t(*n);
+    return bool(n);
+  }
+  if (key == "count") return readCount(v, name, problems, 1, kMaxCount, s.count);
+  if (key == "radars") return readCount(v, name, problems, 0, kMaxThreats, s.radars);
+  if (key == "sams") return readCount(v, name, problems, 0, kMaxThreats, s.sams);
+  if (key == "moves") return readCount(v, name, problems, 0, kMaxMoves, s.moves);
+  if (key == "popups") return readCount(v, name, problems, 0, kMaxPopups, s.popups);
+  if (key == "size_km") {
+    const auto x = sim::json::readNumber(v, name, problems, sim::json::Range::closed(1, 1e6));
+    if (x) s.sizeKm = *x;
+    return bool(x);
+  }
+  if (key == "kill_radius_km")
+    return readRange(v, name, problems, false, s.killRadiusMinKm, s.killRadiusMaxKm);
+  if (key == "targets") {
+    double lo = 0, hi = 0;
+    if (!readRange(v, name, problems, true, lo, hi)) return false;
+    s.targetsMin = int(lo);
+    s.targetsMax = int(hi);
+    return true;
+  }
+  problems.add(name,
+               "is not a key of a family, expected one of " + sim::json::quotedList(familyKeys()));
+  return false;
+}
 
 FamilySpec familyFromJson(sim::json::ObjectReader& r) {
   using sim::json::Presence;
   FamilySpec s;
   const size_t before = r.problems().size();
-  if (auto v = r.choice("family", Presence::Required, familyNames())) s.family = *v;
-  if (auto v = r.integer("seed", Presence::Optional, 0)) s.seed = static_cast<uint64_t>(*v);
-  if (auto v = r.integer("count", Presence::Optional, 1, kMaxCount)) s.count = int(*v);
-  if (auto v = r.number("size_km", Presence::Optional, sim::json::Range::closed(1, 1e6)))
-    s.sizeKm = *v;
-  if (auto v = r.integer("radars", Presence::Optional, 0, kMaxThreats)) s.radars = int(*v);
-  if (auto v = r.integer("sams", Presence::Optional, 0, kMaxThreats)) s.sams = int(*v);
-  readRange(r, "kill_radius_km", s.killRadiusMinKm, s.killRadiusMaxKm, false);
-  double tMin = s.targetsMin, tMax = s.targetsMax;
-  readRange(r, "targets", tMin, tMax, true);
-  s.targetsMin = int(std::clamp(tMin, -1.0, 1e6));
-  s.targetsMax = int(std::clamp(tMax, -1.0, 1e6));
-  if (auto v = r.integer("moves", Presence::Optional, 0, kMaxMoves)) s.moves = int(*v);
-  if (auto v = r.integer("popups", Presence::Optional, 0, kMaxPopups)) s.popups = int(*v);
-  if (auto v = r.choice("method", Presence::Optional, planner::methodNames())) s.method = *v;
+  for (const std::string& key : familyKeys()) {
+    const bool required = key == "family";
+    const std::string expected = required ? "one of " + sim::json::quotedList(familyNames()) : "";
+    if (const json* v = r.get(key, required ? Presence::Required : Presence::Optional, expected))
+      readFamilyValue(key, *v, r.pathOf(key), r.problems(), s);
+  }
   r.finish();
   // The checks across keys, once the keys themselves are valid.
-  if (r.problems().size() == before) checkFamily(s, r.path(), r.problems());
+  if (r.problems().size() == before) checkFamily(s, FamilyKeyNames::inFile(r.path()), r.problems());
   return s;
 }
 

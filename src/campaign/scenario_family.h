@@ -30,12 +30,42 @@ struct FamilySpec {
 /// The family names the generator knows, for option checks and messages.
 const std::vector<std::string>& familyNames();
 
-/// Reports every problem of a spec ("PATH.radars: expected ..."), the keys named as in the
-/// campaign file (and as the options of `uavsim generate`).
-void checkFamily(const FamilySpec& spec, const std::string& path, sim::json::Problems& problems);
+/// The keys of a family ("family", "seed", "count", ...), in the order of docs/campaigns.md.
+const std::vector<std::string>& familyKeys();
+
+/// The largest seed: 2^53 - 1, the largest whole number that every JSON reader holds exactly, so
+/// that the seed recorded in a file is the seed used.
+inline constexpr int64_t kMaxSeed = (int64_t(1) << 53) - 1;
+
+/// How messages name a family's keys: by their JSON path in a campaign file ("generate.count"),
+/// or as the options of `uavsim generate` ("--count", "--size-km"; FAMILY for "family").
+class FamilyKeyNames {
+ public:
+  static FamilyKeyNames inFile(std::string path);
+  static FamilyKeyNames asOptions();
+  std::string operator()(const std::string& key) const;
+
+ private:
+  std::string path_;
+  bool options_ = false;
+};
+
+/// Reads the value of the family key `key` into `spec` by the scenario loader's rules (a number
+/// where a number is meant, whole where it counts, within its range; a name among the known
+/// ones), reporting a problem under `name`, in the loader's words ("NAME: -1 is out of range,
+/// expected an integer in [1, 1000000]"). Returns false on a problem. The one check of a
+/// family's values: a campaign file's "generate" object, its varied generate.* values and the
+/// options of `uavsim generate` all go through it.
+bool readFamilyValue(const std::string& key, const nlohmann::json& value, const std::string& name,
+                     sim::json::Problems& problems, FamilySpec& spec);
+
+/// Reports every problem of a spec, the checks across keys among them (a kill radius beyond a
+/// quarter of the size), each key named by `names`.
+void checkFamily(const FamilySpec& spec, const FamilyKeyNames& names,
+                 sim::json::Problems& problems);
 
 /// Reads a spec from a JSON object (a campaign file's "generate"), reporting every problem
-/// (types, ranges, unknown keys) and then checking it as checkFamily does.
+/// (types, ranges, unknown keys, with readFamilyValue) and then checking it as checkFamily does.
 FamilySpec familyFromJson(sim::json::ObjectReader& reader);
 
 /// The spec as JSON, the inverse of familyFromJson (recorded in campaign.json).

@@ -84,6 +84,68 @@ TEST(CampaignFile, AnOverrideTheScenarioLoaderRefusesNamesTheRunAndTheKey) {
   EXPECT_EQ(all.find("planner.kk: unknown key"), all.rfind("planner.kk: unknown key")) << all;
 }
 
+// A varied generate.* value is read as the file's "generate" is, by the family's reader: refused
+// with the runs it makes, never quietly replaced by a default.
+TEST(CampaignFile, AVariedFamilyValueIsCheckedAsTheFilesGenerateIs) {
+  CampaignFolder f;
+  const std::string all = problemsOf(R"({"name": "x",
+    "generate": {"family": "uniform", "count": 2, "radars": 5, "sams": 1},
+    "vary": [{"key": "generate.family", "values": ["Clustered", 3]},
+             {"key": "generate.popups", "values": [101]},
+             {"key": "generate.count", "values": [-1]},
+             {"key": "generate.seed", "values": [1.5]}]})",
+                                     f);
+  const std::string runs =
+      " (in the runs with generate.family = \"Clustered\", generate.popups = "
+      "101, generate.count = -1, generate.seed = 1.5)";
+  for (const std::string& expected :
+       {"c.json: generate.family: \"Clustered\" is not allowed, expected one of \"uniform\", "
+        "\"clustered\" (did you mean \"clustered\"?)" +
+            runs,
+        "c.json: generate.seed: 1.5 is not an integer, expected an integer in [0, "
+        "9007199254740991]" +
+            runs,
+        "c.json: generate.count: -1 is out of range, expected an integer in [1, 1000000]" + runs,
+        "c.json: generate.popups: 101 is out of range, expected an integer in [0, 100]" + runs,
+        std::string("c.json: generate.family: expected one of \"uniform\", \"clustered\", got the "
+                    "number 3 (in the runs with generate.family = 3, generate.popups = 101, "
+                    "generate.count = -1, generate.seed = 1.5)")})
+    EXPECT_NE(all.find(expected), std::string::npos) << expected << "\n---\n" << all;
+}
+
+TEST(CampaignFile, AFamilyProblemIsReportedOnceForAllTheRunsThatShareIt) {
+  CampaignFolder f;
+  const std::string all = problemsOf(R"({"name": "x",
+    "generate": {"family": "uniform", "count": 2, "radars": 5, "sams": 1},
+    "vary": [{"key": "generate.radars", "from": 0, "to": 1, "step": 0.5},
+             {"key": "planner.k", "values": [0.1, 0.2, 0.3]}]})",
+                                     f);
+  const std::string expected =
+      "c.json: generate.radars: 0.5 is not an integer, expected an "
+      "integer in [0, 100000] (in the runs with generate.radars = 0.5)";
+  EXPECT_NE(all.find(expected), std::string::npos) << all;
+  EXPECT_EQ(all.find(expected), all.rfind(expected)) << "once, not for each k\n" << all;
+  EXPECT_EQ(all.find("generate.radars = 0.0)"), std::string::npos) << all;
+  EXPECT_EQ(all.find("generate.radars = 1.0)"), std::string::npos) << all;
+}
+
+// A family default that follows another key (the kill radius, 3 % to 6 % of the size) follows
+// that key when it is varied.
+TEST(CampaignPlan, AVariedSizeScalesTheDefaultKillRadius) {
+  CampaignFolder f;
+  const CampaignPlan plan(loadCampaign(f.write(R"({"name": "size",
+    "generate": {"family": "uniform", "count": 1, "radars": 10, "sams": 0},
+    "vary": [{"key": "generate.size_km", "values": [100, 1000]}]})")));
+  ASSERT_EQ(plan.runs().size(), 2u);
+  for (const RunSpec& run : plan.runs()) {
+    const double size = plan.values(run)[0].get<double>();
+    for (const planner::Radar& r : plan.scenario(run).threats.radars) {
+      EXPECT_GE(r.killRadius, 0.03 * size - 1e-3) << size;
+      EXPECT_LE(r.killRadius, 0.06 * size + 1e-3) << size;
+    }
+  }
+}
+
 TEST(CampaignPlan, ExpandsInTheDocumentedOrder) {
   CampaignFolder f;
   const CampaignPlan plan(loadCampaign(f.write(R"({"name": "order",

@@ -133,11 +133,49 @@ TEST(ScenarioFamily, CheckFamilyNamesEachBadKey) {
   spec.targetsMin = 0;
   spec.moves = -1;
   sim::json::Problems problems("x.json");
-  checkFamily(spec, "generate", problems);
+  checkFamily(spec, FamilyKeyNames::inFile("generate"), problems);
   std::string all;
   for (const std::string& p : problems.list()) all += p + "\n";
   for (const char* key : {"generate.family", "generate.count", "generate.targets", "generate.moves"})
     EXPECT_NE(all.find(std::string("x.json: ") + key + ":"), std::string::npos) << key << "\n" << all;
+}
+
+// One reader of a family's values, naming each key as a campaign file or as the options of
+// `uavsim generate` do.
+TEST(ScenarioFamily, ReadFamilyValueTakesTheLoadersRulesAndNamesTheKey) {
+  const FamilyKeyNames file = FamilyKeyNames::inFile("generate"),
+                       options = FamilyKeyNames::asOptions();
+  EXPECT_EQ(file("kill_radius_km"), "generate.kill_radius_km");
+  EXPECT_EQ(options("kill_radius_km"), "--kill-radius-km");
+  EXPECT_EQ(options("family"), "FAMILY");
+  FamilySpec spec;
+  sim::json::Problems problems("uavsim");
+  EXPECT_TRUE(readFamilyValue("seed", 7, options("seed"), problems, spec));
+  EXPECT_EQ(spec.seed, 7u);
+  EXPECT_TRUE(readFamilyValue("targets", nlohmann::json::array({2, 4}), options("targets"),
+                              problems, spec));
+  EXPECT_EQ(spec.targetsMin, 2);
+  EXPECT_EQ(spec.targetsMax, 4);
+  EXPECT_TRUE(problems.empty());
+  EXPECT_FALSE(readFamilyValue("seed", -1, options("seed"), problems, spec));
+  EXPECT_FALSE(readFamilyValue("seed", 1.5, options("seed"), problems, spec));
+  EXPECT_FALSE(readFamilyValue("size_km", std::nan(""), options("size_km"), problems, spec));
+  EXPECT_FALSE(readFamilyValue("kill_radius_km", 0, file("kill_radius_km"), problems, spec));
+  EXPECT_FALSE(readFamilyValue("family", "Clustered", file("family"), problems, spec));
+  EXPECT_EQ(spec.seed, 7u) << "a refused value leaves the spec as it was";
+  EXPECT_EQ(spec.family, "uniform");
+  ASSERT_EQ(problems.size(), 5u);
+  EXPECT_EQ(problems.list()[0],
+            "uavsim: --seed: -1 is out of range, expected an integer in [0, 9007199254740991]");
+  EXPECT_EQ(problems.list()[1],
+            "uavsim: --seed: 1.5 is not an integer, expected an integer in [0, 9007199254740991]");
+  EXPECT_EQ(problems.list()[2],
+            "uavsim: --size-km: nan is not a finite number, expected a number in [1, 1000000]");
+  EXPECT_EQ(problems.list()[3],
+            "uavsim: generate.kill_radius_km: 0 is out of range, expected a number > 0");
+  EXPECT_EQ(problems.list()[4],
+            "uavsim: generate.family: \"Clustered\" is not allowed, expected one of "
+            "\"uniform\", \"clustered\" (did you mean \"clustered\"?)");
 }
 
 TEST(PortableRandom, IsTheReferenceSplitMix64) {

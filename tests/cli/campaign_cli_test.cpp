@@ -107,7 +107,7 @@ TEST(CampaignCli, BadInputExitsTwoNamingTheProblemAndWritesNothing) {
   EXPECT_NE(r.out.find("no campaign.json"), std::string::npos) << r.out;
   r = uavsim("generate uniform --out " + (d / "gen").string() + " --radars 3000 --kill-radius-km 200,300 --size-km 1000");
   EXPECT_EQ(r.status, 2) << r.out;
-  EXPECT_NE(r.out.find("kill_radius_km"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("--kill-radius-km"), std::string::npos) << r.out;
   r = uavsim("generate uniform --out " + (d / "gen").string() + " --radars 3000 --kill-radius-km 100,200");
   EXPECT_EQ(r.status, 2) << r.out;
   EXPECT_NE(r.out.find("could not place the start"), std::string::npos) << r.out;
