@@ -14,6 +14,7 @@ add_executable(uavsim
   export_options.cpp
   interrupt.cpp
   main.cpp
+  option_checks.cpp
   render_options.cpp
 )
 target_link_libraries(uavsim PRIVATE uavsim_geo uavsim_campaign uavsim_viewer uavsim_figure uavsim_sim uavsim_planner CLI11::CLI11 nlohmann_json::nlohmann_json uavsim_options)

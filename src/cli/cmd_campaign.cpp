@@ -2,6 +2,7 @@
 // on N worker processes, restartably (docs/campaigns.md).
 #include <unistd.h>
 
+#include <climits>
 #include <cstdio>
 #include <iostream>
 #include <thread>
@@ -11,8 +12,32 @@
 #include "campaign/progress_line.h"
 #include "cli/commands.h"
 #include "cli/interrupt.h"
+#include "cli/option_checks.h"
 
 namespace uav::cli {
+
+namespace {
+
+/// "2/4" -> shard 2 of 4; anything else is an OptionError naming --shard.
+void parseShard(const std::string& text, int& shard, int& shards) {
+  const std::string expected = "I/N, whole numbers with 0 <= I < N (e.g. 0/4 .. 3/4)";
+  const size_t slash = text.find('/');
+  if (slash == std::string::npos) refuseOption("--shard", expected, text);
+  const NumberRule any = NumberRule::wholeFrom(0);
+  try {
+    const double i = parseNumber("--shard", text.substr(0, slash), any, INT_MAX);
+    const double n = parseNumber("--shard", text.substr(slash + 1), any, INT_MAX);
+    if (i < n) {
+      shard = int(i);
+      shards = int(n);
+      return;
+    }
+  } catch (const OptionError&) {  // said of the whole text below
+  }
+  refuseOption("--shard", expected, text);
+}
+
+}  // namespace
 
 Runner addCampaignCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand(
@@ -21,29 +46,27 @@ Runner addCampaignCommand(CLI::App& app) {
     std::string campaign;
     std::string out;
     int jobs = int(std::max(1u, std::thread::hardware_concurrency()));
-    std::string shard = "0/1";
+    int shard = 0, shards = 1;
     bool quiet = false;
     bool progress = false;
   };
   auto opt = std::make_shared<Options>();
-  cmd->add_option("campaign", opt->campaign, "Campaign JSON file")->required();
-  cmd->add_option("--out", opt->out, "Output folder (created if missing; resumed if it holds runs)")
+  addPathOption(*cmd, "campaign", opt->campaign, "Campaign JSON file")->required();
+  addPathOption(*cmd, "--out", opt->out,
+                "Output folder (created if missing; resumed if it holds runs)", "a folder")
       ->required();
-  cmd->add_option("--jobs", opt->jobs, "Worker processes (default: the number of cores)")
-      ->check(CLI::Range(1, 256));
-  cmd->add_option("--shard", opt->shard,
-                  "I/N: run only the I-th (0-based) of N disjoint slices: runs I, I+N, I+2N, ...");
+  addNumberOption(*cmd, "--jobs", opt->jobs, NumberRule::wholeFrom(1, 256),
+                  "Worker processes (default: the number of cores)");
+  cmd->add_option_function<std::string>(
+         "--shard", [opt](const std::string& text) { parseShard(text, opt->shard, opt->shards); },
+         "I/N: run only the I-th (0-based) of N disjoint slices: runs I, I+N, I+2N, ...")
+      ->type_name("I/N");
   cmd->add_flag("--quiet", opt->quiet, "Print nothing on success");
   cmd->add_flag("--progress", opt->progress,
                 "Progress line on stderr even when it is not a terminal");
 
   return [opt]() {
-    int shard = 0, shards = 1;
-    char slash = 0, rest = 0;
-    if (std::sscanf(opt->shard.c_str(), "%d%c%d%c", &shard, &slash, &shards, &rest) != 3 ||
-        slash != '/' || shards < 1 || shard < 0 || shard >= shards)
-      throw CLI::ValidationError("--shard", "\"" + opt->shard +
-                                                "\" is not I/N with 0 <= I < N, e.g. 0/4 .. 3/4");
+    const int shard = opt->shard, shards = opt->shards;
     const campaign::CampaignPlan plan(campaign::loadCampaign(opt->campaign));
     campaign::CampaignOptions options;
     options.outDir = opt->out;

@@ -6,14 +6,15 @@
 #include <sstream>
 
 #include "cli/commands.h"
+#include "cli/option_checks.h"
 #include "cli/render_options.h"
 #include "cli/target_option.h"
 #include "figure/compare_scene.h"
+#include "io/atomic_file.h"
 #include "planner/corridor_graph.h"
 #include "planner/fine_cost.h"
 #include "render/figure_renderer.h"
 #include "render/png_writer.h"
-#include "io/atomic_file.h"
 #include "sim/json_report.h"
 #include "sim/scenario.h"
 
@@ -52,23 +53,23 @@ Runner addCompareCommand(CLI::App& app) {
     std::string scenario;
     std::string out;
     std::string methods = "paper,refined,grid,rrtstar";
-    int target = 1;
+    std::string target = "1";
     std::optional<double> k;
     bool noTimings = false;
     DrawOptions draw;
   };
   auto opt = std::make_shared<Options>();
-  cmd->add_option("scenario", opt->scenario, "Scenario JSON file")->required();
-  cmd->add_option("--out", opt->out, "Output folder (created if missing)")->required();
+  addPathOption(*cmd, "scenario", opt->scenario, "Scenario JSON file")->required();
+  addPathOption(*cmd, "--out", opt->out, "Output folder (created if missing)", "a folder")
+      ->required();
   cmd->add_option("--methods", opt->methods,
                   "Comma-separated methods, in legend order (default paper,refined,grid,rrtstar)");
-  cmd->add_option("--target", opt->target, "Target number, 1-based (default 1)")
-      ->check(CLI::PositiveNumber);
-  cmd->add_option("--k", opt->k, "Threat/fuel weight k in [0, 1] (default: the scenario's)")
-      ->check(CLI::Range(0.0, 1.0));
+  addTargetOption(*cmd, opt->target);
+  addNumberOption(*cmd, "--k", opt->k, NumberRule::from(0, 1),
+                  "Threat/fuel weight k in [0, 1] (default: the scenario's)");
   cmd->add_flag("--no-timings", opt->noTimings,
                 "Leave planning times out of the figure (it is then the same on every run)");
-  cmd->add_option("--size", opt->draw.size, "Image size WxH in pixels (default 1024x1024)");
+  addSizeOption(*cmd, opt->draw, "Image size WxH in pixels (default 1024x1024)");
   cmd->add_option("--hide", opt->draw.hide, "Comma-separated layers to leave out (as for render)");
   cmd->add_option("--title", opt->draw.title, "Figure title");
 
@@ -76,7 +77,7 @@ Runner addCompareCommand(CLI::App& app) {
     // Everything is checked before anything is written.
     sim::Scenario sc = sim::loadScenario(opt->scenario);
     if (opt->k) sc.planner.k = *opt->k;
-    const sim::TargetSpec& target = targetOption(sc, opt->scenario, opt->target);
+    const sim::TargetSpec& target = targetOption(sc, opt->target);
     const std::vector<planner::Method> methods = parseMethods(opt->methods);
     figure::FigureOptions fig;
     int width = 0, height = 0;

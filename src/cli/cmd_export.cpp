@@ -6,6 +6,7 @@
 
 #include "cli/commands.h"
 #include "cli/export_options.h"
+#include "cli/option_checks.h"
 #include "io/atomic_file.h"
 #include "geo/threat_import.h"
 
@@ -20,11 +21,12 @@ Runner addExportCommand(CLI::App& app) {
     ExportOptions options;
   };
   auto opt = std::make_shared<Options>();
-  cmd->add_option("rundir", opt->runDir, "The --out folder of uavsim run")->required();
+  addPathOption(*cmd, "rundir", opt->runDir, "The --out folder of uavsim run", "a folder")
+      ->required();
   cmd->add_option("--format", opt->request.format, "geojson, kml or qgc-plan")
       ->required()
       ->check(CLI::IsMember(exportFormats()));
-  cmd->add_option("--out", opt->request.out, "Output file")->required();
+  addPathOption(*cmd, "--out", opt->request.out, "Output file")->required();
   opt->options.add(*cmd);
   return [opt]() {
     std::cout << exportRun(opt->runDir, opt->request, opt->options) << "\n";
@@ -41,14 +43,14 @@ Runner addImportThreatsCommand(CLI::App& app) {
     std::string out;
   };
   auto opt = std::make_shared<Options>();
-  cmd->add_option("file", opt->file, "GeoJSON FeatureCollection of Points")->required();
+  addPathOption(*cmd, "file", opt->file, "GeoJSON FeatureCollection of Points")->required();
   cmd->add_option("--origin", opt->origin, "LAT,LON of the battlefield's (0, 0) km")->required();
-  cmd->add_option("--out", opt->out, "Write the threats object here (default: stdout)");
+  addPathOption(*cmd, "--out", opt->out, "Write the threats object here (default: stdout)");
   return [opt]() {
     double lat = 0, lon = 0;
     char comma = 0, rest = 0;
     if (std::sscanf(opt->origin.c_str(), "%lf%c%lf%c", &lat, &comma, &lon, &rest) != 3 ||
-        comma != ',' || lat < -90 || lat > 90 || lon < -180 || lon > 180)
+        comma != ',' || !(lat >= -90 && lat <= 90) || !(lon >= -180 && lon <= 180))
       throw CLI::ValidationError("--origin", "\"" + opt->origin +
                                                  "\" is not LAT,LON in degrees (latitude in "
                                                  "[-90, 90], longitude in [-180, 180])");

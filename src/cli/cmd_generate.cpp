@@ -10,6 +10,7 @@
 
 #include "campaign/scenario_family.h"
 #include "cli/commands.h"
+#include "cli/option_checks.h"
 #include "io/atomic_file.h"
 #include "sim/scenario.h"
 
@@ -78,7 +79,8 @@ Runner addGenerateCommand(CLI::App& app) {
   cmd->add_option("family", opt->family, "uniform or clustered threat fields")
       ->required()
       ->type_name("FAMILY");
-  cmd->add_option("--out", opt->out, "Output folder (created if missing)")->required();
+  addPathOption(*cmd, "--out", opt->out, "Output folder (created if missing)", "a folder")
+      ->required();
   // Taken as text and read by the family's own reader, as a campaign file's "generate" is.
   for (const auto& [key, help] : familyOptionHelp())
     cmd->add_option(names(key), opt->given[key], help);

@@ -5,6 +5,7 @@
 
 #include "cli/commands.h"
 #include "cli/method_option.h"
+#include "cli/option_checks.h"
 #include "cli/target_option.h"
 #include "planner/fine_cost.h"
 #include "sim/json_report.h"
@@ -17,7 +18,7 @@ struct PlanOptions {
   std::string scenario;
   std::string method;
   std::optional<double> k;
-  int target = 1;
+  std::string target = "1";
   bool json = false;
 };
 
@@ -69,11 +70,10 @@ Runner addPlanCommand(CLI::App& app) {
   auto* cmd =
       app.add_subcommand("plan", "Plan from the UAV's start to one target and print the plan");
   auto opt = std::make_shared<PlanOptions>();
-  cmd->add_option("scenario", opt->scenario, "Scenario JSON file")->required();
-  cmd->add_option("--k", opt->k, "Threat/fuel weight k in [0, 1] (default: the scenario's)")
-      ->check(CLI::Range(0.0, 1.0));
-  cmd->add_option("--target", opt->target, "Target number, 1-based (default 1)")
-      ->check(CLI::PositiveNumber);
+  addPathOption(*cmd, "scenario", opt->scenario, "Scenario JSON file")->required();
+  addNumberOption(*cmd, "--k", opt->k, NumberRule::from(0, 1),
+                  "Threat/fuel weight k in [0, 1] (default: the scenario's)");
+  addTargetOption(*cmd, opt->target);
   cmd->add_flag("--json", opt->json, "Print one JSON object instead of text");
   addMethodOption(*cmd, opt->method);
 
@@ -81,7 +81,7 @@ Runner addPlanCommand(CLI::App& app) {
     sim::Scenario sc = sim::loadScenario(opt->scenario);
     if (opt->k) sc.planner.k = *opt->k;
     applyMethod(opt->method, sc);
-    const sim::TargetSpec& target = targetOption(sc, opt->scenario, opt->target);
+    const sim::TargetSpec& target = targetOption(sc, opt->target);
 
     auto t0 = std::chrono::steady_clock::now();
     const planner::Planner planner(sc.threats, sc.planner);

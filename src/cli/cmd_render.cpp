@@ -3,6 +3,7 @@
 
 #include "cli/commands.h"
 #include "cli/method_option.h"
+#include "cli/option_checks.h"
 #include "cli/render_options.h"
 #include "figure/mission_scene.h"
 #include "io/atomic_file.h"
@@ -24,10 +25,10 @@ Runner addRenderCommand(CLI::App& app) {
     std::string method;
   };
   auto opt = std::make_shared<Options>();
-  cmd->add_option("scenario", opt->scenario, "Scenario JSON file")->required();
-  cmd->add_option("--at", opt->at, "Simulated time, s (the run stops earlier if the mission ends)")
-      ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--out", opt->out, "Output PNG file")->required();
+  addPathOption(*cmd, "scenario", opt->scenario, "Scenario JSON file")->required();
+  addNumberOption(*cmd, "--at", opt->at, NumberRule::atLeast(0, "a time in seconds"),
+                  "Simulated time, s (the run stops earlier if the mission ends)");
+  addPathOption(*cmd, "--out", opt->out, "Output PNG file")->required();
   addDrawOptions(*cmd, opt->draw);
   addMethodOption(*cmd, opt->method);
 

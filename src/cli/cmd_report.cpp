@@ -8,6 +8,7 @@
 
 #include "campaign/campaign_report.h"
 #include "cli/commands.h"
+#include "cli/option_checks.h"
 
 extern char** environ;
 
@@ -40,7 +41,8 @@ Runner addReportCommand(CLI::App& app) {
     bool quiet = false;
   };
   auto opt = std::make_shared<Options>();
-  cmd->add_option("dir", opt->dir, "The --out folder of `uavsim campaign`")->required();
+  addPathOption(*cmd, "dir", opt->dir, "The --out folder of `uavsim campaign`", "a folder")
+      ->required();
   cmd->add_flag("--no-plot", opt->noPlot, "Only results.csv and report.md, no report.png");
   cmd->add_flag("--quiet", opt->quiet, "Print nothing on success");
 

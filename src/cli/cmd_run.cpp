@@ -11,6 +11,7 @@
 #include "io/read_file.h"
 #include "cli/interrupt.h"
 #include "cli/method_option.h"
+#include "cli/option_checks.h"
 #include "cli/render_options.h"
 #include "figure/run_renderer.h"
 #include "sim/scenario.h"
@@ -56,20 +57,22 @@ Runner addRunCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "run", "Run a scenario headlessly; write summary.json, track.csv and figures");
   auto opt = std::make_shared<RunOptions>();
-  cmd->add_option("scenario", opt->scenario, "Scenario JSON file")->required();
-  cmd->add_option("--out", opt->out, "Output folder (created if missing)")->required();
+  addPathOption(*cmd, "scenario", opt->scenario, "Scenario JSON file")->required();
+  addPathOption(*cmd, "--out", opt->out, "Output folder (created if missing)", "a folder")
+      ->required();
   cmd->add_flag("--quiet", opt->quiet, "Print nothing on success");
   cmd->add_flag("--no-figures", opt->noFigures,
                 "Only summary.json and track.csv: no figure.png, leg-N.png");
   cmd->add_flag("--frames", opt->frames, "Also write DIR/frames/frame-00000.png, ...");
-  cmd->add_option("--frame-every", opt->frameEvery, "Steps between frames (default 50)")
-      ->check(CLI::PositiveNumber);
-  cmd->add_option("--frame-interval", opt->frameInterval,
-                  "Simulated seconds between frames (replaces --frame-every)")
-      ->check(CLI::PositiveNumber);
-  cmd->add_option("--video", opt->video, "Stream frames to ffmpeg into FILE (.mp4 H.264 or .gif)");
-  cmd->add_option("--fps", opt->fps, "Video frames per second (default 30)")
-      ->check(CLI::Range(1, 240));
+  addNumberOption(*cmd, "--frame-every", opt->frameEvery, NumberRule::wholeFrom(1),
+                  "Steps between frames (default 50)");
+  addNumberOption(*cmd, "--frame-interval", opt->frameInterval,
+                  NumberRule::above(0, "a time in seconds"),
+                  "Simulated seconds between frames (replaces --frame-every)");
+  addPathOption(*cmd, "--video", opt->video,
+                "Stream frames to ffmpeg into FILE (.mp4 H.264 or .gif)");
+  addNumberOption(*cmd, "--fps", opt->fps, NumberRule::wholeFrom(1, 240),
+                  "Video frames per second (default 30)");
   cmd->add_flag("--progress", opt->progress,
                 "Progress line on stderr even when it is not a terminal");
   addDrawOptions(*cmd, opt->draw);

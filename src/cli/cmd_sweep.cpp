@@ -5,6 +5,7 @@
 
 #include "cli/commands.h"
 #include "cli/method_option.h"
+#include "cli/option_checks.h"
 #include "cli/target_option.h"
 #include "planner/fine_cost.h"
 #include "sim/json_report.h"
@@ -18,23 +19,22 @@ Runner addSweepCommand(CLI::App& app) {
   struct Options {
     std::string scenario;
     std::string method;
-    int target = 1;
+    std::string target = "1";
     int steps = 11;
     bool json = false;
   };
   auto opt = std::make_shared<Options>();
-  cmd->add_option("scenario", opt->scenario, "Scenario JSON file")->required();
-  cmd->add_option("--target", opt->target, "Target number, 1-based (default 1)")
-      ->check(CLI::PositiveNumber);
-  cmd->add_option("--steps", opt->steps, "Values of k, evenly from 0 to 1 (default 11)")
-      ->check(CLI::Range(2, 1001));
+  addPathOption(*cmd, "scenario", opt->scenario, "Scenario JSON file")->required();
+  addTargetOption(*cmd, opt->target);
+  addNumberOption(*cmd, "--steps", opt->steps, NumberRule::wholeFrom(2, 1001),
+                  "Values of k, evenly from 0 to 1 (default 11)");
   cmd->add_flag("--json", opt->json, "Print one JSON object instead of a table");
   addMethodOption(*cmd, opt->method);
 
   return [opt]() {
     sim::Scenario sc = sim::loadScenario(opt->scenario);
     applyMethod(opt->method, sc);
-    const sim::TargetSpec& target = targetOption(sc, opt->scenario, opt->target);
+    const sim::TargetSpec& target = targetOption(sc, opt->target);
     planner::Planner planner(sc.threats, sc.planner);  // one roadmap; k only reweights it
     nlohmann::json rows = nlohmann::json::array();
     if (!opt->json) {

@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "cli/commands.h"
+#include "cli/option_checks.h"
 #include "sim/scenario.h"
 
 namespace uav::cli {
@@ -23,7 +24,7 @@ void printProblems(const std::vector<std::string>& problems, std::ostream& out) 
 Runner addValidateCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand("validate", "Check scenario files and report every problem");
   auto files = std::make_shared<std::vector<std::string>>();
-  cmd->add_option("scenario", *files, "Scenario JSON file(s)")->required();
+  addPathOption(*cmd, "scenario", *files, "Scenario JSON file(s)")->required();
   return [files]() {
     int status = kOk;
     for (const std::string& file : *files) {

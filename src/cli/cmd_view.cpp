@@ -3,6 +3,7 @@
 
 #include "cli/commands.h"
 #include "cli/method_option.h"
+#include "cli/option_checks.h"
 #include "cli/render_options.h"
 #include "sim/scenario.h"
 #include "viewer/viewer_app.h"
@@ -29,29 +30,31 @@ Runner addViewCommand(CLI::App& app) {
     std::string method;
   };
   auto opt = std::make_shared<Options>();
-  cmd->add_option("scenario", opt->scenario, "Scenario JSON file")->required();
+  addPathOption(*cmd, "scenario", opt->scenario, "Scenario JSON file")->required();
   addDrawOptions(*cmd, opt->draw);
   addMethodOption(*cmd, opt->method);
-  cmd->add_option("--speed", opt->speed, "Simulated seconds per real second (default 1000)")
-      ->check(CLI::Range(viewer::kMinSpeed, viewer::kMaxSpeed));
+  addNumberOption(*cmd, "--speed", opt->speed,
+                  NumberRule::from(viewer::kMinSpeed, viewer::kMaxSpeed,
+                                   "a speed in simulated seconds per second"),
+                  "Simulated seconds per real second (default 1000)");
   cmd->add_flag("--paused", opt->paused, "Start paused (space plays)");
-  cmd->add_option("--play-to", opt->playTo,
-                  "Step the simulation to this time, s, before the first frame")
-      ->check(CLI::NonNegativeNumber);
-  cmd->add_option(
-      "--screenshot", opt->screenshot,
+  addNumberOption(*cmd, "--play-to", opt->playTo, NumberRule::atLeast(0, "a time in seconds"),
+                  "Step the simulation to this time, s, before the first frame");
+  addPathOption(
+      *cmd, "--screenshot", opt->screenshot,
       "Read the window back from the X server after the first frame (or the last of --frames), "
       "write it to this PNG and exit");
-  cmd->add_option("--frames", opt->frames, "Exit after this many frames")
-      ->check(CLI::PositiveNumber);
+  addNumberOption(*cmd, "--frames", opt->frames, NumberRule::wholeFrom(1),
+                  "Exit after this many frames");
   cmd->add_flag("--no-panel", opt->noPanel, "No control panel: the window shows the figure alone");
   cmd->add_flag("--open-panel", opt->openPanel,
                 "Start with the control panel open (default: collapsed to a small \"Controls\" "
                 "tab, top right)");
-  cmd->add_option("--save-dir", opt->saveDir,
-                  "Folder for PNGs saved with s or the panel (default .)");
-  cmd->add_option("--max-fps", opt->maxFps, "Upper bound of frames per second (default 60)")
-      ->check(CLI::Range(1.0, 1000.0));
+  addPathOption(*cmd, "--save-dir", opt->saveDir,
+                "Folder for PNGs saved with s or the panel (default .)", "a folder");
+  addNumberOption(*cmd, "--max-fps", opt->maxFps,
+                  NumberRule::from(1, 1000, "a rate in frames per second"),
+                  "Upper bound of frames per second (default 60)");
 
   return [opt]() {
     viewer::ViewerLaunch launch;

@@ -1,5 +1,6 @@
 #include "cli/export_options.h"
 
+#include "cli/option_checks.h"
 #include "geo/run_record.h"
 #include "io/atomic_file.h"
 #include "sim/json_reader.h"
@@ -12,11 +13,12 @@ const std::vector<std::string>& exportFormats() {
 }
 
 void ExportOptions::add(CLI::App& cmd) {
-  cmd.add_option("--altitude-m", qgc.altitudeM, "qgc-plan: waypoint altitude above home, m (default 100)")
-      ->check(CLI::Range(0.0, 100000.0));
-  cmd.add_option("--tolerance-m", qgc.toleranceM,
-                 "qgc-plan: the track lies within this of the waypoints, m (default 50)")
-      ->check(CLI::Range(0.01, 1.0e6));
+  addNumberOption(cmd, "--altitude-m", qgc.altitudeM,
+                  NumberRule::from(0, 1e5, "a height in metres"),
+                  "qgc-plan: waypoint altitude above home, m (default 100)");
+  addNumberOption(cmd, "--tolerance-m", qgc.toleranceM,
+                  NumberRule::from(0.01, 1e6, "a distance in metres"),
+                  "qgc-plan: the track lies within this of the waypoints, m (default 50)");
   cmd.add_option("--track", track, "qgc-plan: flown (default) or planned (the first plan)")
       ->check(CLI::IsMember({"flown", "planned"}));
 }

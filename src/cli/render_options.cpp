@@ -1,13 +1,44 @@
 #include "cli/render_options.h"
 
-#include <cstdio>
 #include <stdexcept>
+
+#include "cli/option_checks.h"
 
 namespace uav::cli {
 
+namespace {
+
+/// "1024x768" -> 1024, 768; anything else is an OptionError naming --size.
+void parseSize(const std::string& text, int& width, int& height) {
+  const std::string expected =
+      "WxH in pixels, each side a whole number from 16 to 8192 (e.g. 1024x768)";
+  const size_t x = text.find_first_of("xX");
+  if (x == std::string::npos) refuseOption("--size", expected, text);
+  const NumberRule side = NumberRule::wholeFrom(16, 8192);
+  try {
+    width = int(parseNumber("--size", text.substr(0, x), side));
+    height = int(parseNumber("--size", text.substr(x + 1), side));
+  } catch (const OptionError&) {  // said of the whole text below
+    refuseOption("--size", expected, text);
+  }
+}
+
+}  // namespace
+
+void addSizeOption(CLI::App& cmd, DrawOptions& o, const std::string& help) {
+  cmd.add_option_function<std::string>(
+         "--size",
+         [&o](const std::string& text) {
+           o.size = text;
+           o.sizeGiven = true;
+         },
+         help)
+      ->type_name("WxH");
+}
+
 void addDrawOptions(CLI::App& cmd, DrawOptions& o) {
-  cmd.add_option("--size", o.size,
-                 "Image size WxH in pixels, 16..8192 each (default: the scenario's, 1024x1024)");
+  addSizeOption(cmd, o,
+                "Image size WxH in pixels, 16..8192 each (default: the scenario's, 1024x1024)");
   cmd.add_flag("--no-hud", o.noHud, "Leave out the HUD panel");
   cmd.add_flag("--hud-timings", o.hudTimings,
                "Show measured planning times in the HUD (frames then differ between runs)");
@@ -27,17 +58,9 @@ void addDrawOptions(CLI::App& cmd, DrawOptions& o) {
 
 void DrawOptions::resolve(const sim::RenderSpec& defaults, int& width, int& height,
                           figure::FigureOptions& figure) const {
-  char x = 'x';
-  char rest = 0;
   width = defaults.width;
   height = defaults.height;
-  const bool parsed =
-      size.empty() || (std::sscanf(size.c_str(), "%d%c%d%c", &width, &x, &height, &rest) == 3 &&
-                       (x == 'x' || x == 'X'));
-  if (!parsed || width < 16 || height < 16 || width > 8192 || height > 8192) {
-    throw CLI::ValidationError(
-        "--size", "\"" + size + "\" is not WxH with each side in 16..8192, e.g. 1024x768");
-  }
+  if (sizeGiven) parseSize(size, width, height);
   try {
     figure.hidden = figure::parseLayers(hide);
   } catch (const std::invalid_argument& e) {

@@ -174,6 +174,208 @@ TEST(Cli, BadOptionsExitTwoAndWriteNothing) {
   }
 }
 
+// Every numeric and path option of every subcommand, given a value its rule refuses: exit 2, a
+// message naming the option and what it takes (never CLI11's DBL_MAX), and nothing written.
+TEST(Cli, EveryBadOptionValueIsRefusedNamingTheOptionAndWhatItTakes) {
+  const fs::path d = scratch("option-values");
+  fs::create_directories(d);
+  const std::string paper = "scenarios/paper-fig4.json";
+  const std::string out = (d / "out").string(), png = (d / "x.png").string();
+  const std::string run = "run " + paper + " --no-figures --out " + out;
+  const std::string gen = "generate uniform --out " + out;
+  struct Case {
+    std::string args, message;
+  };
+  const std::vector<Case> cases = {
+      // plan
+      {"plan " + paper + " --k nan", "uavsim: --k must be a number from 0 to 1, got nan"},
+      {"plan " + paper + " --k inf", "--k must be a number from 0 to 1, got inf"},
+      {"plan " + paper + " --k -inf", "--k must be a number from 0 to 1, got -inf"},
+      {"plan " + paper + " --k 2", "--k must be a number from 0 to 1, got 2"},
+      {"plan " + paper + " --k 0.5x", "--k must be a number from 0 to 1, got \"0.5x\""},
+      {"plan " + paper + " --k ''", "--k must be a number from 0 to 1, got an empty value"},
+      {"plan " + paper + " --target 0",
+       "uavsim: --target must be a target number from 1 to 3 (the scenario has 3 targets), got 0"},
+      {"plan " + paper + " --target 4",
+       "--target must be a target number from 1 to 3 (the scenario has 3 targets), got 4"},
+      {"plan " + paper + " --target 1.5", "--target must be a target number from 1 to 3"},
+      {"plan " + paper + " --target nan", "--target must be a target number from 1 to 3"},
+      {"plan ''", "uavsim: SCENARIO must name a file, got an empty path"},
+      // sweep
+      {"sweep " + paper + " --steps 1", "--steps must be a whole number from 2 to 1001, got 1"},
+      {"sweep " + paper + " --steps 2.5", "--steps must be a whole number from 2 to 1001, got 2.5"},
+      {"sweep " + paper + " --target 0", "--target must be a target number from 1 to 3"},
+      // compare
+      {"compare " + paper + " --out " + out + " --k nan",
+       "--k must be a number from 0 to 1, got nan"},
+      {"compare " + paper + " --out " + out + " --target 9",
+       "--target must be a target number from 1 to 3 (the scenario has 3 targets), got 9"},
+      {"compare " + paper + " --out ''", "--out must name a folder, got an empty path"},
+      {"compare " + paper + " --out " + out + " --size 10x",
+       "--size must be WxH in pixels, each side a whole number from 16 to 8192 (e.g. 1024x768), "
+       "got \"10x\""},
+      // run
+      {run + " --frame-every 0", "uavsim: --frame-every must be a whole number >= 1, got 0"},
+      {run + " --frame-every 2.5", "--frame-every must be a whole number >= 1, got 2.5"},
+      {run + " --frame-every nan", "--frame-every must be a whole number >= 1, got nan"},
+      {run + " --frame-every 3000000000",
+       "--frame-every must be a whole number >= 1, got 3000000000 (at most 2147483647)"},
+      {run + " --frame-interval 0", "--frame-interval must be a time in seconds > 0, got 0"},
+      {run + " --frame-interval inf", "--frame-interval must be a time in seconds > 0, got inf"},
+      {run + " --fps 0", "--fps must be a whole number from 1 to 240, got 0"},
+      {run + " --fps 241", "--fps must be a whole number from 1 to 240, got 241"},
+      {run + " --size 100000x100",
+       "--size must be WxH in pixels, each side a whole number from "
+       "16 to 8192 (e.g. 1024x768), got \"100000x100\""},
+      {run + " --size 640x480x2", "--size must be WxH in pixels"},
+      {run + " --video ''", "--video must name a file, got an empty path"},
+      {run + " --altitude-m -1",
+       "--altitude-m must be a height in metres from 0 to 100000, got -1"},
+      {run + " --tolerance-m 0",
+       "--tolerance-m must be a distance in metres from 0.01 to 1000000, got 0"},
+      {run + " --tolerance-m nan",
+       "--tolerance-m must be a distance in metres from 0.01 to 1000000, got nan"},
+      {"run " + paper + " --out ''", "--out must name a folder, got an empty path"},
+      {"run '' --out " + out, "SCENARIO must name a file, got an empty path"},
+      // render
+      {"render " + paper + " --out " + png + " --at nan",
+       "uavsim: --at must be a time in seconds >= 0, got nan"},
+      {"render " + paper + " --out " + png + " --at -5",
+       "--at must be a time in seconds >= 0, got -5"},
+      {"render " + paper + " --out " + png + " --at 1e999",
+       "--at must be a time in seconds >= 0, got 1e999"},
+      {"render " + paper + " --out ''", "uavsim: --out must name a file, got an empty path"},
+      // view (refused before any window is opened)
+      {"view " + paper + " --speed 5",
+       "--speed must be a speed in simulated seconds per second from 10 to 5000, got 5"},
+      {"view " + paper + " --speed nan", "--speed must be a speed in simulated seconds per second"},
+      {"view " + paper + " --play-to -1", "--play-to must be a time in seconds >= 0, got -1"},
+      {"view " + paper + " --frames 0", "--frames must be a whole number >= 1, got 0"},
+      {"view " + paper + " --max-fps 0",
+       "--max-fps must be a rate in frames per second from 1 to 1000, got 0"},
+      {"view " + paper + " --screenshot ''", "--screenshot must name a file, got an empty path"},
+      {"view " + paper + " --save-dir ''", "--save-dir must name a folder, got an empty path"},
+      // generate: the family's reader, in the scenario loader's words
+      {gen + " --count 0",
+       "uavsim: --count: 0 is out of range, expected an integer in [1, 1000000]"},
+      {gen + " --count -1",
+       "uavsim: --count: -1 is out of range, expected an integer in [1, 1000000]"},
+      {gen + " --count 1.5",
+       "uavsim: --count: 1.5 is not an integer, expected an integer in [1, 1000000]"},
+      {gen + " --seed -1",
+       "uavsim: --seed: -1 is out of range, expected an integer in [0, 9007199254740991]"},
+      {gen + " --seed 1.5",
+       "uavsim: --seed: 1.5 is not an integer, expected an integer in [0, "
+       "9007199254740991]"},
+      {gen + " --seed 18446744073709551615",
+       "--seed: 18446744073709551615 is out of range, expected an integer in [0, "
+       "9007199254740991]"},
+      {gen + " --popups 101",
+       "uavsim: --popups: 101 is out of range, expected an integer in [0, 100]"},
+      {gen + " --radars abc",
+       "uavsim: --radars: expected an integer in [0, 100000], got a string (\"abc\")"},
+      {gen + " --size-km nan",
+       "uavsim: --size-km: nan is not a finite number, expected a number in [1, 1000000]"},
+      {gen + " --targets 0,3",
+       "uavsim: --targets[0]: 0 is out of range, expected an integer in [1, 5]"},
+      {gen + " --targets 3,1", "uavsim: --targets: expected 1 <= MIN <= MAX <= 5, got (3, 1)"},
+      {gen + " --kill-radius-km 0",
+       "uavsim: --kill-radius-km: 0 is out of range, expected a number > 0"},
+      {gen + " --kill-radius-km 200,300",
+       "uavsim: --kill-radius-km: expected 0 < MIN <= MAX <= a quarter of --size-km, got (200, "
+       "300)"},
+      {gen + " --method astar", "uavsim: --method: \"astar\" is not allowed, expected one of"},
+      {"generate Clustered --out " + out,
+       "uavsim: FAMILY: \"Clustered\" is not allowed, expected one of \"uniform\", \"clustered\" "
+       "(did you mean \"clustered\"?)"},
+      {"generate uniform --out ''", "--out must name a folder, got an empty path"},
+      // campaign, report
+      {"campaign campaigns/k-method-density.json --out " + out + " --jobs 0",
+       "uavsim: --jobs must be a whole number from 1 to 256, got 0"},
+      {"campaign campaigns/k-method-density.json --out " + out + " --jobs nan",
+       "--jobs must be a whole number from 1 to 256, got nan"},
+      {"campaign campaigns/k-method-density.json --out " + out + " --shard 4/4",
+       "uavsim: --shard must be I/N, whole numbers with 0 <= I < N (e.g. 0/4 .. 3/4), got \"4/4\""},
+      {"campaign campaigns/k-method-density.json --out " + out + " --shard -1/4",
+       "--shard must be I/N, whole numbers with 0 <= I < N (e.g. 0/4 .. 3/4), got \"-1/4\""},
+      {"campaign campaigns/k-method-density.json --out " + out + " --shard 1.5/4",
+       "--shard must be I/N"},
+      {"campaign campaigns/k-method-density.json --out ''", "--out must name a folder"},
+      {"campaign '' --out " + out, "CAMPAIGN must name a file, got an empty path"},
+      {"report ''", "DIR must name a folder, got an empty path"},
+      // export, import-threats
+      {"export " + out + " --format geojson --out ''", "--out must name a file, got an empty path"},
+      {"export '' --format geojson --out " + png, "RUNDIR must name a folder, got an empty path"},
+      {"export " + out + " --format qgc-plan --out " + png + " --tolerance-m 0",
+       "--tolerance-m must be a distance in metres from 0.01 to 1000000, got 0"},
+      {"import-threats missing.geojson --origin nan,20 --out " + png,
+       "--origin: \"nan,20\" is not LAT,LON in degrees"},
+      {"import-threats '' --origin 0,0", "FILE must name a file, got an empty path"},
+      {"import-threats x.geojson --origin 0,0 --out ''", "--out must name a file"},
+      // validate
+      {"validate ''", "SCENARIO must name a file, got an empty path"},
+  };
+  for (const Case& c : cases) {
+    const Result r = ::run(c.args);
+    EXPECT_EQ(r.status, 2) << c.args << "\n" << r.out;
+    EXPECT_NE(r.out.find(c.message), std::string::npos) << c.args << "\n" << r.out;
+    EXPECT_EQ(r.out.find("179769313486"), std::string::npos) << "DBL_MAX in: " << r.out;
+    EXPECT_TRUE(fs::is_empty(d)) << c.args << " wrote into " << d;
+  }
+  fs::remove_all(d);
+}
+
+// A good value of each kind still goes through: a leading '+', an exponent, the bounds.
+TEST(Cli, GoodOptionValuesAtTheirBoundsAreTaken) {
+  const fs::path png = scratch("bounds.png");
+  Result r = run("plan scenarios/paper-fig4.json --k 1 --target 3 --json");
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["k"], 1.0);
+  r = run("plan scenarios/paper-fig4.json --k 0 --target +1 --json");
+  EXPECT_EQ(r.status, 0) << r.out;
+  r = run("render scenarios/paper-fig4.json --at 3e3 --size 16x16 --out " + png.string());
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("at t = 3000 s"), std::string::npos) << r.out;
+  fs::remove(png);
+  r = run("sweep scenarios/paper-fig4.json --steps 2 --json");
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["plans"].size(), 2u);
+}
+
+// A campaign's varied generate.* value and the same value given to `uavsim generate` are refused
+// by the one reader, in the same words; only the key's name differs.
+TEST(Cli, ACampaignRefusesAVariedFamilyValueInTheWordsOfGenerate) {
+  const fs::path d = scratch("family-values");
+  fs::create_directories(d);
+  std::ofstream(d / "c.json") << R"({"name": "f", "generate": {"family": "uniform", "count": 2},
+    "vary": [{"key": "generate.family", "values": ["uniform", "Clustered"]},
+             {"key": "generate.seed", "values": [-1]}]})";
+  const Result campaign =
+      run("campaign " + (d / "c.json").string() + " --out " + (d / "out").string());
+  const Result generate = run("generate Clustered --seed -1 --out " + (d / "gen").string());
+  EXPECT_EQ(campaign.status, 2) << campaign.out;
+  EXPECT_EQ(generate.status, 2) << generate.out;
+  const std::string family =
+      ": \"Clustered\" is not allowed, expected one of \"uniform\", "
+      "\"clustered\" (did you mean \"clustered\"?)";
+  const std::string seed = ": -1 is out of range, expected an integer in [0, 9007199254740991]";
+  EXPECT_NE(generate.out.find("uavsim: FAMILY" + family), std::string::npos) << generate.out;
+  EXPECT_NE(generate.out.find("uavsim: --seed" + seed), std::string::npos) << generate.out;
+  EXPECT_NE(
+      campaign.out.find("c.json: generate.family" + family +
+                        " (in the runs with generate.family = \"Clustered\", generate.seed = -1)"),
+      std::string::npos)
+      << campaign.out;
+  EXPECT_NE(
+      campaign.out.find("c.json: generate.seed" + seed +
+                        " (in the runs with generate.family = \"uniform\", generate.seed = -1)"),
+      std::string::npos)
+      << campaign.out;
+  EXPECT_FALSE(fs::exists(d / "out"));
+  EXPECT_FALSE(fs::exists(d / "gen"));
+  fs::remove_all(d);
+}
+
 TEST(Cli, RunWritesTheRecordAndTheFigures) {
   const fs::path out = scratch("run") / "nested";
   const Result r = run("run scenarios/k-change.json --out " + out.string() + " --size 320x240");
