@@ -99,7 +99,7 @@ RunResult runOne(const CampaignPlan& plan, const RunSpec& run, const CampaignOpt
         .finish(world);
   }
   if (keep.track) io::writeFileAtomically(dir + "/track.csv", sim::trackCsv(world));
-  if (keep.plans) io::writeFileAtomically(dir + "/plans.json", sim::plansJson(world).dump() + "\n");
+  if (keep.plans) sim::writePlansJson(world, dir + "/plans.json");
   json summary = sim::summaryJson(world);
   summary["campaign"] = block;
   // Last: its presence marks the run finished (a resumed campaign skips it).

@@ -26,6 +26,7 @@ struct RunOptions {
   std::string out;
   bool quiet = false;
   bool noFigures = false;
+  bool noRoadmap = false;
   bool frames = false;
   int frameEvery = 50;
   double frameInterval = 0.0;
@@ -61,6 +62,9 @@ Runner addRunCommand(CLI::App& app) {
   cmd->add_flag("--quiet", opt->quiet, "Print nothing on success");
   cmd->add_flag("--no-figures", opt->noFigures,
                 "Only summary.json and track.csv: no figure.png, leg-N.png");
+  cmd->add_flag("--no-roadmap", opt->noRoadmap,
+                "plans.json without final_roadmap (the Voronoi roadmap at the end: 85 MB of JSON "
+                "at 100,000 radars)");
   cmd->add_flag("--frames", opt->frames, "Also write DIR/frames/frame-00000.png, ...");
   cmd->add_option("--frame-every", opt->frameEvery, "Steps between frames (default 50)")
       ->check(CLI::PositiveNumber);
@@ -127,7 +131,9 @@ Runner addRunCommand(CLI::App& app) {
       world.step();
       if (renderer) renderer->afterStep(world);
     }
-    sim::writeRunOutputs(world, opt->out);
+    sim::RunOutputOptions outputs;
+    outputs.finalRoadmap = !opt->noRoadmap;
+    sim::writeRunOutputs(world, opt->out, outputs);
     // The scenario as run, beside its record: `uavsim export RUNDIR` reads both.
     io::writeFileAtomically(opt->out + "/scenario.json", *scenarioText);
     const size_t frames = renderer ? renderer->finish(world) : 0;

@@ -2,6 +2,7 @@
 add_library(uavsim_sim STATIC
   json_reader.cpp
   json_report.cpp
+  json_stream.cpp
   flight.cpp
   scenario.cpp
   summary.cpp

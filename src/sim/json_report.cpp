@@ -49,20 +49,40 @@ json planJson(const planner::Plan& plan, bool withPath) {
   return j;
 }
 
+namespace {
+
+json roadmapEdgeJson(const planner::Planner& planner, size_t i) {
+  const planner::RoadmapEdge& e = planner.roadmap().edges[i];
+  return {{"a", e.a},
+          {"b", e.b},
+          {"generators", {e.generatorA, e.generatorB}},
+          {"lethal", planner.edgeCosts()[i].lethal},
+          {"cost", costJson(planner.edgeCosts()[i], planner.params().k)}};
+}
+
+}  // namespace
+
 json roadmapJson(const planner::Planner& planner) {
   const planner::VoronoiRoadmap& map = planner.roadmap();
   json vertices = json::array();
   for (const planner::Vec2& p : map.nodes) vertices.push_back(pointJson(p));
   json edges = json::array();
-  for (size_t i = 0; i < map.edges.size(); ++i) {
-    const planner::RoadmapEdge& e = map.edges[i];
-    edges.push_back({{"a", e.a},
-                     {"b", e.b},
-                     {"generators", {e.generatorA, e.generatorB}},
-                     {"lethal", planner.edgeCosts()[i].lethal},
-                     {"cost", costJson(planner.edgeCosts()[i], planner.params().k)}});
-  }
+  for (size_t i = 0; i < map.edges.size(); ++i) edges.push_back(roadmapEdgeJson(planner, i));
   return {{"vertices", vertices}, {"edges", edges}};
+}
+
+void writeRoadmapJson(JsonStreamWriter& out, const planner::Planner& planner) {
+  const planner::VoronoiRoadmap& map = planner.roadmap();
+  out.beginObject();  // the keys in roadmapJson's (sorted) order
+  out.key("edges");
+  out.beginArray();
+  for (size_t i = 0; i < map.edges.size(); ++i) out.value(roadmapEdgeJson(planner, i));
+  out.end();
+  out.key("vertices");
+  out.beginArray();
+  for (const planner::Vec2& p : map.nodes) out.value(pointJson(p));
+  out.end();
+  out.end();
 }
 
 }  // namespace uav::sim

@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "planner/planner.h"
+#include "sim/json_stream.h"
 
 namespace uav::sim {
 
@@ -17,6 +18,10 @@ nlohmann::json planJson(const planner::Plan& plan, bool withPath);
 /// The roadmap: {"vertices": [[x, y], ...], "edges": [{"a", "b", "generators", "lethal",
 /// "cost"}, ...]}.
 nlohmann::json roadmapJson(const planner::Planner& planner);
+
+/// The same roadmap written into `out` edge by edge and vertex by vertex, byte for byte as
+/// roadmapJson's dump, without ever holding it whole (375,000 edges at 100,000 radars).
+void writeRoadmapJson(JsonStreamWriter& out, const planner::Planner& planner);
 
 /// A point as [x, y].
 nlohmann::json pointJson(const planner::Vec2& p);

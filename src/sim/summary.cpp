@@ -1,9 +1,11 @@
 #include "sim/summary.h"
 
 #include <cstdio>
+#include <string_view>
 
 #include "io/atomic_file.h"
 #include "sim/json_report.h"
+#include "sim/json_stream.h"
 
 namespace uav::sim {
 
@@ -60,6 +62,13 @@ json replansJson(const World& w) {
     out.push_back(j);
   }
   return out;
+}
+
+/// One entry of plans.json's plans[]: the plan with its path, and which call it was.
+json replanPlanJson(const World& w, const Replan& r) {
+  json j = planJson(r.plan, true);
+  addReplanIdentity(w, r, j);
+  return j;
 }
 
 }  // namespace
@@ -133,23 +142,38 @@ std::string trackCsv(const World& w) {
   return out;
 }
 
-json plansJson(const World& w) {
+json plansJson(const World& w, bool withFinalRoadmap) {
   json plans = json::array();
-  for (const Replan& r : w.recording().replans) {
-    json j = planJson(r.plan, true);
-    addReplanIdentity(w, r, j);
-    plans.push_back(std::move(j));
-  }
-  return json{{"scenario", w.scenario().name},
-              {"plans", plans},
-              {"final_roadmap", roadmapJson(w.planner())}};
+  for (const Replan& r : w.recording().replans) plans.push_back(replanPlanJson(w, r));
+  json out{{"scenario", w.scenario().name}, {"plans", plans}};
+  if (withFinalRoadmap) out["final_roadmap"] = roadmapJson(w.planner());
+  return out;
 }
 
-void writeRunOutputs(const World& world, const std::string& dir) {
+void writePlansJson(const World& w, const std::string& path, bool withFinalRoadmap) {
+  io::AtomicFileWriter file(path);
+  JsonStreamWriter out([&file](std::string_view piece) { file.write(piece); });
+  out.beginObject();  // the keys in plansJson's (sorted) order
+  if (withFinalRoadmap) {
+    out.key("final_roadmap");
+    writeRoadmapJson(out, w.planner());
+  }
+  out.key("plans");
+  out.beginArray();
+  for (const Replan& r : w.recording().replans) out.value(replanPlanJson(w, r));
+  out.end();
+  out.key("scenario");
+  out.value(w.scenario().name);
+  out.end();
+  file.write("\n");
+  file.commit();
+}
+
+void writeRunOutputs(const World& world, const std::string& dir, const RunOutputOptions& options) {
   io::ensureDirectory(dir);
   io::writeFileAtomically(dir + "/summary.json", summaryJson(world).dump(2) + "\n");
   io::writeFileAtomically(dir + "/track.csv", trackCsv(world));
-  io::writeFileAtomically(dir + "/plans.json", plansJson(world).dump() + "\n");
+  writePlansJson(world, dir + "/plans.json", options.finalRoadmap);
 }
 
 }  // namespace uav::sim

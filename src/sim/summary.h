@@ -1,5 +1,6 @@
 #pragma once
-/// The machine-readable record of a run: summary.json and track.csv (docs/run-output.md).
+/// The machine-readable record of a run: summary.json, track.csv and plans.json
+/// (docs/run-output.md).
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -14,11 +15,25 @@ nlohmann::json summaryJson(const World& world);
 /// track.csv: one row per step: time_s, x_km, y_km, heading_deg, target, plan_id.
 std::string trackCsv(const World& world);
 
-/// plans.json: every planner call with its whole plan (parts, costs, path in km) and the
-/// Voronoi roadmap in force at the end, for analysis and plotting outside uavsim.
-nlohmann::json plansJson(const World& world);
+/// plans.json: every planner call with its whole plan (parts, costs, path in km) and, when
+/// withFinalRoadmap, the Voronoi roadmap in force at the end, for analysis and plotting outside
+/// uavsim. The document whole, for small runs and tests: writePlansJson writes its bytes without
+/// holding it.
+nlohmann::json plansJson(const World& world, bool withFinalRoadmap = true);
+
+/// Writes plansJson(world, withFinalRoadmap).dump() and a newline to `path`, byte for byte,
+/// plan by plan and edge by edge into one atomic file (io::AtomicFileWriter: whole or not at
+/// all), so that its memory is that of the largest plan, not of the file. Throws
+/// io::OutputError naming the path.
+void writePlansJson(const World& world, const std::string& path, bool withFinalRoadmap = true);
+
+/// What writeRunOutputs leaves out.
+struct RunOutputOptions {
+  bool finalRoadmap = true;  ///< plans.json's final_roadmap (`uavsim run --no-roadmap` clears it)
+};
 
 /// Writes summary.json, track.csv and plans.json into dir (created when missing), each file whole.
-void writeRunOutputs(const World& world, const std::string& dir);
+void writeRunOutputs(const World& world, const std::string& dir,
+                     const RunOutputOptions& options = {});
 
 }  // namespace uav::sim

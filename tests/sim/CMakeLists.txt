@@ -13,3 +13,8 @@ target_link_libraries(random_world_test PRIVATE uavsim_sim)
 # Mutated scenario files load or fail with named problems, never crash (label unit).
 uavsim_test(scenario_fuzz_test unit scenario_fuzz_test.cpp)
 target_link_libraries(scenario_fuzz_test PRIVATE uavsim_sim)
+
+# Outputs written piece by piece: the JSON stream, the atomic file writer, plans.json byte for
+# byte (label unit).
+uavsim_test(streamed_output_test unit streamed_output_test.cpp)
+target_link_libraries(streamed_output_test PRIVATE uavsim_sim)
