@@ -541,9 +541,22 @@ EventDraft readEvent(const Json& value, const std::string& path, Problems& probl
   return draft;
 }
 
+// A ceiling on a scenario's events, far above any hand-written or generated timeline (the
+// shipped scenarios have at most one, a generated family at most 100 pop-ups): every event can
+// replan, and every plan is recorded and written with its path, so a file of a million events
+// would make outputs of gigabytes.
+constexpr size_t kMaxEvents = 10000;
+
 void readEvents(ObjectReader& root, Draft& draft) {
   const Json* events = root.array("events", kOptional, "an array of events");
   if (events == nullptr) return;
+  if (events->size() > kMaxEvents) {
+    root.problems().add(root.pathOf("events"),
+                        std::to_string(events->size()) + " events, more than the " +
+                            std::to_string(kMaxEvents) +
+                            " a scenario may hold (docs/scenario-format.md, \"Limits\")");
+    return;
+  }
   for (size_t i = 0; i < events->size(); ++i) {
     draft.events.push_back(
         readEvent((*events)[i], json::indexPath(root.pathOf("events"), i), root.problems()));

@@ -15,6 +15,6 @@ uavsim_test(scenario_fuzz_test unit scenario_fuzz_test.cpp)
 target_link_libraries(scenario_fuzz_test PRIVATE uavsim_sim)
 
 # Outputs written piece by piece: the JSON stream, the atomic file writer, plans.json byte for
-# byte (label unit).
+# byte, the ceiling on events (label unit).
 uavsim_test(streamed_output_test unit streamed_output_test.cpp)
 target_link_libraries(streamed_output_test PRIVATE uavsim_sim)

@@ -1,5 +1,6 @@
 // Outputs written piece by piece: the JSON stream against nlohmann's dump, the atomic file
-// writer's whole-or-nothing guarantee, plans.json byte for byte as the document it replaced.
+// writer's whole-or-nothing guarantee, plans.json byte for byte as the document it replaced,
+// and the ceiling on a scenario's events.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -201,6 +202,28 @@ TEST(RoadmapJson, StreamedRoadmapIsTheDocumentCompactAndIndented) {
     JsonStreamWriter out([&text](std::string_view piece) { text += piece; }, indent);
     writeRoadmapJson(out, planner);
     EXPECT_EQ(text, roadmapJson(planner).dump(indent)) << "indent " << indent;
+  }
+}
+
+// The paper scenario with `count` set_k events, one a step.
+std::string paperWithEvents(size_t count) {
+  std::ifstream in("scenarios/paper-fig4.json");
+  json j = json::parse(in);
+  for (size_t i = 0; i < count; ++i)
+    j["events"].push_back({{"at_s", 4.0 * double(i)}, {"type", "set_k"}, {"k", i % 2 ? 0.3 : 0.7}});
+  return j.dump();
+}
+
+TEST(ScenarioLimits, TenThousandEventsLoadAndOneMoreIsRefusedNamingEventsAndTheCeiling) {
+  EXPECT_EQ(parseScenario(paperWithEvents(10000), "many.json").events.size(), 10000u);
+  try {
+    parseScenario(paperWithEvents(10001), "many.json");
+    FAIL() << "10,001 events load";
+  } catch (const ScenarioError& e) {
+    ASSERT_EQ(e.problems().size(), 1u) << e.what();
+    EXPECT_EQ(e.problems()[0],
+              "many.json: events: 10001 events, more than the 10000 a scenario may hold "
+              "(docs/scenario-format.md, \"Limits\")");
   }
 }
 
