@@ -2,12 +2,14 @@
 #include <chrono>
 #include <cstdio>
 #include <iostream>
+#include <string_view>
 
 #include "cli/commands.h"
 #include "cli/method_option.h"
 #include "cli/target_option.h"
 #include "planner/fine_cost.h"
 #include "sim/json_report.h"
+#include "sim/json_stream.h"
 #include "sim/scenario.h"
 
 namespace uav::cli {
@@ -19,6 +21,7 @@ struct PlanOptions {
   std::optional<double> k;
   int target = 1;
   bool json = false;
+  bool roadmap = false;  ///< with --json: the whole Voronoi roadmap too
 };
 
 double msSince(std::chrono::steady_clock::time_point t0) {
@@ -63,6 +66,18 @@ void printHuman(const sim::Scenario& sc, const sim::TargetSpec& target,
   std::printf("  roadmap %.2f ms, planning %.2f ms\n", roadmapMs, planMs);
 }
 
+/// The plan's JSON with "voronoi" (the last key in sorted order) added, written as it is made:
+/// the roadmap of a large field is never held as one document.
+void printWithRoadmap(const nlohmann::json& planJson, const planner::Planner& planner) {
+  sim::JsonStreamWriter out([](std::string_view piece) { std::cout << piece; }, 2);
+  out.beginObject();
+  out.members(planJson);
+  out.key("voronoi");
+  sim::writeRoadmapJson(out, planner);
+  out.end();
+  std::cout << "\n";
+}
+
 }  // namespace
 
 Runner addPlanCommand(CLI::App& app) {
@@ -74,7 +89,11 @@ Runner addPlanCommand(CLI::App& app) {
       ->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--target", opt->target, "Target number, 1-based (default 1)")
       ->check(CLI::PositiveNumber);
-  cmd->add_flag("--json", opt->json, "Print one JSON object instead of text");
+  auto* json = cmd->add_flag("--json", opt->json, "Print one JSON object instead of text");
+  cmd->add_flag("--roadmap", opt->roadmap,
+                "With --json: add the whole Voronoi roadmap (\"voronoi\": vertices, edges with "
+                "their costs; 156 MB at 100,000 radars)")
+      ->needs(json);
   addMethodOption(*cmd, opt->method);
 
   return [opt]() {
@@ -97,10 +116,13 @@ Runner addPlanCommand(CLI::App& app) {
       j["target"] = target.id;
       j["start_km"] = sim::pointJson(sc.uav.start);
       j["goal_km"] = sim::pointJson(target.position);
-      j["voronoi"] = sim::roadmapJson(planner);
       j["roadmap_ms"] = roadmapMs;
       j["planning_ms"] = planMs;
-      std::cout << j.dump(2) << "\n";
+      if (opt->roadmap) {
+        printWithRoadmap(j, planner);
+      } else {
+        std::cout << j.dump(2) << "\n";
+      }
     } else {
       printHuman(sc, target, planner, plan, roadmapMs, planMs);
     }

@@ -140,7 +140,7 @@ TEST(Cli, ASignalStopsALongRunWithWholeOutputs) {
 }
 
 TEST(Cli, PlanJsonHasTheFieldsAndASafePlanFromStartToTarget) {
-  const Result r = run("plan scenarios/paper-fig4.json --json");
+  const Result r = run("plan scenarios/paper-fig4.json --json --roadmap");
   ASSERT_EQ(r.status, 0) << r.out;
   const nlohmann::json j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j.at("status"), "found");
