@@ -28,6 +28,7 @@ struct RunOptions {
   std::string out;
   bool quiet = false;
   bool noFigures = false;
+  bool noRoadmap = false;
   bool frames = false;
   int frameEvery = 50;
   double frameInterval = 0.0;
@@ -82,6 +83,9 @@ Runner addRunCommand(CLI::App& app) {
   cmd->add_flag("--quiet", opt->quiet, "Print nothing on success");
   cmd->add_flag("--no-figures", opt->noFigures,
                 "Only summary.json and track.csv: no figure.png, leg-N.png");
+  cmd->add_flag("--no-roadmap", opt->noRoadmap,
+                "plans.json without final_roadmap (the Voronoi roadmap at the end: 85 MB of JSON "
+                "at 100,000 radars)");
   cmd->add_flag("--frames", opt->frames, "Also write DIR/frames/frame-00000.png, ...");
   addNumberOption(*cmd, "--frame-every", opt->frameEvery, NumberRule::wholeFrom(1),
                   "Steps between frames (default 50)");
@@ -162,7 +166,9 @@ Runner addRunCommand(CLI::App& app) {
       if (renderer) renderer->afterStep(world);
     }
     // The record, and beside it the scenario as run: `uavsim export RUNDIR` reads both.
-    geo::writeRunRecord(world, opt->out, *scenarioText);
+    sim::RunOutputOptions outputs;
+    outputs.finalRoadmap = !opt->noRoadmap;
+    geo::writeRunRecord(world, opt->out, *scenarioText, outputs);
     const size_t frames = renderer ? renderer->finish(world) : 0;
     std::vector<std::string> exported;
     for (const ExportRequest& e : exports) exported.push_back(exportRun(opt->out, e, opt->exportOptions));

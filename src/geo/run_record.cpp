@@ -160,11 +160,11 @@ std::string scenarioFingerprint(const std::string& scenarioText) {
 }
 
 void writeRunRecord(const sim::World& world, const std::string& dir,
-                    const std::string& scenarioText) {
+                    const std::string& scenarioText, const sim::RunOutputOptions& options) {
   io::ensureDirectory(dir);
   io::writeFileAtomically(dir + "/scenario.json", scenarioText);
   io::writeFileAtomically(dir + "/track.csv", sim::trackCsv(world));
-  io::writeFileAtomically(dir + "/plans.json", sim::plansJson(world).dump() + "\n");
+  sim::writePlansJson(world, dir + "/plans.json", options.finalRoadmap);
   // Last: a summary.json there means the record it describes is there, whole.
   json summary = sim::summaryJson(world);
   summary["scenario_fingerprint"] = scenarioFingerprint(scenarioText);

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "sim/scenario.h"
+#include "sim/summary.h"
 #include "sim/world.h"
 
 namespace uav::geo {
@@ -33,7 +34,7 @@ std::string scenarioFingerprint(const std::string& scenarioText);
 /// plans.json, and last summary.json with the `scenario_fingerprint` of scenario.json. Throws
 /// io::OutputError naming a file that cannot be written.
 void writeRunRecord(const sim::World& world, const std::string& dir,
-                    const std::string& scenarioText);
+                    const std::string& scenarioText, const sim::RunOutputOptions& options = {});
 
 /// Reads RUNDIR and checks that its files are one run's: scenario.json is the scenario whose
 /// fingerprint summary.json records, track.csv has the header, one row per step of
