@@ -23,6 +23,13 @@ LatLon GeoReference::toLatLon(const planner::Vec2& km) const {
   return p;
 }
 
+double GeoReference::acrossScale(const planner::Vec2& km) const {
+  double lat = 0, lon = 0, azimuth = 0, rk = 0;
+  impl_->projection.Reverse(origin_.latDeg, origin_.lonDeg, km.x() * 1000.0, km.y() * 1000.0, lat,
+                            lon, azimuth, rk);
+  return rk;
+}
+
 planner::Vec2 GeoReference::toKm(const LatLon& p) const {
   double x = 0, y = 0, azimuth = 0, scale = 0;
   impl_->projection.Forward(origin_.latDeg, origin_.lonDeg, p.latDeg, p.lonDeg, x, y, azimuth,

@@ -23,6 +23,10 @@ class GeoReference {
 
   LatLon toLatLon(const planner::Vec2& km) const;
   planner::Vec2 toKm(const LatLon& p) const;
+  /// The ground length, km, of a km of the plane at `km` across the direction from the origin
+  /// (GeographicLib's reciprocal azimuthal scale; along that direction it is a km): 1 at the
+  /// origin, less away from it; on a sphere sin(c) / c, c the angle from the origin.
+  double acrossScale(const planner::Vec2& km) const;
   const sim::GeoSpec& origin() const { return origin_; }
 
  private:

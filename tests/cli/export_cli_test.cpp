@@ -54,15 +54,16 @@ class PaperExport : public ::testing::Test {
 };
 fs::path* PaperExport::dir_ = nullptr;
 
-// 1 flown track + 6 plans; 14 radars, 6 SAM sites, 3 targets, 3 moves, 3 hits; 14 kill zones.
+// 1 flown track + 6 plans; 14 radars, 6 SAM sites, 3 targets, 3 moves, 3 hits; 14 kill zones
+// and 6 SAM ranges.
 TEST_F(PaperExport, OgrinfoReadsTheGeoJsonWithEveryFeature) {
   std::string out;
   const auto g = ogrGeometries(*dir_ / "paper.geojson", out);
   EXPECT_EQ(g.at("LINESTRING"), 7) << out.substr(0, 2000);
   EXPECT_EQ(g.at("POINT"), 29);
-  EXPECT_EQ(g.at("POLYGON"), 14);
+  EXPECT_EQ(g.at("POLYGON"), 20);
   const CommandResult summary = runCommand("ogrinfo -ro -so -al " + (*dir_ / "paper.geojson").string());
-  EXPECT_NE(summary.out.find("Feature Count: 50"), std::string::npos) << summary.out;
+  EXPECT_NE(summary.out.find("Feature Count: 56"), std::string::npos) << summary.out;
   EXPECT_NE(summary.out.find("WGS 84"), std::string::npos) << summary.out;
 }
 
@@ -71,7 +72,7 @@ TEST_F(PaperExport, OgrinfoReadsTheKmlWithEveryFeature) {
   const auto g = ogrGeometries(*dir_ / "paper.kml", out);
   EXPECT_EQ(g.at("LINESTRING"), 7) << out.substr(0, 2000);
   EXPECT_EQ(g.at("POINT"), 29);
-  EXPECT_EQ(g.at("POLYGON"), 14);
+  EXPECT_EQ(g.at("POLYGON"), 20);
 }
 
 TEST_F(PaperExport, ExportOfTheRunFolderEqualsRunExport) {

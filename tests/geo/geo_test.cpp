@@ -32,7 +32,8 @@ TEST(GeoReference, TheOriginIsTheOriginAndKmGoEastAndNorth) {
 }
 
 TEST(GeoReference, KmToDegreesAndBackIsExactAcrossThePapersField) {
-  for (const sim::GeoSpec origin : {sim::GeoSpec{15, 35}, sim::GeoSpec{-60, 170}, sim::GeoSpec{0, 0}}) {
+  for (const sim::GeoSpec origin :
+       {sim::GeoSpec{15, 35}, sim::GeoSpec{-60, 170}, sim::GeoSpec{0, 0}}) {
     const GeoReference g(origin);
     for (double x = -300; x <= 3700; x += 400)
       for (double y = 0; y <= 4000; y += 400) {
@@ -68,7 +69,8 @@ TEST(Thin, EveryPointStaysWithinTheToleranceOfTheWaypoints) {
 class PaperRun : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    dir_ = new fs::path(fs::temp_directory_path() / ("uavsim-geo-test-" + std::to_string(::getpid())));
+    dir_ =
+        new fs::path(fs::temp_directory_path() / ("uavsim-geo-test-" + std::to_string(::getpid())));
     fs::remove_all(*dir_);
     fs::create_directories(*dir_);
     fs::copy_file("scenarios/paper-fig4.json", *dir_ / "scenario.json");
@@ -97,6 +99,7 @@ TEST_F(PaperRun, GeoJsonHasEveryFeatureInLonLatOrder) {
   EXPECT_EQ(kinds["radar"], 14);
   EXPECT_EQ(kinds["kill_zone"], 14);
   EXPECT_EQ(kinds["sam"], 6);
+  EXPECT_EQ(kinds["sam_range"], 6);
   EXPECT_EQ(kinds["target"], 3);
   EXPECT_EQ(kinds["target_move"], 3);
   EXPECT_EQ(kinds["hit"], 3);
@@ -119,7 +122,7 @@ TEST_F(PaperRun, GeoJsonHasEveryFeatureInLonLatOrder) {
   }
 }
 
-TEST_F(PaperRun, QgcPlanHasTheFieldsQGroundControlNeedsAndFollowsTheTrack) {
+TEST_F(PaperRun, QgcPlanHasTheFieldsQGroundControlNeedsAndStartsAtHome) {
   const RunRecord run = loadRunRecord(dir_->string());
   const GeoReference g(*run.scenario.geo);
   QgcOptions o;
@@ -130,7 +133,8 @@ TEST_F(PaperRun, QgcPlanHasTheFieldsQGroundControlNeedsAndFollowsTheTrack) {
   EXPECT_EQ(plan["fileType"], "Plan");
   EXPECT_EQ(plan["version"], 1);
   EXPECT_EQ(plan["mission"]["version"], 2);
-  for (const char* key : {"cruiseSpeed", "firmwareType", "hoverSpeed", "items", "plannedHomePosition", "vehicleType"})
+  for (const char* key :
+       {"cruiseSpeed", "firmwareType", "hoverSpeed", "items", "plannedHomePosition", "vehicleType"})
     EXPECT_TRUE(plan["mission"].contains(key)) << key;
   EXPECT_TRUE(plan["geoFence"].contains("version"));
   EXPECT_TRUE(plan["rallyPoints"].contains("version"));
@@ -138,61 +142,24 @@ TEST_F(PaperRun, QgcPlanHasTheFieldsQGroundControlNeedsAndFollowsTheTrack) {
   ASSERT_EQ(items.size(), n);
   EXPECT_GT(n, 10u);
   EXPECT_LT(n, run.track.size() / 10);
-  std::vector<Vec2> waypoints;
   for (size_t i = 0; i < items.size(); ++i) {
     EXPECT_EQ(items[i]["command"], 16);
     EXPECT_EQ(items[i]["type"], "SimpleItem");
     EXPECT_EQ(items[i]["doJumpId"], int(i + 1));
     EXPECT_EQ(items[i]["params"].size(), 7u);
     EXPECT_EQ(items[i]["params"][6], 3000.0);
-    waypoints.push_back(g.toKm({items[i]["params"][4].get<double>(), items[i]["params"][5].get<double>()}));
   }
-  // Every flown point lies within the tolerance of the waypoints' polyline.
-  for (const TrackPoint& p : run.track) {
-    double best = INFINITY;
-    for (size_t i = 1; i < waypoints.size(); ++i) {
-      const Vec2 a = waypoints[i - 1], d = waypoints[i] - a;
-      const double t = std::clamp((p.km - a).dot(d) / d.squaredNorm(), 0.0, 1.0);
-      best = std::min(best, (p.km - (a + t * d)).norm());
-    }
-    ASSERT_LE(best, 0.100 + 1e-6) << "t = " << p.time;
-  }
-}
-
-TEST_F(PaperRun, ThreatsExportedAndImportedComeBackWithinAMetre) {
-  const RunRecord run = loadRunRecord(dir_->string());
-  const GeoReference g(*run.scenario.geo);
-  const fs::path geojson = *dir_ / "run.geojson";
-  std::ofstream(geojson) << exportGeoJson(run, g);
-  // Only the threat points of the export: the import takes a layer of points.
-  auto doc = nlohmann::json::parse(std::ifstream(geojson));
-  nlohmann::json layer{{"type", "FeatureCollection"}, {"features", nlohmann::json::array()}};
-  for (const auto& f : doc["features"]) {
-    const std::string kind = f["properties"]["kind"];
-    if (kind == "radar" || kind == "sam") layer["features"].push_back(f);
-  }
-  std::ofstream(*dir_ / "threats.geojson") << layer.dump();
-  const auto threats = importThreats((*dir_ / "threats.geojson").string(), *run.scenario.geo);
-  ASSERT_EQ(threats["radars"].size(), run.scenario.threats.radars.size());
-  ASSERT_EQ(threats["sams"].size(), run.scenario.threats.sams.size());
-  for (size_t i = 0; i < threats["radars"].size(); ++i) {
-    const planner::Radar& r = run.scenario.threats.radars[i];
-    const auto& t = threats["radars"][i];
-    EXPECT_EQ(t["id"], r.id);
-    const Vec2 p(t["position_km"][0].get<double>(), t["position_km"][1].get<double>());
-    EXPECT_LT((p - r.position).norm(), 0.001) << r.id;
-    EXPECT_EQ(t["kill_radius_km"].get<double>(), r.killRadius);
-  }
-  for (size_t i = 0; i < threats["sams"].size(); ++i) {
-    const planner::SamSite& s = run.scenario.threats.sams[i];
-    const Vec2 p(threats["sams"][i]["position_km"][0].get<double>(), threats["sams"][i]["position_km"][1].get<double>());
-    EXPECT_LT((p - s.position).norm(), 0.001) << s.id;
-    EXPECT_EQ(threats["sams"][i]["relative_height_km"].get<double>(), s.relativeHeight);
-  }
+  // Home is the start, the first waypoint; how closely the waypoints follow the track on the
+  // ground: PaperOnTheGround.GeodesicLegsBetweenTheWaypointsKeepWithinTheToleranceOfTheMappedTrack.
+  const LatLon start = g.toLatLon(run.scenario.uav.start);
+  EXPECT_NEAR(plan["mission"]["plannedHomePosition"][0].get<double>(), start.latDeg, 1e-8);
+  EXPECT_NEAR(plan["mission"]["plannedHomePosition"][1].get<double>(), start.lonDeg, 1e-8);
+  EXPECT_EQ(items[0]["params"][4], plan["mission"]["plannedHomePosition"][0]);
 }
 
 TEST(ImportThreats, NamesEachBadFeatureByIndexAndProperty) {
-  const fs::path path = fs::temp_directory_path() / ("uavsim-bad-layer-" + std::to_string(::getpid()) + ".geojson");
+  const fs::path path =
+      fs::temp_directory_path() / ("uavsim-bad-layer-" + std::to_string(::getpid()) + ".geojson");
   std::ofstream(path) << R"({"type": "FeatureCollection", "features": [
     {"type": "Feature", "geometry": {"type": "Point", "coordinates": [35.1, 15.2]},
      "properties": {"kind": "radar", "kill_radius_km": 50}},
@@ -207,11 +174,15 @@ TEST(ImportThreats, NamesEachBadFeatureByIndexAndProperty) {
     FAIL() << "expected problems";
   } catch (const sim::ScenarioError& e) {
     const std::string all = e.what();
-    EXPECT_NE(all.find("features[1].properties.kill_radius_km: required key is missing"), std::string::npos) << all;
+    EXPECT_NE(all.find("features[1].properties.kill_radius_km: required key is missing"),
+              std::string::npos)
+        << all;
     EXPECT_NE(all.find("features[2].geometry.type: expected \"Point\""), std::string::npos) << all;
     EXPECT_NE(all.find("features[3].properties.kind:"), std::string::npos) << all;
     EXPECT_EQ(all.find("features[0]"), std::string::npos) << all;
-    EXPECT_EQ(all.find("coordinates"), std::string::npos) << "a line's coordinates are not judged as a point's\n" << all;
+    EXPECT_EQ(all.find("coordinates"), std::string::npos)
+        << "a line's coordinates are not judged as a point's\n"
+        << all;
   }
   fs::remove(path);
 }

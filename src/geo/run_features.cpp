@@ -1,0 +1,261 @@
+#include "geo/run_features.h"
+
+#include <algorithm>
+#include <map>
+
+#include "geo/geodesic.h"
+#include "geo/printed_degrees.h"
+#include "geo/threat_lifetimes.h"
+
+namespace uav::geo {
+
+using nlohmann::json;
+using nlohmann::ordered_json;
+using planner::Vec2;
+
+namespace {
+
+constexpr FieldType S = FieldType::String, I = FieldType::Integer, R = FieldType::Real;
+
+const std::map<std::string, std::vector<Field>>& schemas() {
+  static const std::map<std::string, std::vector<Field>> all{
+      {"flown_track",
+       {{"kind", S},
+        {"scenario", S},
+        {"method", S},
+        {"outcome", S},
+        {"sim_time_s", R},
+        {"length_km", R},
+        {"geodesic_length_km", R},
+        {"threat_cost", R}}},
+      {"plan",
+       {{"kind", S},
+        {"plan_id", I},
+        {"plan", S},
+        {"reason", S},
+        {"time_s", R},
+        {"target", S},
+        {"method", S},
+        {"k", R},
+        {"length_km", R},
+        {"geodesic_length_km", R},
+        {"fuel", R},
+        {"threat", R},
+        {"cost_J", R}}},
+      {"radar",
+       {{"kind", S},
+        {"id", S},
+        {"lifetime", I},
+        {"kill_radius_km", R},
+        {"gain_km4", R},
+        {"appears_s", R},
+        {"removed_s", R}}},
+      {"kill_zone",
+       {{"kind", S},
+        {"id", S},
+        {"lifetime", I},
+        {"kill_radius_km", R},
+        {"appears_s", R},
+        {"removed_s", R}}},
+      {"sam",
+       {{"kind", S},
+        {"id", S},
+        {"lifetime", I},
+        {"range_km", R},
+        {"relative_height_km", R},
+        {"gain", R},
+        {"appears_s", R},
+        {"removed_s", R}}},
+      {"sam_range",
+       {{"kind", S},
+        {"id", S},
+        {"lifetime", I},
+        {"range_km", R},
+        {"appears_s", R},
+        {"removed_s", R}}},
+      {"target", {{"kind", S}, {"id", S}}},
+      {"target_move", {{"kind", S}, {"id", S}, {"time_s", R}}},
+      {"hit", {{"kind", S}, {"target", S}, {"time_s", R}}},
+  };
+  return all;
+}
+
+/// The properties of kind in its schema's order: kind first, then each value from values
+/// (null where values has none).
+ordered_json propertiesOf(const std::string& kind, const json& values) {
+  ordered_json p;
+  for (const Field& f : fieldsOf(kind))
+    p[f.name] = std::string(f.name) == "kind" ? json(kind) : values.value(f.name, json(nullptr));
+  return p;
+}
+
+Vec2 pointOf(const json& j) {
+  return {j.at(0).get<double>(), j.at(1).get<double>()};
+}
+
+std::optional<double> removed(const ThreatLifetime& t) {
+  return t.removedS;
+}
+
+json orNull(const std::optional<double>& x) {
+  return x ? json(*x) : json(nullptr);
+}
+
+double kilometres(double metres) {
+  return metres / 1000.0;
+}
+
+/// Adds points between a and b (km, mapped to pa and pb) until every chord is within the
+/// tolerance of the mapped segment; depth bounds the halvings (2^-30 of a segment).
+void refine(const Vec2& a, const Vec2& b, const LatLon& pa, const LatLon& pb,
+            const GeoReference& geo, int depth, std::vector<LatLon>& out) {
+  const Vec2 m = 0.5 * (a + b);
+  const LatLon pm = printed(geo.toLatLon(m));
+  const LatLon straight{0.5 * (pa.latDeg + pb.latDeg), 0.5 * (pa.lonDeg + pb.lonDeg)};
+  const double stray =
+      std::max(geodesicDistanceM(pm, straight), distanceToGeodesicSegmentM(pm, pa, pb));
+  if (depth >= 30 || stray <= kMappedChordToleranceM) return;
+  refine(a, m, pa, pm, geo, depth + 1, out);
+  out.push_back(pm);
+  refine(m, b, pm, pb, geo, depth + 1, out);
+}
+
+}  // namespace
+
+const std::vector<std::string>& featureKinds() {
+  static const std::vector<std::string> kinds{"flown_track", "plan",        "radar",
+                                              "kill_zone",   "sam",         "sam_range",
+                                              "target",      "target_move", "hit"};
+  return kinds;
+}
+
+const std::vector<Field>& fieldsOf(const std::string& kind) {
+  static const std::vector<Field> none;
+  const auto it = schemas().find(kind);
+  return it == schemas().end() ? none : it->second;
+}
+
+std::vector<LatLon> mapLine(const std::vector<Vec2>& line, const GeoReference& geo) {
+  std::vector<LatLon> out;
+  for (size_t i = 0; i < line.size(); ++i) {
+    const LatLon p = printed(geo.toLatLon(line[i]));
+    if (i > 0) refine(line[i - 1], line[i], out.back(), p, geo, 0, out);
+    out.push_back(p);
+  }
+  return out;
+}
+
+std::vector<Vec2> flownTrack(const RunRecord& run) {
+  std::vector<Vec2> line{run.scenario.uav.start};
+  for (const TrackPoint& p : run.track) line.push_back(p.km);
+  return line;
+}
+
+std::vector<Vec2> firstPlanPath(const RunRecord& run) {
+  std::vector<Vec2> path;
+  for (const json& p : run.plans.value("plans", json::array()))
+    if (p.contains("path") && p["path"].size() >= 2) {
+      for (const json& q : p["path"]) path.push_back(pointOf(q));
+      break;
+    }
+  return path;
+}
+
+std::vector<Feature> runFeatures(const RunRecord& run, const GeoReference& geo) {
+  std::vector<Feature> out;
+  auto line = [&](const std::string& kind, const std::vector<Vec2>& km, json values) {
+    Feature f{kind, "", GeometryType::LineString, mapLine(km, geo), {}, {}, {}, {}};
+    values["geodesic_length_km"] = kilometres(geodesicLengthM(f.coordinates));
+    f.properties = propertiesOf(kind, values);
+    out.push_back(std::move(f));
+    return &out.back();
+  };
+  auto point = [&](const std::string& kind, const Vec2& p, const json& values) {
+    out.push_back({kind,
+                   "",
+                   GeometryType::Point,
+                   {printed(geo.toLatLon(p))},
+                   propertiesOf(kind, values),
+                   {},
+                   {},
+                   {}});
+    return &out.back();
+  };
+
+  const json& s = run.summary;
+  const json track = s.value("track", json::object());
+  line("flown_track", flownTrack(run),
+       {{"scenario", s.value("scenario", "")},
+        {"method", s.value("method", "")},
+        {"outcome", s.value("outcome", "")},
+        {"sim_time_s", s.value("sim_time_s", 0.0)},
+        {"length_km", track.value("length_km", 0.0)},
+        {"threat_cost", track.value("threat_cost", 0.0)}});
+  for (const json& p : run.plans.value("plans", json::array())) {
+    if (!p.contains("path") || p["path"].size() < 2) continue;
+    std::vector<Vec2> path;
+    for (const json& q : p["path"]) path.push_back(pointOf(q));
+    const json cost = p.value("cost", json::object());
+    Feature* f = line("plan", path,
+                      {{"plan_id", p.value("id", 0)},
+                       {"plan", p.value("kind", "")},
+                       {"reason", p.value("reason", "")},
+                       {"time_s", p.value("time_s", 0.0)},
+                       {"target", p.value("target", "")},
+                       {"method", p.value("method", "")},
+                       {"k", p.value("k", 0.0)},
+                       {"length_km", p.value("length_km", 0.0)},
+                       {"fuel", cost.value("fuel", 0.0)},
+                       {"threat", cost.value("threat", json(nullptr))},
+                       {"cost_J", cost.value("total", json(nullptr))}});
+    f->beginS = p.value("time_s", 0.0);
+  }
+  for (const ThreatLifetime& t : threatLifetimes(run.scenario)) {
+    json values{{"id", t.id},
+                {"lifetime", t.lifetime},
+                {"appears_s", t.appearsS},
+                {"removed_s", orNull(removed(t))}};
+    const char* kind = t.sam ? "sam" : "radar";
+    const char* circleKind = t.sam ? "sam_range" : "kill_zone";
+    const char* radiusName = t.sam ? "range_km" : "kill_radius_km";
+    values[radiusName] = t.radiusKm;
+    json pointValues = values;
+    if (t.sam) {
+      pointValues["relative_height_km"] = t.relativeHeightKm;
+      pointValues["gain"] = t.gain;
+    } else {
+      pointValues["gain_km4"] = t.gain;
+    }
+    Feature* p = point(kind, t.position, pointValues);
+    p->id = t.featureId;
+    p->beginS = t.appearsS;
+    p->endS = t.removedS;
+    if (!(t.radiusKm > 0)) continue;
+    const LatLon centre = geo.toLatLon(t.position);
+    std::vector<LatLon> ring;
+    for (const LatLon& q : geodesicCircle(centre, t.radiusKm * 1000.0)) ring.push_back(printed(q));
+    out.push_back({circleKind,
+                   t.featureId + " " + circleKind,
+                   GeometryType::Polygon,
+                   std::move(ring),
+                   propertiesOf(circleKind, values),
+                   t.appearsS,
+                   t.removedS,
+                   {}});
+  }
+  for (const sim::TargetSpec& t : run.scenario.targets) point("target", t.position, {{"id", t.id}});
+  for (const json& m : s.value("target_moves", json::array())) {
+    Feature* f = point("target_move", pointOf(m["to_km"]),
+                       {{"id", m.value("target", "")}, {"time_s", m.value("time_s", 0.0)}});
+    f->atS = m.value("time_s", 0.0);
+  }
+  for (const json& t : s.value("targets", json::array()))
+    if (t.value("hit", false)) {
+      Feature* f = point("hit", pointOf(t["hit_position_km"]),
+                         {{"target", t.value("id", "")}, {"time_s", t.value("hit_time_s", 0.0)}});
+      f->atS = t.value("hit_time_s", 0.0);
+    }
+  return out;
+}
+
+}  // namespace uav::geo
