@@ -52,13 +52,16 @@ Runner addImportThreatsCommand(CLI::App& app) {
       throw CLI::ValidationError("--origin", "\"" + opt->origin +
                                                  "\" is not LAT,LON in degrees (latitude in "
                                                  "[-90, 90], longitude in [-180, 180])");
-    const nlohmann::json threats = geo::importThreats(opt->file, sim::GeoSpec{lat, lon});
-    const std::string text = threats.dump(2) + "\n";
+    const geo::ThreatLayer layer = geo::importThreatLayer(opt->file, sim::GeoSpec{lat, lon});
+    const std::string text = layer.threats.dump(2) + "\n";
     if (opt->out.empty()) {
       std::cout << text;
     } else {
       io::writeFileAtomically(opt->out, text);
     }
+    // On stderr: stdout may be the threats themselves.
+    if (const std::string skipped = geo::skippedSummary(layer, opt->file); !skipped.empty())
+      std::cerr << skipped << "\n";
     return int(kOk);
   };
 }

@@ -4,6 +4,7 @@ add_library(uavsim_geo STATIC
   export.cpp
   geo_reference.cpp
   geodesic.cpp
+  geojson_checks.cpp
   json_text.cpp
   kml_export.cpp
   kml_time.cpp
