@@ -59,11 +59,15 @@ std::optional<Candidate> readFeature(const Json& feature, size_t index,
   const Json* featureId = f.get("id", Presence::Optional, "");
   // RFC 7946 allows "properties": null: a feature with no properties.
   const Json* rawProperties = f.get("properties", Presence::Required, "an object");
-  const Json properties =
-      rawProperties && rawProperties->is_object() ? withoutNulls(*rawProperties) : Json::object();
-  if (rawProperties && !rawProperties->is_object() && !rawProperties->is_null())
+  if (rawProperties && !rawProperties->is_object() && !rawProperties->is_null()) {
     problems.add(f.pathOf("properties"),
                  "expected an object, got " + sim::json::describeValue(*rawProperties));
+    f.has("geometry");
+    f.finish();
+    return std::nullopt;
+  }
+  const Json properties =
+      rawProperties && rawProperties->is_object() ? withoutNulls(*rawProperties) : Json::object();
   const Json kindValue = properties.value("kind", Json());
   if (kindValue.is_string() && isExportKind(kindValue.get<std::string>())) {
     ++skipped[kindValue.get<std::string>()];

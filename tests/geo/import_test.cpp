@@ -209,5 +209,40 @@ TEST(ImportThreats, TakesTheProjectsOwnExport) {
   }
 }
 
+// RFC 7946 allows "properties": null and "geometry": null; neither makes a threat.
+TEST(ImportThreats, NamesNullOrWrongPropertiesAndGeometryOnce) {
+  const std::string all = problemsOf(R"({"type": "FeatureCollection", "features": [
+    {"type": "Feature", "properties": null, "geometry": {"type": "Point", "coordinates": [35.1, 15.2]}},
+    {"type": "Feature", "properties": [1, 2], "geometry": {"type": "Point", "coordinates": [35.1, 15.2]}},
+    {"type": "Feature", "properties": {"kind": "sam", "relative_height_km": 5}, "geometry": null}]})",
+                                     "nulls-and-arrays");
+  EXPECT_NE(all.find("features[0].properties.kind: required key is missing"), std::string::npos)
+      << all;
+  EXPECT_NE(all.find("features[1].properties: expected an object, got an array"), std::string::npos)
+      << all;
+  EXPECT_EQ(all.find("features[1].properties.kind"), std::string::npos) << "said once\n" << all;
+  EXPECT_NE(all.find("features[2].geometry: null, expected a Point"), std::string::npos) << all;
+}
+
+TEST(ImportThreats, CountsTheFeaturesOfAnExportItSkips) {
+  const fs::path path =
+      fs::temp_directory_path() / ("uavsim-skipped-" + std::to_string(::getpid()) + ".geojson");
+  std::ofstream(path) << R"({"type": "FeatureCollection", "features": [
+    {"type": "Feature", "properties": {"kind": "flown_track"}, "geometry": {"type": "LineString", "coordinates": [[35, 15], [36, 16]]}},
+    {"type": "Feature", "properties": {"kind": "kill_zone", "id": "R1"}, "geometry": null},
+    {"type": "Feature", "properties": {"kind": "kill_zone", "id": "R2"}, "geometry": {"type": "Polygon", "coordinates": []}},
+    {"type": "Feature", "properties": {"kind": "radar", "id": "R1", "kill_radius_km": 5},
+     "geometry": {"type": "Point", "coordinates": [35.1, 15.2]}}]})";
+  const ThreatLayer layer = importThreatLayer(path.string(), {15, 35});
+  EXPECT_EQ(layer.threats["radars"].size(), 1u);
+  EXPECT_EQ(layer.skipped, (std::map<std::string, size_t>{{"flown_track", 1}, {"kill_zone", 2}}));
+  EXPECT_EQ(
+      skippedSummary(layer, "L"),
+      "L: took 1 radars and 0 SAM sites; skipped 3 features of an export that are not threats "
+      "(1 flown_track, 2 kill_zone)");
+  EXPECT_EQ(skippedSummary(ThreatLayer{layer.threats, {}}, "L"), "") << "nothing to say";
+  fs::remove(path);
+}
+
 }  // namespace
 }  // namespace uav::geo
