@@ -2,7 +2,7 @@
 # (Debian's gdal-bin) and the uavsim program.
 find_library(GEOGRAPHICLIB_LIBRARY GeographicLib REQUIRED)
 uavsim_test(geo_test unit geo_test.cpp ground_test.cpp coordinates_test.cpp lifetimes_test.cpp
-            import_test.cpp gdal_test.cpp)
+            import_test.cpp gdal_test.cpp ground_units_test.cpp)
 target_link_libraries(geo_test PRIVATE uavsim_geo uavsim_sim ${GEOGRAPHICLIB_LIBRARY})
 target_compile_definitions(geo_test PRIVATE UAVSIM_EXE="$<TARGET_FILE:uavsim>")
 add_dependencies(geo_test uavsim)

@@ -142,5 +142,51 @@ TEST_F(PaperOnTheGround, GeodesicLegsBetweenTheWaypointsKeepWithinTheToleranceOf
   }
 }
 
+// docs/export.md, "The map": the numbers it gives.
+TEST_F(PaperOnTheGround, TheFieldIsStretchedAcrossTheDirectionFromTheOriginAsDocumented) {
+  EXPECT_NEAR(geo_->acrossScale({-300, 0}), 0.9996, 5e-5);
+  EXPECT_NEAR(geo_->acrossScale({3700, 0}), 0.9445, 5e-5);
+  EXPECT_NEAR(geo_->acrossScale({-300, 4000}), 0.9350, 5e-5);
+  EXPECT_NEAR(geo_->acrossScale({3700, 4000}), 0.8820, 5e-5);
+  EXPECT_NEAR(geo_->acrossScale({3100, 2850}), 0.9285, 5e-5) << "R4";
+  EXPECT_NEAR(geo_->acrossScale({0, 0}), 1.0, 1e-12);
+  // The flown track: 9,493 km in the plane, 1.8 % less on the ground.
+  const json* track = nullptr;
+  for (const json& f : (*geojson_)["features"])
+    if (f["properties"]["kind"] == "flown_track") track = &f;
+  ASSERT_NE(track, nullptr);
+  double metres = 0;
+  const json& c = (*track)["geometry"]["coordinates"];
+  for (size_t i = 1; i < c.size(); ++i) metres += groundDistanceM(placeOf(c[i - 1]), placeOf(c[i]));
+  EXPECT_NEAR((*track)["properties"]["geodesic_length_km"].get<double>(), metres / 1000.0, 1e-6);
+  EXPECT_NEAR(metres / 1000.0, 9322.9, 0.05);
+  EXPECT_NEAR((*track)["properties"]["length_km"].get<double>(), 9493.0, 0.05);
+}
+
+// What the planner keeps out of in the plane it keeps out of on the ground too, with less to
+// spare (R4: 333 km in the plane, 309 km on the ground).
+TEST_F(PaperOnTheGround, TheFlownTrackKeepsOutOfEveryKillZoneAndSamRangeOnTheGround) {
+  std::vector<Place> track;
+  for (const json& f : (*geojson_)["features"])
+    if (f["properties"]["kind"] == "flown_track")
+      for (const json& p : f["geometry"]["coordinates"]) track.push_back(placeOf(p));
+  auto closest = [&](const Place& c) {
+    double best = INFINITY;
+    for (const Place& p : track) best = std::min(best, groundDistanceM(c, p));
+    return best;
+  };
+  double radarSpare = INFINITY, samSpare = INFINITY;  // m
+  for (const planner::Radar& r : run_->scenario.threats.radars)
+    radarSpare = std::min(radarSpare, closest(exactPlace(r.position)) - r.killRadius * 1000.0);
+  for (const planner::SamSite& s : run_->scenario.threats.sams)
+    samSpare = std::min(samSpare, closest(exactPlace(s.position)) - s.range * 1000.0);
+  std::printf("out of every kill zone by %.1f km, every SAM range by %.1f km\n", radarSpare / 1000,
+              samSpare / 1000);
+  EXPECT_GT(radarSpare, 150e3);
+  EXPECT_GT(samSpare, 70e3);
+  const planner::Radar& r4 = run_->scenario.threats.radars[3];
+  EXPECT_NEAR(closest(exactPlace(r4.position)) / 1000.0, 309.1, 0.05);
+}
+
 }  // namespace
 }  // namespace uav::geo
