@@ -38,7 +38,8 @@ std::map<std::string, int> ogrGeometries(const fs::path& file, std::string& out)
 class PaperExport : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    dir_ = new fs::path(fs::temp_directory_path() / "uavsim-export-cli");
+    // One folder per process: ctest -j runs this suite's tests side by side.
+    dir_ = new fs::path(fs::temp_directory_path() / ("uavsim-export-cli-" + std::to_string(::getpid())));
     fs::remove_all(*dir_);
     const CommandResult r = uavsim("run scenarios/paper-fig4.json --no-figures --out " + (*dir_ / "run").string() +
                                    " --export geojson=" + (*dir_ / "paper.geojson").string() +

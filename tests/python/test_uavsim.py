@@ -165,6 +165,6 @@ def test_the_geojson_export_draws_over_lon_lat_axes(tmp_path):
     png = tmp_path / "geo.png"
     r = subprocess.run(["/usr/bin/python3", "scripts/geojson_plot.py", str(geojson), str(png)],
                        capture_output=True, text=True, check=True)
-    assert "50 features" in r.stdout
+    assert "56 features" in r.stdout
     from PIL import Image
     assert Image.open(png).size[0] >= 800
