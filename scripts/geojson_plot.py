@@ -40,6 +40,13 @@ def main(argv):
         seen.add(name)
         return name
 
+    # Geodesic circles on the ground (docs/export.md): SAM ranges under the kill zones.
+    for f in feats:
+        p, g = f["properties"], f["geometry"]
+        if p["kind"] == "sam_range":
+            ring = g["coordinates"][0]
+            ax.add_patch(Polygon(ring, closed=True, facecolor=(0.48, 0.23, 0.61, 0.08), edgecolor=(0.48, 0.23, 0.61),
+                                 linewidth=0.6, linestyle="--", label=label("SAM range")))
     for f in feats:
         p, g = f["properties"], f["geometry"]
         if p["kind"] == "kill_zone":
