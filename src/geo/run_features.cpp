@@ -93,10 +93,6 @@ Vec2 pointOf(const json& j) {
   return {j.at(0).get<double>(), j.at(1).get<double>()};
 }
 
-std::optional<double> removed(const ThreatLifetime& t) {
-  return t.removedS;
-}
-
 json orNull(const std::optional<double>& x) {
   return x ? json(*x) : json(nullptr);
 }
@@ -164,21 +160,21 @@ std::vector<Vec2> firstPlanPath(const RunRecord& run) {
 std::vector<Feature> runFeatures(const RunRecord& run, const GeoReference& geo) {
   std::vector<Feature> out;
   auto line = [&](const std::string& kind, const std::vector<Vec2>& km, json values) {
-    Feature f{kind, "", GeometryType::LineString, mapLine(km, geo), {}, {}, {}, {}};
+    Feature f;
+    f.kind = kind;
+    f.type = GeometryType::LineString;
+    f.coordinates = mapLine(km, geo);
     values["geodesic_length_km"] = kilometres(geodesicLengthM(f.coordinates));
     f.properties = propertiesOf(kind, values);
     out.push_back(std::move(f));
     return &out.back();
   };
   auto point = [&](const std::string& kind, const Vec2& p, const json& values) {
-    out.push_back({kind,
-                   "",
-                   GeometryType::Point,
-                   {printed(geo.toLatLon(p))},
-                   propertiesOf(kind, values),
-                   {},
-                   {},
-                   {}});
+    Feature f;
+    f.kind = kind;
+    f.coordinates = {printed(geo.toLatLon(p))};
+    f.properties = propertiesOf(kind, values);
+    out.push_back(std::move(f));
     return &out.back();
   };
 
@@ -214,7 +210,7 @@ std::vector<Feature> runFeatures(const RunRecord& run, const GeoReference& geo) 
     json values{{"id", t.id},
                 {"lifetime", t.lifetime},
                 {"appears_s", t.appearsS},
-                {"removed_s", orNull(removed(t))}};
+                {"removed_s", orNull(t.removedS)}};
     const char* kind = t.sam ? "sam" : "radar";
     const char* circleKind = t.sam ? "sam_range" : "kill_zone";
     const char* radiusName = t.sam ? "range_km" : "kill_radius_km";
@@ -231,17 +227,16 @@ std::vector<Feature> runFeatures(const RunRecord& run, const GeoReference& geo) 
     p->beginS = t.appearsS;
     p->endS = t.removedS;
     if (!(t.radiusKm > 0)) continue;
-    const LatLon centre = geo.toLatLon(t.position);
-    std::vector<LatLon> ring;
-    for (const LatLon& q : geodesicCircle(centre, t.radiusKm * 1000.0)) ring.push_back(printed(q));
-    out.push_back({circleKind,
-                   t.featureId + " " + circleKind,
-                   GeometryType::Polygon,
-                   std::move(ring),
-                   propertiesOf(circleKind, values),
-                   t.appearsS,
-                   t.removedS,
-                   {}});
+    Feature circle;
+    circle.kind = circleKind;
+    circle.id = t.featureId + " " + circleKind;
+    circle.type = GeometryType::Polygon;
+    for (const LatLon& q : geodesicCircle(geo.toLatLon(t.position), t.radiusKm * 1000.0))
+      circle.coordinates.push_back(printed(q));
+    circle.properties = propertiesOf(circleKind, values);
+    circle.beginS = t.appearsS;
+    circle.endS = t.removedS;
+    out.push_back(std::move(circle));
   }
   for (const sim::TargetSpec& t : run.scenario.targets) point("target", t.position, {{"id", t.id}});
   for (const json& m : s.value("target_moves", json::array())) {
