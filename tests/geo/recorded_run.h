@@ -7,7 +7,6 @@
 #include <string>
 
 #include "geo/run_record.h"
-#include "sim/summary.h"
 #include "sim/world.h"
 
 namespace uav::test {
@@ -23,7 +22,8 @@ inline geo::RunRecord recordRun(const std::string& scenarioText, const std::stri
   std::ofstream(dir / "scenario.json") << scenarioText;
   sim::World w(sim::loadScenario((dir / "scenario.json").string()));
   w.run();
-  sim::writeRunOutputs(w, dir.string());
+  // As uavsim run writes it: summary.json records scenario.json's fingerprint.
+  geo::writeRunRecord(w, dir.string(), scenarioText);
   geo::RunRecord run = geo::loadRunRecord(dir.string());
   fs::remove_all(dir);
   return run;
