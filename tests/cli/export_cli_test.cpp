@@ -185,7 +185,8 @@ TEST(ExportCli, AnExportThatWouldReplaceTheRunsRecordOrAnotherExportIsRefusedBef
 class ExportChecks : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    base_ = new fs::path(fs::temp_directory_path() / "uavsim-export-checks");
+    base_ = new fs::path(fs::temp_directory_path() /
+                         ("uavsim-export-checks-" + std::to_string(::getpid())));
     fs::remove_all(*base_);
     const CommandResult r = uavsim("run scenarios/paper-fig4.json --no-figures --quiet --out " +
                                    (*base_ / "run").string());
