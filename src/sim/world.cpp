@@ -147,9 +147,16 @@ void World::step(double dt) {
 }
 
 Outcome World::run() {
+  return run([] { return true; });
+}
+
+Outcome World::run(const std::function<bool()>& keepGoing) {
   // A bound on the loop besides the time limit, so no input can hang the program.
   const size_t maxSteps = static_cast<size_t>(scenario_.sim.timeLimit / dt_) + 2;
-  while (!done() && steps_ <= maxSteps) step();
+  while (!done() && steps_ <= maxSteps) {
+    if (!keepGoing()) return outcome_;
+    step();
+  }
   if (!done()) finish(Outcome::TimeLimit, "step bound reached");
   return outcome_;
 }

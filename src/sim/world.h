@@ -3,6 +3,7 @@
 /// the moves and replans at once, flies its plan within its turn limit, hits the targets in
 /// turn; every step, replan and move is recorded.
 #include <array>
+#include <functional>
 #include <memory>
 #include <optional>
 
@@ -39,6 +40,10 @@ class World {
   void step(double dt);
   /// Steps until the run ends. Returns the outcome.
   Outcome run();
+  /// The same, asking `keepGoing` before every step: when it says false the run stops there,
+  /// every step done so far kept, and returns Outcome::Running; a later step() or run() goes on
+  /// as if it had never stopped (the Python module stops on Ctrl-C this way).
+  Outcome run(const std::function<bool()>& keepGoing);
 
   /// Changes k now, as a `set_k` event would (an operator's change of combat intention, e.g.
   /// from a viewer's slider): the graph is reweighted and the UAV replans at the next step
