@@ -13,25 +13,15 @@ import numpy as np
 import pytest
 
 import uavsim
+from conftest import PAPER, masked
 
 EXE = os.environ.get("UAVSIM_EXE", "build/uavsim")
-PAPER = "scenarios/paper-fig4.json"
-
-
-def masked(summary):
-    """summary.json without its wall-clock fields (names ending in _ms)."""
-    if isinstance(summary, dict):
-        return {k: masked(v) for k, v in summary.items() if not k.endswith("_ms")}
-    if isinstance(summary, list):
-        return [masked(v) for v in summary]
-    return summary
-
 
 def test_load_scenario_reads_the_paper_scenario():
     sc = uavsim.load_scenario(PAPER)
     assert sc.name == "paper-fig4"
-    assert (sc.radars, sc.sams) == (14, 6)
-    assert [t[0] for t in sc.targets] == ["T1", "T2", "T3"]
+    assert (len(sc.radars), len(sc.sams)) == (14, 6)
+    assert [t["id"] for t in sc.targets] == ["T1", "T2", "T3"]
     assert sc.start_km == (0.0, 3500.0)
 
 
@@ -63,14 +53,14 @@ def test_plan_equals_the_command_lines_plan(method, k, target):
     assert isinstance(p["path"], np.ndarray) and p["path"].shape[1] == 2
     np.testing.assert_array_equal(p["path"], np.array(cli["path"]))
     np.testing.assert_allclose(p["path"][0], sc.start_km)
-    np.testing.assert_allclose(p["path"][-1], dict(sc.targets)[p["target"]])
+    np.testing.assert_allclose(p["path"][-1], {t["id"]: t["position_km"] for t in sc.targets}[p["target"]])
 
 
 def test_plan_rejects_a_bad_target_method_or_k():
     sc = uavsim.load_scenario(PAPER)
-    with pytest.raises(ValueError, match="target 4"):
+    with pytest.raises(ValueError, match="target must be a target number in 1 .. 3"):
         uavsim.plan(sc, target=4)
-    with pytest.raises(ValueError, match="no such target"):
+    with pytest.raises(ValueError, match="which no target of scenario paper-fig4 has"):
         uavsim.plan(sc, target="T9")
     with pytest.raises(ValueError, match="method"):
         uavsim.plan(sc, method="astar")
