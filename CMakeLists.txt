@@ -46,11 +46,13 @@ if(UAVSIM_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 option(UAVSIM_BUILD_BENCH "Build the Google Benchmark programs" ON)
-# The Python module (src/python, docs/python.md): build/python/uavsim*.so. Not in the sanitized
-# or fuzzing builds (Debian's python3 is not instrumented). Its static libraries must be
+# The Python module (src/python, docs/python.md): build/python/uavsim*.so. In a sanitized build
+# it is instrumented too and its tests run Debian's (uninstrumented) python3 with the
+# sanitizers' runtimes preloaded (tests/python/CMakeLists.txt). Not in the fuzzing build
+# (libFuzzer's instrumentation needs its main). Its static libraries must be
 # position-independent to link into a shared module; -fno-semantic-interposition keeps the
 # inlining of a non-PIC build (the results are the same bits either way: no FMA, no fast-math).
-if(UAVSIM_SANITIZE OR UAVSIM_FUZZ)
+if(UAVSIM_FUZZ)
   set(uavsim_python_default OFF)
 else()
   set(uavsim_python_default ON)
