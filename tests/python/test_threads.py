@@ -31,9 +31,9 @@ def reference(short_paper):
     return masked(world.summary())
 
 
-@pytest.mark.parametrize("round", ROUNDS)
-def test_a_world_run_and_stepped_from_two_threads_is_refused_not_corrupted(short_paper, reference, round):
-    world = uavsim.World(short_paper)
+def run_while_this_thread_calls(world):
+    """world.run() on a thread of its own while this one reads and steps the World as fast as it
+    goes; returns what run() returned and the busy errors either thread got."""
     results, busy = [], []
 
     def run():
@@ -45,6 +45,14 @@ def test_a_world_run_and_stepped_from_two_threads_is_refused_not_corrupted(short
 
     runner = threading.Thread(target=run)
     runner.start()
+    # A read holds the World only while it holds the GIL, so run() gets in; then it is refused.
+    while runner.is_alive():
+        try:
+            world.steps
+        except RuntimeError as e:
+            busy.append(str(e))
+            break
+    # Then steps and reads, during the run and after it.
     while True:
         try:
             if world.done and not runner.is_alive():
@@ -54,12 +62,24 @@ def test_a_world_run_and_stepped_from_two_threads_is_refused_not_corrupted(short
         except RuntimeError as e:
             busy.append(str(e))
     runner.join()
-    assert all(b.startswith("World is busy in another thread (World.") for b in busy), busy
-    assert any("(World.run() is running there), so World." in b for b in busy), \
-        "world.run() was not running while this thread stepped it"
-    assert results == ["time_limit"]
-    # Whatever this thread's steps did before and after the run, it is the same mission.
-    assert masked(world.summary()) == reference
+    return results, busy
+
+
+@pytest.mark.parametrize("round", ROUNDS)
+def test_a_world_run_and_stepped_from_two_threads_is_refused_not_corrupted(short_paper, reference, round):
+    # On a loaded machine the whole run (milliseconds) can end before this thread is scheduled
+    # again; such an attempt proves nothing about the race, and another is made.
+    for attempt in range(20):
+        world = uavsim.World(short_paper)
+        results, busy = run_while_this_thread_calls(world)
+        assert all(b.startswith("World is busy in another thread (World.") for b in busy), busy
+        assert results == ["time_limit"]
+        # Whatever this thread's steps did before and after the run, it is the same mission.
+        assert masked(world.summary()) == reference
+        if any("(World.run() is running there), so World." in b for b in busy):
+            break
+    else:
+        pytest.fail("in 20 attempts, no call of this thread met world.run() running")
 
 
 @pytest.mark.parametrize("round", ROUNDS)
