@@ -27,7 +27,11 @@ std::string describeObject(py::handle obj) {
   std::string typeName = py::str(type.attr("__qualname__"));
   const std::string module = py::str(type.attr("__module__"));
   if (module != "builtins") typeName = module + "." + typeName;
-  std::string repr = py::repr(obj);
+  std::string repr = "its repr() failed";
+  try {
+    repr = py::repr(obj);
+  } catch (const py::error_already_set&) {  // the message about the argument matters more
+  }
   if (repr.size() > 60) repr = repr.substr(0, 57) + "...";
   const bool vowel =
       !typeName.empty() && std::string("aeiou").find(typeName[0]) != std::string::npos;

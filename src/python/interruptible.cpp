@@ -59,7 +59,7 @@ void runInterruptibly(std::function<void()> job) {
     const std::lock_guard<std::mutex> lock(jobs.lock);
     ++jobs.running;
   }
-  std::thread([state, job = std::move(job), &jobs]() mutable {
+  auto body = [state, job = std::move(job), &jobs]() mutable {
     try {
       job();
     } catch (...) {
@@ -74,7 +74,14 @@ void runInterruptibly(std::function<void()> job) {
     const std::lock_guard<std::mutex> lock(jobs.lock);
     --jobs.running;
     jobs.ended.notify_all();
-  }).detach();
+  };
+  try {
+    std::thread(std::move(body)).detach();
+  } catch (...) {  // no thread to be had: nothing runs, nothing to wait for at exit
+    const std::lock_guard<std::mutex> lock(jobs.lock);
+    --jobs.running;
+    throw;
+  }
   {
     const py::gil_scoped_release release;
     std::unique_lock<std::mutex> lock(state->lock);
