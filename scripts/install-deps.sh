@@ -13,7 +13,7 @@ packages=(
   ffmpeg zlib1g-dev
   libx11-dev xvfb xauth
   slurm-wlm munge python3-matplotlib
-  pybind11-dev python3-dev python3-numpy python3-pytest libgeographiclib-dev gdal-bin
+  pybind11-dev python3-dev python3-numpy python3-pytest python3-pandas libgeographiclib-dev gdal-bin
 )
 if [ "${1:-}" = fuzz ]; then
   packages+=(clang-14 libclang-rt-14-dev)

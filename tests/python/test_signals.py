@@ -18,13 +18,13 @@ PRELUDE = textwrap.dedent('''
     sys.path.insert(0, "tests/python")
     from conftest import masked
 
-    def stop_latency(call):
-        """Seconds from a SIGINT sent 0.5 s into call() to its KeyboardInterrupt (None: none)."""
+    def stop_latency(call, after_s=0.5):
+        """Seconds from a SIGINT sent after_s into call() to its KeyboardInterrupt (None: none)."""
         sent = []
         def fire():
             sent.append(time.monotonic())
             os.kill(os.getpid(), signal.SIGINT)
-        threading.Timer(0.5, fire).start()
+        threading.Timer(after_s, fire).start()
         try:
             call()
             time.sleep(2)  # it returned before the signal: let the KeyboardInterrupt come here
@@ -47,16 +47,20 @@ def child(body):
 
 def test_ctrl_c_stops_world_run_within_a_second_and_the_world_goes_on():
     out = child('''
-        paper_dict["sim"]["dt_s"] = 0.25  # 150,000 steps: about two seconds of run()
+        paper_dict["sim"]["dt_s"] = 0.25  # 150,000 steps: a second or two of run()
         scenario = uavsim.Scenario.from_dict(paper_dict)
+        # The signal comes a third of the way into the run, however fast this machine runs it:
+        # the uninterrupted reference run says how long a whole run takes here.
+        reference = uavsim.World(scenario)
+        started = time.monotonic()
+        reference.run()
+        whole_run_s = time.monotonic() - started
         world = uavsim.World(scenario)
-        latency = stop_latency(world.run)
+        latency = stop_latency(world.run, after_s=whole_run_s / 3)
         steps, outcome = world.steps, world.outcome
         world.step()
         after_step = world.steps
         result = world.run()
-        reference = uavsim.World(scenario)
-        reference.run()
         print(json.dumps({"latency": latency, "steps": steps, "outcome": outcome,
                           "after_step": after_step, "result": result, "total": reference.steps,
                           "same": masked(world.summary()) == masked(reference.summary())}))
@@ -115,9 +119,13 @@ def test_ctrl_c_stops_world_render_within_a_second_and_the_world_stays_usable():
 def test_a_signal_handler_that_calls_the_running_world_gets_a_clear_error():
     out = child('''
         paper_dict["sim"]["dt_s"] = 0.25
-        world = uavsim.World(uavsim.Scenario.from_dict(paper_dict))
+        scenario = uavsim.Scenario.from_dict(paper_dict)
+        started = time.monotonic()
+        uavsim.World(scenario).run()  # how long a whole run takes on this machine now
+        whole_run_s = time.monotonic() - started
+        world = uavsim.World(scenario)
         signal.signal(signal.SIGINT, lambda *_: print(world.time))
-        threading.Timer(0.3, os.kill, (os.getpid(), signal.SIGINT)).start()
+        threading.Timer(whole_run_s / 3, os.kill, (os.getpid(), signal.SIGINT)).start()
         try:
             world.run()
             error = None
