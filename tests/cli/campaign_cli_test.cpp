@@ -20,21 +20,14 @@ namespace {
 namespace fs = std::filesystem;
 using uav::test::CommandResult;
 using uav::test::runCommand;
-
-CommandResult uavsim(const std::string& args) {
-  return runCommand(std::string(UAVSIM_EXE) + " " + args);
-}
+using uav::test::slurp;
+using uav::test::uavsim;
 
 fs::path scratch(const std::string& name) {
   const fs::path d = fs::temp_directory_path() / ("uavsim-campaign-cli-" + name);
   fs::remove_all(d);
   fs::create_directories(d);
   return d;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
 /// results.csv with the planning_ms column blanked (wall-clock: differs between runs).

@@ -25,11 +25,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
+using uav::test::slurp;
 
 // A frame-writing run of the paper mission: many files over its whole length.
 std::vector<std::string> runArgs(const fs::path& out) {

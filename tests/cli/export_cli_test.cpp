@@ -21,15 +21,8 @@ namespace {
 namespace fs = std::filesystem;
 using uav::test::CommandResult;
 using uav::test::runCommand;
-
-CommandResult uavsim(const std::string& args) {
-  return runCommand(std::string(UAVSIM_EXE) + " " + args);
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
+using uav::test::slurp;
+using uav::test::uavsim;
 
 void spit(const fs::path& p, const std::string& text) {
   std::ofstream(p, std::ios::binary) << text;

@@ -6,6 +6,9 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -26,6 +29,20 @@ inline CommandResult runCommand(const std::string& command) {
   const int raw = pclose(p);
   r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
   return r;
+}
+
+#ifdef UAVSIM_EXE
+/// Runs this build's uavsim program (UAVSIM_EXE, the test target's definition) with args, given
+/// as the shell would take them.
+inline CommandResult uavsim(const std::string& args) {
+  return runCommand(std::string(UAVSIM_EXE) + " " + args);
+}
+#endif
+
+/// The bytes of a file ("" when it cannot be read).
+inline std::string slurp(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
 /// Starts `args` (args[0] a path) with stdout and stderr sent to /dev/null; returns its pid.

@@ -26,20 +26,13 @@ namespace {
 namespace fs = std::filesystem;
 using uav::test::CommandResult;
 using uav::test::runCommand;
-
-CommandResult uavsim(const std::string& args) {
-  return runCommand(std::string(UAVSIM_EXE) + " " + args);
-}
+using uav::test::slurp;
+using uav::test::uavsim;
 
 fs::path scratch(const std::string& name) {
   const fs::path d = fs::temp_directory_path() / ("uavsim-run-folder-" + name);
   fs::remove_all(d);
   return d;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
 /// Every file under `dir`, relative to it, sorted.
