@@ -99,8 +99,8 @@ void CorridorGraph::addPortals() {
     for (const auto& [t0, t1] : free) {
       if (t1 - t0 < 2.0 * clearance_ / len) continue;  // closed (or a hair's width)
       const Vec2 p = a + t0 * ab, q = a + t1 * ab;
-      const size_t m = std::clamp<size_t>(
-          static_cast<size_t>(std::ceil((t1 - t0) * len / spacing)), 1, portalPoints_);
+      const size_t m = static_cast<size_t>(
+          ceilCount((t1 - t0) * len / spacing, 1, static_cast<int>(portalPoints_)));
       for (size_t i = 0; i < m; ++i) {
         const double f = (static_cast<double>(i) + 0.5) / static_cast<double>(m);
         const uint32_t id = static_cast<uint32_t>(nodes_.size());
@@ -160,7 +160,7 @@ CostParts CorridorGraph::arcCost(const Polyline& path, double pieceKm, const Den
   for (size_t i = 1; i < path.size(); ++i) {
     const Vec2 a = path[i - 1], d = path[i] - path[i - 1];
     const double len = d.norm();
-    const int pieces = std::max(1, static_cast<int>(std::ceil(len / pieceKm)));
+    const int pieces = ceilCount(len / pieceKm, 1, 1 << 30);
     for (int j = 0; j < pieces; ++j) {
       const double t0 = static_cast<double>(j) / pieces, t1 = static_cast<double>(j + 1) / pieces;
       const DensityValue mid = density_.at(a + 0.5 * (t0 + t1) * d);

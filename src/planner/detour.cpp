@@ -38,7 +38,7 @@ std::optional<Polyline> detourPath(const Vec2& u, const Vec2& v, const Vec2& cen
     return Vec2(centre + r * Vec2(std::cos(theta), std::sin(theta)));
   };
   out.push_back(onCircle(thetaU, radius));
-  const int n = std::max(1, static_cast<int>(std::ceil(sweep / std::max(maxArcStepRad, 1e-3))));
+  const int n = ceilCount(sweep / std::max(maxArcStepRad, 1e-3), 1, 1 << 20);
   const double step = sweep / n;
   const double outer = radius / std::cos(0.5 * step);  // vertices where adjacent tangents meet
   for (int i = 1; i <= n; ++i) out.push_back(onCircle(thetaU + s * (i - 0.5) * step, outer));

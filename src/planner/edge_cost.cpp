@@ -55,7 +55,7 @@ CostParts polylineCost(const CostModel& model, const ThreatIndex& index, const P
   CostParts total;
   if (line.size() < 2) return total;
   const double length = polylineLength(line);
-  const int pieces = std::max(1, static_cast<int>(std::ceil(length / std::max(pieceLength, 1e-9))));
+  const int pieces = ceilCount(length / std::max(pieceLength, 1e-9), 1, 1 << 30);
   const double each = length / pieces;
 
   // Walk the polyline, emitting the chord of every piece of arc length `each`.

@@ -17,7 +17,7 @@ CostParts fineCost(const CostModel& model, const Polyline& path, double samPiece
   for (size_t i = 1; i < path.size(); ++i) {
     const Vec2 a = path[i - 1], b = path[i];
     const double len = (b - a).norm();
-    const int n = std::max(1, static_cast<int>(std::ceil(len / stepKm)));
+    const int n = ceilCount(len / stepKm, 1, 1 << 30);
     for (int j = 0; j < n; ++j) {
       const Vec2 p = a + (b - a) * (static_cast<double>(j) / n);
       const Vec2 q = j + 1 == n ? b : Vec2(a + (b - a) * (static_cast<double>(j + 1) / n));

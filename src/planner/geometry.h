@@ -5,6 +5,8 @@
 #include <cmath>
 #include <vector>
 
+#include "planner/float_to_int.h"
+
 namespace uav::planner {
 
 /// A point or vector in the flight plane, km.
@@ -71,16 +73,6 @@ inline bool clipToRect(const Rect& rect, const Vec2& origin, const Vec2& dir, do
 }
 
 /// Wraps an angle to (-pi, pi], rad.
-/// The cell of t (a coordinate in cells from a grid's origin) in a row of n cells, clamped to
-/// [0, n): floor(t) for t in range. It is converted to int only once in range, because a far
-/// point (a row of radars has cells a billionth of its length) lies beyond any int and that
-/// conversion is undefined (fuzz_planner found one).
-inline int clampedCell(double t, int n) {
-  if (!(t >= 1.0)) return 0;  // below the first cell, and NaN
-  if (t >= static_cast<double>(n - 1)) return std::max(n - 1, 0);
-  return static_cast<int>(t);
-}
-
 inline double wrapAngle(double a) {
   a = std::remainder(a, 2.0 * M_PI);
   return a <= -M_PI ? a + 2.0 * M_PI : a;

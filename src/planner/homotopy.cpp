@@ -35,8 +35,8 @@ HomotopyChecker::HomotopyChecker(std::vector<Vec2> radarPositions)
   cell_ = std::max(std::sqrt(extent.x() * extent.y() / static_cast<double>(points_.size())),
                    1e-9 * std::max(extent.x(), extent.y()));
   origin_ = lo;
-  nx_ = std::max(1, static_cast<int>(std::ceil(extent.x() / cell_)) + 1);
-  ny_ = std::max(1, static_cast<int>(std::ceil(extent.y() / cell_)) + 1);
+  nx_ = ceilCount(extent.x() / cell_, 0, 4096) + 1;
+  ny_ = ceilCount(extent.y() / cell_, 0, 4096) + 1;
   nx_ = std::min(nx_, 4096);
   ny_ = std::min(ny_, 4096);
   buckets_.assign(static_cast<size_t>(nx_) * ny_, {});

@@ -76,7 +76,7 @@ Polyline withLeadIn(const Polyline& path, double heading, double maxTurn,
       // The arc as a polygon circumscribed about the circle: every side is tangent to it, so the
       // turn per km along it is 1 / radius.
       Polyline lead{s};
-      const int n = std::max(1, static_cast<int>(std::ceil(sweep / 0.25)));
+      const int n = ceilCount(sweep / 0.25, 1, 1 << 20);
       const double step = sweep / n;
       const double outer = radius / std::cos(0.5 * step);
       for (int i = 1; i <= n; ++i) {

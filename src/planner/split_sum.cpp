@@ -42,7 +42,7 @@ double solveDecay(F g, double tail, double hi) {
 /// Lagrange weights of the m nodes around t (in grid units): node i0 + k gets w[k].
 template <int M>
 int lagrange(double t, std::array<double, M>& w) {
-  const int i0 = static_cast<int>(std::floor(t)) - (M / 2 - 1);
+  const int i0 = floorClamped(t, -(1 << 30), 1 << 30) - (M / 2 - 1);
   const double tau = t - i0;
   static const std::array<double, M> inverseDenominators = [] {
     std::array<double, M> d{};
@@ -178,8 +178,8 @@ SplitSum<Kernel>::SplitSum(Kernel kernel, std::vector<Vec2> points, std::vector<
   h_ = grid.smoothing * grid.spacingOverSmoothing;
   const double margin = (kOrder / 2 + 1) * h_;
   gridOrigin_ = box.min - Vec2(margin, margin);
-  nx_ = static_cast<int>(std::ceil((box.width() + 2.0 * margin) / h_)) + 1;
-  ny_ = static_cast<int>(std::ceil((box.height() + 2.0 * margin) / h_)) + 1;
+  nx_ = ceilCount((box.width() + 2.0 * margin) / h_, 1, 1 << 28) + 1;
+  ny_ = ceilCount((box.height() + 2.0 * margin) / h_, 1, 1 << 28) + 1;
   const int px = fftSize(2 * nx_), py = fftSize(2 * ny_);
   // In-place transforms (rows padded to 2 (py / 2 + 1) doubles, the spectrum's length): two
   // buffers instead of four. At 100,000 threats each is 52 MB, and touching fresh memory (page
@@ -249,11 +249,11 @@ SplitSum<Kernel>::SplitSum(Kernel kernel, std::vector<Vec2> points, std::vector<
 
 template <class Kernel>
 double SplitSum<Kernel>::nearSum(const Vec2& q) const {
-  const int cx = static_cast<int>(std::floor((q.x() - binOrigin_.x()) / binSize_));
-  const int cy = static_cast<int>(std::floor((q.y() - binOrigin_.y()) / binSize_));
+  const int cx = floorClamped((q.x() - binOrigin_.x()) / binSize_, -(1 << 30), 1 << 30);
+  const int cy = floorClamped((q.y() - binOrigin_.y()) / binSize_, -(1 << 30), 1 << 30);
   const double r2 = cutoff_ * cutoff_;
   double sum = 0.0;
-  const int reach = static_cast<int>(std::ceil(cutoff_ / binSize_));
+  const int reach = ceilCount(cutoff_ / binSize_, 0, 1 << 30);
   for (int ix = std::max(cx - reach, 0); ix <= std::min(cx + reach, binsX_ - 1); ++ix) {
     const size_t row = static_cast<size_t>(ix) * binsY_;
     const int y0 = std::max(cy - reach, 0), y1 = std::min(cy + reach, binsY_ - 1);

@@ -125,14 +125,14 @@ void ThreatDensity::buildSplit(const Rect& box) {
   // Buckets of size R; each lists the sources within 3R of any of its points (the near part's
   // support), so a query visits one bucket.
   bucketOrigin_ = box.min;
-  bucketNx_ = std::max(1, static_cast<int>(std::ceil(box.width() / split_)) + 1);
-  bucketNy_ = std::max(1, static_cast<int>(std::ceil(box.height() / split_)) + 1);
+  bucketNx_ = ceilCount(box.width() / split_, 0, 1 << 28) + 1;
+  bucketNy_ = ceilCount(box.height() / split_, 0, 1 << 28) + 1;
   buckets_.assign(static_cast<size_t>(bucketNx_) * bucketNy_, {});
   const double reach = kStepEnd * split_;
   for (uint32_t i = 0; i < sources_.size(); ++i) {
     const Vec2 q = (sources_[i].position - bucketOrigin_) / split_;
-    const int r = static_cast<int>(std::ceil(kStepEnd)) + 1;
-    const int cx = static_cast<int>(std::floor(q.x())), cy = static_cast<int>(std::floor(q.y()));
+    const int r = ceilCount(kStepEnd, 0, 1 << 20) + 1;
+    const int cx = floorClamped(q.x(), -(1 << 30), 1 << 30), cy = floorClamped(q.y(), -(1 << 30), 1 << 30);
     for (int y = std::max(cy - r, 0); y <= std::min(cy + r, bucketNy_ - 1); ++y) {
       for (int x = std::max(cx - r, 0); x <= std::min(cx + r, bucketNx_ - 1); ++x) {
         // Distance from the source to the bucket's square.
@@ -146,8 +146,8 @@ void ThreatDensity::buildSplit(const Rect& box) {
   // The far sums on nodes spaced R / 4, two nodes beyond the box on every side.
   gridStep_ = split_ / 4.0;
   gridOrigin_ = box.min - Vec2::Constant(2.0 * gridStep_);
-  gridNx_ = static_cast<int>(std::ceil(box.width() / gridStep_)) + 5;
-  gridNy_ = static_cast<int>(std::ceil(box.height() / gridStep_)) + 5;
+  gridNx_ = ceilCount(box.width() / gridStep_, 0, 1 << 28) + 5;
+  gridNy_ = ceilCount(box.height() / gridStep_, 0, 1 << 28) + 5;
   farRadar_.assign(static_cast<size_t>(gridNx_) * gridNy_, 0.0);
   farSam_.assign(farRadar_.size(), 0.0);
   if (sources_.size() >= kFftFrom) {
@@ -294,7 +294,7 @@ CostParts ThreatDensity::segment(const Vec2& a, const Vec2& b, double pieceKm) c
   const Vec2 ab = b - a;
   c.fuel = ab.norm();
   if (c.fuel <= 0.0) return c;
-  const int pieces = std::max(1, static_cast<int>(std::ceil(c.fuel / std::max(pieceKm, 1e-12))));
+  const int pieces = ceilCount(c.fuel / std::max(pieceKm, 1e-12), 1, 1 << 30);
   const double each = c.fuel / pieces;
   for (int i = 0; i < pieces; ++i) {
     for (int q = 0; q < 3; ++q) {
