@@ -50,6 +50,7 @@ class KillZoneMotionValidator : public ob::MotionValidator {
     const double len = d.norm();
     double tEnter = 1.0;
     for (const Radar& r : field_.radars) {
+      if (!(r.killRadius > 0.0)) continue;  // no kill zone (killMargin)
       const Vec2 f = a - r.position;
       const double A = d.squaredNorm(), B = 2.0 * f.dot(d),
                    C = f.squaredNorm() - r.killRadius * r.killRadius;

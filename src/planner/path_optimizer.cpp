@@ -297,7 +297,7 @@ OptimiserResult PathOptimizer::optimise(const Polyline& input,
     std::vector<std::vector<NearRadar>> near(segments);
     for (size_t i = 0; i < segments; ++i) {
       for (const Radar& r : field_.radars) {
-        if (distancePointSegment(base[i], base[i + 1], r.position) - r.killRadius < reach)
+        if (r.killRadius > 0.0 && distancePointSegment(base[i], base[i + 1], r.position) - r.killRadius < reach)
           near[i].push_back({r.position, r.killRadius, bandStiffness(r)});
       }
     }

@@ -34,7 +34,7 @@ double clearMargin(const ThreatField& field, const Polyline& path, const ThreatI
       const bool goalOn = i == last && std::abs((b - r.position).norm() - r.killRadius) <= tol &&
                           (a - b).dot(b - r.position) > 0.0;
       return startOn || goalOn ? INFINITY
-                               : distancePointSegment(a, b, r.position) - r.killRadius;
+                               : killMargin(distancePointSegment(a, b, r.position), r.killRadius);
     };
     if (index) {
       margin = std::min(margin, index->leastRadarMargin(
@@ -50,7 +50,7 @@ Polyline leaveKillCircle(const ThreatField& field, const Vec2& p, double clearan
   double best = INFINITY;
   const Radar* nearest = nullptr;
   for (const Radar& r : field.radars) {
-    const double m = (p - r.position).norm() - r.killRadius;
+    const double m = killMargin((p - r.position).norm(), r.killRadius);
     if (m < best) {
       best = m;
       nearest = &r;
@@ -65,8 +65,8 @@ Polyline leaveKillCircle(const ThreatField& field, const Vec2& p, double clearan
   // The radial step touches the circle only at p itself; the rest must be clear of every disc.
   for (const Radar& r : field.radars) {
     if (&r == nearest) continue;
-    if ((p - r.position).norm() <= r.killRadius) return {};
-    if (distancePointSegment(p, out, r.position) <= r.killRadius) return {};
+    if (killMargin((p - r.position).norm(), r.killRadius) <= 0.0) return {};
+    if (killMargin(distancePointSegment(p, out, r.position), r.killRadius) <= 0.0) return {};
   }
   return {p, out};
 }

@@ -7,7 +7,7 @@ namespace uav::planner {
 double ThreatField::radarMargin(const Vec2& a, const Vec2& b) const {
   double margin = std::numeric_limits<double>::infinity();
   for (const Radar& r : radars) {
-    margin = std::min(margin, distancePointSegment(a, b, r.position) - r.killRadius);
+    margin = std::min(margin, killMargin(distancePointSegment(a, b, r.position), r.killRadius));
   }
   return margin;
 }

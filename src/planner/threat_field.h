@@ -16,6 +16,15 @@ struct Radar {
   double gain = 1.0;        ///< multiplies 1/d^4 in the radar cost, km^4
 };
 
+/// How far a point `distance` km from a radar lies outside its kill zone, km (< 0 inside). A
+/// radar of kill radius 0 (or a removed one, -inf) has no kill zone: +inf, so it is flown past
+/// or over like a SAM site and costs only its threat term. Every kill-zone test goes through
+/// here, so that a zero radius means the same everywhere (a UAV starting on such a radar is not
+/// enclosed by a zone of no area).
+inline double killMargin(double distance, double killRadius) {
+  return killRadius > 0.0 ? distance - killRadius : INFINITY;
+}
+
 /// A surface-to-air missile site (paper section 3.1.2).
 struct SamSite {
   std::string id;

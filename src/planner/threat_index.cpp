@@ -46,8 +46,8 @@ ThreatIndex::ThreatIndex(const ThreatField& field, double reach) : reach_(std::m
   cellSize_ =
       std::max({radius, 1.0, std::sqrt(extent.x() * extent.y() / static_cast<double>(kMaxCells))});
   origin_ = lo;
-  nx_ = std::max(1, static_cast<int>(std::ceil(extent.x() / cellSize_)));
-  ny_ = std::max(1, static_cast<int>(std::ceil(extent.y() / cellSize_)));
+  nx_ = ceilCount(extent.x() / cellSize_, 1, 1 << 30);
+  ny_ = ceilCount(extent.y() / cellSize_, 1, 1 << 30);
   cells_.assign(static_cast<size_t>(nx_) * ny_, Cell{});
 
   auto insert = [&](const Vec2& c, double r, bool radar, uint32_t id) {
@@ -71,8 +71,8 @@ ThreatIndex::ThreatIndex(const ThreatField& field, double reach) : reach_(std::m
   killCell_ = std::max({2.0 * maxKill_, spacing, 1e-6,
                         std::sqrt(kext.x() * kext.y() / static_cast<double>(kMaxCells))});
   killOrigin_ = klo;
-  killNx_ = std::max(1, static_cast<int>(std::ceil(kext.x() / killCell_)));
-  killNy_ = std::max(1, static_cast<int>(std::ceil(kext.y() / killCell_)));
+  killNx_ = ceilCount(kext.x() / killCell_, 1, 1 << 30);
+  killNy_ = ceilCount(kext.y() / killCell_, 1, 1 << 30);
   killStart_.assign(static_cast<size_t>(killNx_) * killNy_ + 1, 0);
   for (int pass = 0; pass < 2; ++pass) {  // count, then fill (radar order kept in every cell)
     std::vector<uint32_t> fill(killStart_.begin(), killStart_.end() - 1);
@@ -181,11 +181,11 @@ size_t ThreatIndex::cellOf(const Vec2& p) const {
 bool ThreatIndex::lethal(const Vec2& a, const Vec2& b) const {
   if (!useGrid_) {
     for (uint32_t i = 0; i < radarPos_.size(); ++i)
-      if (distancePointSegment(a, b, radarPos_[i]) - radarKill_[i] <= 0.0) return true;
+      if (killMargin(distancePointSegment(a, b, radarPos_[i]), radarKill_[i]) <= 0.0) return true;
     return false;
   }
   auto hits = [&](uint32_t slot) {
-    return distancePointSegment(a, b, killPos_[slot]) - killRadius_[slot] <= 0.0;
+    return killMargin(distancePointSegment(a, b, killPos_[slot]), killRadius_[slot]) <= 0.0;
   };
   for (uint32_t slot : killAdded_)
     if (hits(slot)) return true;
@@ -194,7 +194,7 @@ bool ThreatIndex::lethal(const Vec2& a, const Vec2& b) const {
   // within r0 of that point is listed in that cell. The cells crossed are found column by
   // column: the segment's y-range within each column's x-range, widened by a cell's rounding.
   const auto clampCell = [](double t, int n) {
-    return std::clamp(static_cast<int>(std::floor(t)), 0, n - 1);
+    return clampedCell(t, n);
   };
   const double ax = (a.x() - killOrigin_.x()) / killCell_, ay = (a.y() - killOrigin_.y()) / killCell_;
   const double bx = (b.x() - killOrigin_.x()) / killCell_, by = (b.y() - killOrigin_.y()) / killCell_;
@@ -222,7 +222,7 @@ bool ThreatIndex::lethal(const Vec2& a, const Vec2& b) const {
 
 double ThreatIndex::radarMargin(const Vec2& a, const Vec2& b) const {
   return leastRadarMargin(
-      a, b, [&](uint32_t i) { return distancePointSegment(a, b, radarPos_[i]) - radarKill_[i]; });
+      a, b, [&](uint32_t i) { return killMargin(distancePointSegment(a, b, radarPos_[i]), radarKill_[i]); });
 }
 
 bool ThreatIndex::lethal(const Polyline& line) const {
