@@ -79,6 +79,7 @@ Runner addCompareCommand(CLI::App& app) {
     if (opt->k) sc.planner.k = *opt->k;
     const sim::TargetSpec& target = targetOption(sc, opt->target);
     const std::vector<planner::Method> methods = parseMethods(opt->methods);
+    for (planner::Method m : methods) sim::checkMethodSettings(m, sc, "--methods");
     figure::FigureOptions fig;
     int width = 0, height = 0;
     opt->draw.resolve(sc.render, width, height, fig);

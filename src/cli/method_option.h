@@ -18,7 +18,9 @@ inline void addMethodOption(CLI::App& cmd, std::string& method) {
 
 /// Sets the scenario's method when the option was given.
 inline void applyMethod(const std::string& method, sim::Scenario& sc) {
-  if (!method.empty()) sc.planner.method = *planner::parseMethod(method);
+  if (method.empty()) return;
+  sc.planner.method = *planner::parseMethod(method);
+  sim::checkMethodSettings(sc.planner.method, sc, "--method");
 }
 
 }  // namespace uav::cli

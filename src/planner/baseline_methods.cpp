@@ -24,7 +24,17 @@ Plan planGridMethod(const Planner& planner, const Vec2& start, const Vec2& goal)
   Plan plan;
   plan.k = planner.params().k;
   if (endsInKillZone(planner.field(), start, goal, plan)) return plan;
-  const GridOptions options{planner.params().grid.cellKm, planner.costPieceLength(), true};
+  const Rect& field = planner.field().battlefield;
+  const double wanted = planner.params().grid.cellKm;
+  const double cell = wanted > 0.0 ? wanted : defaultGridCell(field);
+  if (const std::string why = gridCellProblem(field, cell); !why.empty()) {
+    // Loaders and the command line refuse such a cell first (exit 2); a library caller that
+    // passed one gets an answer, not 1e10 cells.
+    plan.status = PlanStatus::NoSafePath;
+    plan.reason = "grid A*: planner.grid.cell_km " + why;
+    return plan;
+  }
+  const GridOptions options{cell, planner.costPieceLength(), true};
   GridResult r = planGrid(planner.field(), start, goal, plan.k, options);
   if (!r.found) {
     plan.status = PlanStatus::NoSafePath;

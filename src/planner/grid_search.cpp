@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <iomanip>
+#include <sstream>
 #include <queue>
 #include <vector>
 
@@ -21,12 +23,33 @@ struct Open {
 
 }  // namespace
 
+double defaultGridCell(const Rect& battlefield) {
+  constexpr double kDefault = 20.0;
+  if (gridCellProblem(battlefield, kDefault).empty()) return kDefault;
+  const double least = std::sqrt(battlefield.width() * battlefield.height() / kMaxGridCells);
+  double cell = std::ceil(least * 1000.0) / 1000.0;
+  while (!gridCellProblem(battlefield, cell).empty()) cell += 0.001;  // rounding of the counts
+  return cell;
+}
+
+std::string gridCellProblem(const Rect& battlefield, double cellKm) {
+  const double cells = std::max(1.0, std::round(battlefield.width() / cellKm)) *
+                       std::max(1.0, std::round(battlefield.height() / cellKm));
+  if (cells <= kMaxGridCells) return "";
+  const double least = std::sqrt(battlefield.width() * battlefield.height() / kMaxGridCells);
+  std::ostringstream o;
+  o << std::setprecision(15) << cellKm << " km cuts the battlefield into " << cells
+    << " cells; at most 4e6 are allowed (raise it to " << std::ceil(least * 1000.0) / 1000.0
+    << " km or more)";
+  return o.str();
+}
+
 GridResult planGrid(const ThreatField& field, const Vec2& start, const Vec2& goal, double k,
                     const GridOptions& options) {
   GridResult r;
   const Rect& box = field.battlefield;
-  r.nx = std::max(1, static_cast<int>(std::lround(box.width() / options.cellKm)));
-  r.ny = std::max(1, static_cast<int>(std::lround(box.height() / options.cellKm)));
+  r.nx = roundedCount(box.width() / options.cellKm, 1, 1 << 30);
+  r.ny = roundedCount(box.height() / options.cellKm, 1, 1 << 30);
   r.cellWidth = box.width() / r.nx;
   r.cellHeight = box.height() / r.ny;
   r.cells = static_cast<size_t>(r.nx) * static_cast<size_t>(r.ny);

@@ -22,6 +22,15 @@ struct GridOptions {
   bool astar = true;
 };
 
+/// The most cells the grid method cuts a battlefield into (memory and time stay bounded).
+constexpr double kMaxGridCells = 4.0e6;
+/// The cell size of a grid method left to size itself: 20 km, or coarser on a field so large
+/// that 20 km cells would be more than kMaxGridCells (rounded up to a metre).
+double defaultGridCell(const Rect& battlefield);
+/// Why cells of `cellKm` cannot cut `battlefield` (more than kMaxGridCells of them, with the
+/// least size that fits), or "" when they can.
+std::string gridCellProblem(const Rect& battlefield, double cellKm);
+
 struct GridResult {
   bool found = false;
   std::string reason;  ///< why not, when !found

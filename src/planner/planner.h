@@ -36,7 +36,9 @@ struct RefinedParams {
 
 /// The grid baseline's settings.
 struct GridParams {
-  double cellKm = 20.0;  ///< wanted cell size, km (the grid tiles the battlefield exactly)
+  /// Wanted cell size, km (the grid tiles the battlefield exactly); 0: sized from the field
+  /// (defaultGridCell: 20 km, coarser on a field too large for 4e6 such cells).
+  double cellKm = 0.0;
 };
 
 /// OMPL RRT*'s settings. An iteration budget and a seed instead of a time budget, so that the

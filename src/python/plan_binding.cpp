@@ -55,6 +55,7 @@ py::dict plan(const py::object& scenario, const py::object& target, const py::ob
   auto sc = std::make_shared<sim::Scenario>(scenarioArgument(scenario, "scenario"));
   if (!method.is_none())
     sc->planner.method = *planner::parseMethod(choiceOf(method, "method", planner::methodNames()));
+  sim::checkMethodSettings(sc->planner.method, *sc, "method=");
   if (!k.is_none()) sc->planner.k = numberIn(k, "k", 0.0, 1.0);
   const size_t goal = targetIndex(*sc, target);
   // The roadmap and the search (seconds at 100,000 threats) on a thread of their own, so that

@@ -11,6 +11,7 @@
 #include <unordered_map>
 #include <sstream>
 
+#include "planner/grid_search.h"
 #include "sim/json_reader.h"
 
 namespace uav::sim {
@@ -570,7 +571,13 @@ void readSim(ObjectReader& root, Draft& draft) {
   if (auto v = section->number("dt_s", kOptional, Range::above(0.0))) sim.dt = *v;
   if (auto v = section->number("time_limit_s", kOptional, Range::above(0.0))) sim.timeLimit = *v;
   constexpr double kMaxSteps = 1.0e7;  // a bound on the run's length, so no file can make it hang
-  if (sim.timeLimit / sim.dt > kMaxSteps) {
+  if (sim.dt > sim.timeLimit) {
+    // One step would carry the run past its limit (a hit at t = 1e300 s, reported as in time).
+    root.problems().add(section->pathOf("dt_s"),
+                        json::formatNumber(sim.dt) + " s is longer than time_limit_s (" +
+                            json::formatNumber(sim.timeLimit) +
+                            " s); expected a step no longer than the run");
+  } else if (sim.timeLimit / sim.dt > kMaxSteps) {
     root.problems().add(
         section->path(),
         "time_limit_s / dt_s = " + json::formatNumber(sim.timeLimit / sim.dt) +
@@ -676,22 +683,30 @@ void checkPositions(const Draft& draft, Problems& problems) {
   }
 }
 
-/// The grid method's cells must fit in memory and time: at most 4e6 of the battlefield.
+/// The grid method's cells must fit in memory and time: at most 4e6 of the battlefield. Checked
+/// only when the grid method is the scenario's (another method never reads the setting; the
+/// command line's --method grid checks it then, cli::applyMethod); a grid sized from the field
+/// always fits.
 void checkGridCells(const Draft& draft, Problems& problems) {
   if (!draft.battlefieldOk) return;
-  const planner::Rect& r = draft.scenario.threats.battlefield;
-  const double cell = draft.scenario.planner.grid.cellKm;
-  const double cells = std::max(1.0, std::round(r.width() / cell)) *
-                       std::max(1.0, std::round(r.height() / cell));
-  constexpr double kMaxCells = 4.0e6;
-  if (cells > kMaxCells) {
-    const double least = std::sqrt(r.width() * r.height() / kMaxCells);
-    problems.add("planner.grid.cell_km",
-                 json::formatNumber(cell) + " km cuts the battlefield into " +
-                     json::formatNumber(cells) + " cells; at most 4e6 are allowed (raise it to " +
-                     json::formatNumber(std::ceil(least * 1000.0) / 1000.0) + " km or more)");
-  }
+  const planner::PlannerParams& params = draft.scenario.planner;
+  if (params.method != planner::Method::Grid || !(params.grid.cellKm > 0.0)) return;
+  const std::string why =
+      planner::gridCellProblem(draft.scenario.threats.battlefield, params.grid.cellKm);
+  if (!why.empty()) problems.add("planner.grid.cell_km", why);
 }
+
+}  // namespace
+
+void checkMethodSettings(planner::Method method, const Scenario& sc, const std::string& how) {
+  if (method != planner::Method::Grid || !(sc.planner.grid.cellKm > 0.0)) return;
+  const std::string why = planner::gridCellProblem(sc.threats.battlefield, sc.planner.grid.cellKm);
+  if (!why.empty())
+    throw ScenarioError({sc.sourcePath + ": planner.grid.cell_km: " + why + " (the grid method, " +
+                         how + ")"});
+}
+
+namespace {
 
 /// Radar and SAM ids share one name space; target ids have their own.
 void checkIds(const Draft& draft, Problems& problems) {

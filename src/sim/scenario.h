@@ -110,6 +110,11 @@ class ScenarioError : public std::runtime_error {
 /// (unknown keys, wrong types, out-of-range values, with the JSON path of each).
 Scenario loadScenario(const std::string& path);
 
+/// Refuses, as the loader would have had the file chosen `method`, the settings of `method` that
+/// cannot be used on this scenario (the grid method's planner.grid.cell_km): throws
+/// ScenarioError naming the file, the key and `how` the method was chosen (e.g. "--method").
+void checkMethodSettings(planner::Method method, const Scenario& sc, const std::string& how);
+
 /// What a scenario may hold (tests lower it to check the message past it).
 struct ScenarioLimits {
   size_t maxThreats = kMaxThreats;

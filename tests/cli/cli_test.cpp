@@ -484,9 +484,34 @@ TEST(Cli, MethodOptionAndKeysAreCheckedWithTheirNames) {
                        "\"refined\", \"grid\", \"rrtstar\""),
             std::string::npos)
       << r.out;
-  EXPECT_NE(r.out.find("planner.grid.cell_km: 0.001 km cuts the battlefield into"), std::string::npos)
-      << r.out;
+  // The grid's cell belongs to the grid method: not checked while another method plans.
+  EXPECT_EQ(r.out.find("planner.grid.cell_km"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("planner.rrtstar.iterations: 0 is out of range"), std::string::npos) << r.out;
+}
+
+// A grid cell too fine for the field is refused when, and only when, the grid method is chosen:
+// by the file, by --method or by compare's --methods (exit 2, the file and the key named).
+TEST(Cli, AGridCellTooFineIsRefusedOnlyWhenTheGridMethodIsChosen) {
+  const fs::path paper = paperWith("fine-cell-paper", [](nlohmann::json& j) {
+    j["planner"]["grid"] = {{"cell_km", 0.001}};
+  });
+  EXPECT_EQ(run("validate " + paper.string()).status, 0);
+  const std::string named = paper.string() + ": planner.grid.cell_km: 0.001 km cuts the battlefield into";
+  for (const std::string& cmd : {"plan " + paper.string() + " --method grid",
+                                "compare " + paper.string() + " --methods paper,grid --out /tmp/uavsim-fine-cell"}) {
+    const Result r = run(cmd);
+    EXPECT_EQ(r.status, 2) << cmd << "\n" << r.out;
+    EXPECT_NE(r.out.find(named), std::string::npos) << cmd << "\n" << r.out;
+  }
+  const fs::path grid = paperWith("fine-cell-grid", [](nlohmann::json& j) {
+    j["planner"]["method"] = "grid";
+    j["planner"]["grid"] = {{"cell_km", 0.001}};
+  });
+  const Result r = run("validate " + grid.string());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.out.find(grid.string() + ": planner.grid.cell_km: 0.001 km cuts the battlefield into"),
+            std::string::npos)
+      << r.out;
 }
 
 // The world flies a refined plan as it flies a paper plan; the summary names the method and
