@@ -240,7 +240,8 @@ void bindWorld(py::module_& m) {
               return std::string(sim::toString(x.outcome()));
             });
           },
-          "'running', 'all_targets_hit', 'no_safe_path', 'time_limit' or 'destroyed'.")
+          "'running', 'all_targets_hit', 'no_safe_path', 'time_limit', 'destroyed', "
+          "'interrupted' or 'unreachable_with_turn_limit' (docs/errors.md).")
       .def_property_readonly(
           "uav", [](PyWorld& w) { return w.read("uav", uavDict); },
           "{'position_km': (x, y), 'heading_deg': h} now (h is NaN before the first plan).")

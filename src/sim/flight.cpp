@@ -7,6 +7,49 @@ namespace uav::sim {
 
 using planner::wrapAngle;
 
+namespace {
+
+/// How much room the UAV at p heading h has to circle at radius r inside the bounds: the least
+/// gap between its turn circle and the borders, on the roomier side, km (< 0: neither circle
+/// fits). With room >= 0 it can always stay inside by circling.
+double roomToCircle(const planner::Rect& b, const Vec2& p, double h, double r) {
+  double best = -INFINITY;
+  for (double side : {1.0, -1.0}) {
+    const Vec2 c = p + side * r * Vec2(-std::sin(h), std::cos(h));
+    best = std::max(best, std::min({c.x() - r - b.min.x(), b.max.x() - c.x() - r,
+                                    c.y() - r - b.min.y(), b.max.y() - c.y() - r}));
+  }
+  return best;
+}
+
+double boundsTolerance(const planner::Rect& b) {
+  const double d = b.diagonal();
+  return std::isfinite(d) ? 1e-9 * std::max(1.0, d) : 0.0;
+}
+
+bool within(const planner::Rect& b, const Vec2& p, double tol) {
+  return p.x() >= b.min.x() - tol && p.x() <= b.max.x() + tol && p.y() >= b.min.y() - tol &&
+         p.y() <= b.max.y() + tol;
+}
+
+}  // namespace
+
+double largestTurnRadiusInside(const planner::Rect& b, const FlightState& s) {
+  double best = 0.0;
+  for (double side : {1.0, -1.0}) {
+    const Vec2 n = side * Vec2(-std::sin(s.heading), std::cos(s.heading));
+    // The circle's centre p + r n keeps r from each border: r (1 -+ n) <= the gap, per axis.
+    double r = INFINITY;
+    const double gaps[4] = {s.position.x() - b.min.x(), b.max.x() - s.position.x(),
+                            s.position.y() - b.min.y(), b.max.y() - s.position.y()};
+    const double coefs[4] = {1.0 - n.x(), 1.0 + n.x(), 1.0 - n.y(), 1.0 + n.y()};
+    for (int i = 0; i < 4; ++i)
+      if (coefs[i] > 1e-12) r = std::min(r, std::max(gaps[i], 0.0) / coefs[i]);
+    best = std::max(best, r);
+  }
+  return best;
+}
+
 PathFollower::PathFollower(Polyline path) : path_(std::move(path)) {
   cumulative_.assign(path_.size(), 0.0);
   for (size_t i = 1; i < path_.size(); ++i)
@@ -23,9 +66,10 @@ Vec2 PathFollower::pointAt(double arc) const {
   return path_[i - 1] + t * (path_[i] - path_[i - 1]);
 }
 
-void PathFollower::updateProgress(const Vec2& p) {
-  // Search a short window ahead only: the nearest point overall may lie on a later pass.
-  const double window = progress_ + 10.0;
+void PathFollower::updateProgress(const Vec2& p, double turnRadius) {
+  // Search a short window ahead only: the nearest point overall may lie on a later pass. A
+  // wide turn strays further from the path before it rejoins it.
+  const double window = progress_ + std::max(10.0, 4.0 * turnRadius);
   double bestDist = INFINITY, bestArc = progress_;
   size_t bestSeg = segment_;
   for (size_t i = segment_; i + 1 < path_.size() && cumulative_[i] <= window; ++i) {
@@ -49,10 +93,16 @@ PathFollower::SubStep PathFollower::subStep(FlightState& s, double ds, const Fli
   const double total = cumulative_.back();
   const Vec2 end = path_.back();
   const double maxTurn = lim.maxTurnPerKm * ds;
+  // Pursuit of a point `lookahead` km ahead; a UAV whose turn circle is wider than that aims
+  // 2.5 turn radii ahead, beyond both its turn circles on a straight path (the paper's UAV,
+  // turning at 60 deg/km on a 0.95 km radius, keeps the 2 km lookahead).
+  const double radius = lim.turnRadius();
+  const bool wideTurns = radius > lim.lookahead;
+  const double lookahead = wideTurns ? 2.5 * radius : lim.lookahead;
 
   // Close to the end with the end ahead within the turn limit: land exactly on it.
   const Vec2 toEnd = end - s.position;
-  if (toEnd.norm() <= ds + 1e-9 && total - progress_ <= lim.lookahead + ds) {
+  if (toEnd.norm() <= ds + 1e-9 && total - progress_ <= lookahead + ds) {
     const double turn =
         toEnd.norm() > 1e-12 ? wrapAngle(std::atan2(toEnd.y(), toEnd.x()) - s.heading) : 0.0;
     // The turn limit is per km: a shorter last step allows a proportionally smaller turn.
@@ -66,39 +116,90 @@ PathFollower::SubStep PathFollower::subStep(FlightState& s, double ds, const Fli
     }
   }
 
-  const Vec2 aim = pointAt(std::min(progress_ + lim.lookahead, total));
+  const Vec2 aim = pointAt(std::min(progress_ + lookahead, total));
   const Vec2 toAim = aim - s.position;
-  const double wanted =
+  double wanted =
       toAim.norm() > 1e-12
           ? std::clamp(wrapAngle(std::atan2(toAim.y(), toAim.x()) - s.heading), -maxTurn, maxTurn)
           : 0.0;
 
-  // Prefer the wanted turn; if that sub-step would touch a kill zone, take the allowed turn
-  // closest to it that stays clear (the plan keeps clear, but cutting a corner might not).
+  // A UAV whose turn circle is wider than the lookahead: an aim inside its turn circle on its
+  // side cannot be reached by turning towards it (pure pursuit would orbit it for ever): fly
+  // straight on until it lies outside the circle, then turn onto it (the loiter-and-approach).
+  // A UAV turning tighter, as the paper's, reaches its aims by pursuit: its flights stay as
+  // they were.
+  if (wideTurns) {
+    const double ahead = toAim.dot(Vec2(std::cos(s.heading), std::sin(s.heading)));
+    const double aside = std::abs(toAim.dot(Vec2(-std::sin(s.heading), std::cos(s.heading))));
+    if (ahead * ahead + (aside - radius) * (aside - radius) < radius * radius) {
+      wanted = 0.0;
+      loitered_ = true;
+    }
+  }
+  // Two whole turns of heading without a kilometre of progress along the path (outside the
+  // end's arrive radius), turns wider than the lookahead: the UAV is circling, and would until
+  // the time limit. (A loiter-and-approach turns once at most.)
+  if (progress_ > progressMark_ + 1.0) {
+    progressMark_ = progress_;
+    turnedRad_ = 0.0;
+  }
+  if (wideTurns && turnedRad_ > 4.0 * M_PI) {
+    trouble_ = FlightTrouble::KeptCircling;
+    return {};
+  }
+
+  // Prefer the wanted turn; if that sub-step would touch a kill zone or leave the UAV no room
+  // to circle inside the battlefield, take the allowed turn closest to it that keeps clear and
+  // has room (the plan keeps clear, but cutting a corner might not); failing that, one that
+  // keeps clear and inside with the most room; failing that, the clearest.
   auto stepWith = [&](double turn) {
     const double h = wrapAngle(s.heading + turn);
     return Vec2(s.position + ds * Vec2(std::cos(h), std::sin(h)));
   };
+  const double tol = boundsTolerance(lim.bounds);
+  // A battlefield narrower than the turn circle has room nowhere: then inside is all it asks.
+  const bool circleFits = 2.0 * radius <= std::min(lim.bounds.width(), lim.bounds.height());
+  auto room = [&](double turn) {
+    const Vec2 q = stepWith(turn);
+    if (!circleFits) return within(lim.bounds, q, tol) ? 0.0 : -INFINITY;
+    return roomToCircle(lim.bounds, q, wrapAngle(s.heading + turn), radius);
+  };
   double turn = wanted;
-  if (threats.radarMargin(s.position, stepWith(turn)) <= 0.0) {
-    double bestMargin = -INFINITY;
+  if (threats.radarMargin(s.position, stepWith(turn)) <= 0.0 || room(turn) < -tol) {
+    // Tiers: 2 clear with room, 1 clear and inside, 0 neither; within a tier 2 the closest to
+    // the wanted turn, within tier 1 the most room, within tier 0 the largest margin.
+    int bestTier = -1;
+    double bestMargin = -INFINITY, bestRoom = -INFINITY;
     constexpr int kTries = 24;
     for (int i = 0; i <= kTries; ++i) {
       const double t = -maxTurn + 2.0 * maxTurn * i / kTries;
-      const double m = threats.radarMargin(s.position, stepWith(t));
-      const bool better =
-          (m > 0.0 && (bestMargin <= 0.0 || std::abs(t - wanted) < std::abs(turn - wanted))) ||
-          (bestMargin <= 0.0 && m > bestMargin);
+      const Vec2 q = stepWith(t);
+      const double m = threats.radarMargin(s.position, q);
+      const double r = room(t);
+      const int tier = m > 0.0 ? (r >= -tol ? 2 : within(lim.bounds, q, tol) ? 1 : 0) : 0;
+      bool better = tier > bestTier;
+      if (tier == bestTier) {
+        if (tier == 2) better = std::abs(t - wanted) < std::abs(turn - wanted);
+        if (tier == 1) better = r > bestRoom;
+        if (tier == 0) better = m > bestMargin;
+      }
       if (better) {
+        bestTier = tier;
         bestMargin = m;
+        bestRoom = r;
         turn = t;
       }
     }
   }
+  if (!within(lim.bounds, stepWith(turn), tol)) {
+    trouble_ = FlightTrouble::CannotStayInside;  // stopped before the border
+    return {};
+  }
   const Vec2 next = stepWith(turn);
   s.heading = wrapAngle(s.heading + turn);
   s.position = next;
-  updateProgress(next);
+  updateProgress(next, radius);
+  if (toEnd.norm() > lim.arriveRadius) turnedRad_ += std::abs(turn);
   return {turn, ds};
 }
 

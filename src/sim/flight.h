@@ -19,7 +19,30 @@ struct FlightLimits {
   double maxTurnPerKm = M_PI / 3.0;  ///< rad per km flown
   double subStep = 1.0;              ///< km; the paper's 1 km step
   double lookahead = 2.0;            ///< km ahead on the path that the UAV steers at
+  /// The UAV stays inside: no sub-step ends outside it (FlightTrouble::CannotStayInside when
+  /// no heading within the turn limit keeps it in). Unbounded by default.
+  planner::Rect bounds{Vec2::Constant(-INFINITY), Vec2::Constant(INFINITY)};
+  /// Close enough to the path's end to count as there (the hit radius): the loiter-and-approach
+  /// is not needed within it.
+  double arriveRadius = 0.0;
+
+  /// The radius of the UAV's tightest turn, km.
+  double turnRadius() const { return 1.0 / maxTurnPerKm; }
 };
+
+/// Why a flight stopped short of its path's end, besides a kill zone.
+enum class FlightTrouble {
+  None,
+  /// Every heading within the turn limit would leave the battlefield: the UAV stops before it.
+  CannotStayInside,
+  /// The UAV turned twice round without a kilometre of progress along the path, or without
+  /// reaching its end.
+  KeptCircling,
+};
+
+/// The largest turn radius whose circle, on one side or the other, fits inside `bounds` at `s`
+/// (0 on the border heading out), km: what a UAV stopped there would have needed.
+double largestTurnRadiusInside(const planner::Rect& bounds, const FlightState& s);
 
 /// Follows one polyline. Progress along it only moves forward, so a path that doubles back
 /// near itself is still flown in order.
@@ -39,6 +62,12 @@ class PathFollower {
 
   /// True once the UAV has reached the last point of the path (within one sub-step).
   bool finished() const { return finished_; }
+  /// What stopped the flight short of the end (None while it can go on). The UAV has not moved
+  /// past the point where it stopped.
+  FlightTrouble trouble() const { return trouble_; }
+  /// True once the path's end lay inside the UAV's turn circle, out of reach by turning, so
+  /// that it flew straight on until it could turn onto it (the loiter-and-approach).
+  bool loitered() const { return loitered_; }
   const Polyline& path() const { return path_; }
   /// Arc length flown along the path so far (of its projection), km.
   double progress() const { return progress_; }
@@ -51,24 +80,29 @@ class PathFollower {
   /// One sub-step of at most ds km.
   SubStep subStep(FlightState& s, double ds, const FlightLimits& lim,
                   const planner::ThreatIndex& threats);
-  void updateProgress(const Vec2& p);
+  void updateProgress(const Vec2& p, double turnRadius);
   Vec2 pointAt(double arc) const;
 
   Polyline path_;
   std::vector<double> cumulative_;  ///< arc length at each vertex, km
   size_t segment_ = 0;              ///< segment holding progress_
   double progress_ = 0.0;
+  double progressMark_ = 0.0;  ///< progress when it last grew by a kilometre
+  double turnedRad_ = 0.0;     ///< heading turned since then, outside the end's arrive radius
   bool finished_ = true;
+  bool loitered_ = false;
+  FlightTrouble trouble_ = FlightTrouble::None;
 };
 
 template <typename OnSubStep>
 double PathFollower::fly(FlightState& state, double distance, const FlightLimits& limits,
                          const planner::ThreatIndex& threats, OnSubStep&& onSubStep) {
   double flown = 0.0;
-  while (distance > 1e-12 && !finished_) {
+  while (distance > 1e-12 && !finished_ && trouble_ == FlightTrouble::None) {
     const double ds = std::min(limits.subStep, distance);
     const FlightState before = state;
     const SubStep step = subStep(state, ds, limits, threats);
+    if (trouble_ != FlightTrouble::None) break;  // not moved
     flown += step.length;
     distance -= ds;
     if (!onSubStep(before, state, step.turn, step.length)) break;

@@ -68,7 +68,16 @@ struct DestructionRecord {
   double killRadius = 0.0;  ///< of the radar, km
 };
 
-enum class Outcome { Running, AllTargetsHit, NoSafePath, TimeLimit, Destroyed, Interrupted };
+/// How a run ended. New outcomes go last: the state hash holds the number.
+enum class Outcome {
+  Running,
+  AllTargetsHit,
+  NoSafePath,
+  TimeLimit,
+  Destroyed,
+  Interrupted,
+  UnreachableWithTurnLimit,  ///< the UAV's turn radius kept it from the target or the field
+};
 std::string_view toString(Outcome o);
 
 struct Recording {

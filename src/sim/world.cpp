@@ -79,6 +79,8 @@ std::string_view toString(Outcome o) {
       return "destroyed";
     case Outcome::Interrupted:
       return "interrupted";
+    case Outcome::UnreachableWithTurnLimit:
+      return "unreachable_with_turn_limit";
   }
   return "unknown";
 }
@@ -86,6 +88,8 @@ std::string_view toString(Outcome o) {
 World::World(Scenario scenario) : scenario_(std::move(scenario)) {
   dt_ = scenario_.sim.dt;
   limits_.maxTurnPerKm = scenario_.uav.maxTurnRad;
+  limits_.bounds = scenario_.threats.battlefield;
+  limits_.arriveRadius = scenario_.uav.hitRadius;
   uav_.position = scenario_.uav.start;
   uav_.heading = scenario_.uav.headingRad;  // NaN: set by the first plan
   for (const TargetSpec& t : scenario_.targets) {
@@ -178,6 +182,7 @@ void World::applyEvents() {
     planner::ThreatChange c;
     switch (e.kind) {
       case ThreatEvent::Kind::AddRadar:
+        radarAppeared_[e.radar.id] = time_;
         c.kind = planner::ThreatChange::Kind::AddRadar;
         c.radar = e.radar;
         changes.push_back(std::move(c));
@@ -225,7 +230,7 @@ const planner::Radar* World::killZoneAroundUav() const {
   const planner::Radar* by = nullptr;
   double worst = -tol;
   for (const planner::Radar& r : field.radars) {
-    const double margin = (uav_.position - r.position).norm() - r.killRadius;
+    const double margin = planner::killMargin((uav_.position - r.position).norm(), r.killRadius);
     if (margin < worst) {
       worst = margin;
       by = &r;
@@ -377,21 +382,31 @@ bool World::flyUav(double dt) {
   const planner::ThreatIndex& index = planner_->threatIndex();
   follower_.fly(uav_, distance, limits_, index,
                 [&](const FlightState& a, const FlightState& b, double turn, double ds) {
+                  const double margin = index.radarMargin(a.position, b.position);
+                  // The follower keeps out whenever a heading within the turn limit does; when
+                  // none does, the UAV is inside now. (b is uav_ itself, which
+                  // killZoneAroundUav looks at.) A radar that popped up since the plan was made
+                  // too close ahead destroys it; a zone the plan knew is entered only because
+                  // the turn limit could not follow the plan: the run ends before it
+                  // (stopForTurnLimit), where the UAV was, and this sub-step is not flown.
+                  const planner::Radar* zone = nullptr;
+                  if (margin < -tol && index.radarMargin(b.position, b.position) < -tol)
+                    zone = killZoneAroundUav();
+                  if (zone != nullptr && !poppedUpSincePlan(*zone)) {
+                    uav_ = a;
+                    turnLimitZone_ = zone->id;
+                    return false;
+                  }
                   distanceFlown_ += ds;
                   planner::CostParts c = model.segment(a.position, b.position);
                   c.sam *= ds / piece;  // a flown piece of `piece` km carries one SAM term
                   flownCost_ += c;
-                  const double margin = index.radarMargin(a.position, b.position);
                   minRadarMargin_ = std::min(minRadarMargin_, margin);
                   // The turn rate of this sub-step, rad per km flown (the limit is per km).
                   if (ds > 1e-9) maxTurnPerKm_ = std::max(maxTurnPerKm_, std::abs(turn) / ds);
                   flown += ds;
-                  // The follower keeps out whenever a heading within the turn limit does; when
-                  // none does (a radar popped up too close ahead), the UAV is inside now. (b is
-                  // uav_ itself, which killZoneAroundUav looks at.)
-                  if (margin >= -tol || index.radarMargin(b.position, b.position) >= -tol) return true;
-                  enteredZone = killZoneAroundUav();
-                  if (enteredZone == nullptr) return true;
+                  if (zone == nullptr) return true;
+                  enteredZone = zone;
                   enteredAfter = flown / scenario_.uav.speed;
                   return false;
                 });
@@ -400,12 +415,68 @@ bool World::flyUav(double dt) {
     destroy(*enteredZone, time_,
             "it flew into the kill zone of radar " + enteredZone->id +
                 ", which lay too close ahead to turn away from");
+    return true;
   }
-  return enteredAfter.has_value();
+  if (follower_.loitered() && loiterEventPlan_ != activePlanId_) {
+    loiterEventPlan_ = activePlanId_;
+    char what[320];
+    std::snprintf(what, sizeof what,
+                  "%s lay inside the UAV's turn circle (radius %.3f km): it flies straight on "
+                  "until it can turn onto it (loiter-and-approach)",
+                  scenario_.targets[current_].id.c_str(), limits_.turnRadius());
+    recording_.events.push_back({time_ + flown / scenario_.uav.speed, what});
+  }
+  if (follower_.trouble() != FlightTrouble::None || !turnLimitZone_.empty()) stopForTurnLimit();
+  return false;
+}
+
+bool World::poppedUpSincePlan(const planner::Radar& r) const {
+  const auto it = radarAppeared_.find(r.id);
+  const Replan* plan = activePlan();
+  return it != radarAppeared_.end() && (plan == nullptr || it->second >= plan->time);
+}
+
+void World::stopForTurnLimit() {
+  const double radius = limits_.turnRadius();
+  const double degPerKm = scenario_.uav.maxTurnRad * 180.0 / M_PI;
+  const std::string& target = scenario_.targets[current_].id;
+  char what[600];
+  if (!turnLimitZone_.empty()) {
+    std::snprintf(what, sizeof what,
+                  "at t = %.0f s the UAV could not follow its path to %s without entering the "
+                  "kill zone of radar %s: it turns at most %.6g deg/km, on a circle of radius "
+                  "%.3f km, too wide for the path's turns there; it stopped outside the zone",
+                  time_, target.c_str(), turnLimitZone_.c_str(), degPerKm, radius);
+  } else if (follower_.trouble() == FlightTrouble::CannotStayInside) {
+    const double fits = largestTurnRadiusInside(limits_.bounds, uav_);
+    std::snprintf(what, sizeof what,
+                  "at t = %.0f s the UAV could not follow its path to %s without leaving the "
+                  "battlefield: it turns at most %.6g deg/km, on a circle of radius %.3f km; a "
+                  "turn radius of at most %.3f km (max_turn_deg_per_km %.6g or more) would have "
+                  "kept it inside there",
+                  time_, target.c_str(), degPerKm, radius, fits,
+                  fits > 0.0 ? 180.0 / (M_PI * fits) : INFINITY);
+  } else {
+    // The goal lies on the circle tangent to the heading of radius (x^2 + y^2) / (2 |y|); a
+    // tighter turn reaches it by turning at once.
+    const Vec2 to = targets_[current_].known - uav_.position;
+    const double x = to.dot(Vec2(std::cos(uav_.heading), std::sin(uav_.heading)));
+    const double y = std::abs(to.dot(Vec2(-std::sin(uav_.heading), std::cos(uav_.heading))));
+    const double needed = y > 1e-12 ? (x * x + y * y) / (2.0 * y) : INFINITY;
+    std::snprintf(what, sizeof what,
+                  "at t = %.0f s the UAV had circled twice without getting on along "
+                  "its path to %s or within its hit radius of %.6g km: it turns at most %.6g "
+                  "deg/km, on a circle of radius %.3f km; from where it is, a turn radius of at "
+                  "most %.3f km (max_turn_deg_per_km %.6g or more) would reach it",
+                  time_, target.c_str(), scenario_.uav.hitRadius, degPerKm, radius, needed,
+                  180.0 / (M_PI * needed));
+  }
+  recording_.events.push_back({time_, what});
+  finish(Outcome::UnreachableWithTurnLimit, what);
 }
 
 void World::detectHits() {
-  if (current_ < 0) return;
+  if (current_ < 0 || done()) return;
   TargetState& t = targets_[current_];
   if ((t.position - uav_.position).norm() > scenario_.uav.hitRadius) return;
   t.hit = true;

@@ -6,6 +6,7 @@
 #include <functional>
 #include <memory>
 #include <optional>
+#include <unordered_map>
 
 #include "planner/planner.h"
 #include "sim/flight.h"
@@ -98,6 +99,11 @@ class World {
   /// not turn away from (a pop-up too close ahead): the run then ended there, time_ is the
   /// moment it entered.
   bool flyUav(double dt);
+  /// Ends the run as UnreachableWithTurnLimit: the follower could not go on (its trouble()),
+  /// with the turn radius the UAV has and the one it would have needed.
+  void stopForTurnLimit();
+  /// True when `r` appeared (an add_radar event) at or after the active plan was made.
+  bool poppedUpSincePlan(const planner::Radar& r) const;
   void detectHits();
   void record();
 
@@ -117,6 +123,9 @@ class World {
   std::optional<ReplanReason> pendingReplan_;
   int activePlanId_ = -1;
   PathFollower follower_;
+  int loiterEventPlan_ = -1;  ///< the plan whose loiter-and-approach the record has told
+  std::unordered_map<std::string, double> radarAppeared_;  ///< pop-up radar id -> its time, s
+  std::string turnLimitZone_;  ///< the known zone the turn limit would have flown it into
   FlightLimits limits_;
   double time_ = 0.0;
   double dt_ = 0.0;

@@ -18,3 +18,8 @@ target_link_libraries(scenario_fuzz_test PRIVATE uavsim_sim)
 # byte, the ceiling on events (label unit).
 uavsim_test(streamed_output_test unit streamed_output_test.cpp)
 target_link_libraries(streamed_output_test PRIVATE uavsim_sim)
+
+# Geometry answers at the edges: zero kill radius, the coordinate limit, grid cells of an unused
+# method, a turn limit too low for the target, a step longer than the run (label sim).
+uavsim_test(geometry_answers_test sim geometry_answers_test.cpp)
+target_link_libraries(geometry_answers_test PRIVATE uavsim_sim)

@@ -159,9 +159,11 @@ void checkMission(uint64_t seed, Tally& tally) {
       EXPECT_TRUE(w.recording().destroyed.has_value()) << what;
       EXPECT_TRUE(w.threats().inKillZone(w.uav().position)) << what;
       break;
+    case Outcome::UnreachableWithTurnLimit:  // its own tests: tests/sim/turn_limit_test.cpp
     case Outcome::Running:
     case Outcome::Interrupted:
-      ADD_FAILURE() << what << " ended as " << toString(w.outcome());
+      ADD_FAILURE() << what << " ended as " << toString(w.outcome()) << ": "
+                    << w.recording().outcomeReason;
       break;
   }
 }
