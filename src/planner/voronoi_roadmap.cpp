@@ -35,6 +35,47 @@ Vec2 circumcentre(const ThreatField& field, Delaunay::Face_handle f) {
   return a + Vec2((ac.y() * ab2 - ab.y() * ac2) / d, (ab.x() * ac2 - ac.x() * ab2) / d);
 }
 
+/// Beyond the field from the midpoint of generators ga and gb: where a flat face's vertex stands.
+double farFromField(const ThreatField& field, uint32_t ga, uint32_t gb) {
+  const Rect& rect = field.battlefield;
+  const Vec2 mid = 0.5 * (field.threatPosition(ga) + field.threatPosition(gb));
+  return rayLength(rect) + (mid - 0.5 * (rect.min + rect.max)).norm();
+}
+
+/// The Voronoi vertex of a finite face as seen from its edge (ga, gb): the circumcentre, or, for
+/// a face so flat that the rounded circumcentre is not finite (its denominator underflows while
+/// the exact predicates still see a triangle: a point 1e-320 km off the line of two others), a
+/// point farFromField(...) km from the edge's midpoint along its bisector, on the side where the
+/// exact circumcentre lies. That side follows from exact predicates: the circumcentre lies off the
+/// face's longest edge p0p1, towards its third point p2 when p2 is outside the circle on p0p1 as
+/// diameter, away from it when inside.
+Vec2 voronoiVertex(const ThreatField& field, Delaunay::Face_handle f, uint32_t ga, uint32_t gb,
+                   bool* flat = nullptr) {
+  const Vec2 centre = circumcentre(field, f);
+  if (flat) *flat = !(std::isfinite(centre.x()) && std::isfinite(centre.y()));
+  if (std::isfinite(centre.x()) && std::isfinite(centre.y())) return centre;
+  uint32_t g[3] = {f->vertex(0)->info().threat, f->vertex(1)->info().threat,
+                   f->vertex(2)->info().threat};
+  std::sort(g, g + 3);
+  auto site = [&](uint32_t i) { return field.threatPosition(i); };
+  auto point = [](const Vec2& v) { return Kernel::Point_2(v.x(), v.y()); };
+  int longest = 0;  // the edge g[k] g[k + 1 mod 3] of largest length
+  for (int k = 1; k < 3; ++k)
+    if ((site(g[(k + 1) % 3]) - site(g[k])).squaredNorm() >
+        (site(g[(longest + 1) % 3]) - site(g[longest])).squaredNorm())
+      longest = k;
+  const Vec2 p0 = site(g[longest]), p1 = site(g[(longest + 1) % 3]), p2 = site(g[(longest + 2) % 3]);
+  const bool left = CGAL::orientation(point(p0), point(p1), point(p2)) == CGAL::LEFT_TURN;
+  const bool inside =
+      CGAL::side_of_bounded_circle(point(p0), point(p1), point(p2)) == CGAL::ON_BOUNDED_SIDE;
+  const Vec2 longNormal = Vec2(-(p1 - p0).y(), (p1 - p0).x()).normalized();
+  const double side = (left ? 1.0 : -1.0) * (inside ? -1.0 : 1.0);  // along longNormal
+  const Vec2 ab = site(gb) - site(ga);
+  Vec2 normal = Vec2(-ab.y(), ab.x()).normalized();
+  if (side * normal.dot(longNormal) < 0.0) normal = -normal;
+  return 0.5 * (site(ga) + site(gb)) + farFromField(field, ga, gb) * normal;
+}
+
 /// The whole bisector line of a and b, clipped, parameterised from the point of the line nearest
 /// the field centre.
 void addBisectorLine(const Rect& rect, const Vec2& a, const Vec2& b, double big, uint32_t ga,
@@ -115,14 +156,15 @@ void addDualOf(const ThreatField& field, const Delaunay& dt, Delaunay::Face_hand
   const auto other = face->neighbor(i);
   const bool faceFinite = !dt.is_infinite(face), otherFinite = !dt.is_infinite(other);
   if (faceFinite && otherFinite) {
-    Vec2 p = circumcentre(field, face), q = circumcentre(field, other);
+    Vec2 p = voronoiVertex(field, face, ga, gb), q = voronoiVertex(field, other, ga, gb);
     if (std::tie(q.x(), q.y()) < std::tie(p.x(), p.y())) std::swap(p, q);
     addClipped(rect, p, q - p, 0.0, 1.0, ga, gb, out);
   } else if (faceFinite || otherFinite) {
     // A ray from the finite face's circumcentre, along the bisector, away from that face's
     // third generator (the hull edge faces the infinite side).
     const auto finite = faceFinite ? face : other;
-    const Vec2 origin = circumcentre(field, finite);
+    bool flat = false;
+    const Vec2 origin = voronoiVertex(field, finite, ga, gb, &flat);
     uint32_t third = 0;
     for (int k = 0; k < 3; ++k) {
       const uint32_t g = finite->vertex(k)->info().threat;
@@ -131,7 +173,8 @@ void addDualOf(const ThreatField& field, const Delaunay& dt, Delaunay::Face_hand
     const Vec2 ab = site(gb) - site(ga);
     Vec2 dir(-ab.y(), ab.x());
     if (dir.dot(0.5 * (site(ga) + site(gb)) - site(third)) < 0.0) dir = -dir;
-    addClipped(rect, origin, dir.normalized(), 0.0, big, ga, gb, out);
+    // From a flat face's far vertex the ray may come back across the whole field.
+    addClipped(rect, origin, dir.normalized(), 0.0, flat ? big + 2.0 * farFromField(field, ga, gb) : big, ga, gb, out);
   }
 }
 

@@ -35,8 +35,7 @@ struct VoronoiUpdater::Impl {
   }
   std::pair<int64_t, int64_t> cellOf(const Vec2& p) const {
     const double cell = 2.0 * mergeDistance;
-    return {static_cast<int64_t>(std::floor(p.x() / cell)),
-            static_cast<int64_t>(std::floor(p.y() / cell))};
+    return {floorCell(p.x() / cell), floorCell(p.y() / cell)};
   }
   static uint64_t cellKey(int64_t x, int64_t y) {
     return static_cast<uint64_t>(x) * 0x9E3779B97F4A7C15ull ^ static_cast<uint64_t>(y);

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <set>
 
 #include "planner/voronoi_roadmap.h"
@@ -118,6 +119,46 @@ TEST(VoronoiRoadmap, CocircularThreatsDropZeroLengthEdge) {
     if ((map.edgeEnd(e) - Vec2(500, 500)).norm() < 1e-9) ++centreDegree;
   }
   EXPECT_EQ(centreDegree, 4);
+}
+
+// A triangle so flat (its third point 1e-320 km off the line of the other two, a subnormal)
+// that its circumcentre's denominator underflows: the exact predicates still call it a
+// triangle, and the rounded circumcentre is infinite. Its Voronoi vertex lies far off the field
+// on the side the exact predicates say, so the roadmap is what the Voronoi diagram is: finite,
+// on the field, equidistant; built and changed in place alike (fuzz_planner's
+// regressions/planner/voronoi-updater-nan-cell, a NaN cell in the updater).
+TEST(VoronoiRoadmap, ATriangleTooFlatForItsRoundedCircumcentreGivesTheDiagram) {
+  // R0 and R1 on the line y = 0, R2 between them 1e-320 km above it, R3 above: the triangle
+  // R0 R1 R2 is Delaunay (nothing below the line) and its Voronoi vertex lies ~1e323 km below.
+  // The bisectors R0|R2 and R2|R1 run from above the line down to the field's bottom border.
+  ThreatField f = radarsAt({{400, 0}, {600, 0}, {500, 1e-320}, {500, 300}});
+  f.battlefield = Rect{{0, -500}, {1000, 500}};
+  auto expectTheDiagram = [&](const VoronoiRoadmap& map, const ThreatField& field) {
+    for (const Vec2& n : map.nodes) EXPECT_TRUE(std::isfinite(n.x()) && std::isfinite(n.y()));
+    expectVoronoiProperty(field, map);
+    auto reachesBottom = [&](uint32_t ga, uint32_t gb) {
+      for (const RoadmapEdge& e : map.edges)
+        if (std::min(e.generatorA, e.generatorB) == ga && std::max(e.generatorA, e.generatorB) == gb &&
+            std::min(map.edgeStart(e).y(), map.edgeEnd(e).y()) == -500.0)
+          return true;
+      return false;
+    };
+    EXPECT_TRUE(reachesBottom(0, 2)) << "the bisector of R0 and R2";
+    EXPECT_TRUE(reachesBottom(1, 2)) << "the bisector of R1 and R2";
+  };
+  expectTheDiagram(VoronoiRoadmap::build(f), f);
+
+  // The flat point popping up in place: the same diagram.
+  ThreatField before = f;
+  before.radars.erase(before.radars.begin() + 2);
+  VoronoiUpdater updater(before);
+  VoronoiUpdater::EdgeChanges changes;
+  ThreatField after = before;
+  after.radars.push_back(f.radars[2]);
+  ASSERT_TRUE(updater.insert(after, static_cast<uint32_t>(after.radars.size() - 1), changes));
+  expectVoronoiProperty(after, updater.roadmap());
+  for (const Vec2& n : updater.roadmap().nodes) EXPECT_TRUE(std::isfinite(n.x()) && std::isfinite(n.y()));
+  EXPECT_EQ(updater.roadmap().edges.size(), VoronoiRoadmap::build(after).edges.size());
 }
 
 TEST(VoronoiRoadmap, SameFieldSameGraph) {
