@@ -25,9 +25,15 @@ option(UAVSIM_BUILD_TESTS "Build the GoogleTest suites" ON)
 # aborts the test (-fno-sanitize-recover), so a finding fails CI instead of scrolling past.
 set(UAVSIM_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined")
 if(UAVSIM_SANITIZE)
-  add_compile_options(-fsanitize=${UAVSIM_SANITIZE} -fno-sanitize-recover=all
+  # GCC's "undefined" leaves out float-to-integer conversions (clang's includes them): added,
+  # so that the g++ sanitized replay of the fuzz regressions catches what the fuzzer caught.
+  set(uavsim_sanitizers "${UAVSIM_SANITIZE}")
+  if(uavsim_sanitizers MATCHES "undefined" AND NOT uavsim_sanitizers MATCHES "float-cast-overflow")
+    string(APPEND uavsim_sanitizers ",float-cast-overflow")
+  endif()
+  add_compile_options(-fsanitize=${uavsim_sanitizers} -fno-sanitize-recover=all
                       -fno-omit-frame-pointer -g1)
-  add_link_options(-fsanitize=${UAVSIM_SANITIZE})
+  add_link_options(-fsanitize=${uavsim_sanitizers})
 endif()
 # The sanitizers' options and suppressions, compiled into an executable of a sanitized build.
 function(uavsim_sanitizer_defaults target)
@@ -44,6 +50,9 @@ if(UAVSIM_FUZZ)
                         "-DCMAKE_CXX_COMPILER=clang++-14, as scripts/fuzz.sh does")
   endif()
   add_compile_options(-fsanitize=fuzzer-no-link)
+  # One thread everywhere (planner/parallel_for.h): the code a fuzz input covers must not depend
+  # on the machine's cores, so that seed 1 fuzzes the same inputs on every machine.
+  add_compile_definitions(UAVSIM_SINGLE_THREADED)
 endif()
 option(UAVSIM_BUILD_BENCH "Build the Google Benchmark programs" ON)
 # The Python module (src/python, docs/python.md): build/python/uavsim*.so. In a sanitized build

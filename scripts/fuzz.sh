@@ -4,8 +4,10 @@
 # for a bounded time, from its seed corpus and its regressions (docs/fuzzing.md).
 #
 #   scripts/fuzz.sh                              CI's run: libFuzzer seed 1 and a fixed number of
-#                                                inputs per target (about a minute each here), so
-#                                                every machine fuzzes the same inputs
+#                                                inputs per target (about a minute each here), from
+#                                                the repository's corpus alone, in a build whose
+#                                                targets run on one thread, so every machine
+#                                                fuzzes the same inputs (docs/fuzzing.md)
 #   scripts/fuzz.sh SECONDS [TARGET...]          SECONDS per target, seed UAVSIM_FUZZ_SEED (0:
 #                                                a new one each run, the default)
 #
@@ -36,6 +38,9 @@ declare -A max_len=([loader]=8192 [planner]=512 [world]=1024)
 failed=()
 for t in "${targets[@]}"; do
   work="build-fuzz/corpus/$t" findings="build-fuzz/findings/$t"
+  # CI's run starts from the repository's inputs alone: a corpus grown by earlier runs on this
+  # machine would make seed 1 fuzz other inputs than on a fresh one.
+  [ "$ci" = 1 ] && work="build-fuzz/corpus-ci/$t" && rm -rf "$work"
   mkdir -p "$work" "$findings"
   dict=()
   [ -f "tests/fuzz/$t.dict" ] && dict=(-dict="tests/fuzz/$t.dict")

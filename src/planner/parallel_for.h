@@ -13,6 +13,9 @@ namespace uav::planner {
 template <typename F>
 void parallelFor(size_t n, size_t threads, F&& f, size_t minPerThread = 1) {
   if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
+#ifdef UAVSIM_SINGLE_THREADED
+  threads = 1;  // the fuzzing build: what an input covers is the same on every machine
+#endif
   threads = std::min(threads, n / std::max<size_t>(minPerThread, 1));
   if (threads <= 1) {
     for (size_t i = 0; i < n; ++i) f(i);
