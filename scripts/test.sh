@@ -1,19 +1,27 @@
 #!/usr/bin/env bash
-# Install, build, and run every test: the ordinary build's ctest suite (unit, sim, cli, render,
-# golden, viewer, fuzz replays), then the same suite under AddressSanitizer and
-# UndefinedBehaviorSanitizer (scripts/test-sanitized.sh), then coverage-guided fuzzing of each
-# libFuzzer target, a fixed number of inputs from seed 1 (scripts/fuzz.sh). Any failure,
-# sanitizer report or fuzzing finding fails the script. docs/fuzzing.md says more.
+# Install what is missing, build, and run the tests.
 #
-# Extra arguments go to both ctest runs (e.g. -L unit). UAVSIM_TEST_QUICK=1 runs the ordinary
-# suite only: a few minutes instead of about 40 minutes on two cores.
+#   scripts/test.sh            the ordinary build's ctest suite (unit, sim, cli, render, golden,
+#                              viewer, python, fuzz replays): a few minutes after the build
+#   scripts/test.sh --full     the same, then the suite again under AddressSanitizer and
+#                              UndefinedBehaviorSanitizer (scripts/test-sanitized.sh), then
+#                              coverage-guided fuzzing of each libFuzzer target, a fixed number of
+#                              inputs from seed 1 (scripts/fuzz.sh); what .ci/run runs
+#
+# Any failure, sanitizer report or fuzzing finding fails the script (docs/fuzzing.md). Other
+# arguments go to every ctest run (e.g. -L unit, -R World).
 set -euo pipefail
 cd "$(dirname "$0")/.."
+full=0
+ctest_args=()
+for arg in "$@"; do
+  if [ "$arg" = --full ]; then full=1; else ctest_args+=("$arg"); fi
+done
 scripts/build.sh
-ctest --test-dir build --output-on-failure -j "$(nproc)" "$@"
-if [ "${UAVSIM_TEST_QUICK:-0}" = 1 ]; then
-  echo "test: UAVSIM_TEST_QUICK=1: the sanitized suite and the fuzzing were not run"
+ctest --test-dir build --output-on-failure -j "$(nproc)" "${ctest_args[@]}"
+if [ "$full" = 0 ]; then
+  echo "test: the ordinary suite passed; scripts/test.sh --full adds the sanitized suite and the fuzzing"
   exit 0
 fi
-scripts/test-sanitized.sh "$@"
+scripts/test-sanitized.sh "${ctest_args[@]}"
 scripts/fuzz.sh
