@@ -20,10 +20,10 @@
 
 #include "compare/evaluate.h"
 #include "compare/fields.h"
-#include "planner/corridor_graph.h"
+#include "planner/corridor/corridor_graph.h"
 #include "planner/fine_cost.h"
-#include "planner/grid_search.h"
-#include "planner/ompl_search.h"
+#include "planner/methods/baseline/grid_search.h"
+#include "planner/methods/baseline/ompl_search.h"
 #include "planner/planner.h"
 #include "sim/scenario.h"
 

@@ -6,7 +6,7 @@
 #include <random>
 
 #include "compare/fields.h"
-#include "planner/corridor_graph.h"
+#include "planner/corridor/corridor_graph.h"
 #include "planner/planner.h"
 #include "sim/scenario.h"
 

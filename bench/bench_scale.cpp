@@ -10,12 +10,12 @@
 #include <memory>
 #include <string>
 
+#include "figure/mission_scene.h"
 #include "planner/field_generators.h"
 #include "planner/planner.h"
-#include "scale_scenario.h"
-#include "figure/mission_scene.h"
 #include "render/figure_renderer.h"
 #include "scale_fixture.h"
+#include "scale_scenario.h"
 #include "sim/scenario.h"
 #include "sim/world.h"
 

@@ -20,3 +20,9 @@ add_subdirectory(slurm)
 add_subdirectory(python)
 add_subdirectory(geo)
 add_subdirectory(fuzz)
+
+# The layout's rules (docs/architecture.md): the planner's rooms are internal to it.
+add_test(NAME Layout.PlannerRoomsAreInternal
+         COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P
+                 ${CMAKE_CURRENT_SOURCE_DIR}/layout/planner_rooms.cmake)
+set_tests_properties(Layout.PlannerRoomsAreInternal PROPERTIES LABELS unit)

@@ -1,6 +1,6 @@
 #pragma once
 /// The yardsticks every method of the comparison is judged by (docs/comparison.md).
-#include "planner/edge_cost.h"
+#include "planner/cost/edge_cost.h"
 #include "planner/fine_cost.h"
 #include "planner/geometry.h"
 #include "planner/threat_field.h"

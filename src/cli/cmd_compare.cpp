@@ -11,7 +11,6 @@
 #include "cli/target_option.h"
 #include "figure/compare_scene.h"
 #include "io/atomic_file.h"
-#include "planner/corridor_graph.h"
 #include "planner/fine_cost.h"
 #include "render/figure_renderer.h"
 #include "render/png_writer.h"

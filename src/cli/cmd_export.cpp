@@ -7,8 +7,8 @@
 #include "cli/commands.h"
 #include "cli/export_options.h"
 #include "cli/option_checks.h"
-#include "io/atomic_file.h"
 #include "geo/threat_import.h"
+#include "io/atomic_file.h"
 
 namespace uav::cli {
 

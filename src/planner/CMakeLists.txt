@@ -1,35 +1,42 @@
-# The planning library: geometry in, plan out. CGAL is confined to voronoi_roadmap.cpp,
-# voronoi_updater.cpp and power_diagram.cpp, OMPL to ompl_search.cpp, FFTW to split_sum.cpp.
+# The planning library: geometry in, plan out. Its public headers are the files of this folder
+# (the Planner, its Plan and Method, the ThreatField, geometry, the yardstick); the subfolders
+# are its rooms, internal to it (docs/architecture.md): cost/ (edge costs, threat sums, split
+# sums, density), roadmap/ (the Voronoi roadmap, its updater and border, Dijkstra), corridor/
+# (the power diagram and the corridor graph), methods/ (paper, refined, baseline). Code outside
+# src/planner includes none of them (the ctest Layout.PlannerRoomsAreInternal). CGAL is confined
+# to roadmap/voronoi_roadmap.cpp, roadmap/voronoi_updater.cpp and corridor/power_diagram.cpp,
+# OMPL to methods/baseline/ompl_search.cpp, FFTW to cost/split_sum.cpp.
 add_library(uavsim_planner STATIC
-  apf.cpp
-  baseline_methods.cpp
-  corridor_graph.cpp
-  corridor_routes.cpp
-  detour.cpp
-  dijkstra.cpp
-  edge_cost.cpp
   fine_cost.cpp
-  grid_search.cpp
-  homotopy.cpp
-  lead_in.cpp
+  grid_cells.cpp
   method.cpp
-  ompl_search.cpp
-  paper_method.cpp
-  path_optimizer.cpp
   plan.cpp
   planner.cpp
   planner_update.cpp
-  power_diagram.cpp
-  refined_method.cpp
-  roadmap_border.cpp
-  split_sum.cpp
-  threat_density.cpp
   threat_field.cpp
   threat_index.cpp
-  threat_region.cpp
-  threat_sums.cpp
-  voronoi_roadmap.cpp
-  voronoi_updater.cpp
+  corridor/corridor_graph.cpp
+  corridor/corridor_routes.cpp
+  corridor/detour.cpp
+  corridor/homotopy.cpp
+  corridor/power_diagram.cpp
+  cost/edge_cost.cpp
+  cost/split_sum.cpp
+  cost/threat_density.cpp
+  cost/threat_sums.cpp
+  methods/baseline/baseline_methods.cpp
+  methods/baseline/grid_search.cpp
+  methods/baseline/ompl_search.cpp
+  methods/paper/apf.cpp
+  methods/lead_in.cpp
+  methods/paper/paper_method.cpp
+  methods/refined/path_optimizer.cpp
+  methods/refined/refined_method.cpp
+  roadmap/dijkstra.cpp
+  roadmap/roadmap_border.cpp
+  roadmap/threat_region.cpp
+  roadmap/voronoi_roadmap.cpp
+  roadmap/voronoi_updater.cpp
 )
 target_include_directories(uavsim_planner PUBLIC ${PROJECT_SOURCE_DIR}/src)
 # FFTW's threads library (Debian's libfftw3-dev ships it; its .pc file does not name it).

@@ -1,7 +1,7 @@
 #pragma once
 /// The one yardstick every method is judged by (docs/comparison.md, "J_fine"): a path cut into
 /// moves of at most 1 km, each costed by the paper's rule for a segment.
-#include "planner/edge_cost.h"
+#include "planner/cost/edge_cost.h"
 #include "planner/geometry.h"
 #include "planner/plan.h"
 #include "planner/threat_field.h"

@@ -7,10 +7,10 @@
 #include <string_view>
 #include <vector>
 
-#include "planner/apf.h"
-#include "planner/edge_cost.h"
+#include "planner/cost/edge_cost.h"
 #include "planner/geometry.h"
 #include "planner/method.h"
+#include "planner/methods/paper/apf.h"
 
 namespace uav::planner {
 

@@ -1,11 +1,12 @@
 #include "planner/planner.h"
 
-#include "planner/baseline_methods.h"
-#include "planner/corridor_graph.h"
-#include "planner/paper_method.h"
+#include "planner/corridor/corridor_graph.h"
+#include "planner/methods/baseline/baseline_methods.h"
+#include "planner/methods/paper/paper_method.h"
+#include "planner/methods/refined/refined_method.h"
 #include "planner/parallel_for.h"
-#include "planner/refined_method.h"
-#include "planner/threat_region.h"
+#include "planner/roadmap/threat_region.h"
+#include "planner/roadmap/voronoi_updater.h"
 
 namespace uav::planner {
 Planner::Planner(ThreatField field, PlannerParams params)
@@ -15,6 +16,7 @@ Planner::Planner(ThreatField field, PlannerParams params)
 
 void Planner::build() {
   voronoi_ = std::make_unique<VoronoiUpdater>(field_);
+  roadmap_ = &voronoi_->roadmap();
   const VoronoiRoadmap& map = voronoi_->roadmap();
   edgeCosts_.assign(map.edges.size(), CostParts{});
   if (sums_.exact()) {

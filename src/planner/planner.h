@@ -7,17 +7,18 @@
 #include <string>
 #include <vector>
 
-#include "planner/apf.h"
-#include "planner/dijkstra.h"
-#include "planner/edge_cost.h"
+#include "planner/cost/edge_cost.h"
 #include "planner/method.h"
+#include "planner/methods/paper/apf.h"
 #include "planner/plan.h"
+#include "planner/roadmap/dijkstra.h"
+#include "planner/roadmap/voronoi_roadmap.h"
 #include "planner/threat_field.h"
-#include "planner/voronoi_roadmap.h"
 
 namespace uav::planner {
 
 class CorridorGraph;
+class VoronoiUpdater;
 
 /// The refined method's settings (docs/planner.md, "The refined method").
 struct RefinedParams {
@@ -98,7 +99,7 @@ class Planner {
   const PlannerParams& params() const { return params_; }
   /// The Voronoi roadmap. Its edge ids are canonical (build order) until a change is applied in
   /// place (apply); then removed edges' ids are reused and new edges appended.
-  const VoronoiRoadmap& roadmap() const { return voronoi_->roadmap(); }
+  const VoronoiRoadmap& roadmap() const { return *roadmap_; }
   /// Cost parts of roadmap edge i (lethal edges included, flagged).
   const std::vector<CostParts>& edgeCosts() const { return edgeCosts_; }
   /// Roadmap edges that keep outside every kill zone.
@@ -162,6 +163,7 @@ class Planner {
   ThreatField field_;
   PlannerParams params_;
   std::unique_ptr<VoronoiUpdater> voronoi_;
+  const VoronoiRoadmap* roadmap_ = nullptr;  ///< voronoi_'s roadmap (the updater stays behind its header)
   std::vector<CostParts> edgeCosts_;
   size_t safeEdgeCount_ = 0;
   ThreatIndex index_;  ///< of field_, reach rho0: the APF walks' force and kill-zone checks

@@ -4,7 +4,8 @@
 
 #include "planner/parallel_for.h"
 #include "planner/planner.h"
-#include "planner/threat_region.h"
+#include "planner/roadmap/threat_region.h"
+#include "planner/roadmap/voronoi_updater.h"
 
 namespace uav::planner {
 namespace {

@@ -1,7 +1,7 @@
 #pragma once
 
-#include "render/coverage_raster.h"
 #include "render/color.h"
+#include "render/coverage_raster.h"
 #include "render/gl_program.h"
 
 namespace uav::render {

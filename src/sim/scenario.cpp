@@ -7,11 +7,11 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <sstream>
 #include <string_view>
 #include <unordered_map>
-#include <sstream>
 
-#include "planner/grid_search.h"
+#include "planner/grid_cells.h"
 #include "sim/json_reader.h"
 
 namespace uav::sim {

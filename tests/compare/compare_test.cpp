@@ -7,8 +7,8 @@
 
 #include "compare/evaluate.h"
 #include "compare/fields.h"
-#include "planner/grid_search.h"
-#include "planner/ompl_search.h"
+#include "planner/methods/baseline/grid_search.h"
+#include "planner/methods/baseline/ompl_search.h"
 #include "planner/planner.h"
 #include "sim/scenario.h"
 

@@ -6,7 +6,7 @@
 #include <string>
 
 #include "byte_reader.h"
-#include "planner/apf.h"
+#include "planner/planner.h"
 #include "planner/threat_field.h"
 
 namespace uav::fuzz {

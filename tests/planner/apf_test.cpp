@@ -1,4 +1,4 @@
-#include "planner/apf.h"
+#include "planner/methods/paper/apf.h"
 
 #include <gtest/gtest.h>
 

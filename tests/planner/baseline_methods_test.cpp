@@ -1,9 +1,9 @@
 // The comparison's baselines as planning methods: grid A* and RRT*, behind the same seam.
-#include "planner/baseline_methods.h"
+#include "planner/methods/baseline/baseline_methods.h"
 
 #include <gtest/gtest.h>
 
-#include "planner/ompl_search.h"
+#include "planner/methods/baseline/ompl_search.h"
 #include "planner/planner.h"
 #include "random_field.h"
 #include "sim/scenario.h"

@@ -7,7 +7,7 @@
 #include <random>
 
 #include "free_space_grid.h"
-#include "planner/paper_method.h"
+#include "planner/methods/paper/paper_method.h"
 #include "planner/planner.h"
 #include "random_field.h"
 #include "sanitized.h"

@@ -1,4 +1,4 @@
-#include "planner/corridor_graph.h"
+#include "planner/corridor/corridor_graph.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "planner/dijkstra.h"
+#include "planner/roadmap/dijkstra.h"
 
 #include <gtest/gtest.h>
 

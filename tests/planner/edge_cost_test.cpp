@@ -1,4 +1,4 @@
-#include "planner/edge_cost.h"
+#include "planner/cost/edge_cost.h"
 
 #include <gtest/gtest.h>
 

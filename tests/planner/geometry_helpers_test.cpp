@@ -3,9 +3,9 @@
 
 #include <cmath>
 
-#include "planner/detour.h"
-#include "planner/homotopy.h"
-#include "planner/lead_in.h"
+#include "planner/corridor/detour.h"
+#include "planner/corridor/homotopy.h"
+#include "planner/methods/lead_in.h"
 
 namespace uav::planner {
 namespace {

@@ -1,4 +1,4 @@
-#include "planner/power_diagram.h"
+#include "planner/corridor/power_diagram.h"
 
 #include <gtest/gtest.h>
 

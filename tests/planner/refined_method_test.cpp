@@ -1,11 +1,11 @@
-#include "planner/refined_method.h"
+#include "planner/methods/refined/refined_method.h"
 
 #include <gtest/gtest.h>
 
 #include <random>
 
 #include "planner/fine_cost.h"
-#include "planner/lead_in.h"
+#include "planner/methods/lead_in.h"
 #include "planner/planner.h"
 #include "random_field.h"
 #include "sim/scenario.h"

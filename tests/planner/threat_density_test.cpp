@@ -1,4 +1,4 @@
-#include "planner/threat_density.h"
+#include "planner/cost/threat_density.h"
 
 #include <gtest/gtest.h>
 

@@ -4,7 +4,7 @@
 
 #include <random>
 
-#include "planner/apf.h"
+#include "planner/methods/paper/apf.h"
 #include "random_field.h"
 
 namespace uav::planner {

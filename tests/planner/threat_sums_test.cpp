@@ -1,14 +1,14 @@
 // The threat sums at scale against the exact loops: every sum within the stated 1e-6 relative
 // error, on uniform fields up to 20,000 threats and on clustered ones (voids between clusters are
 // where the long-range part dominates), at random points and at points between threats.
-#include "planner/threat_sums.h"
+#include "planner/cost/threat_sums.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
 
-#include "planner/edge_cost.h"
+#include "planner/cost/edge_cost.h"
 #include "planner/field_generators.h"
 #include "planner/fine_cost.h"
 #include "planner/planner.h"

@@ -3,7 +3,8 @@
 #include <cmath>
 #include <set>
 
-#include "planner/voronoi_roadmap.h"
+#include "planner/roadmap/voronoi_roadmap.h"
+#include "planner/roadmap/voronoi_updater.h"
 #include "random_field.h"
 
 namespace uav::planner {

@@ -6,8 +6,8 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "planner/edge_cost.h"
-#include "planner/grid_search.h"
+#include "planner/fine_cost.h"
+#include "planner/grid_cells.h"
 #include "sim/world.h"
 
 namespace uav::sim {
@@ -94,8 +94,8 @@ TEST(GeometryAnswers, AZeroRadiusRadarStillCostsItsThreatTerm) {
   EXPECT_DOUBLE_EQ(without.radarMargin(a, b), 10.0);
   EXPECT_DOUBLE_EQ(with.radarMargin(a, b), 10.0);
   EXPECT_DOUBLE_EQ(with.radarMargin(Vec2{300, 270}), 20.0);  // on R0 itself: R1's, 60 - 40
-  const planner::CostParts c0 = planner::segmentCost(without, a, b);
-  const planner::CostParts c1 = planner::segmentCost(with, a, b);
+  const planner::CostParts c0 = planner::CostModel{without}.segment(a, b);
+  const planner::CostParts c1 = planner::CostModel{with}.segment(a, b);
   EXPECT_FALSE(c1.lethal);
   EXPECT_GT(c1.radar, c0.radar);
 }

@@ -1,0 +1,353 @@
+#include "planner/cost/split_sum.h"
+
+#include <fftw3.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <complex>
+#include <limits>
+#include <memory>
+#include <mutex>
+#include <new>
+
+namespace uav::planner {
+namespace {
+
+constexpr double kSqrtPi = 1.7724538509055160273;
+
+/// Smallest size >= n whose prime factors are 2, 3, 5 and 7 (FFTW is fastest on those).
+int fftSize(int n) {
+  for (int m = std::max(n, 1);; ++m) {
+    int r = m;
+    for (int p : {2, 3, 5, 7}) {
+      while (r % p == 0) r /= p;
+    }
+    if (r == 1) return m;
+  }
+}
+
+/// Largest x with decreasing g(x) > tail, by bisection on [0, hi].
+template <class F>
+double solveDecay(F g, double tail, double hi) {
+  double lo = 0.0;
+  while (g(hi) > tail) hi *= 2.0;
+  for (int i = 0; i < 200 && hi - lo > 1e-12 * hi; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (g(mid) > tail ? lo : hi) = mid;
+  }
+  return hi;
+}
+
+/// Lagrange weights of the m nodes around t (in grid units): node i0 + k gets w[k].
+template <int M>
+int lagrange(double t, std::array<double, M>& w) {
+  const int i0 = floorClamped(t, -(1 << 30), 1 << 30) - (M / 2 - 1);
+  const double tau = t - i0;
+  static const std::array<double, M> inverseDenominators = [] {
+    std::array<double, M> d{};
+    for (int k = 0; k < M; ++k) {
+      double p = 1.0;
+      for (int j = 0; j < M; ++j) {
+        if (j != k) p *= static_cast<double>(k - j);
+      }
+      d[k] = 1.0 / p;
+    }
+    return d;
+  }();
+  std::array<double, M> prefix{}, suffix{};
+  prefix[0] = 1.0;
+  for (int k = 1; k < M; ++k) prefix[k] = prefix[k - 1] * (tau - (k - 1));
+  suffix[M - 1] = 1.0;
+  for (int k = M - 2; k >= 0; --k) suffix[k] = suffix[k + 1] * (tau - (k + 1));
+  for (int k = 0; k < M; ++k) w[k] = prefix[k] * suffix[k] * inverseDenominators[k];
+  return i0;
+}
+
+constexpr int kOrder = 12;  // Lagrange points per axis: h/a = 1/4 meets 1e-6 (docs/planner.md)
+
+/// FFTW's planner is not thread-safe; plans are made under this lock (execution is).
+std::mutex& fftwPlannerLock() {
+  static std::mutex m;
+  return m;
+}
+
+/// Threads of the large transforms: two, whatever the machine, so that a plan (and its
+/// rounding) is the same on every machine with the same instruction set. Small grids (fields of
+/// a few thousand threats) are faster on one.
+int fftThreads(size_t points) {
+  static const bool ready = fftw_init_threads() != 0;
+  return ready && points >= (size_t{1} << 20) ? 2 : 1;
+}
+
+struct FftwFree {
+  void operator()(void* p) const { fftw_free(p); }
+};
+template <class T>
+using FftwBuffer = std::unique_ptr<T[], FftwFree>;
+template <class T>
+FftwBuffer<T> fftwAlloc(size_t n) {
+  auto* p = static_cast<T*>(fftw_malloc(sizeof(T) * std::max<size_t>(n, 1)));
+  if (p == nullptr) throw std::bad_alloc();
+  return FftwBuffer<T>(p);
+}
+
+}  // namespace
+
+double InverseFourthKernel::shortRange(double d2) const {
+  const double u = d2 / (a * a);
+  return std::exp(-u) * (1.0 + u) / (d2 * d2);
+}
+
+double InverseFourthKernel::longRange(double d2) const {
+  const double u = d2 / (a * a);
+  const double a4 = a * a * a * a;
+  if (u < 0.05) {
+    // (1 - e^{-u}(1 + u)) / u^2 = sum_{n>=2} (-1)^{n+1} (n - 1)/n! u^{n-2}; the closed form
+    // cancels here. Truncated after u^5: error below 1e-12 relative.
+    return (0.5 + u * (-1.0 / 3.0 + u * (1.0 / 8.0 + u * (-1.0 / 30.0 + u * (1.0 / 144.0 +
+                                                                             u * (-1.0 / 840.0)))))) /
+           a4;
+  }
+  return (-std::expm1(-u) - u * std::exp(-u)) / (d2 * d2);
+}
+
+double InverseFourthKernel::cutoff(double tail) const {
+  // shortRange / exact = e^{-u}(1 + u), decreasing in u.
+  const double u = solveDecay([](double x) { return std::exp(-x) * (1.0 + x); }, tail, 16.0);
+  return a * std::sqrt(u);
+}
+
+double InverseSlantKernel::shortRange(double d2) const {
+  const double r = std::sqrt(d2 + height * height);
+  return std::erfc(r / b) / r;
+}
+
+double InverseSlantKernel::longRange(double d2) const {
+  const double r = std::sqrt(d2 + height * height);
+  const double x = r / b;
+  if (x < 1e-4) return 2.0 / (kSqrtPi * b) * (1.0 - x * x / 3.0);  // erf(x)/x near 0
+  return std::erf(x) / r;
+}
+
+double InverseSlantKernel::cutoff(double tail) const {
+  // shortRange / exact = erfc(r / b), decreasing in r >= d: the cutoff in d is safe.
+  return b * solveDecay([](double x) { return std::erfc(x); }, tail, 4.0);
+}
+
+template <class Kernel>
+SplitSum<Kernel>::SplitSum(Kernel kernel, std::vector<Vec2> points, std::vector<double> weights,
+                           const Rect& region, const SplitGrid& grid)
+    : kernel_(kernel), points_(std::move(points)), weights_(std::move(weights)) {
+  Rect box = region;
+  for (const Vec2& p : points_) {
+    box.min = box.min.cwiseMin(p);
+    box.max = box.max.cwiseMax(p);
+  }
+
+  // Short range: bins of half the cutoff, so a query visits the 5 x 5 around its own.
+  cutoff_ = kernel_.cutoff(grid.tail);
+  binSize_ = 0.5 * cutoff_;
+  binOrigin_ = box.min;
+  const auto binsAlong = [&](double extent) {
+    return static_cast<int>(std::min(4096.0, std::floor(extent / binSize_) + 1.0));
+  };
+  binsX_ = binsAlong(box.width());
+  binsY_ = binsAlong(box.height());
+  binSize_ = std::max({binSize_, box.width() / binsX_, box.height() / binsY_});  // cap on bins
+  const auto binOf = [&](const Vec2& p) {
+    const int ix = clampedCell((p.x() - binOrigin_.x()) / binSize_, binsX_);
+    const int iy = clampedCell((p.y() - binOrigin_.y()) / binSize_, binsY_);
+    return static_cast<size_t>(ix) * binsY_ + iy;
+  };
+  binStart_.assign(static_cast<size_t>(binsX_) * binsY_ + 1, 0);
+  for (const Vec2& p : points_) ++binStart_[binOf(p) + 1];
+  for (size_t i = 1; i < binStart_.size(); ++i) binStart_[i] += binStart_[i - 1];
+  binnedPoints_.resize(points_.size());
+  binnedWeights_.resize(points_.size());
+  {
+    std::vector<uint32_t> fill(binStart_.begin(), binStart_.end() - 1);
+    for (size_t j = 0; j < points_.size(); ++j) {  // stable: the points' order within a bin
+      const uint32_t at = fill[binOf(points_[j])]++;
+      binnedPoints_[at] = points_[j];
+      binnedWeights_[at] = weights_[j];
+    }
+  }
+
+  // Long range: a grid covering the points and the region with room for the stencils.
+  h_ = grid.smoothing * grid.spacingOverSmoothing;
+  const double margin = (kOrder / 2 + 1) * h_;
+  gridOrigin_ = box.min - Vec2(margin, margin);
+  nx_ = ceilCount((box.width() + 2.0 * margin) / h_, 1, 1 << 28) + 1;
+  ny_ = ceilCount((box.height() + 2.0 * margin) / h_, 1, 1 << 28) + 1;
+  const int px = fftSize(2 * nx_), py = fftSize(2 * ny_);
+  // In-place transforms (rows padded to 2 (py / 2 + 1) doubles, the spectrum's length): two
+  // buffers instead of four. At 100,000 threats each is 52 MB, and touching fresh memory (page
+  // faults and zeroing) was most of the grids' time.
+  const int pyc = py / 2 + 1, row = 2 * pyc;
+  const size_t stored = static_cast<size_t>(px) * row, spectrum = static_cast<size_t>(px) * pyc;
+  auto charges = fftwAlloc<double>(stored);
+  auto kernelGrid = fftwAlloc<double>(stored);
+  auto* chargeSpectrum = reinterpret_cast<fftw_complex*>(charges.get());
+  auto* kernelSpectrum = reinterpret_cast<fftw_complex*>(kernelGrid.get());
+  std::fill(charges.get(), charges.get() + stored, 0.0);
+  std::array<double, kOrder> wx{}, wy{};
+  for (size_t j = 0; j < points_.size(); ++j) {
+    const int ix0 = lagrange<kOrder>((points_[j].x() - gridOrigin_.x()) / h_, wx);
+    const int iy0 = lagrange<kOrder>((points_[j].y() - gridOrigin_.y()) / h_, wy);
+    for (int u = 0; u < kOrder; ++u) {
+      double* at = charges.get() + static_cast<size_t>(ix0 + u) * row + iy0;
+      const double wu = weights_[j] * wx[u];
+      for (int v = 0; v < kOrder; ++v) at[v] += wu * wy[v];
+    }
+  }
+  // The kernel at every grid offset (di, dj), |di| < nx, |dj| < ny, stored circularly; it is
+  // even in both, so one quadrant is evaluated and mirrored.
+  std::fill(kernelGrid.get(), kernelGrid.get() + stored, 0.0);
+  for (int di = 0; di < nx_; ++di) {
+    for (int dj = 0; dj < ny_; ++dj) {
+      const double k = kernel_.longRange(
+          h_ * h_ * (static_cast<double>(di) * di + static_cast<double>(dj) * dj));
+      const size_t rows[2] = {static_cast<size_t>(di), static_cast<size_t>((px - di) % px)};
+      const size_t cols[2] = {static_cast<size_t>(dj), static_cast<size_t>((py - dj) % py)};
+      for (size_t r : rows) {
+        for (size_t c : cols) kernelGrid[r * row + c] = k;
+      }
+    }
+  }
+  fftw_plan forwardCharges, forwardKernel, backward;
+  {
+    std::lock_guard<std::mutex> lock(fftwPlannerLock());
+    fftw_plan_with_nthreads(fftThreads(stored));
+    forwardCharges = fftw_plan_dft_r2c_2d(px, py, charges.get(), chargeSpectrum, FFTW_ESTIMATE);
+    forwardKernel = fftw_plan_dft_r2c_2d(px, py, kernelGrid.get(), kernelSpectrum, FFTW_ESTIMATE);
+    backward = fftw_plan_dft_c2r_2d(px, py, chargeSpectrum, charges.get(), FFTW_ESTIMATE);
+  }
+  fftw_execute(forwardCharges);
+  fftw_execute(forwardKernel);
+  const double scale = 1.0 / (static_cast<double>(px) * py);
+  for (size_t i = 0; i < spectrum; ++i) {
+    const std::complex<double> c(chargeSpectrum[i][0], chargeSpectrum[i][1]);
+    const std::complex<double> k(kernelSpectrum[i][0], kernelSpectrum[i][1]);
+    const std::complex<double> p = c * k * scale;
+    chargeSpectrum[i][0] = p.real();
+    chargeSpectrum[i][1] = p.imag();
+  }
+  fftw_execute(backward);
+  {
+    std::lock_guard<std::mutex> lock(fftwPlannerLock());
+    fftw_destroy_plan(forwardCharges);
+    fftw_destroy_plan(forwardKernel);
+    fftw_destroy_plan(backward);
+  }
+  phi_.resize(static_cast<size_t>(nx_) * ny_);
+  for (int i = 0; i < nx_; ++i) {
+    std::copy_n(charges.get() + static_cast<size_t>(i) * row, ny_,
+                phi_.begin() + static_cast<ptrdiff_t>(i) * ny_);
+  }
+}
+
+template <class Kernel>
+double SplitSum<Kernel>::nearSum(const Vec2& q) const {
+  const int cx = floorClamped((q.x() - binOrigin_.x()) / binSize_, -(1 << 30), 1 << 30);
+  const int cy = floorClamped((q.y() - binOrigin_.y()) / binSize_, -(1 << 30), 1 << 30);
+  const double r2 = cutoff_ * cutoff_;
+  double sum = 0.0;
+  const int reach = ceilCount(cutoff_ / binSize_, 0, 1 << 30);
+  for (int ix = std::max(cx - reach, 0); ix <= std::min(cx + reach, binsX_ - 1); ++ix) {
+    const size_t row = static_cast<size_t>(ix) * binsY_;
+    const int y0 = std::max(cy - reach, 0), y1 = std::min(cy + reach, binsY_ - 1);
+    if (y0 > y1) continue;
+    for (uint32_t j = binStart_[row + y0]; j < binStart_[row + y1 + 1]; ++j) {
+      const double d2 = (binnedPoints_[j] - q).squaredNorm();
+      if (d2 < r2) sum += binnedWeights_[j] * kernel_.shortRange(d2);
+    }
+  }
+  return sum;
+}
+
+template <class Kernel>
+bool SplitSum<Kernel>::farSum(const Vec2& q, double& out) const {
+  std::array<double, kOrder> wx{}, wy{};
+  const double tx = (q.x() - gridOrigin_.x()) / h_, ty = (q.y() - gridOrigin_.y()) / h_;
+  if (!(tx >= 0.0 && ty >= 0.0 && tx < nx_ && ty < ny_)) return false;  // also NaN
+  const int ix0 = lagrange<kOrder>(tx, wx);
+  const int iy0 = lagrange<kOrder>(ty, wy);
+  if (ix0 < 0 || iy0 < 0 || ix0 + kOrder > nx_ || iy0 + kOrder > ny_) return false;
+  double sum = 0.0;
+  for (int u = 0; u < kOrder; ++u) {
+    const double* row = phi_.data() + static_cast<size_t>(ix0 + u) * ny_ + iy0;
+    double s = 0.0;
+    for (int v = 0; v < kOrder; ++v) s += wy[v] * row[v];
+    sum += wx[u] * s;
+  }
+  out = sum;
+  return true;
+}
+
+template <class Kernel>
+double SplitSum<Kernel>::operator()(const Vec2& q) const {
+  double far = 0.0;
+  if (!farSum(q, far)) return exact(q);
+  double sum = nearSum(q) + far;
+  for (size_t j = 0; j < removedPoints_.size(); ++j)
+    sum -= removedWeights_[j] * kernel_.longRange((removedPoints_[j] - q).squaredNorm());
+  for (size_t j = 0; j < addedPoints_.size(); ++j)
+    sum += addedWeights_[j] * kernel_.exact((addedPoints_[j] - q).squaredNorm());
+  return sum;
+}
+
+template <class Kernel>
+double SplitSum<Kernel>::exact(const Vec2& q) const {
+  double sum = 0.0;
+  for (size_t j = 0; j < points_.size(); ++j) {
+    sum += weights_[j] * kernel_.exact((points_[j] - q).squaredNorm());
+  }
+  for (size_t j = 0; j < addedPoints_.size(); ++j)
+    sum += addedWeights_[j] * kernel_.exact((addedPoints_[j] - q).squaredNorm());
+  return sum;
+}
+
+template <class Kernel>
+void SplitSum<Kernel>::add(const Vec2& p, double w) {
+  addedPoints_.push_back(p);
+  addedWeights_.push_back(w);
+}
+
+template <class Kernel>
+bool SplitSum<Kernel>::remove(const Vec2& p, double w) {
+  for (size_t j = addedPoints_.size(); j-- > 0;) {
+    if (addedPoints_[j] == p && addedWeights_[j] == w) {
+      addedPoints_.erase(addedPoints_.begin() + static_cast<ptrdiff_t>(j));
+      addedWeights_.erase(addedWeights_.begin() + static_cast<ptrdiff_t>(j));
+      return true;
+    }
+  }
+  // A removed point is moved to infinity rather than erased: its distance to any query is
+  // infinite, so both the bins' cutoff test and the exact kernel (1/inf = 0) drop it, with no
+  // branch in the hot loops and no offsets to shift.
+  const Vec2 gone(std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity());
+  auto j = std::find_if(points_.begin(), points_.end(), [&](const Vec2& x) { return x == p; });
+  while (j != points_.end() && weights_[static_cast<size_t>(j - points_.begin())] != w)
+    j = std::find_if(j + 1, points_.end(), [&](const Vec2& x) { return x == p; });
+  if (j == points_.end()) return false;
+  *j = gone;
+  const int ix = clampedCell((p.x() - binOrigin_.x()) / binSize_, binsX_);
+  const int iy = clampedCell((p.y() - binOrigin_.y()) / binSize_, binsY_);
+  const size_t bin = static_cast<size_t>(ix) * binsY_ + iy;
+  for (uint32_t k = binStart_[bin]; k < binStart_[bin + 1]; ++k) {
+    if (binnedPoints_[k] == p && binnedWeights_[k] == w) {
+      binnedPoints_[k] = gone;
+      break;
+    }
+  }
+  removedPoints_.push_back(p);
+  removedWeights_.push_back(w);
+  return true;
+}
+
+template class SplitSum<InverseFourthKernel>;
+template class SplitSum<InverseSlantKernel>;
+template class SplitSum<SteppedKernel>;
+
+}  // namespace uav::planner

@@ -1,0 +1,127 @@
+#include "planner/methods/paper/apf.h"
+
+#include <cmath>
+#include <limits>
+
+namespace uav::planner {
+
+std::string_view toString(ApfStatus s) {
+  switch (s) {
+    case ApfStatus::Reached:
+      return "reached";
+    case ApfStatus::LocalMinimum:
+      return "local_minimum";
+    case ApfStatus::EnteredKillZone:
+      return "entered_kill_zone";
+    case ApfStatus::StepLimit:
+      return "step_limit";
+  }
+  return "unknown";
+}
+
+namespace {
+
+/// Adds the improved repulsion of one obstacle whose edge is at distance rho from p.
+void addRepulsion(const ApfParams& prm, const Vec2& p, const Vec2& centre, double edgeRadius,
+                  const Vec2& toGoalUnit, double rhoG, Vec2& force) {
+  const Vec2 away = p - centre;
+  const double dc = away.norm();
+  const double rho = std::max(dc - edgeRadius, 1e-6);
+  if (rho > prm.rho0 || dc <= 0.0) return;
+  const double inv = 1.0 / rho - 1.0 / prm.rho0;
+  const double rhoGn = std::pow(rhoG, prm.n);
+  const double f1 = prm.eta * inv * rhoGn / (rho * rho);                            // (8)
+  const double f2 = 0.5 * prm.n * prm.eta * inv * inv * std::pow(rhoG, prm.n - 1);  // (9)
+  force += f1 * (away / dc) + f2 * toGoalUnit;
+}
+
+}  // namespace
+
+Vec2 apfForce(const ThreatField& field, const ThreatIndex& index, const ApfParams& prm,
+              const Vec2& p, const Vec2& goal) {
+  const Vec2 toGoal = goal - p;
+  const double rhoG = toGoal.norm();
+  if (rhoG <= 0.0) return Vec2::Zero();
+  const Vec2 toGoalUnit = toGoal / rhoG;
+  Vec2 force = prm.xi * toGoal;  // -grad of (6): xi * rho_g towards the goal
+  index.forThreatsNear(
+      p,
+      [&](uint32_t i) {
+        const Radar& r = field.radars[i];
+        addRepulsion(prm, p, r.position, r.killRadius, toGoalUnit, rhoG, force);
+      },
+      [&](uint32_t j) {
+        addRepulsion(prm, p, field.sams[j].position, 0.0, toGoalUnit, rhoG, force);
+      });
+  return force;
+}
+
+Vec2 apfForce(const ThreatField& field, const ApfParams& prm, const Vec2& p, const Vec2& goal) {
+  return apfForce(field, ThreatIndex(field, prm.rho0), prm, p, goal);
+}
+
+ApfResult runApf(const ThreatField& field, const ApfParams& prm, const Vec2& start,
+                 const Vec2& goal, double initialHeading) {
+  return runApf(field, ThreatIndex(field, prm.rho0), prm, start, goal, initialHeading);
+}
+
+ApfResult runApf(const ThreatField& field, const ThreatIndex& index, const ApfParams& prm,
+                 const Vec2& start, const Vec2& goal, double initialHeading) {
+  ApfResult res;
+  res.path.push_back(start);
+  Vec2 p = start;
+  double heading = initialHeading;
+  double best = (goal - start).norm();
+  size_t bestStep = 0;
+
+  for (size_t step = 1; step <= prm.maxSteps; ++step) {
+    const Vec2 toGoal = goal - p;
+    const double rhoG = toGoal.norm();
+    if (rhoG == 0.0) {
+      res.status = ApfStatus::Reached;
+      return res;
+    }
+    // Near the goal, fly straight onto it when the turn allows; otherwise keep following the
+    // field (a goal abeam at close range needs a wider turn first).
+    const double direct = std::atan2(toGoal.y(), toGoal.x());
+    const bool canFinish =
+        rhoG <= std::max(prm.goalTolerance, prm.step) &&
+        (std::isnan(heading) || std::abs(wrapAngle(direct - heading)) <= prm.maxTurn);
+    double want = direct;
+    if (!canFinish) {
+      const Vec2 f = apfForce(field, index, prm, p, goal);
+      want = std::atan2(f.y(), f.x());
+    }
+    if (std::isnan(heading)) {
+      heading = want;
+    } else {
+      const double turn = std::clamp(wrapAngle(want - heading), -prm.maxTurn, prm.maxTurn);
+      res.maxTurn = std::max(res.maxTurn, std::abs(turn));
+      heading = wrapAngle(heading + turn);
+    }
+    const Vec2 next =
+        canFinish ? goal : Vec2(p + prm.step * Vec2(std::cos(heading), std::sin(heading)));
+    if (index.lethal(p, next)) {
+      res.status = ApfStatus::EnteredKillZone;
+      return res;
+    }
+    p = next;
+    res.path.push_back(p);
+    if (canFinish) {
+      res.status = ApfStatus::Reached;
+      return res;
+    }
+    const double d = (goal - p).norm();
+    if (d < best - 1e-9) {
+      best = d;
+      bestStep = step;
+    } else if (step - bestStep >= prm.stallWindow) {
+      res.status = ApfStatus::LocalMinimum;
+      return res;
+    }
+  }
+  res.status = ApfStatus::StepLimit;
+  return res;
+}
+
+}  // namespace uav::planner

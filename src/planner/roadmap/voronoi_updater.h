@@ -1,0 +1,74 @@
+#pragma once
+/// The Voronoi roadmap changed in place when a threat pops up or is withdrawn. CGAL stays behind
+/// this header (voronoi_updater.cpp, the roadmap's second CGAL translation unit).
+#include <cstdint>
+#include <memory>
+#include <utility>
+#include <vector>
+
+#include "planner/roadmap/voronoi_roadmap.h"
+
+namespace uav::planner {
+
+/// A roadmap kept with the Delaunay triangulation behind it, so that a threat added or removed
+/// changes only the Voronoi edges around it (voronoi_updater.cpp): CGAL inserts or removes the
+/// generator, and the edges whose dual changed are taken out and put back, computed as build()
+/// computes them. Edge ids are not canonical after a change: a removed edge's id goes to the
+/// last edge (swap and pop), new edges are appended, and a per-edge payload (the planner's cost
+/// parts) makes the same moves. Nodes are appended (merged within build()'s distance with the
+/// nodes they coincide with); nodes no edge uses any more stay, unused.
+class VoronoiUpdater {
+ public:
+  /// Builds the roadmap of `field` (equal to VoronoiRoadmap::build) and keeps its triangulation.
+  explicit VoronoiUpdater(const ThreatField& field);
+  ~VoronoiUpdater();
+  VoronoiUpdater(VoronoiUpdater&&) noexcept;
+  VoronoiUpdater& operator=(VoronoiUpdater&&) noexcept;
+
+  VoronoiRoadmap& roadmap() { return map_; }
+  const VoronoiRoadmap& roadmap() const { return map_; }
+
+  /// What a change did to the edge ids, so that a per-edge array can follow (applyTo).
+  struct EdgeChanges {
+    /// In order: {from, to} moved the last edge `from` into the removed edge's id `to` and
+    /// popped; {kAppended, id} appended edge id.
+    std::vector<std::pair<uint32_t, uint32_t>> moves;
+    static constexpr uint32_t kAppended = UINT32_MAX;
+    std::vector<uint32_t> added;  ///< ids (after all moves) of the edges computed anew
+    /// Edges kept whose end node moved by a rounding (a node is the least of the end points
+    /// merged into it, and those changed): their geometry is the same to 1e-12, not bit for bit.
+    std::vector<uint32_t> reshaped;
+    /// Makes the same moves in a per-edge array; appended elements are value-initialised.
+    template <class T>
+    void applyTo(std::vector<T>& perEdge) const {
+      for (const auto& [from, to] : moves) {
+        if (from == kAppended) {
+          perEdge.emplace_back();
+          continue;
+        }
+        if (from != to) perEdge[to] = perEdge[from];
+        perEdge.pop_back();
+      }
+    }
+  };
+
+  /// Threat t of `field` is new; the triangulation's threat indices must already be those of
+  /// `field` (shiftIndices). False when the triangulation is not 2-D (fewer than three
+  /// generators, or all collinear): then the caller rebuilds.
+  bool insert(const ThreatField& field, uint32_t t, EdgeChanges& changes);
+  /// Threat t of `field` (still in it, indices unchanged) is withdrawn. False as for insert, and
+  /// when removing it would leave the triangulation not 2-D.
+  bool remove(const ThreatField& field, uint32_t t, EdgeChanges& changes);
+  /// Threat indices >= from change by delta (a radar added or removed before the SAM sites).
+  void shiftIndices(uint32_t from, int delta);
+  /// Threat `from` is now threat `to` of `field` (the last one moved into a removed one's place).
+  /// Its edges are computed again: the duals' rounding follows the generators' index order.
+  void renameIndex(const ThreatField& field, uint32_t from, uint32_t to, EdgeChanges& changes);
+
+ private:
+  struct Impl;
+  VoronoiRoadmap map_;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace uav::planner
