@@ -26,3 +26,7 @@ add_test(NAME Layout.PlannerRoomsAreInternal
          COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P
                  ${CMAKE_CURRENT_SOURCE_DIR}/layout/planner_rooms.cmake)
 set_tests_properties(Layout.PlannerRoomsAreInternal PROPERTIES LABELS unit)
+add_test(NAME Layout.HabitsHold
+         COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P
+                 ${CMAKE_CURRENT_SOURCE_DIR}/layout/habits.cmake)
+set_tests_properties(Layout.HabitsHold PROPERTIES LABELS unit)

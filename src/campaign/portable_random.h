@@ -4,6 +4,7 @@
 /// so generated scenario families would differ between libstdc++ and libc++; these do not.
 #include <cmath>
 #include <cstdint>
+#include <numbers>
 
 namespace uav::campaign {
 
@@ -32,7 +33,7 @@ class PortableRandom {
   double normal() {
     const double u1 = 1.0 - unit();  // (0, 1]: log is finite
     const double u2 = unit();
-    return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * M_PI * u2);
+    return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
   }
 
  private:

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <optional>
 #include <stdexcept>
 
@@ -176,7 +177,7 @@ class Generator {
       Point at = targets[t];
       for (double time : times) {
         for (int i = 0; i < 200; ++i) {
-          const double a = rng_.uniform(0.0, 2.0 * M_PI), d = rng_.uniform(0.05 * S, 0.25 * S);
+          const double a = rng_.uniform(0.0, 2.0 * std::numbers::pi), d = rng_.uniform(0.05 * S, 0.25 * S);
           const Point p{metres(at.x + d * std::cos(a)), metres(at.y + d * std::sin(a))};
           if (p.x < 0.02 * S || p.x > 0.98 * S || p.y < 0.02 * S || p.y > 0.98 * S) continue;
           if (!isFree(p, radars_)) continue;

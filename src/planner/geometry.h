@@ -3,6 +3,7 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <vector>
 
 #include "planner/float_to_int.h"
@@ -74,8 +75,8 @@ inline bool clipToRect(const Rect& rect, const Vec2& origin, const Vec2& dir, do
 
 /// Wraps an angle to (-pi, pi], rad.
 inline double wrapAngle(double a) {
-  a = std::remainder(a, 2.0 * M_PI);
-  return a <= -M_PI ? a + 2.0 * M_PI : a;
+  a = std::remainder(a, 2.0 * std::numbers::pi);
+  return a <= -std::numbers::pi ? a + 2.0 * std::numbers::pi : a;
 }
 
 }  // namespace uav::planner

@@ -112,7 +112,7 @@ class Planner {
   const ThreatSums& threatSums() const { return sums_; }
   /// How this planner costs a segment: the exact loops on small fields, the sums at scale.
   CostModel costModel() const { return CostModel{field_, &sums_, &index_}; }
-  /// The threats' convex hull (counter-clockwise), the "threat region" of NOTES.md.
+  /// The threats' convex hull (counter-clockwise), the "threat region" of docs/paper-notes.md.
   const Polyline& threatRegion() const { return hull_; }
   bool insideThreatRegion(const Vec2& p) const;
   /// Arc length of the pieces a connector (or any flown polyline) is costed in, km. Also the

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace uav::sim {
 
@@ -143,7 +144,7 @@ PathFollower::SubStep PathFollower::subStep(FlightState& s, double ds, const Fli
     progressMark_ = progress_;
     turnedRad_ = 0.0;
   }
-  if (wideTurns && turnedRad_ > 4.0 * M_PI) {
+  if (wideTurns && turnedRad_ > 4.0 * std::numbers::pi) {
     trouble_ = FlightTrouble::KeptCircling;
     return {};
   }

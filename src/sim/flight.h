@@ -1,6 +1,8 @@
 #pragma once
 /// Flies the UAV along a plan: fixed sub-steps, heading change bounded per km (the paper's
 /// 60 degrees per 1 km step), pure pursuit of a point a little ahead on the path.
+#include <numbers>
+
 #include "planner/geometry.h"
 #include "planner/threat_index.h"
 
@@ -16,7 +18,7 @@ struct FlightState {
 };
 
 struct FlightLimits {
-  double maxTurnPerKm = M_PI / 3.0;  ///< rad per km flown
+  double maxTurnPerKm = std::numbers::pi / 3.0;  ///< rad per km flown
   double subStep = 1.0;              ///< km; the paper's 1 km step
   double lookahead = 2.0;            ///< km ahead on the path that the UAV steers at
   /// The UAV stays inside: no sub-step ends outside it (FlightTrouble::CannotStayInside when

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <numbers>
 #include <sstream>
 #include <string_view>
 #include <unordered_map>
@@ -45,7 +46,7 @@ using json::Presence;
 using json::Problems;
 using json::Range;
 
-constexpr double kRadPerDeg = M_PI / 180.0;
+constexpr double kRadPerDeg = std::numbers::pi / 180.0;
 constexpr auto kRequired = Presence::Required;
 constexpr auto kOptional = Presence::Optional;
 
@@ -495,7 +496,7 @@ void readPlanner(ObjectReader& root, Draft& draft) {
     section->finish();
   }
   // The connectors are flown by the UAV: no sharper per step than it can turn over one step.
-  params.apf.maxTurn = std::min(M_PI, draft.scenario.uav.maxTurnRad * params.apf.step);
+  params.apf.maxTurn = std::min(std::numbers::pi, draft.scenario.uav.maxTurnRad * params.apf.step);
 }
 
 const std::vector<std::string>& eventTypes() {

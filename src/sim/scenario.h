@@ -1,5 +1,6 @@
 #pragma once
 /// A scenario: everything a run needs, loaded from JSON (docs/scenario-format.md) and validated.
+#include <numbers>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -17,7 +18,7 @@ struct UavSpec {
   Vec2 start{0.0, 0.0};            ///< km
   double headingRad = NAN;         ///< initial heading; NaN = towards the first plan
   double speed = 0.25;             ///< km/s
-  double maxTurnRad = M_PI / 3.0;  ///< largest heading change per km flown (paper: 60 degrees)
+  double maxTurnRad = std::numbers::pi / 3.0;  ///< largest heading change per km flown (paper: 60 degrees)
   double hitRadius = 2.0;          ///< a target within this distance is hit, km
   double sensingRange = INFINITY;  ///< target moves farther than this are not seen, km
 };
@@ -36,7 +37,7 @@ struct TargetSpec {
   std::vector<TargetMove> moves;  ///< sorted by time
 };
 
-/// Timed events beyond target moves (issue 3 fills their effect in sim::World).
+/// Timed events beyond target moves (their effect: sim::World).
 struct ThreatEvent {
   enum class Kind { AddRadar, AddSam, Remove, SetWeight };
   Kind kind = Kind::SetWeight;
@@ -55,7 +56,7 @@ struct SimSpec {
   TargetOrder order = TargetOrder::Scenario;
 };
 
-/// Render settings; issue 4 gives them meaning. Kept so files can carry them now.
+/// Render settings: what the figures of a run draw (docs/scenario-format.md, render).
 struct RenderSpec {
   int width = 1024;
   int height = 1024;

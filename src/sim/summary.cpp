@@ -1,6 +1,7 @@
 #include "sim/summary.h"
 
 #include <cstdio>
+#include <numbers>
 #include <string_view>
 
 #include "io/atomic_file.h"
@@ -13,7 +14,7 @@ using nlohmann::json;
 
 namespace {
 
-constexpr double kRadToDeg = 180.0 / M_PI;
+constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 
 json targetsJson(const World& w) {
   json out = json::array();

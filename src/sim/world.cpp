@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstring>
+#include <numbers>
 #include <sstream>
 
 #include "planner/fine_cost.h"
@@ -438,7 +439,7 @@ bool World::poppedUpSincePlan(const planner::Radar& r) const {
 
 void World::stopForTurnLimit() {
   const double radius = limits_.turnRadius();
-  const double degPerKm = scenario_.uav.maxTurnRad * 180.0 / M_PI;
+  const double degPerKm = scenario_.uav.maxTurnRad * 180.0 / std::numbers::pi;
   const std::string& target = scenario_.targets[current_].id;
   char what[600];
   if (!turnLimitZone_.empty()) {
@@ -455,7 +456,7 @@ void World::stopForTurnLimit() {
                   "turn radius of at most %.3f km (max_turn_deg_per_km %.6g or more) would have "
                   "kept it inside there",
                   time_, target.c_str(), degPerKm, radius, fits,
-                  fits > 0.0 ? 180.0 / (M_PI * fits) : INFINITY);
+                  fits > 0.0 ? 180.0 / (std::numbers::pi * fits) : INFINITY);
   } else {
     // The goal lies on the circle tangent to the heading of radius (x^2 + y^2) / (2 |y|); a
     // tighter turn reaches it by turning at once.
@@ -469,7 +470,7 @@ void World::stopForTurnLimit() {
                   "deg/km, on a circle of radius %.3f km; from where it is, a turn radius of at "
                   "most %.3f km (max_turn_deg_per_km %.6g or more) would reach it",
                   time_, target.c_str(), scenario_.uav.hitRadius, degPerKm, radius, needed,
-                  180.0 / (M_PI * needed));
+                  180.0 / (std::numbers::pi * needed));
   }
   recording_.events.push_back({time_, what});
   finish(Outcome::UnreachableWithTurnLimit, what);

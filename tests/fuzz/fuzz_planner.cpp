@@ -4,6 +4,7 @@
 // to the goal inside the battlefield, never enters a kill zone, and has a finite cost.
 #include <cmath>
 #include <cstdint>
+#include <numbers>
 #include <string>
 
 #include "field_decoder.h"
@@ -25,7 +26,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   params.rrtstar.iterations = 300;  // a budget, not logic: kept small
   params.grid.cellKm = extent / 48;
   uav::fuzz::scaleApfToField(params.apf, extent);
-  const double heading = in.flag() ? NAN : in.in(-M_PI, M_PI);
+  const double heading = in.flag() ? NAN : in.in(-std::numbers::pi, std::numbers::pi);
 
   const Planner planner(field, params);
   const Plan plan = planner.plan(start, goal, heading);

@@ -5,6 +5,7 @@
 // holds; a hit lies within the hit radius; an ended run says why.
 #include <cmath>
 #include <cstdint>
+#include <numbers>
 #include <string>
 
 #include "field_decoder.h"
@@ -25,9 +26,9 @@ bool decodeScenario(ByteReader& in, Scenario& sc) {
   const double size = sc.threats.battlefield.width();
   sc.uav.start = decodePoint(in, size);
   if (sc.threats.inKillZone(sc.uav.start)) return false;
-  sc.uav.headingRad = in.flag() ? NAN : in.in(-M_PI, M_PI);
+  sc.uav.headingRad = in.flag() ? NAN : in.in(-std::numbers::pi, std::numbers::pi);
   sc.uav.speed = in.logIn(-2.0, 0.5);
-  sc.uav.maxTurnRad = in.in(5.0, 180.0) * M_PI / 180.0;
+  sc.uav.maxTurnRad = in.in(5.0, 180.0) * std::numbers::pi / 180.0;
   sc.uav.hitRadius = in.logIn(-3.0, 1.5);
   sc.uav.sensingRange = in.flag() ? INFINITY : in.unit() * size;
   sc.sim.dt = in.in(0.1, 30.0);
@@ -38,7 +39,7 @@ bool decodeScenario(ByteReader& in, Scenario& sc) {
   sc.planner.rrtstar.iterations = 300;
   sc.planner.grid.cellKm = size / 48;
   uav::fuzz::scaleApfToField(sc.planner.apf, size);
-  sc.planner.apf.maxTurn = std::min(M_PI, sc.uav.maxTurnRad * sc.planner.apf.step);
+  sc.planner.apf.maxTurn = std::min(std::numbers::pi, sc.uav.maxTurnRad * sc.planner.apf.step);
   for (int i = 0, n = 1 + in.below(3); i < n; ++i) {
     TargetSpec t;
     t.id = "T" + std::to_string(i);
@@ -52,7 +53,7 @@ bool decodeScenario(ByteReader& in, Scenario& sc) {
       if (in.flag()) {
         mv.to = decodePoint(in, size);
       } else {
-        mv.directionRad = in.in(-M_PI, M_PI);
+        mv.directionRad = in.in(-std::numbers::pi, std::numbers::pi);
         mv.distance = in.unit() * size;
       }
       t.moves.push_back(mv);

@@ -1,7 +1,8 @@
 // Completeness, for both methods: whenever a safe path exists inside the battlefield, one is
-// found; no_safe_path only when there is none, with a reason that names what blocks. The cases
-// of issue 7's "Why" list each have a test here.
+// found; no_safe_path only when there is none, with a reason that names what blocks. The
+// cases below are the ones docs/errors.md lists under "Awkward inputs".
 #include <gtest/gtest.h>
+#include <numbers>
 
 #include <cstdio>
 #include <random>
@@ -45,7 +46,7 @@ TEST(Completeness, BothMethodsFindAWayWheneverTheFiveKmGridDoes) {
   for (int i = 0; i < 200; i += stride) {
     const int radars = 10 + (i % 10) * 25;
     const double coverage = 0.05 + 1.55 * ((i / 10) % 20) / 19.0;  // sum of disc areas / field
-    const double r = std::sqrt(coverage * size * size / (radars * M_PI));
+    const double r = std::sqrt(coverage * size * size / (radars * std::numbers::pi));
     ThreatField f = testing::randomField(1000 + i, radars, radars / 8, size, 0.6 * r, 1.4 * r);
     for (Radar& rd : f.radars) rd.gain = 1e10 * std::pow(rd.killRadius / 120.0, 4);
     std::mt19937_64 rng(i);
@@ -135,7 +136,7 @@ TEST(Completeness, NoSafePathOnlyWhenThereIsNoneAndTheReasonSaysWhatBlocks) {
   ThreatField f;
   f.battlefield = Rect{{0, 0}, {4000, 4000}};
   for (int i = 0; i < 8; ++i) {
-    const double a = i * M_PI / 4;
+    const double a = i * std::numbers::pi / 4;
     f.radars.push_back({"R" + std::to_string(i + 1), Vec2(2500, 2500) + 600.0 * Vec2(std::cos(a), std::sin(a)), 300.0, 1e10});
   }
   ASSERT_FALSE(testing::gridConnects(f, {300, 300}, {2500, 2500}, 5.0));
@@ -175,7 +176,7 @@ TEST(Completeness, AnEnclosedStartHasNoSafePathAndTheReasonNamesTheWall) {
   ThreatField f;
   f.battlefield = Rect{{0, 0}, {4000, 4000}};
   for (int i = 0; i < 8; ++i) {
-    const double a = i * M_PI / 4;
+    const double a = i * std::numbers::pi / 4;
     f.radars.push_back({"E" + std::to_string(i + 1),
                         Vec2(1000, 1000) + 600.0 * Vec2(std::cos(a), std::sin(a)), 300.0, 1e10});
   }

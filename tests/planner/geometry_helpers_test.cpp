@@ -1,5 +1,6 @@
 // The refined method's small geometric pieces: detours past a disc, homotopy classes, lead-ins.
 #include <gtest/gtest.h>
+#include <numbers>
 
 #include <cmath>
 
@@ -36,7 +37,7 @@ TEST(Detour, StraightWhenClearOnThatSideAndTangentArcTangentOtherwise) {
     auto w = detourPath({-30, 0}, {30, 0}, c, r, side, 0.05);
     ASSERT_TRUE(w);
     const double tangent = std::sqrt(30.0 * 30.0 - r * r);
-    const double arc = r * (M_PI - 2.0 * std::acos(r / 30.0));
+    const double arc = r * (std::numbers::pi - 2.0 * std::acos(r / 30.0));
     const double exact = 2.0 * tangent + arc;
     EXPECT_GE(polylineLength(*w), exact - 1e-9);
     EXPECT_LE(polylineLength(*w), exact * 1.001);
@@ -75,8 +76,8 @@ TEST(Homotopy, ARowOfRadarsAndWaysFarOffItAreClassedRight) {
 
 TEST(LeadIn, StartsAlongTheHeadingTurnsWithinTheLimitAndJoinsThePath) {
   const Polyline path{{0, 0}, {100, 0}};
-  const double turn = M_PI / 3.0;  // rad per km
-  for (double heading : {M_PI / 2, M_PI, -2.5, 0.3}) {
+  const double turn = std::numbers::pi / 3.0;  // rad per km
+  for (double heading : {std::numbers::pi / 2, std::numbers::pi, -2.5, 0.3}) {
     const Polyline p = withLeadIn(path, heading, turn, [](const Polyline&) { return true; });
     ASSERT_GE(p.size(), 3u);
     EXPECT_EQ(p.front(), path.front());

@@ -1,6 +1,7 @@
 #include "planner/planner.h"
 
 #include <gtest/gtest.h>
+#include <numbers>
 
 #include <cmath>
 
@@ -145,7 +146,7 @@ TEST(Planner, GoalWalledInByKillZonesHasNoSafePath) {
   ThreatField f;
   f.battlefield = Rect{{0, 0}, {1000, 1000}};
   for (int i = 0; i < 12; ++i) {
-    const double a = i * M_PI / 6;
+    const double a = i * std::numbers::pi / 6;
     f.radars.push_back(
         {"W" + std::to_string(i), {500 + 150 * std::cos(a), 500 + 150 * std::sin(a)}, 50, 1e9});
   }

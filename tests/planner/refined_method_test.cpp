@@ -1,6 +1,7 @@
 #include "planner/methods/refined/refined_method.h"
 
 #include <gtest/gtest.h>
+#include <numbers>
 
 #include <random>
 
@@ -133,7 +134,7 @@ TEST(RefinedMethod, SafeDeterministicAndWithinTheTurnLimitFromAnyHeading) {
     const ThreatField f = testing::randomField(seed, 15, 4);
     std::mt19937_64 rng(seed);
     const Vec2 s = testing::randomFreePoint(f, rng), g = testing::randomFreePoint(f, rng);
-    const double heading = -M_PI + 2 * M_PI * ((rng() >> 11) / 9007199254740992.0);
+    const double heading = -std::numbers::pi + 2 * std::numbers::pi * ((rng() >> 11) / 9007199254740992.0);
     PlannerParams p;
     p.method = Method::Refined;
     const Planner planner(f, p);
@@ -183,7 +184,7 @@ TEST(RefinedMethod, SaysWhatEnclosesAnUnreachableGoal) {
   f.battlefield = Rect{{0, 0}, {1000, 1000}};
   // Six radars in a ring whose kill zones overlap round the goal.
   for (int i = 0; i < 6; ++i) {
-    const double a = i * M_PI / 3;
+    const double a = i * std::numbers::pi / 3;
     f.radars.push_back({"R" + std::to_string(i + 1), Vec2(600, 600) + 150.0 * Vec2(std::cos(a), std::sin(a)), 90.0, 1e9});
   }
   const Plan plan = refined(f, 0.5, {100, 100}, {600, 600});

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <queue>
 #include <vector>
 
@@ -98,7 +99,7 @@ inline double shortestSafeLength(const ThreatField& f, const Vec2& s, const Vec2
     for (size_t k = 0; k < on.size(); ++k) {
       const int a = on[k], b = on[(k + 1) % on.size()];
       double sweep = nodes[b].angle - nodes[a].angle;
-      if (sweep < 0) sweep += 2 * M_PI;
+      if (sweep < 0) sweep += 2 * std::numbers::pi;
       if (on.size() == 1) sweep = 0;
       bool free = true;
       const double r = R[j].killRadius;

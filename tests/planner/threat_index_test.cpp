@@ -1,6 +1,7 @@
 #include "planner/threat_index.h"
 
 #include <gtest/gtest.h>
+#include <numbers>
 
 #include <random>
 
@@ -22,7 +23,7 @@ TEST(ThreatIndex, LethalEqualsThePlainMarginOnRandomSegments) {
     for (int i = 0; i < 20000; ++i) {
       const Vec2 a{u(-200, 4200), u(-200, 4200)};
       const double len = i % 10 == 0 ? u(0, 2000) : u(0, 3);  // mostly APF steps, some long pieces
-      const double h = u(-M_PI, M_PI);
+      const double h = u(-std::numbers::pi, std::numbers::pi);
       const Vec2 b = a + len * Vec2(std::cos(h), std::sin(h));
       const bool expected = f.radarMargin(a, b) <= 0.0;
       ASSERT_EQ(index.lethal(a, b), expected) << threats << " threats, segment " << i;
@@ -46,7 +47,7 @@ TEST(ThreatIndex, RadarMarginIsThePlainMarginBitForBit) {
       for (int i = 0; i < 5000; ++i) {
         const Vec2 a{u(-3000, 7000), u(-3000, 7000)};
         const double len = i % 10 == 0 ? u(0, 2000) : u(0, 3);
-        const double h = u(-M_PI, M_PI);
+        const double h = u(-std::numbers::pi, std::numbers::pi);
         const Vec2 b = a + len * Vec2(std::cos(h), std::sin(h));
         ASSERT_EQ(index.radarMargin(a, b), f.radarMargin(a, b)) << threats << ", segment " << i;
       }

@@ -2,6 +2,7 @@
 // ends (no hang), never enters a kill zone in force, never turns beyond the limit, and is
 // deterministic.
 #include <gtest/gtest.h>
+#include <numbers>
 
 #include <cstdio>
 #include <random>
@@ -56,9 +57,9 @@ Scenario randomScenario(uint64_t seed) {
     return Vec2{0.0, 0.0};  // practically unreachable; a corner may still lie in a zone
   };
   sc.uav.start = freePoint();
-  sc.uav.headingRad = d.below(2) ? NAN : d.uniform(-M_PI, M_PI);
+  sc.uav.headingRad = d.below(2) ? NAN : d.uniform(-std::numbers::pi, std::numbers::pi);
   sc.uav.speed = d.uniform(0.1, 0.5);
-  sc.uav.maxTurnRad = d.uniform(20, 90) * M_PI / 180.0;
+  sc.uav.maxTurnRad = d.uniform(20, 90) * std::numbers::pi / 180.0;
   sc.uav.sensingRange = d.below(2) ? INFINITY : d.uniform(50, size);
   sc.planner.apf.maxTurn = sc.uav.maxTurnRad * sc.planner.apf.step;
   sc.planner.k = d.uniform(0, 1);

@@ -3,6 +3,7 @@
 #include "sim/scenario.h"
 
 #include <gtest/gtest.h>
+#include <numbers>
 #include <unistd.h>
 
 #include <cmath>
@@ -15,7 +16,7 @@
 namespace uav::sim {
 namespace {
 
-constexpr double kPi = M_PI;
+constexpr double kPi = std::numbers::pi;
 
 /// A small valid scenario; tests change it with a JSON merge patch (null deletes a key).
 const char* const kMinimal = R"({

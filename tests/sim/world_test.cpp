@@ -1,6 +1,7 @@
 #include "sim/world.h"
 
 #include <gtest/gtest.h>
+#include <numbers>
 
 #include <algorithm>
 #include <cmath>
@@ -424,7 +425,7 @@ TEST(World, ATargetThatMovesEveryStepEndsTheRunAndReplansAtMostOnceAStep) {
   for (int k = 1; k <= 400; ++k) {  // 2 km every 4 s step for 1,600 s, away and back
     TargetMove m;
     m.atTime = 4.0 * k;
-    m.directionRad = (k / 50) % 2 == 0 ? 0.0 : M_PI;
+    m.directionRad = (k / 50) % 2 == 0 ? 0.0 : std::numbers::pi;
     m.distance = 2.0;
     sc.targets[0].moves.push_back(m);
   }

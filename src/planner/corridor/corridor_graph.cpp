@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <numbers>
 
 #include "planner/corridor/detour.h"
 #include "planner/planner.h"
@@ -14,7 +15,7 @@ namespace {
 
 /// Largest turn between two vertices of a drawn arc, rad: 10 degrees, so that a wrap round a
 /// kill circle of 100 km has vertices about 17 km apart.
-constexpr double kArcStepRad = M_PI / 18.0;
+constexpr double kArcStepRad = std::numbers::pi / 18.0;
 
 /// The points a route's class is told by: the radars, and the SAM sites too. A SAM site is no
 /// obstacle, but its cost is a hill: passing it on either side gives two local optima of J in

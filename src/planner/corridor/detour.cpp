@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace uav::planner {
 
@@ -27,11 +28,11 @@ std::optional<Polyline> detourPath(const Vec2& u, const Vec2& v, const Vec2& cen
   const double thetaU = phiU + s * std::acos(radius / du);  // where the tangent from u touches
   const double thetaV = phiV - s * std::acos(radius / dv);  // where the tangent to v touches
   double sweep = s * (thetaV - thetaU);                     // the arc, in the travel sense
-  sweep = std::fmod(sweep, 2.0 * M_PI);
-  if (sweep < 0.0) sweep += 2.0 * M_PI;
+  sweep = std::fmod(sweep, 2.0 * std::numbers::pi);
+  if (sweep < 0.0) sweep += 2.0 * std::numbers::pi;
   // A sweep near a full turn means u and v see each other past the disc on the other side only:
   // a path round the disc on this side would circle it; there is no such shortest path.
-  if (sweep > 2.0 * M_PI - 1e-9) return std::nullopt;
+  if (sweep > 2.0 * std::numbers::pi - 1e-9) return std::nullopt;
 
   Polyline out{u};
   auto onCircle = [&](double theta, double r) {

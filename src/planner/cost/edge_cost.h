@@ -12,7 +12,7 @@ namespace uav::planner {
 /// The parts of a cost. Fuel is km; radar and SAM are the paper's dimensionless threat terms.
 struct CostParts {
   double fuel = 0.0;    ///< J_fuel = L, km
-  double radar = 0.0;   ///< J_radar, equation (1) as NOTES.md reconstructs it
+  double radar = 0.0;   ///< J_radar, equation (1) as docs/paper-notes.md reads it
   double sam = 0.0;     ///< J_missile, equation (2)
   bool lethal = false;  ///< the segment comes within r0 of a radar: J_radar = infinity
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <numbers>
 
 #include "planner/cost/split_sum.h"
 #include "planner/parallel_for.h"
@@ -94,7 +95,7 @@ ThreatDensity::ThreatDensity(const ThreatField& field, double samPieceKm)
     const double extent = std::max(box.width(), box.height());
     // About kNearThreats threats within 3R; the own radar of a point near a kill circle always
     // near; the far grid at most about 800 x 800 nodes.
-    split_ = std::max({std::sqrt(kNearThreats / (kStepEnd * kStepEnd * M_PI * perKm2)),
+    split_ = std::max({std::sqrt(kNearThreats / (kStepEnd * kStepEnd * std::numbers::pi * perKm2)),
                        2.0 * maxKill, extent / 200.0});
     buildSplit(box);
   }

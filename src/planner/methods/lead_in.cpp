@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace uav::planner {
 namespace {
@@ -37,7 +38,7 @@ double vertexTurnRate(const Polyline& path, size_t i) {
   // A corner flown on a circle of radius rho needs rho tan(turn / 2) of each side; a side
   // shared with the next corner offers half its length, a side ending the path all of it.
   const double room = std::min(i == 1 ? la : 0.5 * la, i + 2 == path.size() ? lb : 0.5 * lb);
-  return std::tan(0.5 * std::min(turn, M_PI - 1e-12)) / room;
+  return std::tan(0.5 * std::min(turn, std::numbers::pi - 1e-12)) / room;
 }
 
 double maxTurnPerKm(const Polyline& path) {
@@ -71,8 +72,8 @@ Polyline withLeadIn(const Polyline& path, double heading, double maxTurn,
       // angle(q) - acos(r / |cq|), for a right turn at angle(q) + acos(r / |cq|).
       const double thetaS = headingOf(s - centre);
       const double thetaT = headingOf(cq) - dir * std::acos(radius / dq);
-      double sweep = std::fmod(dir * (thetaT - thetaS), 2.0 * M_PI);
-      if (sweep < 0.0) sweep += 2.0 * M_PI;
+      double sweep = std::fmod(dir * (thetaT - thetaS), 2.0 * std::numbers::pi);
+      if (sweep < 0.0) sweep += 2.0 * std::numbers::pi;
       // The arc as a polygon circumscribed about the circle: every side is tangent to it, so the
       // turn per km along it is 1 / radius.
       Polyline lead{s};

@@ -1,6 +1,7 @@
 #pragma once
 /// The paper's improved artificial potential field (equations 6-9): local tracks that join the
 /// start to the Voronoi roadmap and the roadmap to a target that lies off it.
+#include <numbers>
 #include <string_view>
 
 #include "planner/geometry.h"
@@ -17,7 +18,7 @@ struct ApfParams {
   double rho0 = 150.0;         ///< influence distance beyond a threat's edge, km
   double n = 2.0;              ///< exponent of rho_g in the repulsion, > 0
   double step = 1.0;           ///< fixed step, km (the paper's 1 km)
-  double maxTurn = M_PI / 3;   ///< largest heading change per step, rad (the paper's 60 degrees)
+  double maxTurn = std::numbers::pi / 3;   ///< largest heading change per step, rad (the paper's 60 degrees)
   double goalTolerance = 1.5;  ///< arrival when this close to the goal, km
   size_t maxSteps = 20000;     ///< hard bound on the walk
   size_t stallWindow = 400;  ///< steps without getting closer to the goal that mean a local minimum

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <limits>
 #include <map>
+#include <numbers>
 #include <tuple>
 
 #include "planner/corridor/corridor_graph.h"
@@ -264,7 +265,7 @@ ApfParams scaledApf(const ApfParams& apf, const Rect& field) {
   out.step = apf.step * scale;
   out.rho0 = apf.rho0 * scale;
   out.goalTolerance = apf.goalTolerance * scale;
-  out.maxTurn = std::min(M_PI, turnPerKm * out.step);
+  out.maxTurn = std::min(std::numbers::pi, turnPerKm * out.step);
   return out;
 }
 

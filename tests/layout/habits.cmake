@@ -1,0 +1,22 @@
+# Habits the sources keep (docs/architecture.md, "Habits"): pi is std::numbers::pi (C++20, the
+# same double as M_PI, which is POSIX rather than C++ and needs _USE_MATH_DEFINES elsewhere); no
+# comment cites a file outside the repository (the paper's reading notes are
+# docs/paper-notes.md) or a work item ("issue 8") the next engineer cannot open.
+# Run as: cmake -DROOT=<source dir> -P habits.cmake (the ctest Layout.HabitsHold).
+file(GLOB_RECURSE sources RELATIVE ${ROOT} ${ROOT}/src/*.h ${ROOT}/src/*.cpp ${ROOT}/tests/*.h
+     ${ROOT}/tests/*.cpp ${ROOT}/bench/*.h ${ROOT}/bench/*.cpp)
+set(offences "")
+foreach(f IN LISTS sources)
+  file(STRINGS ${ROOT}/${f} lines REGEX "(^|[^A-Za-z0-9_])M_PI([^A-Za-z0-9_]|$)")
+  foreach(line IN LISTS lines)
+    string(APPEND offences "  ${f}: M_PI where the sources use std::numbers::pi: ${line}\n")
+  endforeach()
+  file(STRINGS ${ROOT}/${f} lines REGEX "NOTES\\.md|\\.\\./shared/|[Ii]ssue [0-9]+")
+  foreach(line IN LISTS lines)
+    string(APPEND offences "  ${f}: a reference outside the repository: ${line}\n")
+  endforeach()
+endforeach()
+if(offences)
+  message(FATAL_ERROR "habits broken:\n${offences}")
+endif()
+message(STATUS "habits: hold (${ROOT})")
