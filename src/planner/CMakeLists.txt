@@ -30,7 +30,7 @@ add_library(uavsim_planner STATIC
   methods/paper/apf.cpp
   methods/lead_in.cpp
   methods/paper/paper_method.cpp
-  methods/refined/path_optimizer.cpp
+  methods/refined/path_optimiser.cpp
   methods/refined/refined_method.cpp
   roadmap/dijkstra.cpp
   roadmap/roadmap_border.cpp

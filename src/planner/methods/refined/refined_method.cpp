@@ -7,7 +7,7 @@
 
 #include "planner/corridor/corridor_graph.h"
 #include "planner/methods/lead_in.h"
-#include "planner/methods/refined/path_optimizer.h"
+#include "planner/methods/refined/path_optimiser.h"
 #include "planner/parallel_for.h"
 #include "planner/planner.h"
 
@@ -31,7 +31,7 @@ Plan planRefined(const Planner& planner, const Vec2& start, const Vec2& goal,
   }
 
   // The straight line, where it is safe, is a class of its own and at k = 0 the answer.
-  const PathOptimizer optimiser(field, corridors.density(), planner.threatIndex());
+  const PathOptimiser optimiser(field, corridors.density(), planner.threatIndex());
   const Polyline straight{start, goal};
   std::vector<Polyline> seeds;
   if (optimiser.safe(straight) && field.radarMargin(start) > 0.0 &&

@@ -1,7 +1,7 @@
 #pragma once
 /// The refined method: the path of least J (the paper's own cost, kill zones forbidden), not the
 /// path of least roadmap cost. Corridor routes in several homotopy classes (corridor_graph.h),
-/// each refined by continuous optimisation (path_optimizer.h); the cheapest wins.
+/// each refined by continuous optimisation (path_optimiser.h); the cheapest wins.
 #include "planner/geometry.h"
 #include "planner/plan.h"
 

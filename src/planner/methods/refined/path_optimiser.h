@@ -31,10 +31,10 @@ struct OptimiserResult {
   bool improved = false;  ///< false: the input was returned unchanged
 };
 
-class PathOptimizer {
+class PathOptimiser {
  public:
   /// `lethal` must be an index of `field` (any reach).
-  PathOptimizer(const ThreatField& field, const ThreatDensity& density, const ThreatIndex& lethal);
+  PathOptimiser(const ThreatField& field, const ThreatDensity& density, const ThreatIndex& lethal);
 
   /// Refines `path` (start and goal kept). The result is the best safe path seen: the input if
   /// no refinement of it is both cheaper and safe.

@@ -1,4 +1,4 @@
-#include "planner/methods/refined/path_optimizer.h"
+#include "planner/methods/refined/path_optimiser.h"
 
 #include <algorithm>
 #include <cmath>
@@ -243,11 +243,11 @@ Polyline resample(const Polyline& path, size_t segments) {
   return out;
 }
 
-PathOptimizer::PathOptimizer(const ThreatField& field, const ThreatDensity& density,
+PathOptimiser::PathOptimiser(const ThreatField& field, const ThreatDensity& density,
                              const ThreatIndex& lethal)
     : field_(field), density_(density), lethal_(lethal) {}
 
-double PathOptimizer::objective(const Polyline& path, double k) const {
+double PathOptimiser::objective(const Polyline& path, double k) const {
   if (k <= 0.0) return polylineLength(path);
   double f = 0.0;
   for (size_t i = 1; i < path.size(); ++i) {
@@ -260,11 +260,11 @@ double PathOptimizer::objective(const Polyline& path, double k) const {
   return f;
 }
 
-bool PathOptimizer::safe(const Polyline& path) const {
+bool PathOptimiser::safe(const Polyline& path) const {
   return flyable(field_.battlefield, lethal_, path);
 }
 
-OptimiserResult PathOptimizer::optimise(const Polyline& input,
+OptimiserResult PathOptimiser::optimise(const Polyline& input,
                                         const OptimiserSettings& settings) const {
   OptimiserResult best{input, objective(input, settings.k), 0, false};
   if (input.size() < 2) return best;
