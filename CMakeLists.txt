@@ -91,6 +91,11 @@ find_package(ompl REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
 
+# uavsim_version.h (UAVSIM_VERSION) from PROJECT_VERSION, for the program and the Python module.
+configure_file(cmake/version.h.in ${PROJECT_BINARY_DIR}/generated/uavsim_version.h @ONLY)
+add_library(uavsim_version INTERFACE)
+target_include_directories(uavsim_version INTERFACE ${PROJECT_BINARY_DIR}/generated)
+
 add_subdirectory(src/io)
 add_subdirectory(src/planner)
 add_subdirectory(src/sim)

@@ -17,7 +17,7 @@ add_executable(uavsim
   option_checks.cpp
   render_options.cpp
 )
-target_link_libraries(uavsim PRIVATE uavsim_geo uavsim_campaign uavsim_viewer uavsim_figure uavsim_sim uavsim_planner CLI11::CLI11 nlohmann_json::nlohmann_json uavsim_options)
+target_link_libraries(uavsim PRIVATE uavsim_geo uavsim_campaign uavsim_viewer uavsim_figure uavsim_sim uavsim_planner CLI11::CLI11 nlohmann_json::nlohmann_json uavsim_version uavsim_options)
 uavsim_sanitizer_defaults(uavsim)
 # uavsim report runs the figure script from the source tree (UAVSIM_REPORT_SCRIPT overrides).
 target_compile_definitions(uavsim PRIVATE UAVSIM_SCRIPT_DIR="${PROJECT_SOURCE_DIR}/scripts")

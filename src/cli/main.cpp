@@ -7,11 +7,12 @@
 #include "cli/commands.h"
 #include "io/atomic_file.h"
 #include "sim/scenario.h"
+#include "uavsim_version.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"uavsim: Voronoi/Dijkstra/APF path planning for a UAV attacking moving targets"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "uavsim 0.1.0");
+  app.set_version_flag("--version", "uavsim " UAVSIM_VERSION);
 
   const std::vector<std::pair<std::string, uav::cli::Runner>> commands = {
       {"plan", uav::cli::addPlanCommand(app)},   {"validate", uav::cli::addValidateCommand(app)},

@@ -16,9 +16,9 @@ pybind11_add_module(uavsim_python MODULE NO_EXTRAS
 set_target_properties(uavsim_python PROPERTIES OUTPUT_NAME uavsim
                       LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
 target_include_directories(uavsim_python PRIVATE ${PROJECT_SOURCE_DIR}/src)
+# uavsim_version: uavsim.__version__ is the project's VERSION (the top CMakeLists.txt).
 target_link_libraries(uavsim_python PRIVATE uavsim_geo uavsim_figure uavsim_sim uavsim_planner
-                      uavsim_options Threads::Threads)
-# uavsim.__version__ is the project's VERSION (the top CMakeLists.txt), written once.
-target_compile_definitions(uavsim_python PRIVATE UAVSIM_VERSION="${PROJECT_VERSION}")
+                      uavsim_version uavsim_options Threads::Threads)
 # The type stub beside the module, for editors and type checkers.
 configure_file(uavsim.pyi ${CMAKE_BINARY_DIR}/python/uavsim.pyi COPYONLY)
+

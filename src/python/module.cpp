@@ -13,6 +13,7 @@
 #include "python/scenario_binding.h"
 #include "python/world_binding.h"
 #include "sim/scenario.h"
+#include "uavsim_version.h"
 
 namespace py = pybind11;
 
