@@ -96,6 +96,10 @@ configure_file(cmake/version.h.in ${PROJECT_BINARY_DIR}/generated/uavsim_version
 add_library(uavsim_version INTERFACE)
 target_include_directories(uavsim_version INTERFACE ${PROJECT_BINARY_DIR}/generated)
 
+# Install directories (bin, share, share/doc/uavsim) for src/cli, src/python and
+# cmake/install_data.cmake.
+include(GNUInstallDirs)
+
 add_subdirectory(src/io)
 add_subdirectory(src/planner)
 add_subdirectory(src/sim)
@@ -108,6 +112,8 @@ add_subdirectory(src/cli)
 if(UAVSIM_PYTHON)
   add_subdirectory(src/python)
 endif()
+
+include(cmake/install_data.cmake)
 
 if(UAVSIM_BUILD_TESTS)
   enable_testing()

@@ -3,11 +3,11 @@
 #include <spawn.h>
 #include <sys/wait.h>
 
-#include <cstdlib>
 #include <iostream>
 
 #include "campaign/campaign_report.h"
 #include "cli/commands.h"
+#include "cli/data_files.h"
 #include "cli/option_checks.h"
 
 extern char** environ;
@@ -18,8 +18,7 @@ namespace {
 
 /// Runs python3 on the report script; returns its exit status (127: python3 not found).
 int drawReportFigure(const std::string& dir) {
-  const char* override = std::getenv("UAVSIM_REPORT_SCRIPT");
-  const std::string script = override ? override : UAVSIM_SCRIPT_DIR "/campaign_report.py";
+  const std::string script = reportScriptPath();
   const std::string csv = dir + "/results.csv", png = dir + "/report.png";
   const char* argv[] = {"python3", script.c_str(), csv.c_str(), png.c_str(), nullptr};
   pid_t pid = 0;

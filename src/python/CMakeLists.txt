@@ -22,3 +22,20 @@ target_link_libraries(uavsim_python PRIVATE uavsim_geo uavsim_figure uavsim_sim 
 # The type stub beside the module, for editors and type checkers.
 configure_file(uavsim.pyi ${CMAKE_BINARY_DIR}/python/uavsim.pyi COPYONLY)
 
+# Installed into the interpreter's module folder under the prefix: Debian's
+# lib/python3/dist-packages (its deb_system scheme, on python3's default sys.path as
+# /usr/lib/python3/dist-packages), else the interpreter's own prefix scheme. Relative to the
+# prefix, so that `cmake --install --prefix DIR` moves it too.
+if(NOT DEFINED CACHE{UAVSIM_PYTHON_INSTALL_DIR})
+  execute_process(
+    COMMAND ${Python_EXECUTABLE} -c
+      "import sysconfig as s; n = 'deb_system' if 'deb_system' in s.get_scheme_names() else 'posix_prefix'; print(s.get_path('platlib', n, vars={'base': '', 'platbase': ''}).lstrip('/'))"
+    OUTPUT_VARIABLE uavsim_python_dir OUTPUT_STRIP_TRAILING_WHITESPACE RESULT_VARIABLE uavsim_python_dir_status)
+  if(NOT uavsim_python_dir_status EQUAL 0 OR uavsim_python_dir STREQUAL "")
+    set(uavsim_python_dir lib/python3/dist-packages)
+  endif()
+  set(UAVSIM_PYTHON_INSTALL_DIR ${uavsim_python_dir} CACHE STRING
+      "Where the Python module is installed, relative to the install prefix")
+endif()
+install(TARGETS uavsim_python LIBRARY DESTINATION ${UAVSIM_PYTHON_INSTALL_DIR})
+install(FILES uavsim.pyi DESTINATION ${UAVSIM_PYTHON_INSTALL_DIR})
