@@ -114,6 +114,8 @@ if(UAVSIM_PYTHON)
 endif()
 
 include(cmake/install_data.cmake)
+# The Debian package (scripts/package.sh): CPack's DEB generator.
+include(cmake/packaging.cmake)
 
 if(UAVSIM_BUILD_TESTS)
   enable_testing()

@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages uavsim needs, skipping those already present.
 # Idempotent: safe to run on every build. Needs root (or sudo) only when something is missing.
-# Usage: install-deps.sh [fuzz]; "fuzz" adds clang 14 and its libFuzzer runtime (scripts/fuzz.sh).
+# Usage: install-deps.sh [fuzz|package]; "fuzz" adds clang 14 and its libFuzzer runtime
+# (scripts/fuzz.sh), "package" debootstrap (scripts/test-package.sh's fresh Debian root).
 set -euo pipefail
 
 packages=(
-  build-essential cmake ninja-build ccache pkg-config
+  build-essential cmake ninja-build ccache pkg-config dpkg-dev
   libeigen3-dev libcgal-dev libgmp-dev libmpfr-dev libboost-dev
   nlohmann-json3-dev libcli11-dev
   libgtest-dev libbenchmark-dev libompl-dev libfftw3-dev
@@ -15,9 +16,10 @@ packages=(
   slurm-wlm munge python3-matplotlib
   pybind11-dev python3-dev python3-numpy python3-pytest python3-pandas libgeographiclib-dev gdal-bin
 )
-if [ "${1:-}" = fuzz ]; then
-  packages+=(clang-14 libclang-rt-14-dev)
-fi
+case "${1:-}" in
+  fuzz) packages+=(clang-14 libclang-rt-14-dev) ;;
+  package) packages+=(debootstrap) ;;
+esac
 
 missing=()
 for p in "${packages[@]}"; do
