@@ -12,6 +12,9 @@
 # pristine copy of it (build-package/test-root, removed on exit). The .debs apt downloads are kept
 # in build-package/apt-archives so that a second run does not fetch them again.
 # Needs root (mount, chroot); as another user it runs those steps with sudo.
+#
+#   scripts/test-package.sh           packages its own build (build-package/)
+#   scripts/test-package.sh build     packages the Release build in build/ instead
 set -euo pipefail
 cd "$(dirname "$0")/.."
 start=$SECONDS
@@ -25,8 +28,12 @@ as_root=()
 if [ "$(id -u)" -ne 0 ]; then as_root=(sudo); fi
 
 scripts/install-deps.sh package
-scripts/package.sh
-debs=(build-package/uavsim_*.deb)
+# The package of an existing Release build when one is named (scripts/test.sh --full: build/),
+# else of its own build in build-package/.
+pkgdir=${1:-build-package}
+mkdir -p build-package
+scripts/package.sh "$pkgdir"
+debs=("$pkgdir"/uavsim_*.deb)
 deb=${debs[0]}
 version=$(sed -n 's/^project(uavsim VERSION \([0-9.]*\).*/\1/p' CMakeLists.txt)
 [ -n "$version" ] || fail "no project(uavsim VERSION ...) in CMakeLists.txt"
