@@ -100,6 +100,15 @@ find_package(ompl REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
 
+# uavsim_version.h (UAVSIM_VERSION) from PROJECT_VERSION, for the program and the Python module.
+configure_file(cmake/version.h.in ${PROJECT_BINARY_DIR}/generated/uavsim_version.h @ONLY)
+add_library(uavsim_version INTERFACE)
+target_include_directories(uavsim_version INTERFACE ${PROJECT_BINARY_DIR}/generated)
+
+# Install directories (bin, share, share/doc/uavsim) for src/cli, src/python and
+# cmake/install_data.cmake.
+include(GNUInstallDirs)
+
 add_subdirectory(src/io)
 add_subdirectory(src/planner)
 add_subdirectory(src/sim)
@@ -112,6 +121,10 @@ add_subdirectory(src/cli)
 if(UAVSIM_PYTHON)
   add_subdirectory(src/python)
 endif()
+
+include(cmake/install_data.cmake)
+# The Debian package (scripts/package.sh): CPack's DEB generator.
+include(cmake/packaging.cmake)
 
 if(UAVSIM_BUILD_TESTS)
   enable_testing()
