@@ -17,7 +17,8 @@ using namespace uav::campaign;
 /// The first `count` fields of campaigns/paper-sized.json's family, at one k.
 CampaignPlan paperSized(int count) {
   const std::string text = R"({"name": "bench-paper-sized",
-    "generate": {"family": "uniform", "seed": 4000, "count": )" + std::to_string(count) + R"(,
+    "generate": {"family": "uniform", "seed": 4000, "count": )" +
+                           std::to_string(count) + R"(,
                  "size_km": 4000, "radars": 16, "sams": 4, "targets": 3, "moves": 1,
                  "method": "paper"}})";
   return CampaignPlan(parseCampaign(text, UAVSIM_SOURCE_DIR "/campaigns/bench.json"));
@@ -45,7 +46,12 @@ void BM_CampaignPaperSized(benchmark::State& state) {
   // A plain number (Google Benchmark's rates are per second): runs a minute of wall time.
   state.counters["runs_per_min"] = 60.0 * double(runs) / seconds;
 }
-BENCHMARK(BM_CampaignPaperSized)->Arg(1)->Arg(2)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(2);
+BENCHMARK(BM_CampaignPaperSized)
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime()
+    ->Iterations(2);
 
 }  // namespace
 

@@ -58,8 +58,10 @@ std::vector<Case>& cases() {
     const uav::sim::Scenario sc =
         uav::sim::loadScenario(UAVSIM_SOURCE_DIR "/scenarios/paper-fig4.json");
     for (const uav::sim::TargetSpec& t : sc.targets)
-      problems.push_back({{"paper-" + t.id, sc.threats, sc.planner, sc.uav.start, t.position}, "paper"});
-    for (uint64_t seed : {1, 2, 3}) problems.push_back({uav::compare::randomProblem(seed, 24, 6), "random"});
+      problems.push_back(
+          {{"paper-" + t.id, sc.threats, sc.planner, sc.uav.start, t.position}, "paper"});
+    for (uint64_t seed : {1, 2, 3})
+      problems.push_back({uav::compare::randomProblem(seed, 24, 6), "random"});
     problems.push_back({uav::compare::randomProblem(4, 96, 24), "dense"});  // four times as dense
     problems.back().first.name = "dense4";
     uint64_t seed = 100;
@@ -102,14 +104,15 @@ double fineJ(const Case& c, const uav::planner::Polyline& path) {
 void record(const Case& c, const std::string& method, double budget, nlohmann::json runs) {
   char budget_[32];
   std::snprintf(budget_, sizeof budget_, "%g", budget);
-  results()[c.name() + "/" + method + "/" + budget_] = nlohmann::json{{"problem", c.problem.name},
-                       {"kind", c.kind},
-                       {"radars", c.problem.field.radars.size()},
-                       {"sams", c.problem.field.sams.size()},
-                       {"k", c.k},
-                       {"method", method},
-                       {"budget_s", budget},
-                       {"runs", std::move(runs)}};
+  results()[c.name() + "/" + method + "/" + budget_] =
+      nlohmann::json{{"problem", c.problem.name},
+                     {"kind", c.kind},
+                     {"radars", c.problem.field.radars.size()},
+                     {"sams", c.problem.field.sams.size()},
+                     {"k", c.k},
+                     {"method", method},
+                     {"budget_s", budget},
+                     {"runs", std::move(runs)}};
 }
 
 nlohmann::json runJson(const PathMetrics& m, double seconds) {
@@ -187,8 +190,8 @@ void BM_Ompl(benchmark::State& state, const Case* c, uav::planner::OmplAlgorithm
   double sum = 0.0;
   int found = 0;
   for (auto _ : state) {
-    const uav::planner::OmplResult r = uav::planner::planOmpl(
-        c->problem.field, c->problem.start, c->problem.goal, c->k, options);
+    const uav::planner::OmplResult r =
+        uav::planner::planOmpl(c->problem.field, c->problem.start, c->problem.goal, c->k, options);
     state.SetIterationTime(r.seconds);
     const PathMetrics m = evaluate(*c, r.path);
     nlohmann::json run = runJson(m, r.seconds);
@@ -240,8 +243,10 @@ int main(int argc, char** argv) {
       OmplAlgorithm algorithm;
       double budget;
       int runs;
-    } ompl[] = {{OmplAlgorithm::RRTstar, 0.1, 3}, {OmplAlgorithm::RRTstar, 1.0, 2},
-                {OmplAlgorithm::RRTstar, 5.0, 2}, {OmplAlgorithm::BITstar, 5.0, 2},
+    } ompl[] = {{OmplAlgorithm::RRTstar, 0.1, 3},
+                {OmplAlgorithm::RRTstar, 1.0, 2},
+                {OmplAlgorithm::RRTstar, 5.0, 2},
+                {OmplAlgorithm::BITstar, 5.0, 2},
                 {OmplAlgorithm::PRMstar, 5.0, 1}};
     for (const auto& o : ompl) {
       char what[64];

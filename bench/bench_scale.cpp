@@ -32,8 +32,10 @@ const ThreatField& field(int radars, FieldLayout layout) {
   static std::map<std::pair<int, FieldLayout>, ThreatField> cache;
   auto it = cache.find({radars, layout});
   if (it == cache.end()) {
-    it = cache.emplace(std::pair{radars, layout},
-                       uav::planner::scaleField(800 + radars, radars, layout)).first;
+    it = cache
+             .emplace(std::pair{radars, layout},
+                      uav::planner::scaleField(800 + radars, radars, layout))
+             .first;
   }
   return it->second;
 }
@@ -174,7 +176,9 @@ void refinedFieldSizes(benchmark::internal::Benchmark* b) {
 
 BENCHMARK(BM_RoadmapWithEdgeCosts)->Apply(fieldSizes)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Plan, paper, Method::Paper)->Apply(fieldSizes)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_Plan, refined, Method::Refined)->Apply(refinedFieldSizes)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Plan, refined, Method::Refined)
+    ->Apply(refinedFieldSizes)
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_ReplanAfterTargetMove, paper, Method::Paper)
     ->Apply(fieldSizes)
     ->Unit(benchmark::kMillisecond);
@@ -191,8 +195,6 @@ BENCHMARK_CAPTURE(BM_PopUpRadar, update_and_replan, true)
     ->Unit(benchmark::kMillisecond);
 
 }  // namespace
-
-
 
 namespace {
 // The parts of the roadmap build, to see where its time goes.

@@ -23,22 +23,26 @@ inline Vec2 clearOf(const uav::planner::ThreatField& f, Vec2 want) {
   return want;
 }
 
-inline nlohmann::json point(const Vec2& p) { return {p.x(), p.y()}; }
+inline nlohmann::json point(const Vec2& p) {
+  return {p.x(), p.y()};
+}
 
 }  // namespace detail
 
 inline nlohmann::json scaleScenarioJson(int radars, bool clustered) {
   using detail::point;
   using uav::planner::Vec2;
-  const auto field = uav::planner::scaleField(800 + radars, radars,
-                                              clustered ? uav::planner::FieldLayout::Clustered
-                                                        : uav::planner::FieldLayout::Uniform);
+  const auto field = uav::planner::scaleField(
+      800 + radars, radars,
+      clustered ? uav::planner::FieldLayout::Clustered : uav::planner::FieldLayout::Uniform);
   nlohmann::json j;
   j["name"] = "scale-" + std::to_string(radars) + (clustered ? "-clustered" : "-uniform");
   j["description"] = "bench_scale's seeded field as a mission: three targets that move once";
   j["battlefield"] = {{"min_km", point(field.battlefield.min)},
                       {"max_km", point(field.battlefield.max)}};
-  j["uav"] = {{"start_km", {200, 200}}, {"speed_km_s", 0.25}, {"max_turn_deg_per_km", 60},
+  j["uav"] = {{"start_km", {200, 200}},
+              {"speed_km_s", 0.25},
+              {"max_turn_deg_per_km", 60},
               {"hit_radius_km", 2}};
   j["sim"] = {{"dt_s", 4}, {"time_limit_s", 200000}};
   for (const auto& r : field.radars)
@@ -52,9 +56,8 @@ inline nlohmann::json scaleScenarioJson(int radars, bool clustered) {
                                     {"relative_height_km", s.relativeHeight},
                                     {"gain", s.gain},
                                     {"range_km", s.range}});
-  const Vec2 wants[3][2] = {{{3800, 3800}, {3600, 3300}},
-                            {{3700, 600}, {3300, 900}},
-                            {{600, 3600}, {900, 3300}}};
+  const Vec2 wants[3][2] = {
+      {{3800, 3800}, {3600, 3300}}, {{3700, 600}, {3300, 900}}, {{600, 3600}, {900, 3300}}};
   for (int t = 0; t < 3; ++t) {
     const Vec2 at = detail::clearOf(field, wants[t][0]);
     const Vec2 to = detail::clearOf(field, wants[t][1]);

@@ -38,8 +38,10 @@ int main(int argc, char** argv) {
   int runs = 1000;
   bool figures = true;
   for (int i = 1; i < argc; ++i) {
-    if (std::strcmp(argv[i], "--no-figures") == 0) figures = false;
-    else runs = std::atoi(argv[i]);
+    if (std::strcmp(argv[i], "--no-figures") == 0)
+      figures = false;
+    else
+      runs = std::atoi(argv[i]);
   }
   const std::string scenario = std::string(UAVSIM_SOURCE_DIR) + "/scenarios/paper-fig4.json";
   const std::string out = (std::filesystem::temp_directory_path() / "uavsim-soak").string();
@@ -70,8 +72,7 @@ int main(int argc, char** argv) {
     peak = std::max(peak, rss);
     if (run == 50) at50 = rss;
     if (run == 1 || run % 50 == 0 || run == runs) {
-      const double s =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       std::printf("%6d %10.1f %8.1f\n", run, rss, s);
       std::fflush(stdout);
     }

@@ -58,8 +58,8 @@ inline Problem randomProblem(uint64_t seed, int radars, int sams, double size = 
   return p;
 }
 
-/// A problem on a density field (planner::scaleField, uniform: the scale fields of bench_scale, from 10
-/// to 1,000 radars here), from (200, 200) to (3800, 3800).
+/// A problem on a density field (planner::scaleField, uniform: the scale fields of bench_scale,
+/// from 10 to 1,000 radars here), from (200, 200) to (3800, 3800).
 inline Problem densityProblem(uint64_t seed, int radars) {
   Problem p;
   p.name = "field" + std::to_string(radars);

@@ -23,7 +23,9 @@ uint64_t fnv1a(uint64_t h, const std::string& bytes) {
 }
 
 /// A value for messages: 0.3, "refined".
-std::string shortValue(const json& v) { return v.dump(); }
+std::string shortValue(const json& v) {
+  return v.dump();
+}
 
 }  // namespace
 
@@ -122,7 +124,8 @@ CampaignPlan::CampaignPlan(CampaignSpec spec) : spec_(std::move(spec)) {
     for (size_t f = 0; f < spec_.scenarioFiles.size(); ++f) add(int(f), -1);
     for (int g = 0; g < generated; ++g) add(-1, g);
   }
-  const size_t width = std::max<size_t>(6, std::to_string(runs_.empty() ? 0 : runs_.size() - 1).size());
+  const size_t width =
+      std::max<size_t>(6, std::to_string(runs_.empty() ? 0 : runs_.size() - 1).size());
   for (RunSpec& run : runs_) {
     run.id = std::to_string(run.index);
     run.id.insert(0, width - run.id.size(), '0');
@@ -184,8 +187,9 @@ std::string CampaignPlan::describe(const RunSpec& run) const {
 }
 
 ordered_json CampaignPlan::scenarioJson(const RunSpec& run) const {
-  ordered_json doc = run.fileIndex >= 0 ? files_[size_t(run.fileIndex)]
-                                        : generateScenario(families_[run.combination], run.familyIndex);
+  ordered_json doc = run.fileIndex >= 0
+                         ? files_[size_t(run.fileIndex)]
+                         : generateScenario(families_[run.combination], run.familyIndex);
   for (size_t k = 0; k < spec_.vary.size(); ++k) {
     if (spec_.vary[k].ofFamily()) continue;
     const std::string why = setAtPath(doc, spec_.vary[k].key, values(run)[k]);
@@ -208,14 +212,13 @@ std::vector<RunSpec> CampaignPlan::shard(int shard, int shards) const {
 
 json CampaignPlan::record() const {
   json parameters = json::array();
-  for (const VariedParameter& p : spec_.vary) parameters.push_back({{"key", p.key}, {"values", p.values}});
-  return json{{"name", spec_.name},
-              {"fingerprint", fingerprint_},
-              {"runs", runs_.size()},
-              {"run_id_width", runs_.empty() ? 6 : runs_.front().id.size()},
-              {"parameters", parameters},
-              {"campaign_file", spec_.sourcePath},
-              {"campaign", spec_.document}};
+  for (const VariedParameter& p : spec_.vary)
+    parameters.push_back({{"key", p.key}, {"values", p.values}});
+  return json{
+      {"name", spec_.name},        {"fingerprint", fingerprint_},
+      {"runs", runs_.size()},      {"run_id_width", runs_.empty() ? 6 : runs_.front().id.size()},
+      {"parameters", parameters},  {"campaign_file", spec_.sourcePath},
+      {"campaign", spec_.document}};
 }
 
 }  // namespace uav::campaign

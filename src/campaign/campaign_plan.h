@@ -15,10 +15,10 @@ namespace uav::campaign {
 
 struct RunSpec {
   size_t index = 0;
-  std::string id;           ///< the index, zero-padded: the run's folder under DIR/runs/
-  size_t combination = 0;   ///< which combination of the varied values
-  int fileIndex = -1;       ///< into the campaign's scenario files, or -1 for a generated one
-  int familyIndex = -1;     ///< the generated scenario's index in its family
+  std::string id;          ///< the index, zero-padded: the run's folder under DIR/runs/
+  size_t combination = 0;  ///< which combination of the varied values
+  int fileIndex = -1;      ///< into the campaign's scenario files, or -1 for a generated one
+  int familyIndex = -1;    ///< the generated scenario's index in its family
   int repetition = 0;
 };
 
@@ -58,7 +58,7 @@ class CampaignPlan {
   FamilySpec buildFamily(size_t combination, sim::json::Problems& problems) const;
 
   CampaignSpec spec_;
-  std::vector<nlohmann::ordered_json> files_;           ///< each scenario file, parsed
+  std::vector<nlohmann::ordered_json> files_;  ///< each scenario file, parsed
   std::vector<std::vector<nlohmann::json>> combinations_;
   std::vector<FamilySpec> families_;  ///< one per combination, when the campaign generates
   std::vector<RunSpec> runs_;

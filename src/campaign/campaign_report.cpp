@@ -132,7 +132,8 @@ ResultsTable gatherResults(const std::string& dir, ReportTotals& totals) {
   for (size_t i = 0; i < totals.runs; ++i) {
     const std::string id = runId(i, width);
     const json s = readJson(dir + "/runs/" + id + "/summary.json");
-    if (s.is_discarded() || !s.is_object() || cell(at(s, {"campaign", "fingerprint"})) != fingerprint ||
+    if (s.is_discarded() || !s.is_object() ||
+        cell(at(s, {"campaign", "fingerprint"})) != fingerprint ||
         cell(at(s, {"campaign", "run"})) != id) {
       totals.missing.push_back(id);
       continue;
@@ -142,7 +143,8 @@ ResultsTable gatherResults(const std::string& dir, ReportTotals& totals) {
     std::vector<std::string> row{id, cell(at(s, {"scenario"})), cell(at(c, {"source"})),
                                  cell(at(c, {"repetition"}))};
     for (const std::string& k : keys)
-      row.push_back(c.contains("parameters") && c["parameters"].contains(k) ? cell(c["parameters"][k]) : "");
+      row.push_back(
+          c.contains("parameters") && c["parameters"].contains(k) ? cell(c["parameters"][k]) : "");
     int hits = 0;
     if (s.contains("targets") && s["targets"].is_array())
       for (const json& t : s["targets"]) hits += t.value("hit", false) ? 1 : 0;

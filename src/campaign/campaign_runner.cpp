@@ -43,8 +43,8 @@ struct SharedState {
 static_assert(std::atomic<uint64_t>::is_always_lock_free, "shared counters must be lock-free");
 
 SharedState* mapSharedState() {
-  void* p = ::mmap(nullptr, sizeof(SharedState), PROT_READ | PROT_WRITE,
-                   MAP_SHARED | MAP_ANONYMOUS, -1, 0);
+  void* p = ::mmap(nullptr, sizeof(SharedState), PROT_READ | PROT_WRITE, MAP_SHARED | MAP_ANONYMOUS,
+                   -1, 0);
   if (p == MAP_FAILED) throw std::runtime_error(std::string("mmap: ") + std::strerror(errno));
   auto* s = new (p) SharedState();
   for (auto& c : s->current) c = -1;
@@ -121,9 +121,14 @@ void work(int worker, const CampaignPlan& plan, const std::vector<RunSpec>& runs
     } else {
       try {
         switch (runOne(plan, run, options, interrupted)) {
-          case RunResult::Succeeded: ++shared.done; break;
-          case RunResult::MissionFailed: ++shared.done, ++shared.failed; break;
-          case RunResult::Interrupted: break;
+          case RunResult::Succeeded:
+            ++shared.done;
+            break;
+          case RunResult::MissionFailed:
+            ++shared.done, ++shared.failed;
+            break;
+          case RunResult::Interrupted:
+            break;
         }
       } catch (const io::OutputError& e) {
         std::cerr << "\nuavsim: " << e.what() << "\n";
@@ -148,11 +153,14 @@ void prepareOutput(const CampaignPlan& plan, const CampaignOptions& options) {
             ? old["fingerprint"].get<std::string>()
             : std::string("unreadable");
     if (fingerprint != plan.fingerprint())
-      throw io::OutputError(options.outDir + ": holds the runs of another campaign (or of this one "
-                            "before its file or scenarios changed: fingerprint " + fingerprint +
-                            ", now " + plan.fingerprint() + "); use a new --out folder");
+      throw io::OutputError(options.outDir +
+                            ": holds the runs of another campaign (or of this one "
+                            "before its file or scenarios changed: fingerprint " +
+                            fingerprint + ", now " + plan.fingerprint() +
+                            "); use a new --out folder");
   } else if (fs::exists(options.outDir + "/runs", ec)) {
-    throw io::OutputError(options.outDir + ": has a runs/ folder but no campaign.json, so uavsim "
+    throw io::OutputError(options.outDir +
+                          ": has a runs/ folder but no campaign.json, so uavsim "
                           "did not make it; use a new --out folder");
   }
   io::ensureDirectory(options.outDir + "/runs");
@@ -177,7 +185,8 @@ json finishedSummary(const CampaignPlan& plan, const RunSpec& run, const std::st
   json summary = json::parse(*text, nullptr, false);
   if (!summary.is_object() || !summary.contains("campaign")) return nullptr;
   const json& c = summary["campaign"];
-  if (!c.is_object() || c.value("fingerprint", "") != plan.fingerprint() || c.value("run", "") != run.id)
+  if (!c.is_object() || c.value("fingerprint", "") != plan.fingerprint() ||
+      c.value("run", "") != run.id)
     return nullptr;
   return summary;
 }
@@ -250,7 +259,8 @@ CampaignTotals runCampaign(const CampaignPlan& plan, const CampaignOptions& opti
   progress.show(totals, true);
   shared->~SharedState();
   ::munmap(shared, sizeof(SharedState));
-  if (outputFailed) throw io::OutputError(options.outDir + ": a run's outputs could not be written (see above)");
+  if (outputFailed)
+    throw io::OutputError(options.outDir + ": a run's outputs could not be written (see above)");
   return totals;
 }
 

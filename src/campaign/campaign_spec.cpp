@@ -27,7 +27,9 @@ namespace {
 
 constexpr int64_t kMaxValuesPerKey = 1000000;
 
-bool hasGlobCharacters(const std::string& s) { return s.find_first_of("*?[") != std::string::npos; }
+bool hasGlobCharacters(const std::string& s) {
+  return s.find_first_of("*?[") != std::string::npos;
+}
 
 /// "scenarios": files and globs, relative to the campaign file's folder.
 void readScenarioFiles(ObjectReader& r, const fs::path& base, CampaignSpec& spec) {
@@ -44,8 +46,8 @@ void readScenarioFiles(ObjectReader& r, const fs::path& base, CampaignSpec& spec
         r.problems().add(path, "\"" + *pattern + "\": no such file (looked for " +
                                    full.lexically_normal().string() + ")");
       else
-        spec.scenarioFiles.push_back({fs::path(*pattern).lexically_normal().string(),
-                                      full.lexically_normal().string()});
+        spec.scenarioFiles.push_back(
+            {fs::path(*pattern).lexically_normal().string(), full.lexically_normal().string()});
       continue;
     }
     glob_t matches{};
@@ -62,9 +64,10 @@ void readScenarioFiles(ObjectReader& r, const fs::path& base, CampaignSpec& spec
     }
     for (const std::string& f : found) {
       // The label: the match relative to the campaign file's folder, as the pattern was.
-      const std::string label = fs::path(*pattern).is_absolute()
-                                    ? fs::path(f).lexically_normal().string()
-                                    : fs::path(f).lexically_relative(base).lexically_normal().string();
+      const std::string label =
+          fs::path(*pattern).is_absolute()
+              ? fs::path(f).lexically_normal().string()
+              : fs::path(f).lexically_relative(base).lexically_normal().string();
       spec.scenarioFiles.push_back({label, fs::path(f).lexically_normal().string()});
     }
   }
@@ -88,7 +91,8 @@ void readVariedParameter(const json& value, const std::string& path, Problems& p
   const bool listed = r.has("values");
   const bool ranged = r.has("from") || r.has("to") || r.has("count") || r.has("step");
   if (listed && ranged) {
-    problems.add(path, "give either \"values\" or \"from\", \"to\" and \"count\" or \"step\", not both");
+    problems.add(path,
+                 "give either \"values\" or \"from\", \"to\" and \"count\" or \"step\", not both");
   } else if (listed) {
     const json* values = r.array("values", Presence::Required, "a non-empty array");
     if (values && values->empty()) problems.add(r.pathOf("values"), "expected a non-empty array");
@@ -99,12 +103,14 @@ void readVariedParameter(const json& value, const std::string& path, Problems& p
     auto to = r.number("to", Presence::Required);
     const bool hasCount = r.has("count"), hasStep = r.has("step");
     if (hasCount == hasStep) {
-      problems.add(path, "expected \"values\", or \"from\" and \"to\" with one of \"count\" or \"step\"");
+      problems.add(path,
+                   "expected \"values\", or \"from\" and \"to\" with one of \"count\" or \"step\"");
     } else if (hasCount) {
       auto count = r.integer("count", Presence::Required, 1, kMaxValuesPerKey);
       if (from && to && count)
         for (int64_t i = 0; i < *count; ++i)
-          p.values.push_back(*count == 1 ? *from : tidy(*from + (*to - *from) * double(i) / double(*count - 1)));
+          p.values.push_back(
+              *count == 1 ? *from : tidy(*from + (*to - *from) * double(i) / double(*count - 1)));
     } else {
       auto step = r.number("step", Presence::Required, Range::above(0));
       if (from && to && step) {
@@ -113,9 +119,11 @@ void readVariedParameter(const json& value, const std::string& path, Problems& p
           problems.add(r.pathOf("to"), "expected \"to\" >= \"from\" with a positive step");
         else if (n + 1 > double(kMaxValuesPerKey))
           problems.add(r.pathOf("step"), "gives " + sim::json::formatNumber(n + 1) +
-                                             " values, more than " + std::to_string(kMaxValuesPerKey));
+                                             " values, more than " +
+                                             std::to_string(kMaxValuesPerKey));
         else
-          for (int64_t i = 0; i <= int64_t(n); ++i) p.values.push_back(tidy(*from + double(i) * *step));
+          for (int64_t i = 0; i <= int64_t(n); ++i)
+            p.values.push_back(tidy(*from + double(i) * *step));
       }
     }
   }
@@ -131,10 +139,13 @@ void readVariedParameter(const json& value, const std::string& path, Problems& p
     const std::string familyKey = p.key.substr(9);
     const auto& keys = familyKeys();
     if (std::find(keys.begin(), keys.end(), familyKey) == keys.end())
-      problems.add(r.pathOf("key"), "\"" + familyKey + "\" is not a key of \"generate\", expected one of " +
+      problems.add(r.pathOf("key"), "\"" + familyKey +
+                                        "\" is not a key of \"generate\", expected one of " +
                                         sim::json::quotedList(keys));
     else if (!spec.family)
-      problems.add(r.pathOf("key"), "\"" + p.key + "\" varies the generated family, but the campaign has no \"generate\"");
+      problems.add(
+          r.pathOf("key"),
+          "\"" + p.key + "\" varies the generated family, but the campaign has no \"generate\"");
   }
   for (const VariedParameter& q : spec.vary)
     if (q.key == p.key) problems.add(r.pathOf("key"), "\"" + p.key + "\" is varied twice");
@@ -146,7 +157,8 @@ void readKept(ObjectReader& parent, KeptOutputs& keep) {
   if (!r) return;
   if (auto v = r->boolean("track", Presence::Optional)) keep.track = *v;
   if (auto v = r->boolean("plans", Presence::Optional)) keep.plans = *v;
-  if (auto v = r->integer("figures_first", Presence::Optional, 0)) keep.figuresFirst = int(std::min<int64_t>(*v, 1 << 30));
+  if (auto v = r->integer("figures_first", Presence::Optional, 0))
+    keep.figuresFirst = int(std::min<int64_t>(*v, 1 << 30));
   if (auto v = r->boolean("figures_of_failures", Presence::Optional)) keep.figuresOfFailures = *v;
   r->finish();
 }
@@ -170,14 +182,18 @@ CampaignSpec parseCampaign(const std::string& text, const std::string& sourcePat
     if (const json* vary = r.array("vary", Presence::Optional, "an array of parameters"))
       for (size_t i = 0; i < vary->size(); ++i)
         readVariedParameter((*vary)[i], sim::json::indexPath("vary", i), problems, spec);
-    if (auto v = r.integer("repetitions", Presence::Optional, 1, 1000000)) spec.repetitions = int(*v);
+    if (auto v = r.integer("repetitions", Presence::Optional, 1, 1000000))
+      spec.repetitions = int(*v);
     readKept(r, spec.keep);
     r.finish();
     if (spec.scenarioFiles.empty() && !spec.family && !r.has("scenarios"))
-      problems.add("", "no scenarios: expected \"scenarios\" (files or globs), \"generate\" (a family) or both");
+      problems.add(
+          "",
+          "no scenarios: expected \"scenarios\" (files or globs), \"generate\" (a family) or both");
     // The size of the expansion, before anyone waits for it (the family's count may vary).
     double runs = double(spec.repetitions);
-    double perCombination = double(spec.scenarioFiles.size()) + (spec.family ? spec.family->count : 0);
+    double perCombination =
+        double(spec.scenarioFiles.size()) + (spec.family ? spec.family->count : 0);
     for (const VariedParameter& p : spec.vary) {
       if (p.key == "generate.count") {
         double most = 0;
@@ -200,7 +216,8 @@ CampaignSpec loadCampaign(const std::string& path) {
   std::error_code ec;
   if (!text)
     throw sim::ScenarioError({path + ": cannot read the campaign file (" +
-                              (fs::exists(path, ec) ? "not a readable file" : "no such file") + ")"});
+                              (fs::exists(path, ec) ? "not a readable file" : "no such file") +
+                              ")"});
   return parseCampaign(*text, path);
 }
 

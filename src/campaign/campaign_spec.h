@@ -23,25 +23,26 @@ struct VariedParameter {
 
 /// What each run keeps besides its summary.json.
 struct KeptOutputs {
-  bool track = false;          ///< track.csv
-  bool plans = false;          ///< plans.json
-  int figuresFirst = 0;        ///< figure.png and leg-N.png for the runs 0 .. N-1 of the campaign
+  bool track = false;    ///< track.csv
+  bool plans = false;    ///< plans.json
+  int figuresFirst = 0;  ///< figure.png and leg-N.png for the runs 0 .. N-1 of the campaign
   bool figuresOfFailures = false;  ///< ... and for every run whose outcome is not all_targets_hit
 };
 
 /// A scenario file of the campaign.
 struct ScenarioFile {
-  std::string label;  ///< as written (or matched) relative to the campaign file: the same on every machine
-  std::string path;   ///< where to read it from here
+  std::string
+      label;  ///< as written (or matched) relative to the campaign file: the same on every machine
+  std::string path;  ///< where to read it from here
 };
 
 struct CampaignSpec {
   std::string name;
   std::string description;
-  std::string sourcePath;                  ///< the campaign file, for messages
+  std::string sourcePath;                   ///< the campaign file, for messages
   std::vector<ScenarioFile> scenarioFiles;  ///< "scenarios", each glob's matches sorted
-  std::optional<FamilySpec> family;        ///< "generate"
-  std::vector<VariedParameter> vary;       ///< in the file's order: the first varies slowest
+  std::optional<FamilySpec> family;         ///< "generate"
+  std::vector<VariedParameter> vary;        ///< in the file's order: the first varies slowest
   int repetitions = 1;
   KeptOutputs keep;
   nlohmann::json document;  ///< the file as read, recorded in DIR/campaign.json

@@ -21,12 +21,15 @@ std::string formatDuration(double seconds) {
 }
 
 ProgressLine::ProgressLine(std::string name, size_t runs, bool enabled)
-    : name_(std::move(name)), runs_(runs), enabled_(enabled), start_(std::chrono::steady_clock::now()) {}
+    : name_(std::move(name)),
+      runs_(runs),
+      enabled_(enabled),
+      start_(std::chrono::steady_clock::now()) {}
 
 std::string ProgressLine::text(const CampaignTotals& t, double elapsed) const {
   const size_t finished = t.skipped + t.done;
-  std::string line = "campaign " + name_ + ": " + std::to_string(finished) + "/" +
-                     std::to_string(runs_) + " runs";
+  std::string line =
+      "campaign " + name_ + ": " + std::to_string(finished) + "/" + std::to_string(runs_) + " runs";
   if (t.skipped) line += " (" + std::to_string(t.skipped) + " done before)";
   line += ", " + std::to_string(t.failed) + " failed";
   if (t.errors) line += ", " + std::to_string(t.errors) + " errors";

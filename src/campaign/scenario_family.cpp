@@ -34,7 +34,9 @@ struct Point {
 };
 
 /// Metres: the files are readable, and the rounding hides last-bit libm differences.
-double metres(double km) { return std::round(km * 1000.0) / 1000.0; }
+double metres(double km) {
+  return std::round(km * 1000.0) / 1000.0;
+}
 
 double killRadiusMin(const FamilySpec& s) {
   return s.killRadiusMinKm > 0 ? s.killRadiusMinKm : 0.03 * s.sizeKm;
@@ -87,7 +89,8 @@ class Generator {
                   {"hit_radius_km", 2}};
     // The paper's balance of threat against fuel (a gain of 1e10 km^4 in its 4000 km field),
     // kept at this size: radar cost goes as gain / d^4 along a length.
-    ordered_json planner = {{"k", 0.5}, {"radar_gain_km4", metres(1.0e10 * std::pow(S / 4000.0, 4))}};
+    ordered_json planner = {{"k", 0.5},
+                            {"radar_gain_km4", metres(1.0e10 * std::pow(S / 4000.0, 4))}};
     if (!spec_.method.empty()) planner["method"] = spec_.method;
     out["planner"] = planner;
     // Generous: detours around threats and replans after moves can triple the straight tour.
@@ -141,8 +144,8 @@ class Generator {
     std::snprintf(msg, sizeof msg,
                   "scenario %s: could not place %s outside the kill zones in %d tries (%d radars "
                   "of kill radius %g-%g km in a %g km field): use fewer or smaller radars",
-                  scenarioName(spec_, index_).c_str(), what.c_str(), kPlacementTries,
-                  spec_.radars, killRadiusMin(spec_), killRadiusMax(spec_), spec_.sizeKm);
+                  scenarioName(spec_, index_).c_str(), what.c_str(), kPlacementTries, spec_.radars,
+                  killRadiusMin(spec_), killRadiusMax(spec_), spec_.sizeKm);
     throw std::runtime_error(msg);
   }
 
@@ -177,7 +180,8 @@ class Generator {
       Point at = targets[t];
       for (double time : times) {
         for (int i = 0; i < 200; ++i) {
-          const double a = rng_.uniform(0.0, 2.0 * std::numbers::pi), d = rng_.uniform(0.05 * S, 0.25 * S);
+          const double a = rng_.uniform(0.0, 2.0 * std::numbers::pi),
+                       d = rng_.uniform(0.05 * S, 0.25 * S);
           const Point p{metres(at.x + d * std::cos(a)), metres(at.y + d * std::sin(a))};
           if (p.x < 0.02 * S || p.x > 0.98 * S || p.y < 0.02 * S || p.y > 0.98 * S) continue;
           if (!isFree(p, radars_)) continue;
@@ -195,8 +199,7 @@ class Generator {
 
   /// Pop-up radars during the first 60 % of the tour's time, kept 5 % of the size away from the
   /// start and every place a target stands, so that they threaten routes, not the goals.
-  ordered_json popupsJson(const Point& start, const std::vector<Point>& targets,
-                          double missionS) {
+  ordered_json popupsJson(const Point& start, const std::vector<Point>& targets, double missionS) {
     const double S = spec_.sizeKm;
     std::vector<Point> keepClear = destinations_;
     keepClear.push_back(start);
@@ -234,8 +237,8 @@ class Generator {
                   "%g-%g km) and %d SAM sites in a %g km field, %d targets moving up to %d "
                   "times, %d pop-up radars.",
                   spec_.family.c_str(), static_cast<unsigned long long>(spec_.seed), index_,
-                  spec_.count, spec_.radars, killRadiusMin(spec_), killRadiusMax(spec_),
-                  spec_.sams, spec_.sizeKm, nTargets, spec_.moves, spec_.popups);
+                  spec_.count, spec_.radars, killRadiusMin(spec_), killRadiusMax(spec_), spec_.sams,
+                  spec_.sizeKm, nTargets, spec_.moves, spec_.popups);
     return text;
   }
 
@@ -312,8 +315,8 @@ void checkFamily(const FamilySpec& s, const FamilyKeyNames& names, sim::json::Pr
   if (!s.method.empty()) {
     const auto& methods = planner::methodNames();
     if (std::find(methods.begin(), methods.end(), s.method) == methods.end())
-      bad("method", "expected one of " + sim::json::quotedList(methods) + ", got \"" + s.method +
-                        "\"");
+      bad("method",
+          "expected one of " + sim::json::quotedList(methods) + ", got \"" + s.method + "\"");
   }
 }
 

@@ -14,16 +14,16 @@ namespace uav::campaign {
 struct FamilySpec {
   std::string family = "uniform";  ///< "uniform" or "clustered"
   uint64_t seed = 1;
-  int count = 10;         ///< scenarios in the family
-  double sizeKm = 1000;   ///< the battlefield is [0, size] x [0, size] km
+  int count = 10;        ///< scenarios in the family
+  double sizeKm = 1000;  ///< the battlefield is [0, size] x [0, size] km
   int radars = 20;
   int sams = 4;
   double killRadiusMinKm = 0;  ///< 0 = 3 % of the size
   double killRadiusMaxKm = 0;  ///< 0 = 6 % of the size
   int targetsMin = 1;
   int targetsMax = 3;
-  int moves = 1;   ///< each target moves up to this many times
-  int popups = 0;  ///< radars that appear during the mission
+  int moves = 1;       ///< each target moves up to this many times
+  int popups = 0;      ///< radars that appear during the mission
   std::string method;  ///< planner.method of the scenarios; empty = the loader's default
 };
 

@@ -32,8 +32,9 @@ std::vector<planner::Method> parseMethods(const std::string& list) {
   for (std::string name; std::getline(in, name, ',');) {
     const auto m = planner::parseMethod(name);
     if (!m) {
-      throw CLI::ValidationError("--methods", "\"" + name + "\" is not a method (paper, refined, "
-                                                            "grid, rrtstar)");
+      throw CLI::ValidationError("--methods", "\"" + name +
+                                                  "\" is not a method (paper, refined, "
+                                                  "grid, rrtstar)");
     }
     if (std::find(out.begin(), out.end(), *m) != out.end())
       throw CLI::ValidationError("--methods", "\"" + name + "\" is listed twice");
@@ -123,15 +124,16 @@ Runner addCompareCommand(CLI::App& app) {
     const render::Image image = renderer.render(figure::compareScene(
         planner, sc.name, sc.uav.start, target.position, target.id, plans, cf));
 
-    const nlohmann::json summary{{"scenario", sc.name},
-                                 {"target", target.id},
-                                 {"k", sc.planner.k},
-                                 {"start_km", sim::pointJson(sc.uav.start)},
-                                 {"goal_km", sim::pointJson(target.position)},
-                                 {"roadmap_ms", roadmapMs},
-                                 {"corridor_graph_ms", corridorMs},
-                                 {"best_method", best.empty() ? nlohmann::json(nullptr) : nlohmann::json(best)},
-                                 {"plans", rows}};
+    const nlohmann::json summary{
+        {"scenario", sc.name},
+        {"target", target.id},
+        {"k", sc.planner.k},
+        {"start_km", sim::pointJson(sc.uav.start)},
+        {"goal_km", sim::pointJson(target.position)},
+        {"roadmap_ms", roadmapMs},
+        {"corridor_graph_ms", corridorMs},
+        {"best_method", best.empty() ? nlohmann::json(nullptr) : nlohmann::json(best)},
+        {"plans", rows}};
     io::ensureDirectory(opt->out);
     io::writeFileAtomically(opt->out + "/compare.json", summary.dump(2) + "\n");
     std::string error;
@@ -140,8 +142,8 @@ Runner addCompareCommand(CLI::App& app) {
       return int(kFailed);
     }
 
-    std::printf("scenario %s: %s from (%.0f, %.0f), k = %.2f\n", sc.name.c_str(),
-                target.id.c_str(), sc.uav.start.x(), sc.uav.start.y(), sc.planner.k);
+    std::printf("scenario %s: %s from (%.0f, %.0f), k = %.2f\n", sc.name.c_str(), target.id.c_str(),
+                sc.uav.start.x(), sc.uav.start.y(), sc.planner.k);
     std::printf("%-8s %-14s %10s %10s %10s %12s\n", "method", "status", "J_fine", "J (own)",
                 "length_km", "planning_ms");
     bool all = true;

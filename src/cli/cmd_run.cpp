@@ -1,5 +1,6 @@
 // `uavsim run SCENARIO --out DIR`: runs the mission headlessly and writes its record and
-// figures (summary.json, track.csv, plans.json, scenario.json, figure.png, leg-N.png; frames and video on request).
+// figures (summary.json, track.csv, plans.json, scenario.json, figure.png, leg-N.png; frames and
+// video on request).
 #include <unistd.h>
 
 #include <algorithm>
@@ -21,7 +22,6 @@
 
 namespace uav::cli {
 namespace {
-
 
 struct RunOptions {
   std::string scenario;
@@ -50,7 +50,9 @@ ExportRequest parseExport(const std::string& text) {
   const auto& formats = exportFormats();
   if (eq == std::string::npos || r.out.empty() ||
       std::find(formats.begin(), formats.end(), r.format) == formats.end())
-    throw CLI::ValidationError("--export", "\"" + text + "\" is not FORMAT=FILE with FORMAT one of geojson, kml, qgc-plan");
+    throw CLI::ValidationError(
+        "--export",
+        "\"" + text + "\" is not FORMAT=FILE with FORMAT one of geojson, kml, qgc-plan");
   return r;
 }
 
@@ -120,8 +122,8 @@ Runner addRunCommand(CLI::App& app) {
     for (const std::string& e : opt->exports) exports.push_back(parseExport(e));
     if (!exports.empty() && !scenario.geo)
       throw sim::ScenarioError({opt->scenario + ": geo: missing: --export needs the scenario's "
-                                "geo origin, \"geo\": {\"origin_deg\": [LAT, LON]} "
-                                "(docs/scenario-format.md)"});
+                                                "geo origin, \"geo\": {\"origin_deg\": [LAT, LON]} "
+                                                "(docs/scenario-format.md)"});
     checkExportPaths(
         opt->out, exports,
         {{"the --video file", opt->video}, {"the scenario file being run", opt->scenario}},
@@ -171,7 +173,8 @@ Runner addRunCommand(CLI::App& app) {
     geo::writeRunRecord(world, opt->out, *scenarioText, outputs);
     const size_t frames = renderer ? renderer->finish(world) : 0;
     std::vector<std::string> exported;
-    for (const ExportRequest& e : exports) exported.push_back(exportRun(opt->out, e, opt->exportOptions));
+    for (const ExportRequest& e : exports)
+      exported.push_back(exportRun(opt->out, e, opt->exportOptions));
 
     if (!opt->quiet) {
       int hits = 0;
@@ -179,7 +182,8 @@ Runner addRunCommand(CLI::App& app) {
       std::cout << world.scenario().name << ": " << toString(world.outcome()) << " after "
                 << world.time() << " s (" << world.steps() << " steps), " << hits << "/"
                 << world.targets().size() << " targets hit, " << world.recording().replans.size()
-                << " plans; wrote " << opt->out << "/summary.json, track.csv, plans.json, scenario.json";
+                << " plans; wrote " << opt->out
+                << "/summary.json, track.csv, plans.json, scenario.json";
       if (ro.figures)
         std::cout << ", figure.png, " << figure::missionLegs(world).size() << " leg figures";
       if (ro.frames) std::cout << ", " << frames << " frames";
@@ -188,8 +192,8 @@ Runner addRunCommand(CLI::App& app) {
       for (const std::string& line : exported) std::cout << line << "\n";
     }
     if (const int signal = interrupts.received()) {
-      std::cerr << "uavsim: " << InterruptGuard::name(signal) << ": stopped at t = "
-                << world.time() << " s; the outputs in " << opt->out << " are whole, up to then\n";
+      std::cerr << "uavsim: " << InterruptGuard::name(signal) << ": stopped at t = " << world.time()
+                << " s; the outputs in " << opt->out << " are whole, up to then\n";
       return 128 + signal;
     }
     return int(world.outcome() == sim::Outcome::AllTargetsHit ? kOk : kFailed);

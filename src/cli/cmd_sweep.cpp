@@ -38,9 +38,9 @@ Runner addSweepCommand(CLI::App& app) {
     planner::Planner planner(sc.threats, sc.planner);  // one roadmap; k only reweights it
     nlohmann::json rows = nlohmann::json::array();
     if (!opt->json) {
-      std::printf("scenario %s: %s plans from (%.0f, %.0f) to %s for k = 0 .. 1\n",
-                  sc.name.c_str(), std::string(toString(sc.planner.method)).c_str(),
-                  sc.uav.start.x(), sc.uav.start.y(), target.id.c_str());
+      std::printf("scenario %s: %s plans from (%.0f, %.0f) to %s for k = 0 .. 1\n", sc.name.c_str(),
+                  std::string(toString(sc.planner.method)).c_str(), sc.uav.start.x(),
+                  sc.uav.start.y(), target.id.c_str());
       std::printf("%6s %12s %12s %12s %12s %12s %12s %12s\n", "k", "length_km", "on_graph_km",
                   "radar", "sam", "threat", "J", "J_fine");
     }
@@ -66,13 +66,12 @@ Runner addSweepCommand(CLI::App& app) {
       }
     }
     if (opt->json) {
-      std::cout
-          << nlohmann::json{{"scenario", sc.name},
-                            {"method", std::string(toString(sc.planner.method))},
-                            {"target", target.id},
-                            {"plans", rows}}
-                 .dump(2)
-          << "\n";
+      std::cout << nlohmann::json{{"scenario", sc.name},
+                                  {"method", std::string(toString(sc.planner.method))},
+                                  {"target", target.id},
+                                  {"plans", rows}}
+                       .dump(2)
+                << "\n";
     }
     return int(allFound ? kOk : kFailed);
   };

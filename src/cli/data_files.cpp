@@ -13,8 +13,7 @@ std::optional<std::filesystem::path> installedDataDir() {
   if (ec || exe.empty()) return std::nullopt;
   // UAVSIM_BIN_TO_DATA_DIR: the install's data folder relative to its bin folder
   // ("../share/uavsim"), computed by CMake from the install directories (src/cli/CMakeLists.txt).
-  const std::filesystem::path dir =
-      (exe.parent_path() / UAVSIM_BIN_TO_DATA_DIR).lexically_normal();
+  const std::filesystem::path dir = (exe.parent_path() / UAVSIM_BIN_TO_DATA_DIR).lexically_normal();
   if (!std::filesystem::is_directory(dir, ec)) return std::nullopt;
   return dir;
 }

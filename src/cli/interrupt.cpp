@@ -28,8 +28,12 @@ InterruptGuard::~InterruptGuard() {
   sigaction(SIGTERM, &previousTerm_, nullptr);
 }
 
-int InterruptGuard::received() const { return gReceived; }
+int InterruptGuard::received() const {
+  return gReceived;
+}
 
-const char* InterruptGuard::name(int signal) { return signal == SIGINT ? "SIGINT" : "SIGTERM"; }
+const char* InterruptGuard::name(int signal) {
+  return signal == SIGINT ? "SIGINT" : "SIGTERM";
+}
 
 }  // namespace uav::cli

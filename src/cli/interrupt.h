@@ -20,7 +20,8 @@ class InterruptGuard {
   static const char* name(int signal);
 
  private:
-  struct sigaction previousInt_{}, previousTerm_{};
+  struct sigaction previousInt_ {
+  }, previousTerm_{};
 };
 
 }  // namespace uav::cli

@@ -15,9 +15,12 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "uavsim " UAVSIM_VERSION);
 
   const std::vector<std::pair<std::string, uav::cli::Runner>> commands = {
-      {"plan", uav::cli::addPlanCommand(app)},   {"validate", uav::cli::addValidateCommand(app)},
-      {"run", uav::cli::addRunCommand(app)},     {"render", uav::cli::addRenderCommand(app)},
-      {"sweep", uav::cli::addSweepCommand(app)}, {"view", uav::cli::addViewCommand(app)},
+      {"plan", uav::cli::addPlanCommand(app)},
+      {"validate", uav::cli::addValidateCommand(app)},
+      {"run", uav::cli::addRunCommand(app)},
+      {"render", uav::cli::addRenderCommand(app)},
+      {"sweep", uav::cli::addSweepCommand(app)},
+      {"view", uav::cli::addViewCommand(app)},
       {"compare", uav::cli::addCompareCommand(app)},
       {"generate", uav::cli::addGenerateCommand(app)},
       {"campaign", uav::cli::addCampaignCommand(app)},

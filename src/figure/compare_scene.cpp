@@ -74,7 +74,8 @@ render::Scene compareScene(const planner::Planner& planner, const std::string& s
 
   if (o.shown.count(Layer::Heat))
     scene.heat = radarHeatMap(planner, scene.view, o.widthPx, o.heightPx);
-  const DensityStyle style = densityStyle(screenDensity(planner, scene.view, o.widthPx, o.heightPx));
+  const DensityStyle style =
+      densityStyle(screenDensity(planner, scene.view, o.widthPx, o.heightPx));
   FieldDrawn field;
   drawThreats(planner.field(), o.hidden, style, scene, field);
   drawRoadmap(planner, o.hidden, style, scene, field);
@@ -123,12 +124,13 @@ render::Scene compareScene(const planner::Planner& planner, const std::string& s
     if (shown(Layer::Planned)) e.insert(e.end(), methods.begin(), methods.end());
     addFieldLegend(field, e);
     if (targets) {
-      e.push_back({"Target", std::nullopt, std::nullopt,
-                   render::LegendMarker{render::MarkerShape::Diamond, pal::targetSizePx,
-                                        pal::targetFill, pal::targetStroke, pal::markerStrokeWidthPx}});
+      e.push_back(
+          {"Target", std::nullopt, std::nullopt,
+           render::LegendMarker{render::MarkerShape::Diamond, pal::targetSizePx, pal::targetFill,
+                                pal::targetStroke, pal::markerStrokeWidthPx}});
       e.push_back({"Start", std::nullopt, std::nullopt,
-                   render::LegendMarker{render::MarkerShape::Square, pal::startSizePx, pal::startFill,
-                                        pal::startFill, pal::markerStrokeWidthPx}});
+                   render::LegendMarker{render::MarkerShape::Square, pal::startSizePx,
+                                        pal::startFill, pal::startFill, pal::markerStrokeWidthPx}});
     }
   }
   placeOverlays(scene, o.widthPx, o.heightPx);

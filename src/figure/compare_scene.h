@@ -13,7 +13,7 @@ namespace uav::figure {
 
 /// One method's plan of the leg.
 struct ComparedPlan {
-  planner::Plan plan;        ///< with costFine (planner::addFineCost)
+  planner::Plan plan;       ///< with costFine (planner::addFineCost)
   double planningMs = 0.0;  ///< wall time of the plan, roadmap and corridor graph already built
 };
 

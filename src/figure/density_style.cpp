@@ -23,10 +23,12 @@ ScreenDensity screenDensity(const planner::Planner& planner, const render::ViewR
                             int widthPx, int heightPx) {
   ScreenDensity d;
   const double scale = estimatedPxPerKm(view, widthPx, heightPx);
-  d.plotAreaPx2 = std::max((view.xMaxKm - view.xMinKm) * (view.yMaxKm - view.yMinKm), 1e-12) *
-                  scale * scale;
-  for (const planner::Radar& r : planner.field().radars) d.threatsInView += inView(view, r.position);
-  for (const planner::SamSite& s : planner.field().sams) d.threatsInView += inView(view, s.position);
+  d.plotAreaPx2 =
+      std::max((view.xMaxKm - view.xMinKm) * (view.yMaxKm - view.yMinKm), 1e-12) * scale * scale;
+  for (const planner::Radar& r : planner.field().radars)
+    d.threatsInView += inView(view, r.position);
+  for (const planner::SamSite& s : planner.field().sams)
+    d.threatsInView += inView(view, s.position);
   const planner::VoronoiRoadmap& map = planner.roadmap();
   double km = 0.0;
   for (const auto& e : map.edges) {

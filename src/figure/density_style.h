@@ -14,9 +14,9 @@ namespace uav::figure {
 
 /// What the style depends on: how crowded the plot would be drawn the paper's way.
 struct ScreenDensity {
-  size_t threatsInView = 0;    ///< radars and SAM sites inside the view
-  double plotAreaPx2 = 1.0;    ///< the plot area, px^2 (estimated from the image size)
-  double edgeLengthPx = 0.0;   ///< on-screen length of every Voronoi edge in the view, px
+  size_t threatsInView = 0;   ///< radars and SAM sites inside the view
+  double plotAreaPx2 = 1.0;   ///< the plot area, px^2 (estimated from the image size)
+  double edgeLengthPx = 0.0;  ///< on-screen length of every Voronoi edge in the view, px
 };
 
 /// At and above this mean spacing between threats on screen (px) they are drawn as in the
@@ -36,7 +36,7 @@ struct DensityStyle {
   /// Kill zones (and SAM ranges) as one DiscUnion each rather than one Circle each, so that
   /// overlapping discs do not darken.
   bool unionFills = false;
-  bool samRanges = true;  ///< SAM range discs at all
+  bool samRanges = true;                                          ///< SAM range discs at all
   float outlineWidthPx = render::palette::killZoneStrokeWidthPx;  ///< circle outlines; 0 = none
   float radarMarkerPx = render::palette::radarMarkerSizePx;       ///< 0 = no radar markers
   float samMarkerPx = render::palette::samMarkerSizePx;           ///< 0 = no SAM markers

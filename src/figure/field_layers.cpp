@@ -128,7 +128,8 @@ void drawRoadmap(const planner::Planner& planner, const std::set<Layer>& hidden,
     set.style = lethalPass && style.lethalEdgesDashed ? LineStyle::Dashed : LineStyle::Solid;
     if (many) {
       size_t n = 0;
-      for (size_t i = 0; i < map.edges.size(); ++i) n += planner.edgeCosts()[i].lethal == lethalPass;
+      for (size_t i = 0; i < map.edges.size(); ++i)
+        n += planner.edgeCosts()[i].lethal == lethalPass;
       set.endsKm.reserve(2 * n);
     }
     for (size_t i = 0; i < map.edges.size(); ++i) {
@@ -157,8 +158,9 @@ void addFieldLegend(const FieldDrawn& d, std::vector<render::LegendEntry>& e) {
   };
   if (d.killZone || d.radar)
     e.push_back({"Radar, kill zone",
-                 d.killZone ? std::optional(render::LegendPatch{pal::killZoneFill, pal::killZoneStroke})
-                            : std::nullopt,
+                 d.killZone
+                     ? std::optional(render::LegendPatch{pal::killZoneFill, pal::killZoneStroke})
+                     : std::nullopt,
                  std::nullopt,
                  d.radar ? std::optional(mark(MarkerShape::Triangle, pal::radarMarkerSizePx,
                                               pal::radarMarkerFill, pal::radarMarkerStroke))

@@ -12,7 +12,8 @@ namespace {
 
 /// The q-quantile of `v` (0 <= q <= 1), by nth_element on a copy: the same answer on every run.
 double quantile(std::vector<double> v, double q) {
-  const size_t k = std::min(v.size() - 1, static_cast<size_t>(q * static_cast<double>(v.size() - 1)));
+  const size_t k =
+      std::min(v.size() - 1, static_cast<size_t>(q * static_cast<double>(v.size() - 1)));
   std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
   return v[k];
 }
@@ -131,7 +132,8 @@ std::optional<render::HeatMap> radarHeatMap(const planner::Planner& planner,
       double sum = 0.0;
       for (int b = 0; b < k; ++b) {
         for (int a = 0; a < k; ++a) {
-          const double v = grid.density[static_cast<size_t>(j * k + b) * grid.columns + (i * k + a)];
+          const double v =
+              grid.density[static_cast<size_t>(j * k + b) * grid.columns + (i * k + a)];
           // Clamped to the range (a sample on a radar is infinite, one in an empty corner 0):
           // the cell's colour is the mean of its samples' colours.
           const double l = v > 0.0 ? std::log10(v) : -INFINITY;

@@ -240,9 +240,9 @@ class SceneBuilder {
       e.push_back({"UAV", std::nullopt, std::nullopt,
                    mark(MarkerShape::Aircraft, 16.0f, pal::uavFill, pal::uavStroke)});
     if (drewDestroyed_)
-      e.push_back({"UAV destroyed", std::nullopt, std::nullopt,
-                   mark(MarkerShape::X, pal::destroyedSizePx, pal::uavStroke,
-                        pal::destroyedStroke)});
+      e.push_back(
+          {"UAV destroyed", std::nullopt, std::nullopt,
+           mark(MarkerShape::X, pal::destroyedSizePx, pal::uavStroke, pal::destroyedStroke)});
   }
 
   const sim::World& w_;

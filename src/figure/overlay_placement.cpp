@@ -66,7 +66,8 @@ std::vector<Item> itemsOf(const render::Scene& scene, bool& dense) {
   // Segment sets are drawn before the polylines, and sampled in that order too.
   for (const render::SegmentSet& set : scene.segmentSets)
     for (size_t k = 0; k + 1 < set.endsKm.size(); k += 2) sample(&set.endsKm[k], 2, set.color);
-  for (const render::Polyline& l : scene.polylines) sample(l.pointsKm.data(), l.pointsKm.size(), l.color);
+  for (const render::Polyline& l : scene.polylines)
+    sample(l.pointsKm.data(), l.pointsKm.size(), l.color);
   double fieldWeight = 0.0;
   for (const Item& item : items) fieldWeight += item.field ? item.weight : 0.0;
   dense = fieldWeight > kFieldWeightCap;
@@ -84,8 +85,8 @@ struct Hidden {
 };
 
 /// What lies under a box of boxW x boxH px in a corner of the plot.
-Hidden clutter(const std::vector<Item>& items, const render::ViewRect& v, int widthPx,
-               int heightPx, render::LegendPosition c, double boxW, double boxH) {
+Hidden clutter(const std::vector<Item>& items, const render::ViewRect& v, int widthPx, int heightPx,
+               render::LegendPosition c, double boxW, double boxH) {
   const double w = v.xMaxKm - v.xMinKm, h = v.yMaxKm - v.yMinKm;
   const double kmPerPx = std::max(w / (0.85 * widthPx), h / (0.85 * heightPx));
   const double bw = std::min(w, boxW * kmPerPx), bh = std::min(h, boxH * kmPerPx);
@@ -139,7 +140,8 @@ void placeOverlays(render::Scene& scene, int widthPx, int heightPx) {
   auto index = [](LegendPosition c) { return static_cast<size_t>(c); };
   std::array<Hidden, 4> legendClutter{}, hudClutter{};
   for (LegendPosition c : legendOrder) {
-    if (legend) legendClutter[index(c)] = clutter(items, scene.view, widthPx, heightPx, c, legendW, legendH);
+    if (legend)
+      legendClutter[index(c)] = clutter(items, scene.view, widthPx, heightPx, c, legendW, legendH);
     if (hud) hudClutter[index(c)] = clutter(items, scene.view, widthPx, heightPx, c, hudW, hudH);
   }
   // Over a dense field: fewest targets, hits and UAVs hidden first (its thousands of threats

@@ -43,7 +43,7 @@ void RunRenderer::frame(const sim::World& world) {
   render::Image image = renderer_.render(missionScene(world, options_.figure));
   if (video_ && !video_->addFrame(image)) {
     throw io::OutputError(options_.video + ": ffmpeg stopped reading frames (" +
-                             video_->close().error + ")");
+                          video_->close().error + ")");
   }
   if (options_.frames) {
     char name[64];

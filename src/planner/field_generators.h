@@ -24,7 +24,8 @@ enum class FieldLayout { Uniform, Clustered };
 /// spread 4 x the mean radius, wide voids between them. Threats whose kill zone (radar) or
 /// position (SAM) would come within 50 km of (200, 200) or (3800, 3800) are drawn again.
 /// The uniform field is docs/comparison.md's `fieldN` (bench/compare/fields.h, densityProblem).
-inline ThreatField scaleField(uint64_t seed, int radars, FieldLayout layout = FieldLayout::Uniform) {
+inline ThreatField scaleField(uint64_t seed, int radars,
+                              FieldLayout layout = FieldLayout::Uniform) {
   std::mt19937_64 rng(seed);
   auto uniform = [&](double lo, double hi) {
     return lo + (hi - lo) * (static_cast<double>(rng() >> 11) / 9007199254740992.0);

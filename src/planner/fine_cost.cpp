@@ -11,8 +11,7 @@ CostParts moveCost(const CostModel& model, const Vec2& a, const Vec2& b, double 
   return c;
 }
 
-CostParts fineCost(const CostModel& model, const Polyline& path, double samPieceKm,
-                   double stepKm) {
+CostParts fineCost(const CostModel& model, const Polyline& path, double samPieceKm, double stepKm) {
   CostParts total;
   for (size_t i = 1; i < path.size(); ++i) {
     const Vec2 a = path[i - 1], b = path[i];

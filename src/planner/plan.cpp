@@ -105,8 +105,10 @@ void finishPlan(const ThreatField& field, Plan& plan, const ThreatIndex* index) 
            p.y() <= r.max.y() + tol;
   });
   plan.status = plan.minRadarMargin > 0.0 && inside ? PlanStatus::Found : PlanStatus::NoSafePath;
-  if (!inside) plan.reason = "the path leaves the battlefield";
-  else if (!plan.found()) plan.reason = "internal: the joined path touches a kill zone";
+  if (!inside)
+    plan.reason = "the path leaves the battlefield";
+  else if (!plan.found())
+    plan.reason = "internal: the joined path touches a kill zone";
 }
 
 std::string_view toString(PlanPart::Kind k) {

@@ -39,18 +39,18 @@ std::string_view toString(PlanPart::Kind k);
 struct Plan {
   Method method = Method::Paper;  ///< which method made it
   PlanStatus status = PlanStatus::NoSafePath;
-  std::string reason;                ///< why, when not Found: for the user, not for parsing
+  std::string reason;  ///< why, when not Found: for the user, not for parsing
   /// Empty, or which completeness fallback made the plan when the method's own way found none
   /// ("completed_roadmap", "corridor_graph"; docs/planner.md); `reason` then says why.
   std::string fallback;
-  double k = 0.5;                    ///< the weight the plan was made with
-  std::vector<PlanPart> parts;       ///< in flight order
-  Polyline path;                     ///< all parts joined, from the start to the goal, km
-  CostParts cost;                    ///< sum over the parts
-  std::optional<CostParts> costFine; ///< sum of the parts' fine costs; set by addFineCost
-  double total = 0.0;                ///< J of equation (5): cost.weighted(k)
-  std::vector<uint32_t> routeNodes;  ///< roadmap nodes along the route
-  std::vector<uint32_t> routeEdges;  ///< roadmap edges along the route
+  double k = 0.5;                     ///< the weight the plan was made with
+  std::vector<PlanPart> parts;        ///< in flight order
+  Polyline path;                      ///< all parts joined, from the start to the goal, km
+  CostParts cost;                     ///< sum over the parts
+  std::optional<CostParts> costFine;  ///< sum of the parts' fine costs; set by addFineCost
+  double total = 0.0;                 ///< J of equation (5): cost.weighted(k)
+  std::vector<uint32_t> routeNodes;   ///< roadmap nodes along the route
+  std::vector<uint32_t> routeEdges;   ///< roadmap edges along the route
   bool startInsideThreatRegion = false;
   bool goalInsideThreatRegion = false;
   double minRadarMargin = INFINITY;  ///< clearMargin of the path, km

@@ -75,7 +75,8 @@ bool Planner::insideThreatRegion(const Vec2& p) const {
 
 const CorridorGraph& Planner::corridors() const {
   std::lock_guard<std::mutex> lock(corridorsLock_);
-  if (!corridors_) corridors_ = std::make_unique<CorridorGraph>(field_, pieceLength_, params_.refined);
+  if (!corridors_)
+    corridors_ = std::make_unique<CorridorGraph>(field_, pieceLength_, params_.refined);
   return *corridors_;
 }
 

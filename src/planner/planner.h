@@ -163,7 +163,8 @@ class Planner {
   ThreatField field_;
   PlannerParams params_;
   std::unique_ptr<VoronoiUpdater> voronoi_;
-  const VoronoiRoadmap* roadmap_ = nullptr;  ///< voronoi_'s roadmap (the updater stays behind its header)
+  const VoronoiRoadmap* roadmap_ =
+      nullptr;  ///< voronoi_'s roadmap (the updater stays behind its header)
   std::vector<CostParts> edgeCosts_;
   size_t safeEdgeCount_ = 0;
   ThreatIndex index_;  ///< of field_, reach rho0: the APF walks' force and kill-zone checks

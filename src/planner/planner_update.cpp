@@ -157,7 +157,8 @@ bool Planner::addInPlace(const Radar& r) {
     const Vec2 a = map.edgeStart(map.edges[i]), b = map.edgeEnd(map.edges[i]);
     CostParts& c = edgeCosts_[i];
     c.radar += radarShare(r, a, b);
-    if (killMargin(distancePointSegment(a, b, r.position), r.killRadius) <= 0.0 || !std::isfinite(c.radar))
+    if (killMargin(distancePointSegment(a, b, r.position), r.killRadius) <= 0.0 ||
+        !std::isfinite(c.radar))
       c.lethal = true;
   });
   return insertGenerator(t);
@@ -241,7 +242,8 @@ bool Planner::removeInPlace(const std::string& id) {
     // An edge whose cost was infinite, or that the radar made lethal, is costed again from
     // scratch (its kill-zone verdict may change; infinity minus its share is no number).
     if (!std::isfinite(c.radar) ||
-        (c.lethal && killMargin(distancePointSegment(a, b, goneRadar.position), goneRadar.killRadius) <= 0.0))
+        (c.lethal &&
+         killMargin(distancePointSegment(a, b, goneRadar.position), goneRadar.killRadius) <= 0.0))
       again[i] = 1;
     else
       c.radar -= radarShare(goneRadar, a, b);

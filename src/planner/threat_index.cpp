@@ -80,13 +80,17 @@ ThreatIndex::ThreatIndex(const ThreatField& field, double reach) : reach_(std::m
     for (uint32_t i = 0; i < radarPos_.size(); ++i) {
       const double r = radarKill_[i];
       int x0, x1, y0, y1;
-      cellSpan(radarPos_[i].x() - r, radarPos_[i].x() + r, killOrigin_.x(), killCell_, killNx_, x0, x1);
-      cellSpan(radarPos_[i].y() - r, radarPos_[i].y() + r, killOrigin_.y(), killCell_, killNy_, y0, y1);
+      cellSpan(radarPos_[i].x() - r, radarPos_[i].x() + r, killOrigin_.x(), killCell_, killNx_, x0,
+               x1);
+      cellSpan(radarPos_[i].y() - r, radarPos_[i].y() + r, killOrigin_.y(), killCell_, killNy_, y0,
+               y1);
       for (int x = x0; x <= x1; ++x)
         for (int y = y0; y <= y1; ++y) {
           const size_t c = static_cast<size_t>(x) * killNy_ + y;
-          if (pass == 0) ++killStart_[c + 1];
-          else killSlots_[fill[c]++] = i;
+          if (pass == 0)
+            ++killStart_[c + 1];
+          else
+            killSlots_[fill[c]++] = i;
         }
     }
     if (pass == 0)
@@ -121,7 +125,8 @@ void ThreatIndex::addRadar(const Radar& r) {
   killAdded_.push_back(static_cast<uint32_t>(killPos_.size()));
   killPos_.push_back(r.position);
   killRadius_.push_back(r.killRadius);
-  if (useGrid_) forCellsOf(r.position, reach_ + r.killRadius, [&](Cell& c) { c.radars.push_back(i); });
+  if (useGrid_)
+    forCellsOf(r.position, reach_ + r.killRadius, [&](Cell& c) { c.radars.push_back(i); });
 }
 
 void ThreatIndex::addSam(const SamSite& s) {
@@ -193,11 +198,11 @@ bool ThreatIndex::lethal(const Vec2& a, const Vec2& b) const {
   // Every point of the segment lies in a kill-grid cell the segment crosses, and every radar
   // within r0 of that point is listed in that cell. The cells crossed are found column by
   // column: the segment's y-range within each column's x-range, widened by a cell's rounding.
-  const auto clampCell = [](double t, int n) {
-    return clampedCell(t, n);
-  };
-  const double ax = (a.x() - killOrigin_.x()) / killCell_, ay = (a.y() - killOrigin_.y()) / killCell_;
-  const double bx = (b.x() - killOrigin_.x()) / killCell_, by = (b.y() - killOrigin_.y()) / killCell_;
+  const auto clampCell = [](double t, int n) { return clampedCell(t, n); };
+  const double ax = (a.x() - killOrigin_.x()) / killCell_,
+               ay = (a.y() - killOrigin_.y()) / killCell_;
+  const double bx = (b.x() - killOrigin_.x()) / killCell_,
+               by = (b.y() - killOrigin_.y()) / killCell_;
   const int x0 = clampCell(std::min(ax, bx), killNx_), x1 = clampCell(std::max(ax, bx), killNx_);
   for (int x = x0; x <= x1; ++x) {
     double ylo = std::min(ay, by), yhi = std::max(ay, by);
@@ -221,8 +226,9 @@ bool ThreatIndex::lethal(const Vec2& a, const Vec2& b) const {
 }
 
 double ThreatIndex::radarMargin(const Vec2& a, const Vec2& b) const {
-  return leastRadarMargin(
-      a, b, [&](uint32_t i) { return killMargin(distancePointSegment(a, b, radarPos_[i]), radarKill_[i]); });
+  return leastRadarMargin(a, b, [&](uint32_t i) {
+    return killMargin(distancePointSegment(a, b, radarPos_[i]), radarKill_[i]);
+  });
 }
 
 bool ThreatIndex::lethal(const Polyline& line) const {

@@ -51,7 +51,8 @@ ColorBarLayout layoutColorBar(const HeatMap& heat, const PixelRect& plotArea, fl
     layout.ticks.push_back({y, PixelPoint{labelX, std::round(y + 0.5f - 0.5f * fontPx)}, t.label});
   }
   const float titleX = labelX + widestLabel(heat, textWidth) + s.titleGap + 0.5f * fontPx;
-  layout.titleCentre = PixelPoint{std::round(titleX), std::round(0.5f * (plotArea.y0 + plotArea.y1))};
+  layout.titleCentre =
+      PixelPoint{std::round(titleX), std::round(0.5f * (plotArea.y0 + plotArea.y1))};
   return layout;
 }
 

@@ -12,17 +12,17 @@
 namespace uav::render {
 
 struct ColorBarTickLayout {
-  float y = 0.0f;        ///< px, the tick's row (whole pixel)
-  PixelPoint labelPos;   ///< top-left of its label
+  float y = 0.0f;       ///< px, the tick's row (whole pixel)
+  PixelPoint labelPos;  ///< top-left of its label
   std::string label;
 };
 
 struct ColorBarLayout {
   bool visible = false;
-  PixelRect bar;                        ///< the gradient, px
+  PixelRect bar;  ///< the gradient, px
   std::vector<ColorBarTickLayout> ticks;
-  float tickLengthPx = 0.0f;            ///< outward, right of the bar
-  PixelPoint titleCentre;               ///< centre of the turned title
+  float tickLengthPx = 0.0f;  ///< outward, right of the bar
+  PixelPoint titleCentre;     ///< centre of the turned title
 };
 
 /// Width the colour bar of `scene` takes right of the plot area, px; 0 without a heat map.

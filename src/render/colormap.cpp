@@ -7,9 +7,8 @@ namespace uav::render {
 namespace {
 
 // Magma at t = 0, 1/9, ..., 1 (matplotlib's _magma_data resampled to ten colours).
-constexpr std::array<std::uint32_t, 10> kStops = {0x000004, 0x180F3E, 0x451077, 0x721F81,
-                                                  0x9F2F7F, 0xCD4071, 0xF1605D, 0xFD9567,
-                                                  0xFEC98D, 0xFCFDBF};
+constexpr std::array<std::uint32_t, 10> kStops = {0x000004, 0x180F3E, 0x451077, 0x721F81, 0x9F2F7F,
+                                                  0xCD4071, 0xF1605D, 0xFD9567, 0xFEC98D, 0xFCFDBF};
 
 }  // namespace
 

@@ -98,8 +98,8 @@ void appendPolyline(LineBatch& batch, const std::vector<PixelPoint>& points, con
 MarkerInstance markerInstance(PixelPoint at, MarkerShape shape, float sizePx, const Color& fill,
                               const Color& stroke, float strokeWidthPx, double rotationRad);
 
-/// Converts the scene's disc unions, circles, polylines and markers to pixel space, dropping what lies wholly
-/// outside the plot area and batching consecutive polylines with the same stroke.
+/// Converts the scene's disc unions, circles, polylines and markers to pixel space, dropping what
+/// lies wholly outside the plot area and batching consecutive polylines with the same stroke.
 SceneGeometry buildSceneGeometry(const Scene& scene, const PlotTransform& transform);
 
 }  // namespace uav::render

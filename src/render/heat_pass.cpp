@@ -33,7 +33,6 @@ void main() {
 }
 )";
 
-
 }  // namespace
 
 HeatPass::HeatPass() : program_("heat", kVertex, kFragment) {

@@ -54,8 +54,7 @@ class TakenBoxes {
 }  // namespace
 
 bool boxesClash(const PixelRect& a, const PixelRect& b, float gapPx) {
-  return a.x0 < b.x1 + gapPx && b.x0 < a.x1 + gapPx && a.y0 < b.y1 + gapPx &&
-         b.y0 < a.y1 + gapPx;
+  return a.x0 < b.x1 + gapPx && b.x0 < a.x1 + gapPx && a.y0 < b.y1 + gapPx && b.y0 < a.y1 + gapPx;
 }
 
 std::vector<bool> placeLabels(const std::vector<LabelBox>& labels,

@@ -19,7 +19,8 @@ inline constexpr Color hudFill = Color::hex(0xFFFFFF, 0.82f);  ///< HUD panel, t
 inline constexpr Color hudBorder = Color::hex(0x808080);
 inline constexpr Color hudText = Color::hex(0x101010);
 inline constexpr Color hudKey = Color::hex(0x505050);
-inline constexpr Color labelBackground = Color::hex(0xFFFFFF, 0.75f);  ///< behind labels of dense fields
+inline constexpr Color labelBackground =
+    Color::hex(0xFFFFFF, 0.75f);  ///< behind labels of dense fields
 inline constexpr float axisWidthPx = 1.0f;
 inline constexpr float tickLengthPx = 5.0f;
 

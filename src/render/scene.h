@@ -167,12 +167,12 @@ struct ColorBarTick {
 /// `low` to `high`; values outside are clamped), interpolated linearly between cell centres,
 /// with a colour bar (its ticks and title) in the right margin.
 struct HeatMap {
-  int columns = 0;            ///< cells along x
-  int rows = 0;               ///< cells along y
-  std::vector<float> values;  ///< columns x rows, row-major, row 0 at yMinKm (the bottom)
-  ViewRect extentKm;          ///< the rectangle the cells tile, km
-  float low = 0.0f;           ///< value at the bottom of the colour map
-  float high = 1.0f;          ///< value at the top
+  int columns = 0;                  ///< cells along x
+  int rows = 0;                     ///< cells along y
+  std::vector<float> values;        ///< columns x rows, row-major, row 0 at yMinKm (the bottom)
+  ViewRect extentKm;                ///< the rectangle the cells tile, km
+  float low = 0.0f;                 ///< value at the bottom of the colour map
+  float high = 1.0f;                ///< value at the top
   std::vector<ColorBarTick> ticks;  ///< on the colour bar, within [low, high]
   std::string title;                ///< beside the colour bar, read bottom to top
 };

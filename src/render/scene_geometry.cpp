@@ -169,8 +169,8 @@ SceneGeometry buildSceneGeometry(const Scene& scene, const PlotTransform& transf
       const double reach = std::max(radius, 0.5) + 2.0;
       if (x + reach < clip.x0 || x - reach > clip.x1 || y + reach < clip.y0 || y - reach > clip.y1)
         continue;
-      batch.discs.push_back(DiscInstance{static_cast<float>(x), static_cast<float>(y),
-                                         static_cast<float>(radius)});
+      batch.discs.push_back(
+          DiscInstance{static_cast<float>(x), static_cast<float>(y), static_cast<float>(radius)});
     }
     if (!batch.discs.empty()) geometry.discUnions.push_back(std::move(batch));
   }

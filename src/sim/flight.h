@@ -19,8 +19,8 @@ struct FlightState {
 
 struct FlightLimits {
   double maxTurnPerKm = std::numbers::pi / 3.0;  ///< rad per km flown
-  double subStep = 1.0;              ///< km; the paper's 1 km step
-  double lookahead = 2.0;            ///< km ahead on the path that the UAV steers at
+  double subStep = 1.0;                          ///< km; the paper's 1 km step
+  double lookahead = 2.0;                        ///< km ahead on the path that the UAV steers at
   /// The UAV stays inside: no sub-step ends outside it (FlightTrouble::CannotStayInside when
   /// no heading within the turn limit keeps it in). Unbounded by default.
   planner::Rect bounds{Vec2::Constant(-INFINITY), Vec2::Constant(INFINITY)};

@@ -86,8 +86,8 @@ struct Recording {
   std::vector<TargetMoveRecord> moves;
   std::vector<HitRecord> hits;
   std::vector<EventRecord> events;
-  std::vector<uint64_t> stateHashes;  ///< one per step, for determinism checks
-  std::string outcomeReason;          ///< why the run ended, for people
+  std::vector<uint64_t> stateHashes;           ///< one per step, for determinism checks
+  std::string outcomeReason;                   ///< why the run ended, for people
   std::optional<DestructionRecord> destroyed;  ///< set when the outcome is Destroyed
 };
 

@@ -468,7 +468,8 @@ void readMethodSettings(ObjectReader& planner, planner::PlannerParams& params) {
       params.rrtstar.iterations = static_cast<size_t>(*v);
     if (auto v = rrt->integer("seed", kOptional, 0, 4294967295LL))
       params.rrtstar.seed = static_cast<uint32_t>(*v);
-    if (auto v = rrt->number("range_km", kOptional, Range::atLeast(0.0))) params.rrtstar.rangeKm = *v;
+    if (auto v = rrt->number("range_km", kOptional, Range::atLeast(0.0)))
+      params.rrtstar.rangeKm = *v;
     rrt->finish();
   }
 }
@@ -574,10 +575,10 @@ void readSim(ObjectReader& root, Draft& draft) {
   constexpr double kMaxSteps = 1.0e7;  // a bound on the run's length, so no file can make it hang
   if (sim.dt > sim.timeLimit) {
     // One step would carry the run past its limit (a hit at t = 1e300 s, reported as in time).
-    root.problems().add(section->pathOf("dt_s"),
-                        json::formatNumber(sim.dt) + " s is longer than time_limit_s (" +
-                            json::formatNumber(sim.timeLimit) +
-                            " s); expected a step no longer than the run");
+    root.problems().add(section->pathOf("dt_s"), json::formatNumber(sim.dt) +
+                                                     " s is longer than time_limit_s (" +
+                                                     json::formatNumber(sim.timeLimit) +
+                                                     " s); expected a step no longer than the run");
   } else if (sim.timeLimit / sim.dt > kMaxSteps) {
     root.problems().add(
         section->path(),
@@ -703,8 +704,8 @@ void checkMethodSettings(planner::Method method, const Scenario& sc, const std::
   if (method != planner::Method::Grid || !(sc.planner.grid.cellKm > 0.0)) return;
   const std::string why = planner::gridCellProblem(sc.threats.battlefield, sc.planner.grid.cellKm);
   if (!why.empty())
-    throw ScenarioError({sc.sourcePath + ": planner.grid.cell_km: " + why + " (the grid method, " +
-                         how + ")"});
+    throw ScenarioError(
+        {sc.sourcePath + ": planner.grid.cell_km: " + why + " (the grid method, " + how + ")"});
 }
 
 namespace {
@@ -763,7 +764,7 @@ std::vector<const EventDraft*> checkEventTimeline(const Draft& draft, Problems& 
     return a->event.atTime < b->event.atTime;
   });
 
-  if (order.empty()) return order;  // no events: nothing to check against the threats
+  if (order.empty()) return order;          // no events: nothing to check against the threats
   std::map<std::string, std::string> live;  // id -> where it was introduced
   for (const auto& r : draft.radars) {
     if (!r.radar.id.empty()) live.emplace(r.radar.id, r.path);

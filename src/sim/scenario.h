@@ -15,10 +15,11 @@ using planner::Vec2;
 
 /// The UAV at the start of the mission.
 struct UavSpec {
-  Vec2 start{0.0, 0.0};            ///< km
-  double headingRad = NAN;         ///< initial heading; NaN = towards the first plan
-  double speed = 0.25;             ///< km/s
-  double maxTurnRad = std::numbers::pi / 3.0;  ///< largest heading change per km flown (paper: 60 degrees)
+  Vec2 start{0.0, 0.0};     ///< km
+  double headingRad = NAN;  ///< initial heading; NaN = towards the first plan
+  double speed = 0.25;      ///< km/s
+  double maxTurnRad =
+      std::numbers::pi / 3.0;      ///< largest heading change per km flown (paper: 60 degrees)
   double hitRadius = 2.0;          ///< a target within this distance is hit, km
   double sensingRange = INFINITY;  ///< target moves farther than this are not seen, km
 };

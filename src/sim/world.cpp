@@ -139,7 +139,7 @@ void World::step(double dt) {
     bool destroyed = false;
     timed(Phase::Motion, [&] { destroyed = flyUav(dt); });
     if (!destroyed) {  // destroyed: the run ended mid-step, where the UAV flew into a zone
-      time_ += dt;  // motion spans [t, t + dt]; hits and the sample are at its end
+      time_ += dt;     // motion spans [t, t + dt]; hits and the sample are at its end
       timed(Phase::Hits, [&] { detectHits(); });
     }
   }

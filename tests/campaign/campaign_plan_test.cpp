@@ -1,12 +1,12 @@
 // Campaign files and their expansion: every problem at once, the documented run order, shards
 // that are disjoint and cover the campaign.
+#include "campaign/campaign_plan.h"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 #include <set>
-
-#include "campaign/campaign_plan.h"
 
 namespace uav::campaign {
 namespace {
@@ -16,7 +16,9 @@ namespace fs = std::filesystem;
 /// A temporary folder with a campaign file (and scenario copies) in it.
 class CampaignFolder {
  public:
-  CampaignFolder() : dir_(fs::temp_directory_path() / ("uavsim-plan-" + std::to_string(::getpid()) + "-" + std::to_string(counter_++))) {
+  CampaignFolder()
+      : dir_(fs::temp_directory_path() /
+             ("uavsim-plan-" + std::to_string(::getpid()) + "-" + std::to_string(counter_++))) {
     fs::remove_all(dir_);
     fs::create_directories(dir_ / "s");
     fs::copy_file("scenarios/popup-threat.json", dir_ / "s/a.json");
@@ -56,14 +58,16 @@ TEST(CampaignFile, ListsEveryProblemAtOnceWithItsPath) {
     "repetitions": 0,
     "keep": {"figures": true},
     "extra": 1
-  })", f);
+  })",
+                                     f);
   for (const char* expected :
        {"c.json: name:", "c.json: scenarios[0]: \"s/missing.json\": no such file",
-        "c.json: scenarios[1]: \"s/*.yaml\" matches no file", "c.json: generate.count:",
-        "c.json: generate.radarz: unknown key", "c.json: vary[0]: expected \"values\", or \"from\" and \"to\"",
+        "c.json: scenarios[1]: \"s/*.yaml\" matches no file",
+        "c.json: generate.count:", "c.json: generate.radarz: unknown key",
+        "c.json: vary[0]: expected \"values\", or \"from\" and \"to\"",
         "c.json: vary[1].key: \"colour\" is not a key of \"generate\"",
-        "c.json: vary[2].values: expected a non-empty array", "c.json: repetitions:",
-        "c.json: keep.figures: unknown key", "c.json: extra: unknown key"})
+        "c.json: vary[2].values: expected a non-empty array",
+        "c.json: repetitions:", "c.json: keep.figures: unknown key", "c.json: extra: unknown key"})
     EXPECT_NE(all.find(expected), std::string::npos) << expected << "\n---\n" << all;
 }
 
@@ -76,10 +80,16 @@ TEST(CampaignFile, ASyntaxErrorNamesLineAndColumn) {
 TEST(CampaignFile, AnOverrideTheScenarioLoaderRefusesNamesTheRunAndTheKey) {
   CampaignFolder f;
   const std::string all = problemsOf(R"({"name": "x", "scenarios": ["s/a.json"],
-    "vary": [{"key": "uav.speed_km_s", "values": [0.25, -1]}, {"key": "planner.kk", "values": [1, 2]}]})", f);
-  EXPECT_NE(all.find("run 000000 (s/a.json, uav.speed_km_s = 0.25, planner.kk = 1): s/a.json: planner.kk: unknown key"), std::string::npos) << all;
+    "vary": [{"key": "uav.speed_km_s", "values": [0.25, -1]}, {"key": "planner.kk", "values": [1, 2]}]})",
+                                     f);
+  EXPECT_NE(all.find("run 000000 (s/a.json, uav.speed_km_s = 0.25, planner.kk = 1): s/a.json: "
+                     "planner.kk: unknown key"),
+            std::string::npos)
+      << all;
   EXPECT_NE(all.find("uav.speed_km_s = -1"), std::string::npos) << all;
-  EXPECT_NE(all.find("uav.speed_km_s: -1 is out of range, expected a number > 0"), std::string::npos) << all;
+  EXPECT_NE(all.find("uav.speed_km_s: -1 is out of range, expected a number > 0"),
+            std::string::npos)
+      << all;
   // The misspelt key is reported once, not for each of the four runs.
   EXPECT_EQ(all.find("planner.kk: unknown key"), all.rfind("planner.kk: unknown key")) << all;
 }
@@ -158,20 +168,30 @@ TEST(CampaignPlan, ExpandsInTheDocumentedOrder) {
   ASSERT_EQ(plan.runs().size(), 48u);
   std::vector<std::string> seen;
   for (const RunSpec& r : plan.runs()) seen.push_back(plan.describe(r));
-  EXPECT_EQ(seen[0], "run 000000 (s/a.json, planner.method = \"paper\", planner.k = 0.0, repetition 0)");
-  EXPECT_EQ(seen[1], "run 000001 (s/a.json, planner.method = \"paper\", planner.k = 0.0, repetition 1)");
-  EXPECT_EQ(seen[2], "run 000002 (s/b.json, planner.method = \"paper\", planner.k = 0.0, repetition 0)");
-  EXPECT_EQ(seen[4], "run 000004 (uniform-s1-00000, planner.method = \"paper\", planner.k = 0.0, repetition 0)");
-  EXPECT_EQ(seen[8], "run 000008 (s/a.json, planner.method = \"paper\", planner.k = 0.5, repetition 0)");
-  EXPECT_EQ(seen[24], "run 000024 (s/a.json, planner.method = \"refined\", planner.k = 0.0, repetition 0)");
-  EXPECT_EQ(seen[47], "run 000047 (uniform-s1-00001, planner.method = \"refined\", planner.k = 1.0, repetition 1)");
+  EXPECT_EQ(seen[0],
+            "run 000000 (s/a.json, planner.method = \"paper\", planner.k = 0.0, repetition 0)");
+  EXPECT_EQ(seen[1],
+            "run 000001 (s/a.json, planner.method = \"paper\", planner.k = 0.0, repetition 1)");
+  EXPECT_EQ(seen[2],
+            "run 000002 (s/b.json, planner.method = \"paper\", planner.k = 0.0, repetition 0)");
+  EXPECT_EQ(
+      seen[4],
+      "run 000004 (uniform-s1-00000, planner.method = \"paper\", planner.k = 0.0, repetition 0)");
+  EXPECT_EQ(seen[8],
+            "run 000008 (s/a.json, planner.method = \"paper\", planner.k = 0.5, repetition 0)");
+  EXPECT_EQ(seen[24],
+            "run 000024 (s/a.json, planner.method = \"refined\", planner.k = 0.0, repetition 0)");
+  EXPECT_EQ(
+      seen[47],
+      "run 000047 (uniform-s1-00001, planner.method = \"refined\", planner.k = 1.0, repetition 1)");
   // The values reach the scenario.
   const sim::Scenario last = plan.scenario(plan.runs()[47]);
   EXPECT_EQ(last.planner.k, 1.0);
   EXPECT_EQ(last.planner.method, planner::Method::Refined);
   // Expanding again gives the same runs.
   const CampaignPlan again(loadCampaign(f.dir().string() + "/c.json"));
-  for (size_t i = 0; i < plan.runs().size(); ++i) EXPECT_EQ(plan.describe(again.runs()[i]), seen[i]);
+  for (size_t i = 0; i < plan.runs().size(); ++i)
+    EXPECT_EQ(plan.describe(again.runs()[i]), seen[i]);
   EXPECT_EQ(plan.fingerprint(), again.fingerprint());
 }
 
@@ -225,7 +245,8 @@ TEST(CampaignPlan, TheFingerprintFollowsTheScenarioFiles) {
 }
 
 TEST(SetAtPath, SetsCreatesAndExplainsWhatItCannot) {
-  nlohmann::ordered_json doc = nlohmann::ordered_json::parse(R"({"a": {"b": 1}, "list": [{"x": 1}, {"x": 2}]})");
+  nlohmann::ordered_json doc =
+      nlohmann::ordered_json::parse(R"({"a": {"b": 1}, "list": [{"x": 1}, {"x": 2}]})");
   EXPECT_EQ(setAtPath(doc, "a.b", 2), "");
   EXPECT_EQ(setAtPath(doc, "new.deep", "v"), "");
   EXPECT_EQ(setAtPath(doc, "list.1.x", 5), "");

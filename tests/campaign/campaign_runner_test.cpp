@@ -1,5 +1,7 @@
 // Running campaigns: the same results on 1 or 2 workers and in shards, resuming without
 // redoing finished runs, refusing another campaign's folder, and the report's tables.
+#include "campaign/campaign_runner.h"
+
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 
@@ -10,7 +12,6 @@
 #include <sstream>
 
 #include "campaign/campaign_report.h"
-#include "campaign/campaign_runner.h"
 #include "io/atomic_file.h"
 
 namespace uav::campaign {
@@ -38,8 +39,9 @@ class CampaignRun : public ::testing::Test {
   }
   void TearDown() override { fs::remove_all(dir_); }
 
-  CampaignTotals run(const std::string& out, int jobs, int shard = 0, int shards = 1,
-                     std::function<int()> interrupted = [] { return 0; }) {
+  CampaignTotals run(
+      const std::string& out, int jobs, int shard = 0, int shards = 1,
+      std::function<int()> interrupted = [] { return 0; }) {
     const CampaignPlan plan(loadCampaign(campaignPath_));
     CampaignOptions o;
     o.outDir = (dir_ / out).string();
@@ -86,7 +88,7 @@ TEST_F(CampaignRun, ResumingSkipsFinishedRunsAndRedoesMissingOrBrokenOnes) {
   const fs::path runs = dir_ / "out/runs";
   struct stat before {};
   ASSERT_EQ(::stat((runs / "000005/summary.json").c_str(), &before), 0);
-  fs::remove(runs / "000003/summary.json");                       // killed before its summary
+  fs::remove(runs / "000003/summary.json");                          // killed before its summary
   std::ofstream(runs / "000007/summary.json") << "{\"scenario\": ";  // a torn write (not ours)
   const CampaignTotals again = run("out", 2);
   EXPECT_EQ(again.skipped, 10u);
@@ -106,7 +108,8 @@ TEST_F(CampaignRun, AnInterruptedRunLeavesNoSummaryAndIsRunLater) {
   auto finished = [&] {
     size_t n = 0;
     std::error_code ec;
-    for (const auto& e : fs::directory_iterator(runs, ec)) n += fs::exists(e.path() / "summary.json");
+    for (const auto& e : fs::directory_iterator(runs, ec))
+      n += fs::exists(e.path() / "summary.json");
     return n;
   };
   const CampaignTotals t = run("out", 1, 0, 1, [&] { return finished() >= 3 ? SIGINT : 0; });
@@ -127,13 +130,15 @@ TEST_F(CampaignRun, KeepsTheFiguresOfFailedMissionsOnly) {
   ASSERT_EQ(run("out", 2).done, 6u);
   ReportTotals totals;
   const ResultsTable t = gatherResults((dir_ / "out").string(), totals);
-  const size_t outcome = size_t(std::find(t.header.begin(), t.header.end(), "outcome") - t.header.begin());
+  const size_t outcome =
+      size_t(std::find(t.header.begin(), t.header.end(), "outcome") - t.header.begin());
   ASSERT_LT(outcome, t.header.size());
   size_t failures = 0;
   for (const auto& row : t.rows) {
     const bool failed = row[outcome] != "all_targets_hit";
     failures += failed;
-    EXPECT_EQ(fs::exists(dir_ / "out/runs" / row[0] / "figure.png"), failed) << row[0] << " " << row[outcome];
+    EXPECT_EQ(fs::exists(dir_ / "out/runs" / row[0] / "figure.png"), failed)
+        << row[0] << " " << row[outcome];
   }
   EXPECT_GT(failures, 0u);
   EXPECT_LT(failures, 6u);
@@ -156,10 +161,27 @@ TEST_F(CampaignRun, TheReportHasARowPerRunAndNamesTheMissingOnes) {
   ASSERT_EQ(totals.missing.size(), 8u);
   EXPECT_EQ(totals.missing.front(), "000001");
   ASSERT_EQ(table.rows.size(), 4u);
-  const std::vector<std::string> expected{
-      "run", "scenario", "source", "repetition", "param:planner.k", "method", "k", "threats",
-      "radars", "sams", "targets", "outcome", "success", "hits", "length_km", "cost_fine_J",
-      "threat_cost", "min_radar_margin_km", "replans", "planning_ms", "sim_time_s"};
+  const std::vector<std::string> expected{"run",
+                                          "scenario",
+                                          "source",
+                                          "repetition",
+                                          "param:planner.k",
+                                          "method",
+                                          "k",
+                                          "threats",
+                                          "radars",
+                                          "sams",
+                                          "targets",
+                                          "outcome",
+                                          "success",
+                                          "hits",
+                                          "length_km",
+                                          "cost_fine_J",
+                                          "threat_cost",
+                                          "min_radar_margin_km",
+                                          "replans",
+                                          "planning_ms",
+                                          "sim_time_s"};
   EXPECT_EQ(table.header, expected);
   const auto& row = table.rows[1];  // run 000003: scenario 3 at k = 0.1 (k varies slowest)
   EXPECT_EQ(row[0], "000003");
@@ -171,7 +193,8 @@ TEST_F(CampaignRun, TheReportHasARowPerRunAndNamesTheMissingOnes) {
   EXPECT_EQ(row[12], row[11] == "all_targets_hit" ? "1" : "0");
   EXPECT_GT(std::stod(row[14]), 0.0);
   const std::string md = reportMarkdown("quick", table, totals);
-  EXPECT_NE(md.find("4 of 12 runs finished (8 missing, the first 000001)"), std::string::npos) << md;
+  EXPECT_NE(md.find("4 of 12 runs finished (8 missing, the first 000001)"), std::string::npos)
+      << md;
   EXPECT_NE(md.find("## By planner.k and method"), std::string::npos) << md;
   EXPECT_NE(md.find("| 0.1 | paper | 2 |"), std::string::npos) << md;
 }

@@ -1,5 +1,7 @@
 // Generated scenario families: the same seed gives the same scenarios, each one loads, and
 // free points keep out of the kill zones.
+#include "campaign/scenario_family.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -7,7 +9,6 @@
 #include <sstream>
 
 #include "campaign/portable_random.h"
-#include "campaign/scenario_family.h"
 #include "sim/scenario.h"
 
 namespace uav::campaign {
@@ -122,7 +123,8 @@ TEST(ScenarioFamily, ATooDenseFieldSaysWhatCouldNotBePlaced) {
     (void)generateScenario(spec, 0);
     FAIL() << "expected an error";
   } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("could not place the start"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("could not place the start"), std::string::npos)
+        << e.what();
   }
 }
 
@@ -136,8 +138,10 @@ TEST(ScenarioFamily, CheckFamilyNamesEachBadKey) {
   checkFamily(spec, FamilyKeyNames::inFile("generate"), problems);
   std::string all;
   for (const std::string& p : problems.list()) all += p + "\n";
-  for (const char* key : {"generate.family", "generate.count", "generate.targets", "generate.moves"})
-    EXPECT_NE(all.find(std::string("x.json: ") + key + ":"), std::string::npos) << key << "\n" << all;
+  for (const char* key :
+       {"generate.family", "generate.count", "generate.targets", "generate.moves"})
+    EXPECT_NE(all.find(std::string("x.json: ") + key + ":"), std::string::npos) << key << "\n"
+                                                                                << all;
 }
 
 // One reader of a family's values, naming each key as a campaign file or as the options of

@@ -61,7 +61,8 @@ fs::path writeCampaign(const fs::path& dir) {
 
 TEST(CampaignCli, GenerateWritesTheSameLoadableFilesForTheSameSeed) {
   const fs::path d = scratch("generate");
-  const std::string opts = " --count 5 --seed 42 --radars 12 --sams 2 --targets 1,5 --moves 2 --popups 1 --quiet";
+  const std::string opts =
+      " --count 5 --seed 42 --radars 12 --sams 2 --targets 1,5 --moves 2 --popups 1 --quiet";
   ASSERT_EQ(uavsim("generate uniform --out " + (d / "a").string() + opts).status, 0);
   ASSERT_EQ(uavsim("generate uniform --out " + (d / "b").string() + opts).status, 0);
   size_t files = 0;
@@ -80,7 +81,8 @@ TEST(CampaignCli, BadInputExitsTwoNamingTheProblemAndWritesNothing) {
   const fs::path d = scratch("bad");
   std::ofstream(d / "bad.json") << R"({"name": "b", "generate": {"family": "uniform", "count": 2},
     "vary": [{"key": "planner.k", "values": [0.5, 2]}], "keep": {"track": "yes"}})";
-  CommandResult r = uavsim("campaign " + (d / "bad.json").string() + " --out " + (d / "out").string());
+  CommandResult r =
+      uavsim("campaign " + (d / "bad.json").string() + " --out " + (d / "out").string());
   EXPECT_EQ(r.status, 2) << r.out;
   EXPECT_NE(r.out.find("bad.json: keep.track: expected"), std::string::npos) << r.out;
   EXPECT_FALSE(fs::exists(d / "out"));
@@ -88,20 +90,25 @@ TEST(CampaignCli, BadInputExitsTwoNamingTheProblemAndWritesNothing) {
     "vary": [{"key": "planner.k", "values": [0.5, 2]}]})";
   r = uavsim("campaign " + (d / "bad.json").string() + " --out " + (d / "out").string());
   EXPECT_EQ(r.status, 2) << r.out;
-  EXPECT_NE(r.out.find("run 000002 (uniform-s1-00000, planner.k = 2): uniform-s1-00000: planner.k:"),
-            std::string::npos) << r.out;
+  EXPECT_NE(
+      r.out.find("run 000002 (uniform-s1-00000, planner.k = 2): uniform-s1-00000: planner.k:"),
+      std::string::npos)
+      << r.out;
   EXPECT_FALSE(fs::exists(d / "out"));
 
-  r = uavsim("campaign " + writeCampaign(d).string() + " --out " + (d / "out").string() + " --shard 4/4");
+  r = uavsim("campaign " + writeCampaign(d).string() + " --out " + (d / "out").string() +
+             " --shard 4/4");
   EXPECT_EQ(r.status, 2) << r.out;
   EXPECT_NE(r.out.find("--shard"), std::string::npos) << r.out;
   r = uavsim("report " + d.string());
   EXPECT_EQ(r.status, 2) << r.out;
   EXPECT_NE(r.out.find("no campaign.json"), std::string::npos) << r.out;
-  r = uavsim("generate uniform --out " + (d / "gen").string() + " --radars 3000 --kill-radius-km 200,300 --size-km 1000");
+  r = uavsim("generate uniform --out " + (d / "gen").string() +
+             " --radars 3000 --kill-radius-km 200,300 --size-km 1000");
   EXPECT_EQ(r.status, 2) << r.out;
   EXPECT_NE(r.out.find("--kill-radius-km"), std::string::npos) << r.out;
-  r = uavsim("generate uniform --out " + (d / "gen").string() + " --radars 3000 --kill-radius-km 100,200");
+  r = uavsim("generate uniform --out " + (d / "gen").string() +
+             " --radars 3000 --kill-radius-km 100,200");
   EXPECT_EQ(r.status, 2) << r.out;
   EXPECT_NE(r.out.find("could not place the start"), std::string::npos) << r.out;
   EXPECT_FALSE(fs::exists(d / "gen"));
@@ -111,7 +118,10 @@ TEST(CampaignCli, BadInputExitsTwoNamingTheProblemAndWritesNothing) {
 TEST(CampaignCli, AKilledCampaignResumesWithoutRedoingFinishedRuns) {
   const fs::path d = scratch("kill");
   const fs::path campaign = writeCampaign(d);
-  ASSERT_EQ(uavsim("campaign " + campaign.string() + " --out " + (d / "whole").string() + " --jobs 2 --quiet").status, 0);
+  ASSERT_EQ(uavsim("campaign " + campaign.string() + " --out " + (d / "whole").string() +
+                   " --jobs 2 --quiet")
+                .status,
+            0);
   ASSERT_EQ(uavsim("report --no-plot --quiet " + (d / "whole").string()).status, 0);
 
   // Killed once some runs are finished, with its two workers.
@@ -121,11 +131,13 @@ TEST(CampaignCli, AKilledCampaignResumesWithoutRedoingFinishedRuns) {
   auto finished = [&] {
     size_t n = 0;
     if (fs::exists(out / "runs"))
-      for (const auto& e : fs::directory_iterator(out / "runs")) n += fs::exists(e.path() / "summary.json");
+      for (const auto& e : fs::directory_iterator(out / "runs"))
+        n += fs::exists(e.path() / "summary.json");
     return n;
   };
   // Up to a minute: the sanitized build runs missions 10-30 times slower.
-  for (int i = 0; i < 12000 && finished() < 8; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  for (int i = 0; i < 12000 && finished() < 8; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
   kill(pid, SIGKILL);
   int raw = 0;
   waitpid(pid, &raw, 0);
@@ -146,10 +158,13 @@ TEST(CampaignCli, AKilledCampaignResumesWithoutRedoingFinishedRuns) {
     stat(e.path().c_str(), &st);
     inodes[e.path().string()] = st.st_ino;
   }
-  const CommandResult resumed = uavsim("campaign " + campaign.string() + " --out " + out.string() + " --jobs 2");
+  const CommandResult resumed =
+      uavsim("campaign " + campaign.string() + " --out " + out.string() + " --jobs 2");
   EXPECT_EQ(resumed.status, 0) << resumed.out;
-  EXPECT_NE(resumed.out.find(std::to_string(40 - inodes.size()) + " runs in"), std::string::npos) << resumed.out;
-  EXPECT_NE(resumed.out.find(std::to_string(inodes.size()) + " done before"), std::string::npos) << resumed.out;
+  EXPECT_NE(resumed.out.find(std::to_string(40 - inodes.size()) + " runs in"), std::string::npos)
+      << resumed.out;
+  EXPECT_NE(resumed.out.find(std::to_string(inodes.size()) + " done before"), std::string::npos)
+      << resumed.out;
   for (const auto& [path, inode] : inodes) {
     struct stat st {};
     stat(path.c_str(), &st);
@@ -163,9 +178,10 @@ TEST(CampaignCli, AKilledCampaignResumesWithoutRedoingFinishedRuns) {
 TEST(CampaignCli, SigtermToTheCampaignAloneStopsItsWorkersBetweenStepsAndSaysSo) {
   const fs::path d = scratch("term");
   const fs::path out = d / "out";
-  const pid_t pid = uav::test::startQuietly({"/bin/sh", "-c",
-      std::string(UAVSIM_EXE) + " campaign " + writeCampaign(d).string() + " --out " + out.string() +
-      " --jobs 2 > " + (d / "log").string() + " 2>&1"});
+  const pid_t pid = uav::test::startQuietly(
+      {"/bin/sh", "-c",
+       std::string(UAVSIM_EXE) + " campaign " + writeCampaign(d).string() + " --out " +
+           out.string() + " --jobs 2 > " + (d / "log").string() + " 2>&1"});
   for (int i = 0; i < 12000 && !fs::exists(out / "runs/000002/summary.json"); ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   // The shell's child is uavsim: signal it alone (not its process group), as a scheduler may.
@@ -180,7 +196,8 @@ TEST(CampaignCli, SigtermToTheCampaignAloneStopsItsWorkersBetweenStepsAndSaysSo)
   // [c]: the pattern does not match the shell running pgrep.
   EXPECT_EQ(runCommand("pgrep -f '[c]ampaign " + (d / "quick.json").string() + "'").status, 1)
       << "a worker outlived the campaign";
-  const CommandResult resumed = uavsim("campaign " + (d / "quick.json").string() + " --out " + out.string());
+  const CommandResult resumed =
+      uavsim("campaign " + (d / "quick.json").string() + " --out " + out.string());
   EXPECT_EQ(resumed.status, 0) << resumed.out;
   EXPECT_NE(resumed.out.find("done before"), std::string::npos) << resumed.out;
   fs::remove_all(d);
@@ -188,17 +205,26 @@ TEST(CampaignCli, SigtermToTheCampaignAloneStopsItsWorkersBetweenStepsAndSaysSo)
 
 TEST(CampaignCli, ReportWritesTheTableTheSummaryAndTheFigure) {
   const fs::path d = scratch("report");
-  ASSERT_EQ(uavsim("campaign " + writeCampaign(d).string() + " --out " + (d / "out").string() + " --quiet --shard 0/2").status, 0);
+  ASSERT_EQ(uavsim("campaign " + writeCampaign(d).string() + " --out " + (d / "out").string() +
+                   " --quiet --shard 0/2")
+                .status,
+            0);
   // Half the runs: the report is written and says what is missing, exit 1.
   CommandResult r = uavsim("report --no-plot " + (d / "out").string());
   EXPECT_EQ(r.status, 1) << r.out;
-  EXPECT_NE(r.out.find("20 of 40 runs have no summary yet (the first: runs/000001)"), std::string::npos) << r.out;
-  ASSERT_EQ(uavsim("campaign " + (d / "quick.json").string() + " --out " + (d / "out").string() + " --quiet --shard 1/2").status, 0);
+  EXPECT_NE(r.out.find("20 of 40 runs have no summary yet (the first: runs/000001)"),
+            std::string::npos)
+      << r.out;
+  ASSERT_EQ(uavsim("campaign " + (d / "quick.json").string() + " --out " + (d / "out").string() +
+                   " --quiet --shard 1/2")
+                .status,
+            0);
   r = uavsim("report " + (d / "out").string());
   ASSERT_EQ(r.status, 0) << r.out;
   const std::string csv = slurp(d / "out/results.csv");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 41);
-  EXPECT_EQ(csv.rfind("run,scenario,source,repetition,param:planner.k,method,k,", 0), 0u) << csv.substr(0, 200);
+  EXPECT_EQ(csv.rfind("run,scenario,source,repetition,param:planner.k,method,k,", 0), 0u)
+      << csv.substr(0, 200);
   const std::string md = slurp(d / "out/report.md");
   EXPECT_NE(md.find("40 of 40 runs finished"), std::string::npos) << md;
   const auto png = uav::render::readPng((d / "out/report.png").string());

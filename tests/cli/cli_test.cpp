@@ -23,7 +23,9 @@ namespace fs = std::filesystem;
 using Result = uav::test::CommandResult;
 using uav::test::runCommand;
 
-Result run(const std::string& args) { return runCommand(std::string(UAVSIM_EXE) + " " + args); }
+Result run(const std::string& args) {
+  return runCommand(std::string(UAVSIM_EXE) + " " + args);
+}
 
 fs::path scratch(const std::string& name) {
   const fs::path d = fs::temp_directory_path() / ("uavsim-cli-test-" + name);
@@ -132,8 +134,8 @@ TEST(Cli, ASignalStopsALongRunWithWholeOutputs) {
     const nlohmann::json summary = nlohmann::json::parse(in);
     EXPECT_EQ(summary["outcome"], "interrupted");
     EXPECT_LT(summary["sim_time_s"].get<double>(), 30000.0) << "it stopped early";
-    const Result probe = runCommand("ffprobe -v error -show_entries format=duration -of csv=p=0 " +
-                                 video);
+    const Result probe =
+        runCommand("ffprobe -v error -show_entries format=duration -of csv=p=0 " + video);
     EXPECT_EQ(probe.status, 0) << probe.out;
     EXPECT_GT(std::atof(probe.out.c_str()), 0.0) << probe.out;
   }
@@ -471,7 +473,8 @@ TEST(Cli, MethodOptionAndKeysAreCheckedWithTheirNames) {
   EXPECT_NE(bad.out.find("--method: rrt not in {paper,refined,grid,rrtstar}"), std::string::npos)
       << bad.out;
   for (const char* cmd : {"run", "render", "sweep", "view"})
-    EXPECT_EQ(run(std::string(cmd) + " scenarios/paper-fig4.json --method nope --out /tmp/x").status, 2)
+    EXPECT_EQ(
+        run(std::string(cmd) + " scenarios/paper-fig4.json --method nope --out /tmp/x").status, 2)
         << cmd;
   const fs::path file = paperWith("methods", [](nlohmann::json& j) {
     j["planner"]["method"] = "astar";
@@ -486,7 +489,8 @@ TEST(Cli, MethodOptionAndKeysAreCheckedWithTheirNames) {
       << r.out;
   // The grid's cell belongs to the grid method: not checked while another method plans.
   EXPECT_EQ(r.out.find("planner.grid.cell_km"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("planner.rrtstar.iterations: 0 is out of range"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("planner.rrtstar.iterations: 0 is out of range"), std::string::npos)
+      << r.out;
 }
 
 // A grid cell too fine for the field is refused when, and only when, the grid method is chosen:
@@ -496,9 +500,11 @@ TEST(Cli, AGridCellTooFineIsRefusedOnlyWhenTheGridMethodIsChosen) {
     j["planner"]["grid"] = {{"cell_km", 0.001}};
   });
   EXPECT_EQ(run("validate " + paper.string()).status, 0);
-  const std::string named = paper.string() + ": planner.grid.cell_km: 0.001 km cuts the battlefield into";
-  for (const std::string& cmd : {"plan " + paper.string() + " --method grid",
-                                "compare " + paper.string() + " --methods paper,grid --out /tmp/uavsim-fine-cell"}) {
+  const std::string named =
+      paper.string() + ": planner.grid.cell_km: 0.001 km cuts the battlefield into";
+  for (const std::string& cmd :
+       {"plan " + paper.string() + " --method grid",
+        "compare " + paper.string() + " --methods paper,grid --out /tmp/uavsim-fine-cell"}) {
     const Result r = run(cmd);
     EXPECT_EQ(r.status, 2) << cmd << "\n" << r.out;
     EXPECT_NE(r.out.find(named), std::string::npos) << cmd << "\n" << r.out;
@@ -509,8 +515,9 @@ TEST(Cli, AGridCellTooFineIsRefusedOnlyWhenTheGridMethodIsChosen) {
   });
   const Result r = run("validate " + grid.string());
   EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.out.find(grid.string() + ": planner.grid.cell_km: 0.001 km cuts the battlefield into"),
-            std::string::npos)
+  EXPECT_NE(
+      r.out.find(grid.string() + ": planner.grid.cell_km: 0.001 km cuts the battlefield into"),
+      std::string::npos)
       << r.out;
 }
 
@@ -519,8 +526,8 @@ TEST(Cli, AGridCellTooFineIsRefusedOnlyWhenTheGridMethodIsChosen) {
 TEST(Cli, ARefinedMissionIsFlownRecordedAndRepeatable) {
   const fs::path a = scratch("refined-a"), b = scratch("refined-b");
   for (const fs::path& d : {a, b}) {
-    const Result r = run("run scenarios/paper-fig4.json --method refined --no-figures --quiet --out " +
-                         d.string());
+    const Result r = run(
+        "run scenarios/paper-fig4.json --method refined --no-figures --quiet --out " + d.string());
     ASSERT_EQ(r.status, 0) << r.out;
   }
   auto load = [](const fs::path& d) {
@@ -535,7 +542,8 @@ TEST(Cli, ARefinedMissionIsFlownRecordedAndRepeatable) {
   EXPECT_EQ(s["outcome"], "all_targets_hit");
   EXPECT_GT(s["track"]["min_radar_margin_km"].get<double>(), 0.0);
   EXPECT_LE(s["track"]["max_turn_deg_per_km"].get<double>(), 60.0 + 1e-9);
-  EXPECT_NEAR(s["track"]["cost_fine"]["fuel"].get<double>(), s["track"]["length_km"].get<double>(), 1e-6);
+  EXPECT_NEAR(s["track"]["cost_fine"]["fuel"].get<double>(), s["track"]["length_km"].get<double>(),
+              1e-6);
   for (const auto& r : s["replans"]) {
     EXPECT_EQ(r["method"], "refined");
     EXPECT_TRUE(r.contains("cost_fine"));
@@ -576,7 +584,9 @@ TEST(Cli, CompareWritesTheFigureAndTheNumbersForEveryScenario) {
   const fs::path a = scratch("compare-a"), b = scratch("compare-b");
   for (const fs::path& d : {a, b})
     ASSERT_EQ(run("compare scenarios/paper-fig4.json --methods refined,paper --no-timings --out " +
-                  d.string()).status, 0);
+                  d.string())
+                  .status,
+              0);
   std::ifstream pa(a / "compare.png", std::ios::binary), pb(b / "compare.png", std::ios::binary);
   EXPECT_EQ(std::string(std::istreambuf_iterator<char>(pa), {}),
             std::string(std::istreambuf_iterator<char>(pb), {}));

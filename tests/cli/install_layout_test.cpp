@@ -46,9 +46,10 @@ TEST(InstalledCli, ReportRunsTheScriptOfTheInstallTreeItRunsFrom) {
     "generate": {"family": "uniform", "count": 1, "seed": 3, "size_km": 300, "radars": 4,
                  "sams": 0, "targets": [1, 1], "moves": 0}})";
   const std::string exe = (prefix / "bin/uavsim").string(), out = (prefix / "out").string();
-  ASSERT_EQ(runCommand(exe + " campaign " + (prefix / "one.json").string() + " --out " + out +
-                       " --quiet").status,
-            0);
+  ASSERT_EQ(
+      runCommand(exe + " campaign " + (prefix / "one.json").string() + " --out " + out + " --quiet")
+          .status,
+      0);
   const CommandResult r = runCommand(exe + " report --quiet " + out);
   ASSERT_EQ(r.status, 0) << r.out;
   EXPECT_EQ(slurp(prefix / "out/report.png").substr(0, 40), "drawn by the installed script");

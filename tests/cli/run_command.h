@@ -49,7 +49,8 @@ inline std::string slurp(const std::filesystem::path& p) {
 inline pid_t startQuietly(const std::vector<std::string>& args) {
   const pid_t pid = fork();
   if (pid != 0) return pid;
-  if (!std::freopen("/dev/null", "w", stdout) || !std::freopen("/dev/null", "w", stderr)) _exit(126);
+  if (!std::freopen("/dev/null", "w", stdout) || !std::freopen("/dev/null", "w", stderr))
+    _exit(126);
   std::vector<char*> argv;
   for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);

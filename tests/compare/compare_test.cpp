@@ -1,9 +1,9 @@
 // The comparison baselines are right, not only running: grid A* is exact (equals Dijkstra),
 // every baseline path keeps out of the kill zones, the common yardstick is the planner's own.
 #include <gtest/gtest.h>
-#include <numbers>
 
 #include <cmath>
+#include <numbers>
 #include <string>
 
 #include "compare/evaluate.h"
@@ -23,8 +23,8 @@ using planner::OmplAlgorithm;
 using planner::OmplOptions;
 using planner::OmplResult;
 using planner::planGrid;
-using planner::planOmpl;
 using planner::Planner;
+using planner::planOmpl;
 
 const sim::Scenario& paper() {
   static const sim::Scenario sc = sim::loadScenario(UAVSIM_SOURCE_DIR "/scenarios/paper-fig4.json");
@@ -89,10 +89,12 @@ TEST(CompareGrid, EmptyFieldFindsNearlyTheStraightLine) {
   ASSERT_TRUE(diag.found);
   EXPECT_LT(planner::polylineLength(diag.path), 1.01 * (b - a).norm());
   // At 22.5 degrees, the worst direction, octile moves are 1/cos(22.5) - ... = 8.24% longer.
-  const Vec2 c{10.0, 300.0}, d = c + 900.0 * Vec2(std::cos(std::numbers::pi / 8), std::sin(std::numbers::pi / 8));
+  const Vec2 c{10.0, 300.0},
+      d = c + 900.0 * Vec2(std::cos(std::numbers::pi / 8), std::sin(std::numbers::pi / 8));
   const GridResult skew = planGrid(empty, c, d, 0.5, fine);
   ASSERT_TRUE(skew.found);
-  const double octile = (std::sqrt(2.0) - 1.0) * std::sin(std::numbers::pi / 8) + std::cos(std::numbers::pi / 8);
+  const double octile =
+      (std::sqrt(2.0) - 1.0) * std::sin(std::numbers::pi / 8) + std::cos(std::numbers::pi / 8);
   EXPECT_LT(planner::polylineLength(skew.path), (octile + 0.01) * (d - c).norm());
   // k = 1 on an empty field: every path is free; the grid still returns one.
   EXPECT_TRUE(planGrid(empty, a, b, 1.0, fine).found);

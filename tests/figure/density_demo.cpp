@@ -99,8 +99,8 @@ int main(int argc, char** argv) {
         renderMs.push_back(msSince(t0));
       }
       const double s = median(sceneMs), r = median(renderMs);
-      std::printf("%dx%d%s: scene %.1f ms + render %.1f ms = %.1f ms (medians of 5)\n", size,
-                  size, heat ? " with heat" : "", s, r, s + r);
+      std::printf("%dx%d%s: scene %.1f ms + render %.1f ms = %.1f ms (medians of 5)\n", size, size,
+                  heat ? " with heat" : "", s, r, s + r);
       if (std::getenv("DENSITY_DEMO_BREAKDOWN") != nullptr) breakdown(renderer, makeScene());
       const std::string path = dir + "/uniform-" + std::to_string(radars) + "-" +
                                std::to_string(size) + (heat ? "-heat" : "") + ".png";

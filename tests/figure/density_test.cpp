@@ -127,7 +127,8 @@ TEST(OverlayPlacement, ThousandsOfThreatsNeverPushTheLegendOverTheTarget) {
   render::DiscUnion zones;
   for (int i = 0; i < 200; ++i)
     for (int j = 0; j < 200; ++j)
-      if (i < 150 || j < 150 || (i + j) % 3 == 0) zones.discs.push_back({{20.0 * i + 10, 20.0 * j + 10}, 4.0});
+      if (i < 150 || j < 150 || (i + j) % 3 == 0)
+        zones.discs.push_back({{20.0 * i + 10, 20.0 * j + 10}, 4.0});
   s.discUnions.push_back(zones);
   render::Marker target;
   target.positionKm = {3800, 3800};
@@ -202,8 +203,8 @@ TEST(HeatLayer, DrawnOnlyWhenShownAndSizedToTheFigure) {
   o.shown = {Layer::Heat};
   const render::Scene s = missionScene(w, o);
   ASSERT_TRUE(s.heat.has_value());
-  const double cellPx = estimatedPxPerKm(s.view, 512, 512) * (s.view.xMaxKm - s.view.xMinKm) /
-                        s.heat->columns;
+  const double cellPx =
+      estimatedPxPerKm(s.view, 512, 512) * (s.view.xMaxKm - s.view.xMinKm) / s.heat->columns;
   EXPECT_LE(cellPx, kHeatCellPx);
   EXPECT_EQ(s.heat->values.size(), static_cast<size_t>(s.heat->columns * s.heat->rows));
   EXPECT_LT(s.heat->low, s.heat->high);

@@ -109,8 +109,8 @@ TEST(MissionScene, ADestroyedUavIsMarkedWhereAndByWhich) {
   EXPECT_TRUE(std::any_of(legend.begin(), legend.end(),
                           [](const auto& e) { return e.label == "UAV destroyed"; }));
   // No other run's figure has it.
-  const render::Scene paper = missionScene(testing::finishedWorld("scenarios/paper-fig4.json"),
-                                           FigureOptions{});
+  const render::Scene paper =
+      missionScene(testing::finishedWorld("scenarios/paper-fig4.json"), FigureOptions{});
   EXPECT_FALSE(std::any_of(paper.legend.entries.begin(), paper.legend.entries.end(),
                            [](const auto& e) { return e.label == "UAV destroyed"; }));
 }

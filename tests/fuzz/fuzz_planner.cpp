@@ -77,7 +77,6 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   FUZZ_CHECK(std::isfinite(plan.total) && plan.total >= 0.0, "J = %g: %s", plan.total,
              what.c_str());
   FUZZ_CHECK(std::isfinite(plan.cost.fuel) && std::isfinite(plan.cost.threat()),
-             "cost parts fuel %g threat %g: %s", plan.cost.fuel, plan.cost.threat(),
-             what.c_str());
+             "cost parts fuel %g threat %g: %s", plan.cost.fuel, plan.cost.threat(), what.c_str());
   return 0;
 }

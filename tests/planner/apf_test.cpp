@@ -1,9 +1,9 @@
 #include "planner/methods/paper/apf.h"
 
 #include <gtest/gtest.h>
-#include <numbers>
 
 #include <cmath>
+#include <numbers>
 
 namespace uav::planner {
 namespace {
@@ -44,13 +44,15 @@ TEST(Apf, RespectsTurnLimitOnEveryStep) {
   const ThreatField f = fieldWith({{"A", {400, 420}, 40, 1}, {"B", {600, 560}, 50, 1}});
   ApfParams p;
   p.maxTurn = 30.0 * std::numbers::pi / 180.0;
-  const ApfResult r = runApf(f, p, {200, 300}, {800, 700}, std::numbers::pi);  // heading -x, goal at +x
+  const ApfResult r =
+      runApf(f, p, {200, 300}, {800, 700}, std::numbers::pi);  // heading -x, goal at +x
   ASSERT_EQ(r.status, ApfStatus::Reached);
   EXPECT_LE(measuredMaxTurn(r.path), p.maxTurn + 1e-9);
   EXPECT_LE(r.maxTurn, p.maxTurn + 1e-12);
   // The first step follows the initial heading within the limit.
   const Vec2 first = r.path[1] - r.path[0];
-  EXPECT_LE(std::abs(wrapAngle(std::atan2(first.y(), first.x()) - std::numbers::pi)), p.maxTurn + 1e-9);
+  EXPECT_LE(std::abs(wrapAngle(std::atan2(first.y(), first.x()) - std::numbers::pi)),
+            p.maxTurn + 1e-9);
 }
 
 TEST(Apf, NeverEntersAKillZone) {

@@ -2,9 +2,9 @@
 // found; no_safe_path only when there is none, with a reason that names what blocks. The
 // cases below are the ones docs/errors.md lists under "Awkward inputs".
 #include <gtest/gtest.h>
-#include <numbers>
 
 #include <cstdio>
+#include <numbers>
 #include <random>
 
 #include "free_space_grid.h"
@@ -86,7 +86,8 @@ TEST(Completeness, BothMethodsFindAWayWheneverTheFiveKmGridDoes) {
 TEST(Completeness, APassageAlongTheBorderIsFoundByBothMethods) {
   ThreatField f;
   f.battlefield = Rect{{0, 0}, {4000, 4000}};
-  f.radars = {{"R1", {2000, 1000}, 720, 1e10}, {"R2", {2000, 2000}, 720, 1e10},
+  f.radars = {{"R1", {2000, 1000}, 720, 1e10},
+              {"R2", {2000, 2000}, 720, 1e10},
               {"R3", {2000, 3000}, 720, 1e10}};
   const Vec2 s{400, 2000}, g{3600, 2000};
   const Plan pipeline = [&] {
@@ -128,7 +129,8 @@ TEST(Completeness, FieldsFromOneKmToTwoMillionKmAcross) {
     ASSERT_GT(f.radarMargin(s), 0.0);
     ASSERT_GT(f.radarMargin(g), 0.0);
     for (Method m : {Method::Paper, Method::Refined})
-      expectSafe(f, planWith(m, f, s, g), s, g, std::to_string(size) + " km, " + std::string(toString(m)));
+      expectSafe(f, planWith(m, f, s, g), s, g,
+                 std::to_string(size) + " km, " + std::string(toString(m)));
   }
 }
 
@@ -137,13 +139,15 @@ TEST(Completeness, NoSafePathOnlyWhenThereIsNoneAndTheReasonSaysWhatBlocks) {
   f.battlefield = Rect{{0, 0}, {4000, 4000}};
   for (int i = 0; i < 8; ++i) {
     const double a = i * std::numbers::pi / 4;
-    f.radars.push_back({"R" + std::to_string(i + 1), Vec2(2500, 2500) + 600.0 * Vec2(std::cos(a), std::sin(a)), 300.0, 1e10});
+    f.radars.push_back({"R" + std::to_string(i + 1),
+                        Vec2(2500, 2500) + 600.0 * Vec2(std::cos(a), std::sin(a)), 300.0, 1e10});
   }
   ASSERT_FALSE(testing::gridConnects(f, {300, 300}, {2500, 2500}, 5.0));
   for (Method m : {Method::Paper, Method::Refined}) {
     const Plan plan = planWith(m, f, {300, 300}, {2500, 2500});
     EXPECT_EQ(plan.status, PlanStatus::NoSafePath) << toString(m);
-    EXPECT_NE(plan.reason.find("the goal is enclosed by the kill zones of R1, R2, R3, R4, R5, R6, R7, R8"),
+    EXPECT_NE(plan.reason.find(
+                  "the goal is enclosed by the kill zones of R1, R2, R3, R4, R5, R6, R7, R8"),
               std::string::npos)
         << plan.reason;
   }
@@ -237,8 +241,8 @@ TEST(Completeness, ACoCircularGridIsPlannedByBothMethods) {
   f.battlefield = Rect{{0, 0}, {1000, 1000}};
   for (int i = 0; i < 8; ++i)
     for (int j = 0; j < 8; ++j)
-      f.radars.push_back({"G" + std::to_string(8 * i + j), {62.5 + 125.0 * i, 62.5 + 125.0 * j},
-                          45.0, 1e9});
+      f.radars.push_back(
+          {"G" + std::to_string(8 * i + j), {62.5 + 125.0 * i, 62.5 + 125.0 * j}, 45.0, 1e9});
   const Vec2 s(125.0, 0.0), g(875.0, 1000.0);
   for (Method m : {Method::Paper, Method::Refined}) {
     const Plan plan = planWith(m, f, s, g);

@@ -92,7 +92,8 @@ TEST(CorridorGraph, APassageAlongTheBorderIsACorridor) {
   // the bottom border free (the ordinary Voronoi roadmap has no edge there).
   ThreatField f;
   f.battlefield = Rect{{0, 0}, {1000, 1000}};
-  f.radars = {{"R1", {500, 250}, 180, 1e9}, {"R2", {500, 500}, 180, 1e9}, {"R3", {500, 750}, 180, 1e9}};
+  f.radars = {
+      {"R1", {500, 250}, 180, 1e9}, {"R2", {500, 500}, 180, 1e9}, {"R3", {500, 750}, 180, 1e9}};
   const Planner planner(f, PlannerParams{});
   const auto routes = planner.corridors().routes({100, 500}, {900, 500}, 0.5, 2);
   ASSERT_EQ(routes.size(), 2u) << "one way along the top border and one along the bottom";

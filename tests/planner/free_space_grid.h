@@ -17,7 +17,9 @@ inline bool gridConnects(const ThreatField& f, const Vec2& s, const Vec2& g, dou
   const int nx = std::max(1, static_cast<int>(std::lround(r.width() / cellKm)));
   const int ny = std::max(1, static_cast<int>(std::lround(r.height() / cellKm)));
   const double w = r.width() / nx, h = r.height() / ny;
-  auto centre = [&](int x, int y) { return Vec2(r.min.x() + (x + 0.5) * w, r.min.y() + (y + 0.5) * h); };
+  auto centre = [&](int x, int y) {
+    return Vec2(r.min.x() + (x + 0.5) * w, r.min.y() + (y + 0.5) * h);
+  };
   auto cellOf = [&](const Vec2& p) {
     const int x = std::clamp(static_cast<int>((p.x() - r.min.x()) / w), 0, nx - 1);
     const int y = std::clamp(static_cast<int>((p.y() - r.min.y()) / h), 0, ny - 1);

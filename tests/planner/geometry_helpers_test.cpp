@@ -1,8 +1,8 @@
 // The refined method's small geometric pieces: detours past a disc, homotopy classes, lead-ins.
 #include <gtest/gtest.h>
-#include <numbers>
 
 #include <cmath>
+#include <numbers>
 
 #include "planner/corridor/detour.h"
 #include "planner/corridor/homotopy.h"

@@ -31,7 +31,8 @@ TEST(PaperReference, EveryPlanOfTheScenariosIsAsBefore) {
     ASSERT_EQ(sc.planner.method, Method::Paper);
     sc.planner.k = k;
     const Planner planner(sc.threats, sc.planner);
-    const Plan plan = planner.plan(sc.uav.start, sc.targets.at(target - 1).position, sc.uav.headingRad);
+    const Plan plan =
+        planner.plan(sc.uav.start, sc.targets.at(target - 1).position, sc.uav.headingRad);
     EXPECT_EQ(std::string(toString(plan.status)), r["status"].get<std::string>());
     if (!plan.found()) continue;
     EXPECT_EQ(plan.cost.fuel, r["cost"]["fuel"].get<double>());
@@ -68,7 +69,8 @@ TEST(PaperReference, EveryRunOfTheScenariosIsAsBefore) {
     EXPECT_EQ(world.time(), r["sim_time_s"].get<double>());
     EXPECT_EQ(world.steps(), r["steps"].get<size_t>());
     EXPECT_EQ(world.distanceFlown(), r["track_length_km"].get<double>());
-    EXPECT_EQ(world.flownCost().radar + world.flownCost().sam, r["track_threat_cost"].get<double>());
+    EXPECT_EQ(world.flownCost().radar + world.flownCost().sam,
+              r["track_threat_cost"].get<double>());
     EXPECT_EQ(std::to_string(world.stateHash()), r["final_state_hash"].get<std::string>());
     EXPECT_EQ(world.recording().replans.size(), r["replans"].get<size_t>());
   }

@@ -1,9 +1,9 @@
 #include "planner/planner.h"
 
 #include <gtest/gtest.h>
-#include <numbers>
 
 #include <cmath>
+#include <numbers>
 
 #include "random_field.h"
 #include "sim/scenario.h"

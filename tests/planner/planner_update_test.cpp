@@ -56,8 +56,8 @@ void expectSameRoadmap(const Planner& updated, const Planner& rebuilt) {
                         << "," << std::get<3>(key) << " " << std::get<4>(key) << ","
                         << std::get<5>(key);
     }
-    ASSERT_NE(it, u.end()) << "rebuilt edge " << ri << " (generators " << std::get<0>(key)
-                           << ", " << std::get<1>(key) << ") missing after the update";
+    ASSERT_NE(it, u.end()) << "rebuilt edge " << ri << " (generators " << std::get<0>(key) << ", "
+                           << std::get<1>(key) << ") missing after the update";
     const CostParts& cu = updated.edgeCosts()[it->second];
     const CostParts& cr = rebuilt.edgeCosts()[ri];
     EXPECT_EQ(cu.fuel, cr.fuel);

@@ -9,7 +9,9 @@
 namespace uav::planner {
 namespace {
 
-double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
+double cross(const Vec2& a, const Vec2& b) {
+  return a.x() * b.y() - a.y() * b.x();
+}
 
 bool insidePolygon(const Polyline& poly, const Vec2& p, double tol) {
   for (size_t i = 0; i < poly.size(); ++i) {
@@ -28,8 +30,10 @@ TEST(PowerDiagram, CellsAreConvexInsideTheFieldAndHoldTheirPoints) {
       ASSERT_GE(c.polygon.size(), 3u);
       ASSERT_EQ(c.polygon.size(), c.across.size());
       for (size_t i = 0; i < c.polygon.size(); ++i) {
-        EXPECT_TRUE(f.battlefield.contains(c.polygon[i]) ||
-                    (c.polygon[i] - c.polygon[i].cwiseMax(f.battlefield.min).cwiseMin(f.battlefield.max)).norm() < 1e-9);
+        EXPECT_TRUE(
+            f.battlefield.contains(c.polygon[i]) ||
+            (c.polygon[i] - c.polygon[i].cwiseMax(f.battlefield.min).cwiseMin(f.battlefield.max))
+                    .norm() < 1e-9);
         const Vec2 a = c.polygon[i], b = c.polygon[(i + 1) % c.polygon.size()],
                    e = c.polygon[(i + 2) % c.polygon.size()];
         EXPECT_GE(cross(b - a, e - b), -1e-6) << "cell " << c.generator << " is not convex";
@@ -74,7 +78,8 @@ TEST(PowerDiagram, AHiddenDiscHasNoCellAndAnEmptyFieldOneFreeCell) {
 TEST(PowerDiagram, CollinearAndDuplicateThreatsStillPartitionTheField) {
   ThreatField f;
   f.battlefield = Rect{{0, 0}, {300, 100}};
-  for (int i = 0; i < 5; ++i) f.radars.push_back({"R" + std::to_string(i), {50.0 + 50 * i, 50}, 10, 1});
+  for (int i = 0; i < 5; ++i)
+    f.radars.push_back({"R" + std::to_string(i), {50.0 + 50 * i, 50}, 10, 1});
   f.radars.push_back({"dup", {100, 50}, 10, 1});
   const PowerDiagram d = PowerDiagram::build(f);
   EXPECT_EQ(d.cells.size(), 5u) << "the duplicate keeps no cell of its own";

@@ -41,8 +41,9 @@ inline ThreatField randomField(uint64_t seed, int radars, int sams, double size 
 /// A uniformly random point of the battlefield outside every kill zone.
 inline Vec2 randomFreePoint(const ThreatField& f, std::mt19937_64& rng) {
   for (;;) {
-    const Vec2 p(f.battlefield.min.x() + f.battlefield.width() * ((rng() >> 11) / 9007199254740992.0),
-                 f.battlefield.min.y() + f.battlefield.height() * ((rng() >> 11) / 9007199254740992.0));
+    const Vec2 p(
+        f.battlefield.min.x() + f.battlefield.width() * ((rng() >> 11) / 9007199254740992.0),
+        f.battlefield.min.y() + f.battlefield.height() * ((rng() >> 11) / 9007199254740992.0));
     if (f.radarMargin(p) > 0.0) return p;
   }
 }

@@ -1,8 +1,8 @@
 #include "planner/methods/refined/refined_method.h"
 
 #include <gtest/gtest.h>
-#include <numbers>
 
+#include <numbers>
 #include <random>
 
 #include "planner/fine_cost.h"
@@ -66,7 +66,8 @@ TEST(RefinedMethod, AtKZeroTheStraightLineWhereItIsSafe) {
 TEST(RefinedMethod, AtKZeroWithinThreeTenthsOfAPercentOfTheExactShortestPath) {
   int compared = 0;
   for (uint64_t seed = 1; seed <= 12; ++seed) {
-    const ThreatField f = testing::randomField(seed, 8 + static_cast<int>(seed % 6), 0, 1000.0, 40.0, 110.0);
+    const ThreatField f =
+        testing::randomField(seed, 8 + static_cast<int>(seed % 6), 0, 1000.0, 40.0, 110.0);
     std::mt19937_64 rng(100 + seed);
     const Vec2 s = testing::randomFreePoint(f, rng), g = testing::randomFreePoint(f, rng);
     const double exact = testing::shortestSafeLength(f, s, g);
@@ -92,7 +93,8 @@ TEST(RefinedMethod, AtKZeroOnAHundredRadarsWithinThreeTenthsOfAPercentOfTheShort
     ThreatField f = testing::randomField(seed, 100, 0, 1000.0, 0.6 * r, 1.4 * r);
     const Vec2 s{5, 5}, g{995, 995};
     std::erase_if(f.radars, [&](const Radar& rd) {
-      return (rd.position - s).norm() < rd.killRadius + 5 || (rd.position - g).norm() < rd.killRadius + 5;
+      return (rd.position - s).norm() < rd.killRadius + 5 ||
+             (rd.position - g).norm() < rd.killRadius + 5;
     });
     const double exact = testing::shortestSafeLength(f, s, g);
     ASSERT_TRUE(std::isfinite(exact)) << "seed " << seed;
@@ -134,7 +136,8 @@ TEST(RefinedMethod, SafeDeterministicAndWithinTheTurnLimitFromAnyHeading) {
     const ThreatField f = testing::randomField(seed, 15, 4);
     std::mt19937_64 rng(seed);
     const Vec2 s = testing::randomFreePoint(f, rng), g = testing::randomFreePoint(f, rng);
-    const double heading = -std::numbers::pi + 2 * std::numbers::pi * ((rng() >> 11) / 9007199254740992.0);
+    const double heading =
+        -std::numbers::pi + 2 * std::numbers::pi * ((rng() >> 11) / 9007199254740992.0);
     PlannerParams p;
     p.method = Method::Refined;
     const Planner planner(f, p);
@@ -185,7 +188,8 @@ TEST(RefinedMethod, SaysWhatEnclosesAnUnreachableGoal) {
   // Six radars in a ring whose kill zones overlap round the goal.
   for (int i = 0; i < 6; ++i) {
     const double a = i * std::numbers::pi / 3;
-    f.radars.push_back({"R" + std::to_string(i + 1), Vec2(600, 600) + 150.0 * Vec2(std::cos(a), std::sin(a)), 90.0, 1e9});
+    f.radars.push_back({"R" + std::to_string(i + 1),
+                        Vec2(600, 600) + 150.0 * Vec2(std::cos(a), std::sin(a)), 90.0, 1e9});
   }
   const Plan plan = refined(f, 0.5, {100, 100}, {600, 600});
   EXPECT_EQ(plan.status, PlanStatus::NoSafePath);

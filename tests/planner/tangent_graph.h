@@ -38,7 +38,8 @@ inline double shortestSafeLength(const ThreatField& f, const Vec2& s, const Vec2
   auto segmentFree = [&](const Vec2& a, const Vec2& b) {
     if (!inRect(a) || !inRect(b)) return false;
     for (const Radar& r : R)
-      if (distancePointSegment(a, b, r.position) < r.killRadius - 1e-7 * std::max(1.0, r.killRadius))
+      if (distancePointSegment(a, b, r.position) <
+          r.killRadius - 1e-7 * std::max(1.0, r.killRadius))
         return false;
     return true;
   };
@@ -48,7 +49,8 @@ inline double shortestSafeLength(const ThreatField& f, const Vec2& s, const Vec2
     return static_cast<int>(nodes.size()) - 1;
   };
   auto tryEdge = [&](int a, int b) {
-    if (segmentFree(nodes[a].p, nodes[b].p)) edges.push_back({a, b, (nodes[a].p - nodes[b].p).norm()});
+    if (segmentFree(nodes[a].p, nodes[b].p))
+      edges.push_back({a, b, (nodes[a].p - nodes[b].p).norm()});
   };
   if (segmentFree(s, g)) edges.push_back({0, 1, (s - g).norm()});
   // Point-to-disc tangents.
@@ -61,7 +63,8 @@ inline double shortestSafeLength(const ThreatField& f, const Vec2& s, const Vec2
       const double phi = std::atan2(d.y(), d.x()), a = std::acos(r / dist);
       for (double sgn : {1.0, -1.0}) {
         const double t = phi + sgn * a;
-        const int n = addNode(R[j].position + r * Vec2(std::cos(t), std::sin(t)), static_cast<int>(j));
+        const int n =
+            addNode(R[j].position + r * Vec2(std::cos(t), std::sin(t)), static_cast<int>(j));
         tryEdge(pi, n);
       }
     }
@@ -79,13 +82,15 @@ inline double shortestSafeLength(const ThreatField& f, const Vec2& s, const Vec2
       const double ao = std::acos((r1 - r2) / dist);
       for (double sgn : {1.0, -1.0}) {
         const Vec2 n(std::cos(base + sgn * ao), std::sin(base + sgn * ao));
-        tryEdge(addNode(c1 + r1 * n, static_cast<int>(i)), addNode(c2 + r2 * n, static_cast<int>(j)));
+        tryEdge(addNode(c1 + r1 * n, static_cast<int>(i)),
+                addNode(c2 + r2 * n, static_cast<int>(j)));
       }
       if (dist > r1 + r2) {
         const double ai = std::acos((r1 + r2) / dist);
         for (double sgn : {1.0, -1.0}) {
           const Vec2 n(std::cos(base + sgn * ai), std::sin(base + sgn * ai));
-          tryEdge(addNode(c1 + r1 * n, static_cast<int>(i)), addNode(c2 - r2 * n, static_cast<int>(j)));
+          tryEdge(addNode(c1 + r1 * n, static_cast<int>(i)),
+                  addNode(c2 - r2 * n, static_cast<int>(j)));
         }
       }
     }

@@ -1,8 +1,8 @@
 #include "planner/threat_index.h"
 
 #include <gtest/gtest.h>
-#include <numbers>
 
+#include <numbers>
 #include <random>
 
 #include "planner/methods/paper/apf.h"

@@ -20,7 +20,9 @@ double uniform01(std::mt19937_64& rng) {
   return static_cast<double>(rng() >> 11) / 9007199254740992.0;
 }
 
-ThreatField uniformField(uint64_t seed, int radars) { return scaleField(seed, radars); }
+ThreatField uniformField(uint64_t seed, int radars) {
+  return scaleField(seed, radars);
+}
 
 /// Threats in tight Gaussian clusters of 30 km, leaving wide voids (where the long-range part is
 /// nearly all of the sum); SAM sites at two heights (two split sums).
@@ -30,7 +32,8 @@ ThreatField clusteredField(uint64_t seed, int radars, int clusters) {
   ThreatField f;
   f.battlefield = Rect{{0.0, 0.0}, {4000.0, 4000.0}};
   std::vector<Vec2> centres;
-  for (int c = 0; c < clusters; ++c) centres.emplace_back(4000.0 * uniform01(rng), 4000.0 * uniform01(rng));
+  for (int c = 0; c < clusters; ++c)
+    centres.emplace_back(4000.0 * uniform01(rng), 4000.0 * uniform01(rng));
   for (int i = 0; i < radars; ++i) {
     Radar r;
     r.position = centres[i % clusters] + Vec2(spread(rng), spread(rng));
@@ -139,7 +142,8 @@ TEST(ThreatSums, EveryRoadmapEdgeCostWithinTheBound) {
     double worstRadar = 0.0, worstSam = 0.0;
     size_t lethalMismatch = 0;
     for (size_t i = 0; i < map.edges.size(); ++i) {
-      const CostParts exact = segmentCost(field, map.edgeStart(map.edges[i]), map.edgeEnd(map.edges[i]));
+      const CostParts exact =
+          segmentCost(field, map.edgeStart(map.edges[i]), map.edgeEnd(map.edges[i]));
       const CostParts& fast = planner.edgeCosts()[i];
       lethalMismatch += exact.lethal != fast.lethal;
       EXPECT_EQ(exact.fuel, fast.fuel);

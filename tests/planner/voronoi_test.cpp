@@ -139,7 +139,8 @@ TEST(VoronoiRoadmap, ATriangleTooFlatForItsRoundedCircumcentreGivesTheDiagram) {
     expectVoronoiProperty(field, map);
     auto reachesBottom = [&](uint32_t ga, uint32_t gb) {
       for (const RoadmapEdge& e : map.edges)
-        if (std::min(e.generatorA, e.generatorB) == ga && std::max(e.generatorA, e.generatorB) == gb &&
+        if (std::min(e.generatorA, e.generatorB) == ga &&
+            std::max(e.generatorA, e.generatorB) == gb &&
             std::min(map.edgeStart(e).y(), map.edgeEnd(e).y()) == -500.0)
           return true;
       return false;
@@ -158,7 +159,8 @@ TEST(VoronoiRoadmap, ATriangleTooFlatForItsRoundedCircumcentreGivesTheDiagram) {
   after.radars.push_back(f.radars[2]);
   ASSERT_TRUE(updater.insert(after, static_cast<uint32_t>(after.radars.size() - 1), changes));
   expectVoronoiProperty(after, updater.roadmap());
-  for (const Vec2& n : updater.roadmap().nodes) EXPECT_TRUE(std::isfinite(n.x()) && std::isfinite(n.y()));
+  for (const Vec2& n : updater.roadmap().nodes)
+    EXPECT_TRUE(std::isfinite(n.x()) && std::isfinite(n.y()));
   EXPECT_EQ(updater.roadmap().edges.size(), VoronoiRoadmap::build(after).edges.size());
 }
 

@@ -77,7 +77,8 @@ TEST(LabelPlacement, EarlierLabelsWinAndTheCapCountsOnlyIfRoomLabels) {
   EXPECT_TRUE(d[0]);
   EXPECT_FALSE(d[1]);
   // An Always label is drawn even where it clashes; an IfRoom one keeps off it.
-  d = placeLabels({{box(20, 12, 30, 13), true}, {box(10, 10, 30, 13), false}}, {}, {0, 0, 400, 400}, 60);
+  d = placeLabels({{box(20, 12, 30, 13), true}, {box(10, 10, 30, 13), false}}, {}, {0, 0, 400, 400},
+                  60);
   EXPECT_FALSE(d[0]);
   EXPECT_TRUE(d[1]);
   // 100 separate labels, cap 10: the first ten.
@@ -122,7 +123,7 @@ TEST(CoverageRaster, TheSameImageWhateverTheNumberOfThreads) {
   std::vector<DiscInstance> discs;
   for (int i = 0; i < 6000; ++i) discs.push_back({at(rng), at(rng), r(rng)});
   CoverageRaster together(0, 0, 200, 200), apart(0, 0, 200, 200);
-  together.addDiscs(discs);  // enough discs for two threads
+  together.addDiscs(discs);                        // enough discs for two threads
   for (size_t i = 0; i < discs.size(); i += 1000)  // too few each time: one thread
     apart.addDiscs(std::vector<DiscInstance>(discs.begin() + i, discs.begin() + i + 1000));
   std::vector<std::uint8_t> a, b;
@@ -146,7 +147,8 @@ TEST(CoverageRaster, SegmentsAreCapsulesOfTheStroke) {
 
 TEST(DiscUnion, OverlapsAreNoDarkerThanOneDisc) {
   Scene scene = emptyScene();
-  scene.discUnions.push_back({{{PointKm(40, 50), 15.0}, {PointKm(60, 50), 15.0}}, palette::killZoneFill});
+  scene.discUnions.push_back(
+      {{{PointKm(40, 50), 15.0}, {PointKm(60, 50), 15.0}}, palette::killZoneFill});
   const Image image = renderer().render(scene);
   const PlotTransform t = renderer().layoutFor(scene).transform;
   const auto alone = pixelAtKm(image, t, 30, 50), both = pixelAtKm(image, t, 50, 50);
@@ -154,8 +156,10 @@ TEST(DiscUnion, OverlapsAreNoDarkerThanOneDisc) {
   EXPECT_LT(alone[1], 250) << "and it is drawn";
   // Circles, each blended, do darken where they overlap: the union is what makes the difference.
   Scene circles = emptyScene();
-  circles.circles.push_back({PointKm(40, 50), 15.0, palette::killZoneFill, Color{0, 0, 0, 0}, 0.0f});
-  circles.circles.push_back({PointKm(60, 50), 15.0, palette::killZoneFill, Color{0, 0, 0, 0}, 0.0f});
+  circles.circles.push_back(
+      {PointKm(40, 50), 15.0, palette::killZoneFill, Color{0, 0, 0, 0}, 0.0f});
+  circles.circles.push_back(
+      {PointKm(60, 50), 15.0, palette::killZoneFill, Color{0, 0, 0, 0}, 0.0f});
   const Image c = renderer().render(circles);
   EXPECT_LT(pixelAtKm(c, t, 50, 50)[1], pixelAtKm(c, t, 30, 50)[1]);
   EXPECT_NEAR(pixelAtKm(c, t, 30, 50)[1], alone[1], 2) << "one disc alone looks the same";

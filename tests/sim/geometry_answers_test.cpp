@@ -32,7 +32,9 @@ json smallField() {
   })");
 }
 
-Scenario parse(const json& j) { return parseScenario(j.dump(), "edges.json"); }
+Scenario parse(const json& j) {
+  return parseScenario(j.dump(), "edges.json");
+}
 
 // The problems of a scenario that must be refused, as one string (empty when it loads).
 std::string problemsOf(const json& j) {
@@ -60,25 +62,29 @@ bool inside(const planner::Rect& r, const Vec2& p) {
 
 TEST(GeometryAnswers, AZeroRadiusRadarOnTheStartIsFlownPastNotAnEnclosure) {
   json j = smallField();
-  j["threats"]["radars"].push_back({{"id", "R0"}, {"position_km", {50, 200}}, {"kill_radius_km", 0}});
+  j["threats"]["radars"].push_back(
+      {{"id", "R0"}, {"position_km", {50, 200}}, {"kill_radius_km", 0}});
   const World w = runToEnd(parse(j));
   EXPECT_EQ(w.outcome(), Outcome::AllTargetsHit) << w.recording().outcomeReason;
   ASSERT_FALSE(w.recording().replans.empty());
-  EXPECT_TRUE(w.recording().replans.front().plan.found()) << w.recording().replans.front().plan.reason;
+  EXPECT_TRUE(w.recording().replans.front().plan.found())
+      << w.recording().replans.front().plan.reason;
 }
 
 TEST(GeometryAnswers, AZeroRadiusRadarOnTheTargetIsFlownOver) {
   json j = smallField();
-  j["threats"]["radars"].push_back({{"id", "R0"}, {"position_km", {550, 200}}, {"kill_radius_km", 0}});
+  j["threats"]["radars"].push_back(
+      {{"id", "R0"}, {"position_km", {550, 200}}, {"kill_radius_km", 0}});
   const World w = runToEnd(parse(j));
   EXPECT_EQ(w.outcome(), Outcome::AllTargetsHit) << w.recording().outcomeReason;
 }
 
 TEST(GeometryAnswers, AZeroRadiusRadarPoppingUpOnTheUavAtTimeZeroNeitherDestroysNorEncloses) {
   json j = smallField();
-  j["events"] = json::array({{{"at_s", 0},
-                              {"type", "add_radar"},
-                              {"radar", {{"id", "P0"}, {"position_km", {50, 200}}, {"kill_radius_km", 0}}}}});
+  j["events"] =
+      json::array({{{"at_s", 0},
+                    {"type", "add_radar"},
+                    {"radar", {{"id", "P0"}, {"position_km", {50, 200}}, {"kill_radius_km", 0}}}}});
   const World w = runToEnd(parse(j));
   EXPECT_EQ(w.outcome(), Outcome::AllTargetsHit) << w.recording().outcomeReason;
   EXPECT_FALSE(w.recording().destroyed.has_value());
@@ -132,8 +138,9 @@ TEST(GeometryAnswers, AGridCellIsCheckedOnlyWhenTheGridMethodIsChosen) {
   EXPECT_THROW(checkMethodSettings(planner::Method::Grid, paper, "--method"), ScenarioError);
   EXPECT_NO_THROW(checkMethodSettings(planner::Method::Refined, paper, "--method"));
   j["planner"]["method"] = "grid";
-  EXPECT_NE(problemsOf(j).find("edges.json: planner.grid.cell_km: 0.001 km cuts the battlefield into"),
-            std::string::npos)
+  EXPECT_NE(
+      problemsOf(j).find("edges.json: planner.grid.cell_km: 0.001 km cuts the battlefield into"),
+      std::string::npos)
       << problemsOf(j);
 }
 

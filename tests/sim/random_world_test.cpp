@@ -2,9 +2,9 @@
 // ends (no hang), never enters a kill zone in force, never turns beyond the limit, and is
 // deterministic.
 #include <gtest/gtest.h>
-#include <numbers>
 
 #include <cstdio>
+#include <numbers>
 #include <random>
 
 #include "sanitized.h"
@@ -181,7 +181,7 @@ TEST(RandomWorld, AThousandMissionsEndSafelyWithinTheTurnLimit) {
   // Most random missions are feasible (983 of 1,000 hit every target when this was written);
   // the others must say why they are not.
   EXPECT_GE(tally.hitAll, 0.9 * missions) << "no safe path " << tally.noPath << ", time limit "
-                               << tally.timeLimit << ", destroyed " << tally.destroyed;
+                                          << tally.timeLimit << ", destroyed " << tally.destroyed;
   std::printf("random missions: %d all hit, %d no safe path, %d time limit, %d destroyed\n",
               tally.hitAll, tally.noPath, tally.timeLimit, tally.destroyed);
 }

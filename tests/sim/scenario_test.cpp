@@ -3,13 +3,13 @@
 #include "sim/scenario.h"
 
 #include <gtest/gtest.h>
-#include <numbers>
 #include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <numbers>
 #include <string>
 #include <vector>
 

@@ -1,13 +1,13 @@
 #include "sim/world.h"
 
 #include <gtest/gtest.h>
-#include <numbers>
 
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <numbers>
 
 #include "planner/field_generators.h"
 #include "sim/summary.h"
@@ -505,7 +505,8 @@ TEST(RunOutputs, WritesWholeFilesIntoANewFolder) {
   ASSERT_EQ(plans.at("plans").size(), w.recording().replans.size());
   const nlohmann::json& first = plans.at("plans").at(0);
   EXPECT_EQ(first.at("reason"), "initial");
-  EXPECT_EQ(first.at("path").front(), nlohmann::json::array({w.scenario().uav.start.x(), w.scenario().uav.start.y()}));
+  EXPECT_EQ(first.at("path").front(),
+            nlohmann::json::array({w.scenario().uav.start.x(), w.scenario().uav.start.y()}));
   EXPECT_EQ(plans.at("plans").at(1).at("kind"), "replanned");
   EXPECT_EQ(plans.at("final_roadmap").at("edges").size(), w.planner().roadmap().edges.size());
   for (const auto& entry : std::filesystem::directory_iterator(dir))
@@ -517,8 +518,8 @@ TEST(RunOutputs, WritesWholeFilesIntoANewFolder) {
 // never inside a kill zone, within the turn limit, every replan by that method, and the same
 // record twice.
 TEST(World, EveryMethodFliesThePaperMissionSafelyAndTheSameTwice) {
-  for (planner::Method m : {planner::Method::Refined, planner::Method::Grid,
-                            planner::Method::RrtStar}) {
+  for (planner::Method m :
+       {planner::Method::Refined, planner::Method::Grid, planner::Method::RrtStar}) {
     SCOPED_TRACE(std::string(planner::toString(m)));
     Scenario sc = load("scenarios/paper-fig4.json");
     sc.planner.method = m;

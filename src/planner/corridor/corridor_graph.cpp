@@ -64,8 +64,9 @@ void CorridorGraph::addPortals() {
   // the graph only has to tell the ways round the discs apart and start each near its best
   // line; the refined method moves the crossing points continuously.
   const Rect& rect = field_.battlefield;
-  const double cellSize = std::sqrt(rect.width() * rect.height() /
-                                    static_cast<double>(std::max<size_t>(diagram_.cells.size(), 1)));
+  const double cellSize =
+      std::sqrt(rect.width() * rect.height() /
+                static_cast<double>(std::max<size_t>(diagram_.cells.size(), 1)));
   const double spacing = 0.5 * cellSize;
   const double vertexInset = 1e-9 * std::max(1.0, rect.diagonal());
   uint32_t stretchId = 0;

@@ -25,8 +25,8 @@ struct RefinedParams;
 
 /// One way from start to goal through the corridor graph.
 struct CorridorRoute {
-  Polyline path;   ///< start to goal, km; keeps at least clearanceKm() outside every kill zone
-  CostParts cost;  ///< of `path`, by the density integral
+  Polyline path;       ///< start to goal, km; keeps at least clearanceKm() outside every kill zone
+  CostParts cost;      ///< of `path`, by the density integral
   double total = 0.0;  ///< cost.weighted(k)
 };
 
@@ -104,8 +104,8 @@ class CorridorGraph {
   std::vector<Vec2> nodes_;
   std::vector<DensityValue> nodeDensity_;
   std::vector<std::vector<uint32_t>> cellNodes_;  ///< node ids on each cell's sides
-  std::vector<uint32_t> nodePortal_;               ///< which free stretch each node lies on
-  std::vector<Vec2> points_;                       ///< the arcs' polylines, concatenated
+  std::vector<uint32_t> nodePortal_;              ///< which free stretch each node lies on
+  std::vector<Vec2> points_;                      ///< the arcs' polylines, concatenated
   std::vector<Arc> arcs_;
   std::vector<uint32_t> offsets_;  ///< CSR: arcs at node v are adjacency_[offsets_[v]..[v + 1]]
   std::vector<uint32_t> adjacency_;

@@ -15,8 +15,9 @@ namespace uav::planner {
 namespace {
 
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-using VertexBase = CGAL::Triangulation_vertex_base_with_info_2<
-    uint32_t, Kernel, CGAL::Regular_triangulation_vertex_base_2<Kernel>>;
+using VertexBase =
+    CGAL::Triangulation_vertex_base_with_info_2<uint32_t, Kernel,
+                                                CGAL::Regular_triangulation_vertex_base_2<Kernel>>;
 using FaceBase = CGAL::Regular_triangulation_face_base_2<Kernel>;
 using Tds = CGAL::Triangulation_data_structure_2<VertexBase, FaceBase>;
 using Regular = CGAL::Regular_triangulation_2<Kernel, Tds>;
@@ -102,8 +103,9 @@ PowerDiagram PowerDiagram::build(const ThreatField& field) {
   // in neighbour index order, so the polygon does not depend on CGAL's iteration order.
   // pow_i(x) <= pow_j(x)  <=>  2 (c_j - c_i).x <= |c_j|^2 - |c_i|^2 - r_j^2 + r_i^2.
   const double eps = 1e-12 * std::max(1.0, rect.diagonal());
-  TaggedPolygon box{{rect.min, {rect.max.x(), rect.min.y()}, rect.max, {rect.min.x(), rect.max.y()}},
-                    {-1, -1, -1, -1}};
+  TaggedPolygon box{
+      {rect.min, {rect.max.x(), rect.min.y()}, rect.max, {rect.min.x(), rect.max.y()}},
+      {-1, -1, -1, -1}};
   d.cellOf.assign(d.generators.size(), -1);
   for (uint32_t i = 0; i < d.generators.size(); ++i) {
     if (!visible[i]) continue;

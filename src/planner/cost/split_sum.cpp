@@ -105,8 +105,9 @@ double InverseFourthKernel::longRange(double d2) const {
   if (u < 0.05) {
     // (1 - e^{-u}(1 + u)) / u^2 = sum_{n>=2} (-1)^{n+1} (n - 1)/n! u^{n-2}; the closed form
     // cancels here. Truncated after u^5: error below 1e-12 relative.
-    return (0.5 + u * (-1.0 / 3.0 + u * (1.0 / 8.0 + u * (-1.0 / 30.0 + u * (1.0 / 144.0 +
-                                                                             u * (-1.0 / 840.0)))))) /
+    return (0.5 +
+            u * (-1.0 / 3.0 +
+                 u * (1.0 / 8.0 + u * (-1.0 / 30.0 + u * (1.0 / 144.0 + u * (-1.0 / 840.0)))))) /
            a4;
   }
   return (-std::expm1(-u) - u * std::exp(-u)) / (d2 * d2);

@@ -71,17 +71,17 @@ struct SteppedKernel {
 /// How finely the long-range part is gridded. The interpolation uses 12 points per axis (fixed:
 /// split_sum.cpp's kOrder).
 struct SplitGrid {
-  double smoothing = 1.0;       ///< a (or b), km
+  double smoothing = 1.0;              ///< a (or b), km
   double spacingOverSmoothing = 0.25;  ///< h / a
-  double tail = 1e-9;           ///< short-range part neglected below this share of the kernel
+  double tail = 1e-9;  ///< short-range part neglected below this share of the kernel
 };
 
 template <class Kernel>
 class SplitSum {
  public:
   /// `region` is where queries will lie; a query outside it is summed exactly (correct, slow).
-  SplitSum(Kernel kernel, std::vector<Vec2> points, std::vector<double> weights,
-           const Rect& region, const SplitGrid& grid);
+  SplitSum(Kernel kernel, std::vector<Vec2> points, std::vector<double> weights, const Rect& region,
+           const SplitGrid& grid);
 
   /// sum_j w_j K(|q - x_j|^2). A query exactly on a point gives +infinity (for 1/d^4).
   double operator()(const Vec2& q) const;

@@ -74,8 +74,7 @@ void catmullRom(double t, double w[4], double dw[4], double ddw[4]) {
 
 }  // namespace
 
-ThreatDensity::ThreatDensity(const ThreatField& field, double samPieceKm)
-    : samPiece_(samPieceKm) {
+ThreatDensity::ThreatDensity(const ThreatField& field, double samPieceKm) : samPiece_(samPieceKm) {
   for (const Radar& r : field.radars)
     if (r.gain > 0.0) sources_.push_back({r.position, r.gain, -1.0});
   for (const SamSite& s : field.sams) {
@@ -133,12 +132,14 @@ void ThreatDensity::buildSplit(const Rect& box) {
   for (uint32_t i = 0; i < sources_.size(); ++i) {
     const Vec2 q = (sources_[i].position - bucketOrigin_) / split_;
     const int r = ceilCount(kStepEnd, 0, 1 << 20) + 1;
-    const int cx = floorClamped(q.x(), -(1 << 30), 1 << 30), cy = floorClamped(q.y(), -(1 << 30), 1 << 30);
+    const int cx = floorClamped(q.x(), -(1 << 30), 1 << 30),
+              cy = floorClamped(q.y(), -(1 << 30), 1 << 30);
     for (int y = std::max(cy - r, 0); y <= std::min(cy + r, bucketNy_ - 1); ++y) {
       for (int x = std::max(cx - r, 0); x <= std::min(cx + r, bucketNx_ - 1); ++x) {
         // Distance from the source to the bucket's square.
         const Vec2 lo = bucketOrigin_ + split_ * Vec2(x, y);
-        const Vec2 nearest = sources_[i].position.cwiseMax(lo).cwiseMin(lo + Vec2::Constant(split_));
+        const Vec2 nearest =
+            sources_[i].position.cwiseMax(lo).cwiseMin(lo + Vec2::Constant(split_));
         if ((nearest - sources_[i].position).norm() < reach)
           buckets_[static_cast<size_t>(y) * bucketNx_ + x].push_back(i);
       }

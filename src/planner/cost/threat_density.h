@@ -18,9 +18,9 @@ enum class Derivatives { None, Gradient, Hessian };
 
 /// The density at one point: per km flown, and its derivatives (per km, per km of displacement).
 struct DensityValue {
-  double radar = 0.0;       ///< sum_j g_j / d_j^4
-  double sam = 0.0;         ///< (3 / P) sum_j K_j dh_j / slant_j
-  Vec2 gradient{0.0, 0.0};  ///< of radar + sam (when asked for)
+  double radar = 0.0;                                 ///< sum_j g_j / d_j^4
+  double sam = 0.0;                                   ///< (3 / P) sum_j K_j dh_j / slant_j
+  Vec2 gradient{0.0, 0.0};                            ///< of radar + sam (when asked for)
   Eigen::Matrix2d hessian = Eigen::Matrix2d::Zero();  ///< of radar + sam (when asked for)
   double threat() const { return radar + sam; }
 };

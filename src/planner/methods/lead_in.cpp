@@ -7,7 +7,9 @@
 namespace uav::planner {
 namespace {
 
-double headingOf(const Vec2& d) { return std::atan2(d.y(), d.x()); }
+double headingOf(const Vec2& d) {
+  return std::atan2(d.y(), d.x());
+}
 
 /// The path with a vertex at arc length s (or the next vertex, when it lies within s / 2 of
 /// that point: the lead must not leave a stub of a segment before a corner), and its index.
@@ -88,7 +90,8 @@ Polyline withLeadIn(const Polyline& path, double heading, double maxTurn,
       lead.push_back(q);
       // The join at q, with the path's next vertices after it, must be flyable too.
       Polyline check = lead;
-      for (size_t i = vertex + 1; i < joined.size() && i <= vertex + 2; ++i) check.push_back(joined[i]);
+      for (size_t i = vertex + 1; i < joined.size() && i <= vertex + 2; ++i)
+        check.push_back(joined[i]);
       bool flyable = true;
       for (size_t i = lead.size() - 2; i + 1 < check.size() && i < lead.size(); ++i)
         flyable = flyable && vertexTurnRate(check, i) <= maxTurn;

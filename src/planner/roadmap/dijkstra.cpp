@@ -31,8 +31,9 @@ Graph::Graph(uint32_t nodeCount, const std::vector<std::pair<uint32_t, uint32_t>
     arcs_[fill[b]++] = {a, static_cast<uint32_t>(i), weights[i]};
   }
   for (uint32_t v = 0; v < nodeCount; ++v) {
-    std::sort(arcs_.begin() + offsets_[v], arcs_.begin() + offsets_[v + 1],
-              [](const Arc& x, const Arc& y) { return std::tie(x.to, x.edge) < std::tie(y.to, y.edge); });
+    std::sort(
+        arcs_.begin() + offsets_[v], arcs_.begin() + offsets_[v + 1],
+        [](const Arc& x, const Arc& y) { return std::tie(x.to, x.edge) < std::tie(y.to, y.edge); });
   }
 }
 

@@ -1,10 +1,10 @@
 // The border of the battlefield as roadmap edges: where the Voronoi cells meet the border, the
 // border itself is a corridor (a way along it can be the only one). Kept out of
 // voronoi_roadmap.cpp, which is the CGAL translation unit.
+#include "planner/roadmap/roadmap_border.h"
+
 #include <algorithm>
 #include <cmath>
-
-#include "planner/roadmap/roadmap_border.h"
 
 namespace uav::planner {
 
@@ -25,7 +25,8 @@ VoronoiRoadmap withBorder(const VoronoiRoadmap& map, const Rect& r) {
     const double u = perimeter(out.nodes[i]);
     if (u >= 0.0) onBorder.push_back({u, i});
   }
-  for (const Vec2& corner : {r.min, Vec2(r.max.x(), r.min.y()), r.max, Vec2(r.min.x(), r.max.y())}) {
+  for (const Vec2& corner :
+       {r.min, Vec2(r.max.x(), r.min.y()), r.max, Vec2(r.min.x(), r.max.y())}) {
     const double u = perimeter(corner);
     const bool known = std::any_of(onBorder.begin(), onBorder.end(), [&](const auto& b) {
       return (out.nodes[b.second] - corner).norm() <= eps;

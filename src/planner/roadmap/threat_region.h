@@ -1,5 +1,6 @@
 #pragma once
-/// "Inside the Voronoi diagram" (docs/paper-notes.md): the threats' convex hull, clipped to the battlefield.
+/// "Inside the Voronoi diagram" (docs/paper-notes.md): the threats' convex hull, clipped to the
+/// battlefield.
 #include "planner/geometry.h"
 
 namespace uav::planner {

@@ -43,9 +43,13 @@ using RawEnds = std::array<Vec2, 2>;
 VoronoiRoadmap roadmapOf(const ThreatField& field, const Delaunay& dt,
                          std::vector<RawEnds>* rawEnds = nullptr);
 /// Far enough to stand for a ray's infinite end: beyond every point of the battlefield.
-inline double rayLength(const Rect& rect) { return 4.0 * rect.diagonal() + 1.0; }
+inline double rayLength(const Rect& rect) {
+  return 4.0 * rect.diagonal() + 1.0;
+}
 /// Node merging distance: cocircular threats give Voronoi vertices equal up to rounding.
-inline double mergeDistance(const Rect& rect) { return 1e-9 * std::max(1.0, rect.diagonal()); }
+inline double mergeDistance(const Rect& rect) {
+  return 1e-9 * std::max(1.0, rect.diagonal());
+}
 /// Appends the clipped dual of the finite Delaunay edge (face, i) of a 2-D triangulation.
 void addDualOf(const ThreatField& field, const Delaunay& dt, Delaunay::Face_handle face, int i,
                std::vector<RawEdge>& out);

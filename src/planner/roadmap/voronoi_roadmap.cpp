@@ -64,7 +64,8 @@ Vec2 voronoiVertex(const ThreatField& field, Delaunay::Face_handle f, uint32_t g
     if ((site(g[(k + 1) % 3]) - site(g[k])).squaredNorm() >
         (site(g[(longest + 1) % 3]) - site(g[longest])).squaredNorm())
       longest = k;
-  const Vec2 p0 = site(g[longest]), p1 = site(g[(longest + 1) % 3]), p2 = site(g[(longest + 2) % 3]);
+  const Vec2 p0 = site(g[longest]), p1 = site(g[(longest + 1) % 3]),
+             p2 = site(g[(longest + 2) % 3]);
   const bool left = CGAL::orientation(point(p0), point(p1), point(p2)) == CGAL::LEFT_TURN;
   const bool inside =
       CGAL::side_of_bounded_circle(point(p0), point(p1), point(p2)) == CGAL::ON_BOUNDED_SIDE;
@@ -174,7 +175,8 @@ void addDualOf(const ThreatField& field, const Delaunay& dt, Delaunay::Face_hand
     Vec2 dir(-ab.y(), ab.x());
     if (dir.dot(0.5 * (site(ga) + site(gb)) - site(third)) < 0.0) dir = -dir;
     // From a flat face's far vertex the ray may come back across the whole field.
-    addClipped(rect, origin, dir.normalized(), 0.0, flat ? big + 2.0 * farFromField(field, ga, gb) : big, ga, gb, out);
+    addClipped(rect, origin, dir.normalized(), 0.0,
+               flat ? big + 2.0 * farFromField(field, ga, gb) : big, ga, gb, out);
   }
 }
 

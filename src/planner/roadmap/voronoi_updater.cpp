@@ -18,7 +18,7 @@ struct VoronoiUpdater::Impl {
   Delaunay dt;
   /// Edge of each Delaunay edge that has one, by the serials of its two generators.
   std::unordered_map<uint64_t, uint32_t> edgeOf;
-  std::vector<uint64_t> keyOf;  ///< edge id -> its key
+  std::vector<uint64_t> keyOf;          ///< edge id -> its key
   std::vector<voronoi::RawEnds> rawOf;  ///< edge id -> its end points before merging
   /// Node -> the end points merged into it. Its position is their least by (x, y), as build()'s
   /// merge makes it: a vertex's three edges compute it with different rounding (p + (q - p)).
@@ -66,9 +66,10 @@ struct VoronoiUpdater::Impl {
     for (uint32_t n : touched) {
       const auto& raws = rawsAt[n];
       if (raws.empty()) continue;  // unused now; kept, so ids stay
-      const Vec2 least = *std::min_element(raws.begin(), raws.end(), [](const Vec2& a, const Vec2& b) {
-        return std::tie(a.x(), a.y()) < std::tie(b.x(), b.y());
-      });
+      const Vec2 least =
+          *std::min_element(raws.begin(), raws.end(), [](const Vec2& a, const Vec2& b) {
+            return std::tie(a.x(), a.y()) < std::tie(b.x(), b.y());
+          });
       if (least != map.nodes[n]) {
         map.nodes[n] = least;  // within the merge distance: the node's cell stays a neighbour
         moved[n] = 1;
@@ -152,8 +153,8 @@ struct VoronoiUpdater::Impl {
       addRaw(a, ends[0]);
       addRaw(b, ends[1]);
       rawOf.push_back(ends);
-      const uint64_t k = key(e.first->vertex(Delaunay::cw(e.second)),
-                             e.first->vertex(Delaunay::ccw(e.second)));
+      const uint64_t k =
+          key(e.first->vertex(Delaunay::cw(e.second)), e.first->vertex(Delaunay::ccw(e.second)));
       const auto id = static_cast<uint32_t>(map.edges.size());
       map.edges.push_back({a, b, raw[0].genA, raw[0].genB});
       keyOf.push_back(k);
@@ -165,7 +166,8 @@ struct VoronoiUpdater::Impl {
 
   /// Takes out the Voronoi edges of the Delaunay edges keyed `gone` and of the faces `fresh`
   /// came from, and adds the duals of `fresh`.
-  void replace(const ThreatField& field, VoronoiRoadmap& map, const std::unordered_set<uint64_t>& gone,
+  void replace(const ThreatField& field, VoronoiRoadmap& map,
+               const std::unordered_set<uint64_t>& gone,
                const std::unordered_set<uint64_t>& freshKeys,
                const std::vector<Delaunay::Edge>& fresh, EdgeChanges& changes) {
     for (uint64_t k : gone) removeEdge(map, k, changes);
@@ -273,7 +275,7 @@ bool VoronoiUpdater::remove(const ThreatField& field, uint32_t t, EdgeChanges& c
   const Vec2 pos = field.threatPosition(t);
   const auto v = m.vertexAt(pos);
   if (v == Delaunay::Vertex_handle()) return false;  // not a generator: cannot happen; rebuild
-  if (v->info().threat != t) return true;  // a duplicate the triangulation never held
+  if (v->info().threat != t) return true;            // a duplicate the triangulation never held
   if (const uint32_t next = lowestThreatAt(field, pos, t); next != UINT32_MAX) {
     m.setThreat(field, map_, v, next, changes);  // another threat there stands for it now
     return true;

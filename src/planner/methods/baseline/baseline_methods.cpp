@@ -38,8 +38,8 @@ Plan planGridMethod(const Planner& planner, const Vec2& start, const Vec2& goal)
   GridResult r = planGrid(planner.field(), start, goal, plan.k, options);
   if (!r.found) {
     plan.status = PlanStatus::NoSafePath;
-    plan.reason = "grid A* (" + std::to_string(r.nx) + " x " + std::to_string(r.ny) +
-                  " cells): " + r.reason;
+    plan.reason =
+        "grid A* (" + std::to_string(r.nx) + " x " + std::to_string(r.ny) + " cells): " + r.reason;
     return plan;
   }
   return wholePath(planner, std::move(r.path), r.cost);

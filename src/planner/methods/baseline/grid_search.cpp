@@ -1,12 +1,12 @@
 #include "planner/methods/baseline/grid_search.h"
 
-#include "planner/fine_cost.h"
-
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <queue>
 #include <vector>
+
+#include "planner/fine_cost.h"
 
 namespace uav::planner {
 namespace {

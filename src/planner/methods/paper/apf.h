@@ -13,12 +13,13 @@ namespace uav::planner {
 /// Parameters of the improved APF. Defaults are tuned for the 4000 km battlefield
 /// (docs/planner.md).
 struct ApfParams {
-  double xi = 1.0;             ///< attraction gain, equation (6)
-  double eta = 50.0;           ///< repulsion gain, equation (7)
-  double rho0 = 150.0;         ///< influence distance beyond a threat's edge, km
-  double n = 2.0;              ///< exponent of rho_g in the repulsion, > 0
-  double step = 1.0;           ///< fixed step, km (the paper's 1 km)
-  double maxTurn = std::numbers::pi / 3;   ///< largest heading change per step, rad (the paper's 60 degrees)
+  double xi = 1.0;      ///< attraction gain, equation (6)
+  double eta = 50.0;    ///< repulsion gain, equation (7)
+  double rho0 = 150.0;  ///< influence distance beyond a threat's edge, km
+  double n = 2.0;       ///< exponent of rho_g in the repulsion, > 0
+  double step = 1.0;    ///< fixed step, km (the paper's 1 km)
+  double maxTurn =
+      std::numbers::pi / 3;    ///< largest heading change per step, rad (the paper's 60 degrees)
   double goalTolerance = 1.5;  ///< arrival when this close to the goal, km
   size_t maxSteps = 20000;     ///< hard bound on the walk
   size_t stallWindow = 400;  ///< steps without getting closer to the goal that mean a local minimum

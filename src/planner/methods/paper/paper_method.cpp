@@ -94,8 +94,7 @@ std::vector<Connector> PaperPipeline::connectors(const Vec2& point, bool fromPoi
     const Vec2 join = closestPointOnSegment(a, b, point);
     ApfResult apf = fromPoint ? runApf(field_, in_.index, apfParams, point, join, heading)
                               : runApf(field_, in_.index, apfParams, join, point, NAN);
-    if (apf.status != ApfStatus::Reached && in_.straightJoins &&
-        !in_.index.lethal(point, join)) {
+    if (apf.status != ApfStatus::Reached && in_.straightJoins && !in_.index.lethal(point, join)) {
       apf.status = ApfStatus::Reached;
       apf.path = fromPoint ? Polyline{point, join} : Polyline{join, point};
     }
@@ -223,7 +222,8 @@ Plan PaperPipeline::plan(const Vec2& start, const Vec2& goal, double initialHead
       apf.path = {start, goal};
     }
     if (apf.status == ApfStatus::Reached) {
-      const CostParts cost = polylineCost(p_.costModel(), in_.index, apf.path, p_.costPieceLength());
+      const CostParts cost =
+          polylineCost(p_.costModel(), in_.index, apf.path, p_.costPieceLength());
       if (!cost.lethal && cost.weighted(k) < bestTotal) {
         bestTotal = cost.weighted(k);
         plan.parts = {PlanPart{PlanPart::Kind::Direct, std::move(apf.path), cost, std::nullopt}};
@@ -236,9 +236,9 @@ Plan PaperPipeline::plan(const Vec2& start, const Vec2& goal, double initialHead
   if (plan.parts.empty()) {
     plan.status = PlanStatus::NoSafePath;
     plan.reason = in_.safeEdgeCount == 0 ? "no safe direct connector from the start to the goal"
-                  : entries.empty()       ? "no connector from the start reaches the roadmap safely"
-                  : exits.empty()         ? "no connector from the roadmap reaches the goal safely"
-                                          : "the roadmap has no safe route between the connectors";
+                  : entries.empty()      ? "no connector from the start reaches the roadmap safely"
+                  : exits.empty()        ? "no connector from the roadmap reaches the goal safely"
+                                         : "the roadmap has no safe route between the connectors";
     return plan;
   }
   finishPlan(field_, plan, &p_.threatIndex());
@@ -249,7 +249,7 @@ Plan PaperPipeline::plan(const Vec2& start, const Vec2& goal, double initialHead
 
 Plan planPaperPipeline(const Planner& planner, const Vec2& start, const Vec2& goal,
                        double heading) {
-  const PipelineInputs in{planner.roadmap(),    planner.edgeCosts(),    planner.graph(),
+  const PipelineInputs in{planner.roadmap(),       planner.edgeCosts(),  planner.graph(),
                           planner.safeEdgeCount(), planner.params().apf, planner.threatIndex()};
   return PaperPipeline(planner, in).plan(start, goal, heading);
 }
@@ -272,7 +272,8 @@ ApfParams scaledApf(const ApfParams& apf, const Rect& field) {
 /// The paper's pipeline once more, completed: the roadmap with the battlefield's border, APF
 /// lengths scaled to the field, straight joins where an APF leg does not arrive, and a start or
 /// goal on a kill circle first left along the radius.
-Plan completedPipeline(const Planner& planner, const Vec2& start, const Vec2& goal, double heading) {
+Plan completedPipeline(const Planner& planner, const Vec2& start, const Vec2& goal,
+                       double heading) {
   const ThreatField& field = planner.field();
   const double clearance = 1e-6 * std::max(field.battlefield.diagonal(), 1e-3);
   const Polyline startExit = leaveKillCircle(field, start, clearance);

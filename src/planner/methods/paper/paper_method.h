@@ -14,7 +14,6 @@ class Planner;
 Plan planPaper(const Planner& planner, const Vec2& start, const Vec2& goal, double heading);
 
 /// The paper's pipeline alone, without the fallbacks: the method exactly as the paper has it.
-Plan planPaperPipeline(const Planner& planner, const Vec2& start, const Vec2& goal,
-                       double heading);
+Plan planPaperPipeline(const Planner& planner, const Vec2& start, const Vec2& goal, double heading);
 
 }  // namespace uav::planner

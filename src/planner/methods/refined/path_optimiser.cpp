@@ -79,14 +79,16 @@ class StringObjective {
 
   /// F at s; with `grad` and `hess` also its gradient and (Gauss-Newton for the penalties)
   /// Hessian over s.
-  double evaluate(const std::vector<double>& s, std::vector<double>* grad, Tridiagonal* hess) const {
+  double evaluate(const std::vector<double>& s, std::vector<double>* grad,
+                  Tridiagonal* hess) const {
     const Polyline p = points(s);
     const size_t n = p.size() - 1;  // segments
     const bool derivs = grad != nullptr;
     std::vector<Vec2> g(n + 1, Vec2::Zero());
     std::vector<Mat2> hd(n + 1, Mat2::Zero()), ho(n, Mat2::Zero());  // diagonal, (i, i+1) blocks
     double f = 0.0;
-    for (size_t i = 0; i < n; ++i) f += segment(p[i], p[i + 1], near_[i], derivs, g[i], g[i + 1], hd[i], hd[i + 1], ho[i]);
+    for (size_t i = 0; i < n; ++i)
+      f += segment(p[i], p[i + 1], near_[i], derivs, g[i], g[i + 1], hd[i], hd[i + 1], ho[i]);
     for (size_t i = 1; i < n; ++i) f += outside(p[i], derivs, g[i], hd[i]);
     if (!derivs) return f;
     grad->assign(n - 1, 0.0);
@@ -199,7 +201,8 @@ void solveDamped(const Tridiagonal& h, const std::vector<double>& g, double lamb
     const double upper = i + 1 < n ? h.off[i] : 0.0;
     const double diag = h.diag[i] + lambda * std::max(std::abs(h.diag[i]), floor);
     double pivot = diag - lower * prevC;
-    const double least = std::max(0.1 * (std::abs(h.diag[i]) + std::abs(lower) + std::abs(upper)), floor);
+    const double least =
+        std::max(0.1 * (std::abs(h.diag[i]) + std::abs(lower) + std::abs(upper)), floor);
     if (pivot < least) pivot = std::max(std::abs(pivot), least);
     c[i] = upper / pivot;
     d[i] = (-g[i] - lower * prevD) / pivot;
@@ -297,7 +300,8 @@ OptimiserResult PathOptimiser::optimise(const Polyline& input,
     std::vector<std::vector<NearRadar>> near(segments);
     for (size_t i = 0; i < segments; ++i) {
       for (const Radar& r : field_.radars) {
-        if (r.killRadius > 0.0 && distancePointSegment(base[i], base[i + 1], r.position) - r.killRadius < reach)
+        if (r.killRadius > 0.0 &&
+            distancePointSegment(base[i], base[i + 1], r.position) - r.killRadius < reach)
           near[i].push_back({r.position, r.killRadius, bandStiffness(r)});
       }
     }
@@ -352,7 +356,8 @@ OptimiserResult PathOptimiser::optimise(const Polyline& input,
     const Rect& rect = field_.battlefield;
     Polyline next = objectiveFn.points(s);
     for (Vec2& p : next) p = p.cwiseMax(rect.min).cwiseMin(rect.max);
-    const Polyline thinned = dropCrowdedVertices(next, 0.25 * length / static_cast<double>(segments));
+    const Polyline thinned =
+        dropCrowdedVertices(next, 0.25 * length / static_cast<double>(segments));
     current = safe(thinned) ? thinned : next;
     const double j = objective(current, k);
     if (j < best.objective && safe(current)) best = {current, j, best.iterations, true};

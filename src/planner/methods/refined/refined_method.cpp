@@ -22,8 +22,8 @@ Plan planRefined(const Planner& planner, const Vec2& start, const Vec2& goal,
 
   const CorridorGraph& corridors = planner.corridors();
   const RefinedParams& params = planner.params().refined;
-  std::vector<CorridorRoute> routes =
-      corridors.routes(start, goal, plan.k, std::max<size_t>(params.candidates, 1), params.classSlack);
+  std::vector<CorridorRoute> routes = corridors.routes(
+      start, goal, plan.k, std::max<size_t>(params.candidates, 1), params.classSlack);
   if (routes.empty()) {
     plan.status = PlanStatus::NoSafePath;
     plan.reason = corridors.blocked(start, goal).reason;
@@ -34,8 +34,7 @@ Plan planRefined(const Planner& planner, const Vec2& start, const Vec2& goal,
   const PathOptimiser optimiser(field, corridors.density(), planner.threatIndex());
   const Polyline straight{start, goal};
   std::vector<Polyline> seeds;
-  if (optimiser.safe(straight) && field.radarMargin(start) > 0.0 &&
-      field.radarMargin(goal) > 0.0)
+  if (optimiser.safe(straight) && field.radarMargin(start) > 0.0 && field.radarMargin(goal) > 0.0)
     seeds.push_back(straight);
   for (CorridorRoute& r : routes) seeds.push_back(std::move(r.path));
 
