@@ -6,7 +6,7 @@
 set -euo pipefail
 
 packages=(
-  build-essential cmake ninja-build ccache pkg-config dpkg-dev
+  build-essential cmake ninja-build ccache pkg-config dpkg-dev clang-format
   libeigen3-dev libcgal-dev libgmp-dev libmpfr-dev libboost-dev
   nlohmann-json3-dev libcli11-dev
   libgtest-dev libbenchmark-dev libompl-dev libfftw3-dev

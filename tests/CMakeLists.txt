@@ -30,3 +30,8 @@ add_test(NAME Layout.HabitsHold
          COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P
                  ${CMAKE_CURRENT_SOURCE_DIR}/layout/habits.cmake)
 set_tests_properties(Layout.HabitsHold PROPERTIES LABELS unit)
+find_program(UAVSIM_CLANG_FORMAT NAMES clang-format clang-format-14)
+add_test(NAME Layout.SourcesAreFormatted
+         COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -DCLANG_FORMAT=${UAVSIM_CLANG_FORMAT}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/layout/formatted.cmake)
+set_tests_properties(Layout.SourcesAreFormatted PROPERTIES LABELS unit)
