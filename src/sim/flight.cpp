@@ -160,13 +160,14 @@ PathFollower::SubStep PathFollower::subStep(FlightState& s, double ds, const Fli
   const double tol = boundsTolerance(lim.bounds);
   // A battlefield narrower than the turn circle has room nowhere: then inside is all it asks.
   const bool circleFits = 2.0 * radius <= std::min(lim.bounds.width(), lim.bounds.height());
-  auto room = [&](double turn) {
-    const Vec2 q = stepWith(turn);
+  // The room after the sub-step with `turn`, which ends at q = stepWith(turn).
+  auto room = [&](double turn, const Vec2& q) {
     if (!circleFits) return within(lim.bounds, q, tol) ? 0.0 : -INFINITY;
     return roomToCircle(lim.bounds, q, wrapAngle(s.heading + turn), radius);
   };
   double turn = wanted;
-  if (threats.radarMargin(s.position, stepWith(turn)) <= 0.0 || room(turn) < -tol) {
+  Vec2 next = stepWith(turn);
+  if (threats.radarMargin(s.position, next) <= 0.0 || room(turn, next) < -tol) {
     // Tiers: 2 clear with room, 1 clear and inside, 0 neither; within a tier 2 the closest to
     // the wanted turn, within tier 1 the most room, within tier 0 the largest margin.
     int bestTier = -1;
@@ -176,7 +177,7 @@ PathFollower::SubStep PathFollower::subStep(FlightState& s, double ds, const Fli
       const double t = -maxTurn + 2.0 * maxTurn * i / kTries;
       const Vec2 q = stepWith(t);
       const double m = threats.radarMargin(s.position, q);
-      const double r = room(t);
+      const double r = room(t, q);
       const int tier = m > 0.0 ? (r >= -tol ? 2 : within(lim.bounds, q, tol) ? 1 : 0) : 0;
       bool better = tier > bestTier;
       if (tier == bestTier) {
@@ -189,14 +190,14 @@ PathFollower::SubStep PathFollower::subStep(FlightState& s, double ds, const Fli
         bestMargin = m;
         bestRoom = r;
         turn = t;
+        next = q;
       }
     }
   }
-  if (!within(lim.bounds, stepWith(turn), tol)) {
+  if (!within(lim.bounds, next, tol)) {
     trouble_ = FlightTrouble::CannotStayInside;  // stopped before the border
     return {};
   }
-  const Vec2 next = stepWith(turn);
   s.heading = wrapAngle(s.heading + turn);
   s.position = next;
   updateProgress(next, radius);

@@ -67,8 +67,8 @@ class PathFollower {
   /// What stopped the flight short of the end (None while it can go on). The UAV has not moved
   /// past the point where it stopped.
   FlightTrouble trouble() const { return trouble_; }
-  /// True once the path's end lay inside the UAV's turn circle, out of reach by turning, so
-  /// that it flew straight on until it could turn onto it (the loiter-and-approach).
+  /// True once an aim of a wide-turning UAV lay inside its turn circle, out of reach by
+  /// turning, so that it flew straight on until it could turn onto it (the loiter-and-approach).
   bool loitered() const { return loitered_; }
   const Polyline& path() const { return path_; }
   /// Arc length flown along the path so far (of its projection), km.
