@@ -6,12 +6,20 @@
 #include <sstream>
 
 namespace uav::planner {
+namespace {
+
+/// The cell size that cuts the battlefield into kMaxGridCells cells, rounded up to a metre.
+double leastGridCell(const Rect& battlefield) {
+  const double least = std::sqrt(battlefield.width() * battlefield.height() / kMaxGridCells);
+  return std::ceil(least * 1000.0) / 1000.0;
+}
+
+}  // namespace
 
 double defaultGridCell(const Rect& battlefield) {
   constexpr double kDefault = 20.0;
   if (gridCellProblem(battlefield, kDefault).empty()) return kDefault;
-  const double least = std::sqrt(battlefield.width() * battlefield.height() / kMaxGridCells);
-  double cell = std::ceil(least * 1000.0) / 1000.0;
+  double cell = leastGridCell(battlefield);
   while (!gridCellProblem(battlefield, cell).empty()) cell += 0.001;  // rounding of the counts
   return cell;
 }
@@ -20,10 +28,9 @@ std::string gridCellProblem(const Rect& battlefield, double cellKm) {
   const double cells = std::max(1.0, std::round(battlefield.width() / cellKm)) *
                        std::max(1.0, std::round(battlefield.height() / cellKm));
   if (cells <= kMaxGridCells) return "";
-  const double least = std::sqrt(battlefield.width() * battlefield.height() / kMaxGridCells);
   std::ostringstream o;
   o << std::setprecision(15) << cellKm << " km cuts the battlefield into " << cells
-    << " cells; at most 4e6 are allowed (raise it to " << std::ceil(least * 1000.0) / 1000.0
+    << " cells; at most 4e6 are allowed (raise it to " << leastGridCell(battlefield)
     << " km or more)";
   return o.str();
 }

@@ -689,20 +689,23 @@ void checkPositions(const Draft& draft, Problems& problems) {
 /// only when the grid method is the scenario's (another method never reads the setting; the
 /// command line's --method grid checks it then, cli::applyMethod); a grid sized from the field
 /// always fits.
+/// Why `method`'s settings in `sc` cannot be used on its battlefield (the grid method's explicit
+/// cell_km), or "" when they can: the one rule of the loader and of checkMethodSettings.
+std::string methodSettingsProblem(planner::Method method, const Scenario& sc) {
+  if (method != planner::Method::Grid || !(sc.planner.grid.cellKm > 0.0)) return "";
+  return planner::gridCellProblem(sc.threats.battlefield, sc.planner.grid.cellKm);
+}
+
 void checkGridCells(const Draft& draft, Problems& problems) {
   if (!draft.battlefieldOk) return;
-  const planner::PlannerParams& params = draft.scenario.planner;
-  if (params.method != planner::Method::Grid || !(params.grid.cellKm > 0.0)) return;
-  const std::string why =
-      planner::gridCellProblem(draft.scenario.threats.battlefield, params.grid.cellKm);
+  const std::string why = methodSettingsProblem(draft.scenario.planner.method, draft.scenario);
   if (!why.empty()) problems.add("planner.grid.cell_km", why);
 }
 
 }  // namespace
 
 void checkMethodSettings(planner::Method method, const Scenario& sc, const std::string& how) {
-  if (method != planner::Method::Grid || !(sc.planner.grid.cellKm > 0.0)) return;
-  const std::string why = planner::gridCellProblem(sc.threats.battlefield, sc.planner.grid.cellKm);
+  const std::string why = methodSettingsProblem(method, sc);
   if (!why.empty())
     throw ScenarioError(
         {sc.sourcePath + ": planner.grid.cell_km: " + why + " (the grid method, " + how + ")"});
