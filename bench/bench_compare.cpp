@@ -137,7 +137,7 @@ void BM_Method(benchmark::State& state, const Case* c, Method method) {
   size_t n = 0;
   for (auto _ : state) {
     const auto t0 = Clock::now();
-    plan = c->planner->plan(method, c->problem.start, c->problem.goal, NAN);
+    plan = c->planner->plan(method, {c->problem.start, c->problem.goal, NAN});
     seconds += std::chrono::duration<double>(Clock::now() - t0).count();
     ++n;
     benchmark::DoNotOptimize(plan.path.size());  // an rvalue: see kDoNotOptimizeNote

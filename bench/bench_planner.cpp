@@ -46,7 +46,7 @@ BENCHMARK(BM_PaperRoadmapBuild)->Unit(benchmark::kMicrosecond);
 void BM_PaperPlanToTarget1(benchmark::State& state) {
   const Planner p(paper().threats, paper().planner);
   for (auto _ : state) {
-    auto plan = p.plan(paper().uav.start, paper().targets[0].position, paper().uav.headingRad);
+    auto plan = p.plan({paper().uav.start, paper().targets[0].position, paper().uav.headingRad});
     benchmark::DoNotOptimize(plan.total);
   }
 }
@@ -58,7 +58,7 @@ void BM_PaperReplanAfterKChange(benchmark::State& state) {
   for (auto _ : state) {
     p.setWeight(k);
     k = k < 0.5 ? 0.8 : 0.2;
-    auto plan = p.plan(paper().uav.start, paper().targets[0].position, paper().uav.headingRad);
+    auto plan = p.plan({paper().uav.start, paper().targets[0].position, paper().uav.headingRad});
     benchmark::DoNotOptimize(plan.total);
   }
 }
@@ -68,7 +68,7 @@ void BM_RandomFieldBuildAndPlan(benchmark::State& state) {
   const ThreatField f = randomField(static_cast<int>(state.range(0)), 42);
   for (auto _ : state) {
     Planner p(f, PlannerParams{});
-    auto plan = p.plan({10, 10}, {3990, 3990});
+    auto plan = p.plan({{10, 10}, {3990, 3990}});
     benchmark::DoNotOptimize(plan.total);
   }
   state.SetComplexityN(state.range(0));
@@ -96,7 +96,7 @@ void BM_PaperRefinedPlanToTarget(benchmark::State& state) {
   p.corridors();
   const Vec2 goal = sc.targets[static_cast<size_t>(state.range(0))].position;
   for (auto _ : state) {
-    auto plan = p.plan(sc.uav.start, goal, sc.uav.headingRad);
+    auto plan = p.plan({sc.uav.start, goal, sc.uav.headingRad});
     benchmark::DoNotOptimize(plan.path.size() + 0);
   }
 }
@@ -121,7 +121,7 @@ void BM_DensityFieldRefinedPlan(benchmark::State& state) {
   const Planner p(problem.field, problem.params);
   p.corridors();
   for (auto _ : state) {
-    auto plan = p.plan(problem.start, problem.goal);
+    auto plan = p.plan({problem.start, problem.goal});
     benchmark::DoNotOptimize(plan.path.size() + 0);
   }
 }

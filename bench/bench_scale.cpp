@@ -95,7 +95,7 @@ void BM_Plan(benchmark::State& state, Method method) {
                                                : planner(radars, layoutOf(state));
   uav::planner::Plan plan;
   for (auto _ : state) {
-    plan = p.plan(method, {200.0, 200.0}, {3800.0, 3800.0}, NAN);
+    plan = p.plan(method, {{200.0, 200.0}, {3800.0, 3800.0}, NAN});
     benchmark::DoNotOptimize(plan.path.size());  // an rvalue: see docs/comparison.md, notes
   }
   state.counters["found"] = plan.found() ? 1.0 : 0.0;
@@ -108,12 +108,12 @@ void BM_ReplanAfterTargetMove(benchmark::State& state, Method method) {
                                                : planner(radars, layoutOf(state));
   // The UAV has flown a fifth of its first plan; the target moves 150 km and it plans again
   // from where it is, with its heading (the roadmap is kept: only the plan is redone).
-  const uav::planner::Plan first = p.plan(method, {200.0, 200.0}, {3800.0, 3800.0}, NAN);
+  const uav::planner::Plan first = p.plan(method, {{200.0, 200.0}, {3800.0, 3800.0}, NAN});
   const Vec2 at = alongPath(first.path, 0.2), ahead = alongPath(first.path, 0.21);
   const double heading = std::atan2(ahead.y() - at.y(), ahead.x() - at.x());
   uav::planner::Plan plan;
   for (auto _ : state) {
-    plan = p.plan(method, at, {3800.0, 3650.0}, heading);
+    plan = p.plan(method, {at, {3800.0, 3650.0}, heading});
     benchmark::DoNotOptimize(plan.path.size());
   }
   state.counters["found"] = plan.found() ? 1.0 : 0.0;
@@ -151,7 +151,7 @@ void BM_PopUpRadar(benchmark::State& state, bool replan) {
     const uav::planner::ThreatUpdate done = p.apply({c});
     updates += done.updates;
     rebuilds += done.rebuilds;
-    if (replan) benchmark::DoNotOptimize(p.plan({200.0, 200.0}, {3800.0, 3800.0}).path.size());
+    if (replan) benchmark::DoNotOptimize(p.plan({{200.0, 200.0}, {3800.0, 3800.0}}).path.size());
   }
   state.counters["in_place"] = updates;
   state.counters["rebuilt"] = rebuilds;

@@ -30,6 +30,14 @@ add_test(NAME Layout.HabitsHold
          COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P
                  ${CMAKE_CURRENT_SOURCE_DIR}/layout/habits.cmake)
 set_tests_properties(Layout.HabitsHold PROPERTIES LABELS unit)
+# docs/planner.md's toy method still fits the registry (scripts/try-toy-method.sh builds it).
+find_program(UAVSIM_GIT NAMES git)
+if(UAVSIM_GIT)
+  add_test(NAME Layout.ToyMethodPatchApplies
+           COMMAND ${UAVSIM_GIT} apply --check tests/planner/toy_method.patch
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(Layout.ToyMethodPatchApplies PROPERTIES LABELS unit)
+endif()
 find_program(UAVSIM_CLANG_FORMAT NAMES clang-format clang-format-14)
 add_test(NAME Layout.SourcesAreFormatted
          COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -DCLANG_FORMAT=${UAVSIM_CLANG_FORMAT}

@@ -4,6 +4,7 @@ add_executable(uavsim
   cmd_compare.cpp
   cmd_export.cpp
   cmd_generate.cpp
+  cmd_methods.cpp
   cmd_plan.cpp
   cmd_render.cpp
   cmd_report.cpp

@@ -11,7 +11,6 @@
 #include "cli/target_option.h"
 #include "figure/compare_scene.h"
 #include "io/atomic_file.h"
-#include "planner/fine_cost.h"
 #include "render/figure_renderer.h"
 #include "render/png_writer.h"
 #include "sim/json_report.h"
@@ -32,9 +31,8 @@ std::vector<planner::Method> parseMethods(const std::string& list) {
   for (std::string name; std::getline(in, name, ',');) {
     const auto m = planner::parseMethod(name);
     if (!m) {
-      throw CLI::ValidationError("--methods", "\"" + name +
-                                                  "\" is not a method (paper, refined, "
-                                                  "grid, rrtstar)");
+      throw CLI::ValidationError("--methods", "\"" + name + "\" is not a method (" +
+                                                  planner::methodNameList(", ", ", ") + ")");
     }
     if (std::find(out.begin(), out.end(), *m) != out.end())
       throw CLI::ValidationError("--methods", "\"" + name + "\" is listed twice");
@@ -52,7 +50,7 @@ Runner addCompareCommand(CLI::App& app) {
   struct Options {
     std::string scenario;
     std::string out;
-    std::string methods = "paper,refined,grid,rrtstar";
+    std::string methods = planner::methodNameList(",", ",");
     std::string target = "1";
     std::optional<double> k;
     bool noTimings = false;
@@ -63,7 +61,8 @@ Runner addCompareCommand(CLI::App& app) {
   addPathOption(*cmd, "--out", opt->out, "Output folder (created if missing)", "a folder")
       ->required();
   cmd->add_option("--methods", opt->methods,
-                  "Comma-separated methods, in legend order (default paper,refined,grid,rrtstar)");
+                  "Comma-separated methods, in legend order (default " +
+                      planner::methodNameList(",", ",") + ")");
   addTargetOption(*cmd, opt->target);
   addNumberOption(*cmd, "--k", opt->k, NumberRule::from(0, 1),
                   "Threat/fuel weight k in [0, 1] (default: the scenario's)");
@@ -95,10 +94,8 @@ Runner addCompareCommand(CLI::App& app) {
     nlohmann::json rows = nlohmann::json::array();
     for (planner::Method m : methods) {
       figure::ComparedPlan c;
-      t0 = std::chrono::steady_clock::now();
-      c.plan = planner.plan(m, sc.uav.start, target.position, sc.uav.headingRad);
-      c.planningMs = msSince(t0);
-      planner::addFineCost(planner.costModel(), planner.costPieceLength(), c.plan);
+      c.plan = planner.plan(m, {sc.uav.start, target.position, sc.uav.headingRad, true});
+      c.planningMs = c.plan.planningMs;
       nlohmann::json j = sim::planJson(c.plan, true);
       j["planning_ms"] = c.planningMs;
       rows.push_back(std::move(j));

@@ -8,7 +8,6 @@
 #include "cli/method_option.h"
 #include "cli/option_checks.h"
 #include "cli/target_option.h"
-#include "planner/fine_cost.h"
 #include "sim/json_report.h"
 #include "sim/json_stream.h"
 #include "sim/scenario.h"
@@ -105,10 +104,9 @@ Runner addPlanCommand(CLI::App& app) {
     auto t0 = std::chrono::steady_clock::now();
     const planner::Planner planner(sc.threats, sc.planner);
     const double roadmapMs = msSince(t0);
-    t0 = std::chrono::steady_clock::now();
-    planner::Plan plan = planner.plan(sc.uav.start, target.position, sc.uav.headingRad);
-    const double planMs = msSince(t0);
-    planner::addFineCost(planner.costModel(), planner.costPieceLength(), plan);  // not timed
+    const planner::Plan plan =
+        planner.plan({sc.uav.start, target.position, sc.uav.headingRad, /*yardstick=*/true});
+    const double planMs = plan.planningMs;  // the yardstick not timed
 
     if (opt->json) {
       nlohmann::json j = sim::planJson(plan, true);

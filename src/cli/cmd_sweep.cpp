@@ -7,7 +7,6 @@
 #include "cli/method_option.h"
 #include "cli/option_checks.h"
 #include "cli/target_option.h"
-#include "planner/fine_cost.h"
 #include "sim/json_report.h"
 #include "sim/scenario.h"
 
@@ -48,8 +47,8 @@ Runner addSweepCommand(CLI::App& app) {
     for (int i = 0; i < opt->steps; ++i) {
       const double k = static_cast<double>(i) / (opt->steps - 1);
       planner.setWeight(k);
-      planner::Plan plan = planner.plan(sc.uav.start, target.position, sc.uav.headingRad);
-      planner::addFineCost(planner.costModel(), planner.costPieceLength(), plan);
+      const planner::Plan plan =
+          planner.plan({sc.uav.start, target.position, sc.uav.headingRad, /*yardstick=*/true});
       allFound = allFound && plan.found();
       if (opt->json) {
         rows.push_back(sim::planJson(plan, false));

@@ -35,5 +35,6 @@ Runner addCampaignCommand(CLI::App& app);
 Runner addReportCommand(CLI::App& app);
 Runner addExportCommand(CLI::App& app);
 Runner addImportThreatsCommand(CLI::App& app);
+Runner addMethodsCommand(CLI::App& app);
 
 }  // namespace uav::cli

@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
       {"report", uav::cli::addReportCommand(app)},
       {"export", uav::cli::addExportCommand(app)},
       {"import-threats", uav::cli::addImportThreatsCommand(app)},
+      {"methods", uav::cli::addMethodsCommand(app)},
   };
 
   try {

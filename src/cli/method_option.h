@@ -11,8 +11,9 @@ namespace uav::cli {
 
 inline void addMethodOption(CLI::App& cmd, std::string& method) {
   cmd.add_option("--method", method,
-                 "Planning method: paper, refined, grid or rrtstar (default: the scenario's "
-                 "planner.method, itself paper by default)")
+                 "Planning method: " + planner::methodNameList() +
+                     " (`uavsim methods` describes them; default: the scenario's "
+                     "planner.method, itself paper by default)")
       ->check(CLI::IsMember(planner::methodNames()));
 }
 

@@ -5,34 +5,23 @@
 #include "figure/field_layers.h"
 #include "figure/heat_layer.h"
 #include "figure/overlay_placement.h"
+#include "planner/method_registry.h"
 #include "render/palette.h"
 
 namespace uav::figure {
 namespace {
 
 namespace pal = render::palette;
-using planner::Method;
 
-struct MethodStyle {
-  render::Color color;
-  float widthPx;
-  render::LineStyle style;
-};
-
-/// Colour, width and pattern of each method's path: told apart by all three, so that the
-/// figure reads in grey print too.
-MethodStyle styleOf(Method m) {
-  switch (m) {
-    case Method::Paper:
-      return {pal::methodPaper, 2.0f, render::LineStyle::Dashed};
-    case Method::Refined:
-      return {pal::methodRefined, 2.8f, render::LineStyle::Solid};
-    case Method::Grid:
-      return {pal::methodGrid, 2.2f, render::LineStyle::Dotted};
-    case Method::RrtStar:
-      return {pal::methodRrtStar, 1.5f, render::LineStyle::Solid};
-  }
-  return {pal::text, 1.0f, render::LineStyle::Solid};
+/// A method's path as the registry's row draws it (method_registry.h): the figure turns the
+/// row's colour and pattern into the renderer's, which knows no method.
+render::LegendLine lineOf(planner::Method m) {
+  const planner::FigureStyle& f = m.entry().figure;
+  const render::LineStyle pattern =
+      f.line == planner::FigureStyle::Line::Dashed   ? render::LineStyle::Dashed
+      : f.line == planner::FigureStyle::Line::Dotted ? render::LineStyle::Dotted
+                                                     : render::LineStyle::Solid;
+  return {render::Color::hex(f.rgb), f.widthPx, pattern};
 }
 
 /// 12345.6 -> "12,345.6"; the legend's numbers, grouped for reading.
@@ -80,14 +69,14 @@ render::Scene compareScene(const planner::Planner& planner, const std::string& s
   drawThreats(planner.field(), o.hidden, style, scene, field);
   drawRoadmap(planner, o.hidden, style, scene, field);
   std::vector<render::LegendEntry> methods;
-  // The refined path last, on top: it is the one a reader compares the others with.
+  // The paths a registry row draws last (the refined one) on top: the ones a reader compares
+  // the others with.
   std::vector<const ComparedPlan*> order;
-  for (const ComparedPlan& c : plans)
-    if (c.plan.method != Method::Refined) order.push_back(&c);
-  for (const ComparedPlan& c : plans)
-    if (c.plan.method == Method::Refined) order.push_back(&c);
+  for (bool last : {false, true})
+    for (const ComparedPlan& c : plans)
+      if (c.plan.method.entry().figure.drawnLast == last) order.push_back(&c);
   for (const ComparedPlan* c : order) {
-    const MethodStyle st = styleOf(c->plan.method);
+    const render::LegendLine st = lineOf(c->plan.method);
     if (shown(Layer::Planned) && c->plan.found()) {
       render::Polyline line;
       line.pointsKm.assign(c->plan.path.begin(), c->plan.path.end());
@@ -99,9 +88,8 @@ render::Scene compareScene(const planner::Planner& planner, const std::string& s
     }
   }
   for (const ComparedPlan& c : plans) {  // the legend in the order asked for
-    const MethodStyle st = styleOf(c.plan.method);
-    methods.push_back({legendText(c, o.timings), std::nullopt,
-                       render::LegendLine{st.color, st.widthPx, st.style}, std::nullopt});
+    methods.push_back(
+        {legendText(c, o.timings), std::nullopt, lineOf(c.plan.method), std::nullopt});
   }
 
   const bool targets = shown(Layer::Targets);

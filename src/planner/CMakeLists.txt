@@ -6,7 +6,12 @@
 # src/planner includes none of them (the ctest Layout.PlannerRoomsAreInternal). CGAL is confined
 # to roadmap/voronoi_roadmap.cpp, roadmap/voronoi_updater.cpp and corridor/power_diagram.cpp,
 # OMPL to methods/baseline/ompl_search.cpp, FFTW to cost/split_sum.cpp.
+# A method's folder is found, not listed: adding a method touches its own folder and one row of
+# methods/registry.cpp, nothing else (docs/planner.md, "Adding a method").
+file(GLOB uavsim_method_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/methods/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/methods/*/*.cpp)
 add_library(uavsim_planner STATIC
+  ${uavsim_method_sources}
   fine_cost.cpp
   grid_cells.cpp
   method.cpp
@@ -24,14 +29,6 @@ add_library(uavsim_planner STATIC
   cost/split_sum.cpp
   cost/threat_density.cpp
   cost/threat_sums.cpp
-  methods/baseline/baseline_methods.cpp
-  methods/baseline/grid_search.cpp
-  methods/baseline/ompl_search.cpp
-  methods/paper/apf.cpp
-  methods/lead_in.cpp
-  methods/paper/paper_method.cpp
-  methods/refined/path_optimiser.cpp
-  methods/refined/refined_method.cpp
   roadmap/dijkstra.cpp
   roadmap/roadmap_border.cpp
   roadmap/threat_region.cpp

@@ -36,6 +36,17 @@ struct PlanPart {
 
 std::string_view toString(PlanPart::Kind k);
 
+/// What a plan is asked for: Planner::plan's one argument.
+struct PlanRequest {
+  Vec2 start = Vec2::Zero();
+  Vec2 goal = Vec2::Zero();
+  /// The UAV's heading at the start (rad), which the first connector must respect; NaN: free.
+  double headingRad = NAN;
+  /// Also measure the found plan with the yardstick every method is judged by (costFine of the
+  /// plan and its parts, fine_cost.h), outside the plan's planningMs.
+  bool yardstick = false;
+};
+
 struct Plan {
   Method method = Method::Paper;  ///< which method made it
   PlanStatus status = PlanStatus::NoSafePath;
@@ -54,6 +65,8 @@ struct Plan {
   bool startInsideThreatRegion = false;
   bool goalInsideThreatRegion = false;
   double minRadarMargin = INFINITY;  ///< clearMargin of the path, km
+  /// Wall time the method took, ms (Planner::plan measures it; the yardstick is left out).
+  double planningMs = 0.0;
 
   bool found() const { return status == PlanStatus::Found; }
   double length() const { return cost.fuel; }

@@ -1,9 +1,10 @@
 #include "planner/planner.h"
 
+#include <chrono>
+
 #include "planner/corridor/corridor_graph.h"
-#include "planner/methods/baseline/baseline_methods.h"
-#include "planner/methods/paper/paper_method.h"
-#include "planner/methods/refined/refined_method.h"
+#include "planner/fine_cost.h"
+#include "planner/method_registry.h"
 #include "planner/parallel_for.h"
 #include "planner/roadmap/threat_region.h"
 #include "planner/roadmap/voronoi_updater.h"
@@ -94,31 +95,20 @@ void Planner::setWeight(double k) {
   graph_ = Graph(static_cast<uint32_t>(map.nodes.size()), ends, weights);
 }
 
-Plan Planner::plan(const Vec2& start, const Vec2& goal, double initialHeading) const {
-  return plan(params_.method, start, goal, initialHeading);
+Plan Planner::plan(const PlanRequest& request) const {
+  return plan(params_.method, request);
 }
 
-Plan Planner::plan(Method method, const Vec2& start, const Vec2& goal,
-                   double initialHeading) const {
-  Plan plan;
-  switch (method) {
-    case Method::Paper:
-      plan = planPaper(*this, start, goal, initialHeading);
-      break;
-    case Method::Refined:
-      plan = planRefined(*this, start, goal, initialHeading);
-      break;
-    case Method::Grid:
-      plan = planGridMethod(*this, start, goal);
-      break;
-    case Method::RrtStar:
-      plan = planRrtStarMethod(*this, start, goal);
-      break;
-  }
+Plan Planner::plan(Method method, const PlanRequest& request) const {
+  const auto t0 = std::chrono::steady_clock::now();
+  Plan plan = method.entry().plan(*this, request);
   plan.method = method;
   plan.k = params_.k;
-  plan.startInsideThreatRegion = insideThreatRegion(start);
-  plan.goalInsideThreatRegion = insideThreatRegion(goal);
+  plan.startInsideThreatRegion = insideThreatRegion(request.start);
+  plan.goalInsideThreatRegion = insideThreatRegion(request.goal);
+  plan.planningMs =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  if (request.yardstick) addFineCost(costModel(), pieceLength_, plan);
   return plan;
 }
 

@@ -138,11 +138,11 @@ class Planner {
   ThreatUpdate apply(const std::vector<ThreatChange>& changes);
   static constexpr size_t kChangesBeforeRebuild = 64;
 
-  /// Plans from start to goal with params().method. initialHeading (rad) is the UAV's heading
-  /// at the start, which the first connector must respect; NaN leaves it free.
-  Plan plan(const Vec2& start, const Vec2& goal, double initialHeading = NAN) const;
+  /// Plans with params().method: the method's plan, its planningMs, and the yardstick when
+  /// asked for.
+  Plan plan(const PlanRequest& request) const;
   /// The same with a chosen method (`uavsim compare` plans one leg with each).
-  Plan plan(Method method, const Vec2& start, const Vec2& goal, double initialHeading) const;
+  Plan plan(Method method, const PlanRequest& request) const;
 
  private:
   /// Everything derived from field_ (the index and sums being built already).

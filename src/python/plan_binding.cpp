@@ -2,8 +2,7 @@
 
 #include <pybind11/numpy.h>
 
-#include "planner/fine_cost.h"
-#include "planner/method.h"
+#include "planner/method_registry.h"
 #include "planner/planner.h"
 #include "python/arguments.h"
 #include "python/interruptible.h"
@@ -62,10 +61,8 @@ py::dict plan(const py::object& scenario, const py::object& target, const py::ob
   // Ctrl-C returns at once; the planner has no points to stop at inside.
   const planner::Plan p = runInterruptibly<planner::Plan>([sc, goal] {
     const planner::Planner planner(sc->threats, sc->planner);
-    planner::Plan found =
-        planner.plan(sc->uav.start, sc->targets[goal].position, sc->uav.headingRad);
-    planner::addFineCost(planner.costModel(), planner.costPieceLength(), found);
-    return found;
+    return planner.plan(
+        {sc->uav.start, sc->targets[goal].position, sc->uav.headingRad, /*yardstick=*/true});
   });
   py::dict out = pythonFromJson(sim::planJson(p, false));
   out["target"] = sc->targets[goal].id;
@@ -76,23 +73,44 @@ py::dict plan(const py::object& scenario, const py::object& target, const py::ob
 }  // namespace
 
 void bindPlan(py::module_& m) {
+  // The method names from the registry (pybind11 copies the text).
+  const std::string doc =
+      "plan(scenario, target=1, method=None, k=None) -> dict\n\n"
+      "Plans from the scenario's start to a target (a 1-based number, an int or NumPy "
+      "integer, or an id) with a method (" +
+      planner::methodNameList(", ") +
+      "; uavsim.methods() describes them; default the "
+      "scenario's) at weight k in [0, 1] (default the scenario's). Returns `uavsim plan "
+      "--json`'s fields: 'status', 'reason', 'k', 'cost' (fuel, radar, sam, threat, total), "
+      "'cost_fine' (the comparison's yardstick), 'length_km', 'min_radar_margin_km', 'parts', "
+      "'target' (its id), and 'path', an N x 2 NumPy array of points in km. The GIL is "
+      "released while planning, and Ctrl-C returns at once (the plan is finished in the "
+      "background and dropped).\n\n"
+      "Raises:\n"
+      "  TypeError: scenario is not a Scenario; target is not an int or str (a bool or a "
+      "float is not a target number); method is not a str; k is not a number.\n"
+      "  ValueError: target out of 1 .. number of targets, or no target has that id; an "
+      "unknown method (the message lists the known ones); k NaN or outside [0, 1].\n"
+      "  KeyboardInterrupt: Ctrl-C (SIGINT) while planning.";
   m.def("plan", &plan, py::arg("scenario"), py::arg("target") = 1, py::arg("method") = py::none(),
-        py::arg("k") = py::none(),
-        "plan(scenario, target=1, method=None, k=None) -> dict\n\n"
-        "Plans from the scenario's start to a target (a 1-based number, an int or NumPy "
-        "integer, or an id) with a method ('paper', 'refined', 'grid', 'rrtstar'; default the "
-        "scenario's) at weight k in [0, 1] (default the scenario's). Returns `uavsim plan "
-        "--json`'s fields: 'status', 'reason', 'k', 'cost' (fuel, radar, sam, threat, total), "
-        "'cost_fine' (the comparison's yardstick), 'length_km', 'min_radar_margin_km', 'parts', "
-        "'target' (its id), and 'path', an N x 2 NumPy array of points in km. The GIL is "
-        "released while planning, and Ctrl-C returns at once (the plan is finished in the "
-        "background and dropped).\n\n"
-        "Raises:\n"
-        "  TypeError: scenario is not a Scenario; target is not an int or str (a bool or a "
-        "float is not a target number); method is not a str; k is not a number.\n"
-        "  ValueError: target out of 1 .. number of targets, or no target has that id; an "
-        "unknown method (the message lists the known ones); k NaN or outside [0, 1].\n"
-        "  KeyboardInterrupt: Ctrl-C (SIGINT) while planning.");
+        py::arg("k") = py::none(), doc.c_str());
+  m.def(
+      "methods",
+      [] {
+        py::list out;
+        for (const planner::MethodEntry& row : planner::methodRegistry()) {
+          py::dict d;
+          d["name"] = std::string(row.name);
+          d["description"] = std::string(row.description);
+          d["settings_key"] = std::string(row.settingsKey);
+          out.append(d);
+        }
+        return out;
+      },
+      "methods() -> list[dict]\n\n"
+      "The planning methods, in registry order: each a dict of 'name' (what plan()'s method= "
+      "and a scenario's planner.method take), 'description' and 'settings_key' (the scenario "
+      "object of its settings, or '').");
 }
 
 }  // namespace uav::python

@@ -55,6 +55,9 @@ def plan(
 ) -> dict[str, Any]:
     """Raises TypeError, ValueError, KeyboardInterrupt."""
 
+def methods() -> list[dict[str, str]]:
+    """[{'name', 'description', 'settings_key'}, ...] in registry order."""
+
 class World:
     """One call at a time: another thread's call raises RuntimeError 'World is busy in another
     thread'."""

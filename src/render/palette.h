@@ -52,13 +52,6 @@ inline constexpr Color flownTrack = Color::hex(0x1A1A1A);      ///< where the UA
 inline constexpr float plannedWidthPx = 1.3f;                  ///< planned paths: thin
 inline constexpr float flownWidthPx = 2.6f;                    ///< flown path: thick
 
-// The comparison figure (`uavsim compare`): one colour per planning method, far from the green
-// and red of the mission tracks and from each other (a colour-blind-safe set).
-inline constexpr Color methodPaper = Color::hex(0x0072B2);    ///< blue, dashed
-inline constexpr Color methodRefined = Color::hex(0xD55E00);  ///< vermilion, solid, thick
-inline constexpr Color methodGrid = Color::hex(0x009E73);     ///< bluish green, dotted
-inline constexpr Color methodRrtStar = Color::hex(0xCC79A7);  ///< reddish purple, solid
-
 // Targets and UAV.
 inline constexpr Color targetFill = Color::hex(0xE00000);  ///< red diamond
 inline constexpr Color targetStroke = Color::hex(0x700000);

@@ -12,7 +12,7 @@
 #include <string_view>
 #include <unordered_map>
 
-#include "planner/grid_cells.h"
+#include "planner/method_registry.h"
 #include "sim/json_reader.h"
 
 namespace uav::sim {
@@ -685,30 +685,24 @@ void checkPositions(const Draft& draft, Problems& problems) {
   }
 }
 
-/// The grid method's cells must fit in memory and time: at most 4e6 of the battlefield. Checked
-/// only when the grid method is the scenario's (another method never reads the setting; the
-/// command line's --method grid checks it then, cli::applyMethod); a grid sized from the field
-/// always fits.
-/// Why `method`'s settings in `sc` cannot be used on its battlefield (the grid method's explicit
-/// cell_km), or "" when they can: the one rule of the loader and of checkMethodSettings.
-std::string methodSettingsProblem(planner::Method method, const Scenario& sc) {
-  if (method != planner::Method::Grid || !(sc.planner.grid.cellKm > 0.0)) return "";
-  return planner::gridCellProblem(sc.threats.battlefield, sc.planner.grid.cellKm);
-}
-
-void checkGridCells(const Draft& draft, Problems& problems) {
+/// A method's settings must be usable on the battlefield (the grid method's explicit cell_km
+/// must give at most 4e6 cells; method_registry.h). Checked only for the scenario's method
+/// (another method never reads them; the command line's --method checks its own,
+/// cli::applyMethod).
+void checkMethodSettings(const Draft& draft, Problems& problems) {
   if (!draft.battlefieldOk) return;
-  const std::string why = methodSettingsProblem(draft.scenario.planner.method, draft.scenario);
-  if (!why.empty()) problems.add("planner.grid.cell_km", why);
+  const Scenario& sc = draft.scenario;
+  if (auto p =
+          planner::methodSettingsProblem(sc.planner.method, sc.planner, sc.threats.battlefield))
+    problems.add(p->key, p->why);
 }
 
 }  // namespace
 
 void checkMethodSettings(planner::Method method, const Scenario& sc, const std::string& how) {
-  const std::string why = methodSettingsProblem(method, sc);
-  if (!why.empty())
-    throw ScenarioError(
-        {sc.sourcePath + ": planner.grid.cell_km: " + why + " (the grid method, " + how + ")"});
+  if (auto p = planner::methodSettingsProblem(method, sc.planner, sc.threats.battlefield))
+    throw ScenarioError({sc.sourcePath + ": " + p->key + ": " + p->why + " (the " +
+                         std::string(method.name()) + " method, " + how + ")"});
 }
 
 namespace {
@@ -836,7 +830,7 @@ Scenario parseScenario(const std::string& jsonText, const std::string& sourceNam
 
   applyDefaultGains(draft);
   checkPositions(draft, problems);
-  checkGridCells(draft, problems);
+  checkMethodSettings(draft, problems);
   checkIds(draft, problems);
   checkKillZones(draft, problems);
   const std::vector<const EventDraft*> timeline = checkEventTimeline(draft, problems);

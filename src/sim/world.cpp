@@ -7,8 +7,6 @@
 #include <numbers>
 #include <sstream>
 
-#include "planner/fine_cost.h"
-
 namespace uav::sim {
 namespace {
 
@@ -316,7 +314,7 @@ int World::chooseNextTarget() {
   for (size_t i = 0; i < targets_.size(); ++i) {
     if (targets_[i].hit) continue;
     if (scenario_.sim.order == TargetOrder::Scenario) return static_cast<int>(i);
-    const planner::Plan p = planner_->plan(uav_.position, targets_[i].known, uav_.heading);
+    const planner::Plan p = planner_->plan({uav_.position, targets_[i].known, uav_.heading});
     if (p.found() && p.total < bestCost) {  // strict: ties keep the scenario order
       bestCost = p.total;
       best = static_cast<int>(i);
@@ -346,11 +344,8 @@ void World::replan(ReplanReason reason) {
     r.goal = targets_[target].known;
     const bool newLeg = target != current_ || !legStarted_;
     r.initialOfLeg = newLeg;
-    const auto t0 = Clock::now();
-    r.plan = planner_->plan(uav_.position, r.goal, uav_.heading);
-    r.planningMs = msBetween(t0, Clock::now());
-    // The yardstick every method is judged by, outside the planning time.
-    planner::addFineCost(planner_->costModel(), planner_->costPieceLength(), r.plan);
+    r.plan = planner_->plan({uav_.position, r.goal, uav_.heading, /*yardstick=*/true});
+    r.planningMs = r.plan.planningMs;
     const bool found = r.plan.found();
     if (!found)
       failures +=

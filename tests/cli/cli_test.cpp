@@ -605,3 +605,40 @@ TEST(Cli, CompareRefusesBadMethodsAndWritesNothing) {
 }
 
 }  // namespace
+
+namespace {
+
+// The method registry, as the program shows it and as docs/planner.md carries it.
+TEST(Cli, MethodsListsTheRegistryAndDocsPlannerCarriesTheSameTable) {
+  const Result markdown = run("methods --markdown");
+  ASSERT_EQ(markdown.status, 0) << markdown.out;
+  const std::string doc = uav::test::slurp("docs/planner.md");
+  const std::string begin = "<!-- uavsim methods --markdown -->\n", end = "<!-- end -->";
+  const size_t from = doc.find(begin);
+  ASSERT_NE(from, std::string::npos) << "docs/planner.md has no methods table";
+  const size_t to = doc.find(end, from);
+  ASSERT_NE(to, std::string::npos);
+  EXPECT_EQ(doc.substr(from + begin.size(), to - from - begin.size()), markdown.out)
+      << "run `uavsim methods --markdown` and paste it into docs/planner.md";
+
+  const Result json = run("methods --json");
+  ASSERT_EQ(json.status, 0) << json.out;
+  const nlohmann::json rows = nlohmann::json::parse(json.out);
+  ASSERT_GE(rows.size(), 4u);
+  EXPECT_EQ(rows[0]["name"], "paper");
+  EXPECT_EQ(rows[2]["settings_key"], "planner.grid");
+
+  // --method's help and its refusal name every method of the registry.
+  const Result help = run("plan --help");
+  for (const auto& row : rows)
+    EXPECT_NE(help.out.find(row["name"].get<std::string>()), std::string::npos) << row;
+  const Result bad =
+      run("compare scenarios/paper-fig4.json --out /tmp/uavsim-cli-test-x "
+          "--methods paper,astar");
+  EXPECT_EQ(bad.status, 2) << bad.out;
+  EXPECT_NE(bad.out.find("\"astar\" is not a method (paper, refined, grid, rrtstar)"),
+            std::string::npos)
+      << bad.out;
+}
+
+}  // namespace

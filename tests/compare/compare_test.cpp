@@ -111,7 +111,7 @@ TEST(CompareEvaluator, CommonYardstickIsThePlannersRuleForFlownLegs) {
   one.sams.push_back({"S", {500.0, 480.0}, 5.0, 100.0, 100.0});
   const Planner direct(one, planner::PlannerParams{});
   const Vec2 a{50.0, 60.0}, b{950.0, 900.0};
-  const planner::Plan plan = direct.plan(a, b);
+  const planner::Plan plan = direct.plan({a, b});
   ASSERT_TRUE(plan.found()) << plan.reason;
   ASSERT_EQ(plan.parts.size(), 1u);
   EXPECT_EQ(plan.parts[0].kind, planner::PlanPart::Kind::Direct);
@@ -121,7 +121,7 @@ TEST(CompareEvaluator, CommonYardstickIsThePlannersRuleForFlownLegs) {
 
   const Planner paperPlanner(paper().threats, paper().planner);
   for (const sim::TargetSpec& t : paper().targets) {
-    const planner::Plan p = paperPlanner.plan(paper().uav.start, t.position);
+    const planner::Plan p = paperPlanner.plan({paper().uav.start, t.position});
     ASSERT_TRUE(p.found()) << t.id;
     for (const planner::PlanPart& part : p.parts) {
       if (part.kind == planner::PlanPart::Kind::Route) continue;
@@ -142,7 +142,7 @@ TEST(CompareEvaluator, CommonYardstickOnPaperRoutesDiffersFromPlanTotal) {
   const Planner planner(paper().threats, paper().planner);
   for (size_t i = 0; i < paper().targets.size(); ++i) {
     const Vec2 goal = paper().targets[i].position;
-    const planner::Plan plan = planner.plan(paper().uav.start, goal);
+    const planner::Plan plan = planner.plan({paper().uav.start, goal});
     ASSERT_TRUE(plan.found());
     const PathMetrics m = evaluatePath(paper().threats, plan.path, paper().uav.start, goal,
                                        planner.costPieceLength(), plan.k);

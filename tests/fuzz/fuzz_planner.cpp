@@ -20,7 +20,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const Vec2 start = uav::fuzz::decodePoint(in, extent);
   const Vec2 goal = uav::fuzz::decodePoint(in, extent);
   PlannerParams params;
-  params.method = static_cast<Method>(in.below(4));
+  params.method = Method::all()[in.below(4)];  // the four built-ins: the corpus keeps its meaning
   params.k = in.unit();
   params.allowDirect = in.flag();
   params.rrtstar.iterations = 300;  // a budget, not logic: kept small
@@ -29,7 +29,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const double heading = in.flag() ? NAN : in.in(-std::numbers::pi, std::numbers::pi);
 
   const Planner planner(field, params);
-  const Plan plan = planner.plan(start, goal, heading);
+  const Plan plan = planner.plan({start, goal, heading});
   const std::string what = std::string(toString(params.method)) + ": " + plan.reason;
 
   const double tol = 1e-9 * std::max(1.0, field.battlefield.diagonal());

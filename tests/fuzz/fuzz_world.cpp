@@ -34,7 +34,8 @@ bool decodeScenario(ByteReader& in, Scenario& sc) {
   sc.sim.dt = in.in(0.1, 30.0);
   sc.sim.timeLimit = 1e6;
   sc.sim.order = in.flag() ? TargetOrder::LeastCost : TargetOrder::Scenario;
-  sc.planner.method = static_cast<uav::planner::Method>(in.below(4));
+  sc.planner.method =
+      uav::planner::Method::all()[in.below(4)];  // the built-ins, as the corpus has it
   sc.planner.k = in.unit();
   sc.planner.rrtstar.iterations = 300;
   sc.planner.grid.cellKm = size / 48;

@@ -27,7 +27,7 @@ TEST(BaselineMethods, GridAndRrtStarPlanThePaperLegsSafely) {
     sc.planner.method = m;
     const Planner planner(sc.threats, sc.planner);
     for (const sim::TargetSpec& t : sc.targets) {
-      const Plan plan = planner.plan(sc.uav.start, t.position, sc.uav.headingRad);
+      const Plan plan = planner.plan({sc.uav.start, t.position, sc.uav.headingRad});
       EXPECT_EQ(plan.method, m);
       expectSafePlan(planner.field(), plan, sc.uav.start, t.position);
     }
@@ -43,16 +43,16 @@ TEST(BaselineMethods, RrtStarIsDeterministicForASeed) {
   p.rrtstar.iterations = 1500;
   const Planner planner(f, p);
   const Vec2 s{10, 10}, g{990, 985};
-  const Plan first = planner.plan(s, g);
+  const Plan first = planner.plan({s, g});
   expectSafePlan(f, first, s, g);
   // Something else in between that draws from OMPL's global stream.
   OmplOptions timed;
   timed.timeBudget = 0.02;
   (void)planOmpl(f, s, {500, 990}, 0.5, timed);
-  const Plan again = Planner(f, p).plan(s, g);
+  const Plan again = Planner(f, p).plan({s, g});
   EXPECT_EQ(first.path, again.path);
   p.rrtstar.seed = 2;
-  const Plan other = Planner(f, p).plan(s, g);
+  const Plan other = Planner(f, p).plan({s, g});
   expectSafePlan(f, other, s, g);
   EXPECT_NE(first.path, other.path);
 }
@@ -65,13 +65,13 @@ TEST(BaselineMethods, ReportEndsInKillZonesAndFailuresByName) {
     PlannerParams p;
     p.method = m;
     const Planner planner(f, p);
-    EXPECT_EQ(planner.plan({50, 45}, {90, 90}).status, PlanStatus::StartInKillZone);
-    EXPECT_EQ(planner.plan({5, 5}, {50, 55}).status, PlanStatus::GoalInKillZone);
+    EXPECT_EQ(planner.plan({{50, 45}, {90, 90}}).status, PlanStatus::StartInKillZone);
+    EXPECT_EQ(planner.plan({{5, 5}, {50, 55}}).status, PlanStatus::GoalInKillZone);
   }
   PlannerParams p;
   p.method = Method::RrtStar;
   p.rrtstar.iterations = 1;
-  const Plan plan = Planner(f, p).plan({5, 5}, {95, 95});
+  const Plan plan = Planner(f, p).plan({{5, 5}, {95, 95}});
   EXPECT_EQ(plan.status, PlanStatus::NoSafePath);
   EXPECT_NE(plan.reason.find("raise planner.rrtstar.iterations"), std::string::npos) << plan.reason;
 }

@@ -20,7 +20,7 @@ Plan planWith(Method m, const ThreatField& f, const Vec2& s, const Vec2& g, doub
   PlannerParams p;
   p.method = m;
   p.k = k;
-  return Planner(f, p).plan(s, g);
+  return Planner(f, p).plan({s, g});
 }
 
 void expectSafe(const ThreatField& f, const Plan& plan, const Vec2& s, const Vec2& g,

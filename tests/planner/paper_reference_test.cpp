@@ -32,7 +32,7 @@ TEST(PaperReference, EveryPlanOfTheScenariosIsAsBefore) {
     sc.planner.k = k;
     const Planner planner(sc.threats, sc.planner);
     const Plan plan =
-        planner.plan(sc.uav.start, sc.targets.at(target - 1).position, sc.uav.headingRad);
+        planner.plan({sc.uav.start, sc.targets.at(target - 1).position, sc.uav.headingRad});
     EXPECT_EQ(std::string(toString(plan.status)), r["status"].get<std::string>());
     if (!plan.found()) continue;
     EXPECT_EQ(plan.cost.fuel, r["cost"]["fuel"].get<double>());

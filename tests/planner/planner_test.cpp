@@ -37,7 +37,7 @@ TEST(Planner, PaperScenarioPlanReachesTargetOneSafely) {
   const Planner planner(sc.threats, sc.planner);
   const Vec2 goal = sc.targets.at(0).position;
   EXPECT_FALSE(planner.insideThreatRegion(sc.uav.start)) << "the paper's start lies outside";
-  const Plan plan = planner.plan(sc.uav.start, goal, sc.uav.headingRad);
+  const Plan plan = planner.plan({sc.uav.start, goal, sc.uav.headingRad});
   expectSafePlan(planner, plan, sc.uav.start, goal);
   ASSERT_EQ(plan.parts.size(), 3u);
   EXPECT_EQ(plan.parts[0].kind, PlanPart::Kind::StartConnector);
@@ -62,7 +62,7 @@ TEST(Planner, EveryPlanKeepsClearOfKillZonesOnRandomFields) {
     const ThreatField f = testing::randomField(seed, 12, 3);
     const Planner planner(f, PlannerParams{});
     const Vec2 start{5, 5}, goal{995, 990};
-    const Plan plan = planner.plan(start, goal);
+    const Plan plan = planner.plan({start, goal});
     if (plan.status == PlanStatus::Found) {
       ++found;
       expectSafePlan(planner, plan, start, goal);
@@ -82,7 +82,7 @@ void expectMonotoneInK(const ThreatField& f, PlannerParams params, const Vec2& s
   for (int i = 0; i <= 10; ++i) {
     params.k = i / 10.0;
     const Planner planner(f, params);
-    const Plan plan = planner.plan(start, goal, heading);
+    const Plan plan = planner.plan({start, goal, heading});
     ASSERT_EQ(plan.status, PlanStatus::Found) << "k=" << params.k << ": " << plan.reason;
     const double threat = plan.cost.radar + plan.cost.sam;
     EXPECT_LE(threat, lastThreat * (1 + 1e-9)) << "k=" << params.k;
@@ -103,7 +103,7 @@ TEST(Planner, ThreatNeverRisesAndLengthNeverFallsWithKOnRandomFields) {
   for (uint64_t seed = 100; seed < 110; ++seed) {
     const ThreatField f = testing::randomField(seed, 10, 3);
     const Planner probe(f, PlannerParams{});
-    if (!probe.plan({5, 500}, {995, 500}).found()) continue;
+    if (!probe.plan({{5, 500}, {995, 500}}).found()) continue;
     expectMonotoneInK(f, PlannerParams{}, {5, 500}, {995, 500}, NAN);
   }
 }
@@ -112,9 +112,9 @@ TEST(Planner, KVisiblyTradesLengthForThreatOnPaperScenario) {
   const sim::Scenario sc = sim::loadScenario(kPaperScenario);
   PlannerParams p = sc.planner;
   p.k = 0.0;
-  const Plan cheap = Planner(sc.threats, p).plan(sc.uav.start, sc.targets[0].position);
+  const Plan cheap = Planner(sc.threats, p).plan({sc.uav.start, sc.targets[0].position});
   p.k = 1.0;
-  const Plan safe = Planner(sc.threats, p).plan(sc.uav.start, sc.targets[0].position);
+  const Plan safe = Planner(sc.threats, p).plan({sc.uav.start, sc.targets[0].position});
   ASSERT_TRUE(cheap.found() && safe.found());
   EXPECT_GT(safe.length(), cheap.length() * 1.02) << "the fearful plan should fly farther";
   EXPECT_LT(safe.cost.threat(), cheap.cost.threat() * 0.9) << "and meet less threat";
@@ -127,7 +127,7 @@ TEST(Planner, SetWeightEqualsAFreshPlanner) {
   reused.setWeight(0.9);
   p.k = 0.9;
   const Planner fresh(f, p);
-  const Plan a = reused.plan({5, 5}, {990, 990}), b = fresh.plan({5, 5}, {990, 990});
+  const Plan a = reused.plan({{5, 5}, {990, 990}}), b = fresh.plan({{5, 5}, {990, 990}});
   ASSERT_EQ(a.status, b.status);
   EXPECT_EQ(a.path, b.path);
   EXPECT_EQ(a.total, b.total);
@@ -137,8 +137,8 @@ TEST(Planner, StartOrGoalInKillZoneIsAStatus) {
   ThreatField f = testing::randomField(3, 8, 0);
   const Planner planner(f, PlannerParams{});
   const Vec2 radar = f.radars[0].position;
-  EXPECT_EQ(planner.plan(radar, {990, 990}).status, PlanStatus::StartInKillZone);
-  EXPECT_EQ(planner.plan({990, 990}, radar).status, PlanStatus::GoalInKillZone);
+  EXPECT_EQ(planner.plan({radar, {990, 990}}).status, PlanStatus::StartInKillZone);
+  EXPECT_EQ(planner.plan({{990, 990}, radar}).status, PlanStatus::GoalInKillZone);
 }
 
 TEST(Planner, GoalWalledInByKillZonesHasNoSafePath) {
@@ -153,7 +153,7 @@ TEST(Planner, GoalWalledInByKillZonesHasNoSafePath) {
   f.radars.push_back({"O1", {150, 150}, 30, 1e9});
   f.radars.push_back({"O2", {850, 150}, 30, 1e9});
   const Planner planner(f, PlannerParams{});
-  const Plan plan = planner.plan({50, 950}, {500, 500});
+  const Plan plan = planner.plan({{50, 950}, {500, 500}});
   EXPECT_EQ(plan.status, PlanStatus::NoSafePath);
   EXPECT_FALSE(plan.reason.empty());
 }
@@ -164,7 +164,7 @@ TEST(Planner, NoRoadmapFallsBackToOneApfLeg) {
   f.radars.push_back({"A", {500, 500}, 50, 1e9});
   const Planner planner(f, PlannerParams{});
   ASSERT_TRUE(planner.roadmap().edges.empty());
-  const Plan plan = planner.plan({100, 480}, {900, 520});
+  const Plan plan = planner.plan({{100, 480}, {900, 520}});
   expectSafePlan(planner, plan, {100, 480}, {900, 520});
   ASSERT_EQ(plan.parts.size(), 1u);
   EXPECT_EQ(plan.parts[0].kind, PlanPart::Kind::Direct);

@@ -79,7 +79,7 @@ void expectSameRoadmap(const Planner& updated, const Planner& rebuilt) {
 /// The same plan: status, path point by point (node ids differ, geometry must not), cost.
 void expectSamePlan(const Planner& updated, const Planner& rebuilt, const Vec2& from,
                     const Vec2& to) {
-  const Plan pu = updated.plan(from, to), pr = rebuilt.plan(from, to);
+  const Plan pu = updated.plan({from, to}), pr = rebuilt.plan({from, to});
   ASSERT_EQ(pu.status, pr.status);
   if (pr.status != PlanStatus::Found) return;
   const Polyline& a = pu.path;

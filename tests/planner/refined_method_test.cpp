@@ -28,7 +28,7 @@ Plan refined(const ThreatField& f, double k, const Vec2& s, const Vec2& g, doubl
   PlannerParams p;
   p.k = k;
   p.method = Method::Refined;
-  return Planner(f, p).plan(s, g, heading);
+  return Planner(f, p).plan({s, g, heading});
 }
 
 // Ten radars well away from the diagonal: the straight line is clear by 265 km or more.
@@ -55,7 +55,7 @@ TEST(RefinedMethod, AtKZeroTheStraightLineWhereItIsSafe) {
 
   PlannerParams paper;
   paper.k = 0.0;
-  const Plan p = Planner(f, paper).plan(s, g);
+  const Plan p = Planner(f, paper).plan({s, g});
   ASSERT_TRUE(p.found());
   EXPECT_GT(p.length(), (g - s).norm() * 1.02) << "the paper's route keeps to Voronoi edges";
 }
@@ -103,7 +103,7 @@ TEST(RefinedMethod, AtKZeroOnAHundredRadarsWithinThreeTenthsOfAPercentOfTheShort
     EXPECT_LE(plan.length(), exact * 1.003) << "seed " << seed;
     PlannerParams paper;
     paper.k = 0.0;
-    const Plan p = Planner(f, paper).plan(s, g);
+    const Plan p = Planner(f, paper).plan({s, g});
     if (p.found()) {
       EXPECT_GT(p.length(), plan.length()) << "seed " << seed;
     }
@@ -116,8 +116,8 @@ TEST(RefinedMethod, CheaperThanThePaperMethodOnEveryPaperLegAndWeight) {
     sc.planner.k = k;
     const Planner planner(sc.threats, sc.planner);
     for (const sim::TargetSpec& t : sc.targets) {
-      Plan paper = planner.plan(Method::Paper, sc.uav.start, t.position, sc.uav.headingRad);
-      Plan mine = planner.plan(Method::Refined, sc.uav.start, t.position, sc.uav.headingRad);
+      Plan paper = planner.plan(Method::Paper, {sc.uav.start, t.position, sc.uav.headingRad});
+      Plan mine = planner.plan(Method::Refined, {sc.uav.start, t.position, sc.uav.headingRad});
       expectSafePlan(planner.field(), mine, sc.uav.start, t.position);
       addFineCost(planner.field(), planner.costPieceLength(), paper);
       addFineCost(planner.field(), planner.costPieceLength(), mine);
@@ -141,13 +141,13 @@ TEST(RefinedMethod, SafeDeterministicAndWithinTheTurnLimitFromAnyHeading) {
     PlannerParams p;
     p.method = Method::Refined;
     const Planner planner(f, p);
-    const Plan a = planner.plan(s, g, heading);
+    const Plan a = planner.plan({s, g, heading});
     if (!a.found()) continue;
     expectSafePlan(f, a, s, g);
     const Vec2 d = a.path[1] - a.path[0];
     EXPECT_NEAR(wrapAngle(std::atan2(d.y(), d.x()) - heading), 0.0, 1e-6) << "seed " << seed;
     EXPECT_LE(maxTurnPerKm(a.path), p.apf.maxTurn / p.apf.step * (1 + 1e-9)) << "seed " << seed;
-    const Plan b = Planner(f, p).plan(s, g, heading);
+    const Plan b = Planner(f, p).plan({s, g, heading});
     EXPECT_EQ(a.path, b.path) << "the same request gives the same path, bit for bit";
   }
 }

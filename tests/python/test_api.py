@@ -206,3 +206,18 @@ def test_the_stub_beside_the_module_names_what_the_module_has():
         assert signature.startswith(fn.name + "("), signature
         for a in stub_args:
             assert re.search(r"\b" + a + r"\b", signature), (fn.name, a)
+
+
+def test_methods_lists_the_registry_as_uavsim_methods_does(paper):
+    rows = uavsim.methods()
+    listed = json.loads(subprocess.run([EXE, "methods", "--json"], check=True,
+                                       capture_output=True, text=True).stdout)
+    assert rows == listed
+    names = [r["name"] for r in rows]
+    assert names[:4] == ["paper", "refined", "grid", "rrtstar"]
+    assert all(r["description"] for r in rows)
+    with pytest.raises(ValueError) as refused:
+        uavsim.plan(paper, method="astar")
+    for name in names:
+        assert name in str(refused.value)
+    assert "uavsim.methods()" in uavsim.plan.__doc__

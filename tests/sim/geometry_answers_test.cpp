@@ -150,7 +150,7 @@ TEST(GeometryAnswers, AGridMethodGivenAnUnusableCellAnswersWithoutAllocatingIt) 
   sc.planner.method = planner::Method::Grid;
   sc.planner.grid.cellKm = 0.001;
   const planner::Planner planner(sc.threats, sc.planner);
-  const planner::Plan p = planner.plan(sc.uav.start, sc.targets[0].position, 0.0);
+  const planner::Plan p = planner.plan({sc.uav.start, sc.targets[0].position, 0.0});
   EXPECT_EQ(p.status, planner::PlanStatus::NoSafePath);
   EXPECT_NE(p.reason.find("planner.grid.cell_km"), std::string::npos) << p.reason;
 }

@@ -194,7 +194,7 @@ TEST(World, LeastCostOrderAttacksTheCheapestTargetFirst) {
   int cheapest = -1;
   double least = INFINITY;
   for (size_t i = 0; i < sc.targets.size(); ++i) {
-    const double j = planner.plan(sc.uav.start, sc.targets[i].position, sc.uav.headingRad).total;
+    const double j = planner.plan({sc.uav.start, sc.targets[i].position, sc.uav.headingRad}).total;
     if (j < least) {
       least = j;
       cheapest = static_cast<int>(i);
@@ -249,7 +249,7 @@ TEST(World, APopUpRadarAtScaleUpdatesTheRoadmapInPlaceAndIsAvoided) {
   sc.targets = {target};
   sc.events.clear();
   // Where the first plan would be at 40 % of its way: the pop-up lands on the route.
-  const planner::Polyline route = World(sc).planner().plan(sc.uav.start, target.position).path;
+  const planner::Polyline route = World(sc).planner().plan({sc.uav.start, target.position}).path;
   ASSERT_GE(route.size(), 2u);
   double length = 0.0;
   for (size_t i = 1; i < route.size(); ++i) length += (route[i] - route[i - 1]).norm();
