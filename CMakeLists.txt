@@ -111,6 +111,7 @@ include(GNUInstallDirs)
 
 add_subdirectory(src/io)
 add_subdirectory(src/planner)
+add_subdirectory(src/scenario)
 add_subdirectory(src/sim)
 add_subdirectory(src/render)
 add_subdirectory(src/figure)

@@ -25,7 +25,7 @@
 #include "planner/methods/baseline/grid_search.h"
 #include "planner/methods/baseline/ompl_search.h"
 #include "planner/planner.h"
-#include "sim/scenario.h"
+#include "scenario/scenario.h"
 
 namespace {
 

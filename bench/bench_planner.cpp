@@ -8,7 +8,7 @@
 #include "compare/fields.h"
 #include "planner/corridor/corridor_graph.h"
 #include "planner/planner.h"
-#include "sim/scenario.h"
+#include "scenario/scenario.h"
 
 namespace {
 

@@ -66,7 +66,7 @@ void BM_RenderWritePngSync(benchmark::State& state) {
   const Scene scene = benchScene(false);
   const std::string path = (outDir() / "sync.png").string();
   for (auto _ : state) {
-    if (!writePng(path, renderer().render(scene))) state.SkipWithError("writePng failed");
+    writePng(path, renderer().render(scene));  // throws io::OutputError: the run stops
   }
   setFps(state);
 }

@@ -16,7 +16,7 @@
 #include "render/figure_renderer.h"
 #include "scale_fixture.h"
 #include "scale_scenario.h"
-#include "sim/scenario.h"
+#include "scenario/scenario.h"
 #include "sim/world.h"
 
 namespace {

@@ -18,7 +18,7 @@
 #include "figure/mission_scene.h"
 #include "render/figure_renderer.h"
 #include "render/png_writer.h"
-#include "sim/scenario.h"
+#include "scenario/scenario.h"
 #include "sim/summary.h"
 #include "sim/world.h"
 

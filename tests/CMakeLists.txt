@@ -9,6 +9,7 @@ function(uavsim_test name label)
 endfunction()
 
 add_subdirectory(planner)
+add_subdirectory(scenario)
 add_subdirectory(sim)
 add_subdirectory(render)
 add_subdirectory(figure)

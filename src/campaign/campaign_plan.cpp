@@ -5,8 +5,8 @@
 #include <set>
 #include <sstream>
 
+#include "io/json/json_reader.h"
 #include "io/read_file.h"
-#include "sim/json_reader.h"
 
 namespace uav::campaign {
 
@@ -66,17 +66,17 @@ CampaignPlan::CampaignPlan(CampaignSpec spec) : spec_(std::move(spec)) {
 
   uint64_t hash = fnv1a(0xCBF29CE484222325ull, spec_.document.dump());
   for (const ScenarioFile& f : spec_.scenarioFiles) {
-    const std::string text = io::readWholeFile(f.path).value_or("");
+    const std::string text = io::readWholeFile(f.path);
     hash = fnv1a(fnv1a(hash, f.label + '\0'), text + '\0');
-    sim::json::Problems p(f.path);
-    auto doc = sim::json::parseJson(text, p);
+    io::json::Problems p(f.path);
+    auto doc = io::json::parseJson(text, p);
     for (const std::string& line : p.list()) report(line);
     files_.push_back(doc ? ordered_json::parse(doc->dump()) : ordered_json::object());
   }
   char hex[17];
   std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(hash));
   fingerprint_ = hex;
-  if (!problems.empty()) throw sim::ScenarioError(problems);
+  if (!problems.empty()) throw io::InputError(problems);
 
   // The odometer of the varied values: the first parameter slowest.
   combinations_.push_back({});
@@ -97,7 +97,7 @@ CampaignPlan::CampaignPlan(CampaignSpec spec) : spec_(std::move(spec)) {
   for (size_t c = 0; c < combinations_.size(); ++c) {
     int generated = 0;
     if (spec_.family) {
-      sim::json::Problems p(spec_.sourcePath);
+      io::json::Problems p(spec_.sourcePath);
       families_.push_back(buildFamily(c, p));
       std::string values;
       for (size_t k = 0; k < spec_.vary.size(); ++k)
@@ -145,7 +145,7 @@ CampaignPlan::CampaignPlan(CampaignSpec spec) : spec_(std::move(spec)) {
     };
     try {
       (void)scenario(run);
-    } catch (const sim::ScenarioError& e) {
+    } catch (const io::InputError& e) {
       for (const std::string& line : e.problems()) reportOnce(line);
     } catch (const std::exception& e) {
       reportOnce(e.what());
@@ -155,17 +155,17 @@ CampaignPlan::CampaignPlan(CampaignSpec spec) : spec_(std::move(spec)) {
     if (problems.size() == kMaxReported)
       problems.push_back(spec_.sourcePath + ": (stopped after " + std::to_string(kMaxReported) +
                          " problems)");
-    throw sim::ScenarioError(problems);
+    throw io::InputError(problems);
   }
 }
 
-FamilySpec CampaignPlan::buildFamily(size_t combination, sim::json::Problems& problems) const {
+FamilySpec CampaignPlan::buildFamily(size_t combination, io::json::Problems& problems) const {
   // The file's "generate" as written (a default such as the kill radius, 3 % to 6 % of the
   // size, then follows a varied size_km) with the varied keys set, read by the file's reader.
   json doc = spec_.document.at("generate");
   for (size_t k = 0; k < spec_.vary.size(); ++k)
     if (spec_.vary[k].ofFamily()) doc[spec_.vary[k].key.substr(9)] = combinations_[combination][k];
-  sim::json::ObjectReader r(doc, "generate", problems);
+  io::json::ObjectReader r(doc, "generate", problems);
   return familyFromJson(r);
 }
 
@@ -194,8 +194,8 @@ ordered_json CampaignPlan::scenarioJson(const RunSpec& run) const {
     if (spec_.vary[k].ofFamily()) continue;
     const std::string why = setAtPath(doc, spec_.vary[k].key, values(run)[k]);
     if (!why.empty())
-      throw sim::ScenarioError({spec_.sourcePath + ": vary[" + std::to_string(k) + "].key: \"" +
-                                spec_.vary[k].key + "\": " + why});
+      throw io::InputError({spec_.sourcePath + ": vary[" + std::to_string(k) + "].key: \"" +
+                            spec_.vary[k].key + "\": " + why});
   }
   return doc;
 }

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "campaign/campaign_spec.h"
-#include "sim/scenario.h"
+#include "scenario/scenario.h"
 
 namespace uav::campaign {
 
@@ -26,7 +26,7 @@ class CampaignPlan {
  public:
   /// Expands the campaign and builds every run's scenario once, so that every problem (a bad
   /// file, an override the loader refuses, a family too dense to place targets in) is reported
-  /// before any run starts. Throws sim::ScenarioError listing them (at most 100).
+  /// before any run starts. Throws io::InputError listing them (at most 100).
   explicit CampaignPlan(CampaignSpec spec);
 
   const CampaignSpec& spec() const { return spec_; }
@@ -55,7 +55,7 @@ class CampaignPlan {
   nlohmann::ordered_json scenarioJson(const RunSpec& run) const;
   /// The family with a combination's generate.* values applied (built once per combination);
   /// a value the family's reader refuses is added to `problems`.
-  FamilySpec buildFamily(size_t combination, sim::json::Problems& problems) const;
+  FamilySpec buildFamily(size_t combination, io::json::Problems& problems) const;
 
   CampaignSpec spec_;
   std::vector<nlohmann::ordered_json> files_;  ///< each scenario file, parsed

@@ -17,8 +17,8 @@ using nlohmann::json;
 namespace {
 
 json readJson(const std::string& path) {
-  const std::optional<std::string> text = io::readWholeFile(path);
-  if (!text) return nullptr;
+  const std::optional<std::string> text = io::readFileIfPresent(path);
+  if (!text) return nullptr;                  // a run not finished: its row says so
   return json::parse(*text, nullptr, false);  // discarded (is_discarded) when malformed
 }
 

@@ -147,7 +147,7 @@ void prepareOutput(const CampaignPlan& plan, const CampaignOptions& options) {
   const std::string recordPath = options.outDir + "/campaign.json";
   std::error_code ec;
   if (fs::exists(recordPath, ec)) {
-    const json old = json::parse(io::readWholeFile(recordPath).value_or(""), nullptr, false);
+    const json old = json::parse(io::readFileIfPresent(recordPath).value_or(""), nullptr, false);
     const std::string fingerprint =
         old.is_object() && old.contains("fingerprint") && old["fingerprint"].is_string()
             ? old["fingerprint"].get<std::string>()
@@ -180,8 +180,8 @@ CampaignTotals totalsOf(const SharedState& s, size_t runs) {
 }  // namespace
 
 json finishedSummary(const CampaignPlan& plan, const RunSpec& run, const std::string& runDir) {
-  const std::optional<std::string> text = io::readWholeFile(runDir + "/summary.json");
-  if (!text) return nullptr;
+  const std::optional<std::string> text = io::readFileIfPresent(runDir + "/summary.json");
+  if (!text) return nullptr;  // not run yet
   json summary = json::parse(*text, nullptr, false);
   if (!summary.is_object() || !summary.contains("campaign")) return nullptr;
   const json& c = summary["campaign"];

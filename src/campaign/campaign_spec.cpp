@@ -10,18 +10,18 @@
 #include <set>
 #include <sstream>
 
+#include "io/json/json_reader.h"
 #include "io/read_file.h"
-#include "sim/json_reader.h"
-#include "sim/scenario.h"
+#include "scenario/scenario.h"
 
 namespace uav::campaign {
 
 namespace fs = std::filesystem;
+using io::json::ObjectReader;
+using io::json::Presence;
+using io::json::Problems;
+using io::json::Range;
 using nlohmann::json;
-using sim::json::ObjectReader;
-using sim::json::Presence;
-using sim::json::Problems;
-using sim::json::Range;
 
 namespace {
 
@@ -36,8 +36,8 @@ void readScenarioFiles(ObjectReader& r, const fs::path& base, CampaignSpec& spec
   const json* list = r.array("scenarios", Presence::Optional, "an array of files or globs");
   if (!list) return;
   for (size_t i = 0; i < list->size(); ++i) {
-    const std::string path = sim::json::indexPath(r.pathOf("scenarios"), i);
-    auto pattern = sim::json::readString((*list)[i], path, r.problems(), true);
+    const std::string path = io::json::indexPath(r.pathOf("scenarios"), i);
+    auto pattern = io::json::readString((*list)[i], path, r.problems(), true);
     if (!pattern) continue;
     const fs::path full = fs::path(*pattern).is_absolute() ? fs::path(*pattern) : base / *pattern;
     if (!hasGlobCharacters(*pattern)) {
@@ -118,7 +118,7 @@ void readVariedParameter(const json& value, const std::string& path, Problems& p
         if (n < 0)
           problems.add(r.pathOf("to"), "expected \"to\" >= \"from\" with a positive step");
         else if (n + 1 > double(kMaxValuesPerKey))
-          problems.add(r.pathOf("step"), "gives " + sim::json::formatNumber(n + 1) +
+          problems.add(r.pathOf("step"), "gives " + io::json::formatNumber(n + 1) +
                                              " values, more than " +
                                              std::to_string(kMaxValuesPerKey));
         else
@@ -141,7 +141,7 @@ void readVariedParameter(const json& value, const std::string& path, Problems& p
     if (std::find(keys.begin(), keys.end(), familyKey) == keys.end())
       problems.add(r.pathOf("key"), "\"" + familyKey +
                                         "\" is not a key of \"generate\", expected one of " +
-                                        sim::json::quotedList(keys));
+                                        io::json::quotedList(keys));
     else if (!spec.family)
       problems.add(
           r.pathOf("key"),
@@ -169,8 +169,8 @@ CampaignSpec parseCampaign(const std::string& text, const std::string& sourcePat
   CampaignSpec spec;
   spec.sourcePath = sourcePath;
   Problems problems(sourcePath);
-  const std::optional<json> doc = sim::json::parseJson(text, problems);
-  if (!doc) throw sim::ScenarioError(problems.list());
+  const std::optional<json> doc = io::json::parseJson(text, problems);
+  if (!doc) throw io::InputError(problems.list());
   spec.document = *doc;
   ObjectReader r(*doc, "", problems);
   if (r.valid()) {
@@ -181,7 +181,7 @@ CampaignSpec parseCampaign(const std::string& text, const std::string& sourcePat
     if (auto g = r.object("generate", Presence::Optional)) spec.family = familyFromJson(*g);
     if (const json* vary = r.array("vary", Presence::Optional, "an array of parameters"))
       for (size_t i = 0; i < vary->size(); ++i)
-        readVariedParameter((*vary)[i], sim::json::indexPath("vary", i), problems, spec);
+        readVariedParameter((*vary)[i], io::json::indexPath("vary", i), problems, spec);
     if (auto v = r.integer("repetitions", Presence::Optional, 1, 1000000))
       spec.repetitions = int(*v);
     readKept(r, spec.keep);
@@ -204,21 +204,15 @@ CampaignSpec parseCampaign(const std::string& text, const std::string& sourcePat
     }
     runs *= perCombination;
     if (runs > double(kMaxRuns))
-      problems.add("", "expands to " + sim::json::formatNumber(runs) + " runs, more than " +
+      problems.add("", "expands to " + io::json::formatNumber(runs) + " runs, more than " +
                            std::to_string(kMaxRuns) + ": fewer values or scenarios");
   }
-  if (!problems.empty()) throw sim::ScenarioError(problems.list());
+  if (!problems.empty()) throw io::InputError(problems.list());
   return spec;
 }
 
 CampaignSpec loadCampaign(const std::string& path) {
-  const std::optional<std::string> text = io::readWholeFile(path);
-  std::error_code ec;
-  if (!text)
-    throw sim::ScenarioError({path + ": cannot read the campaign file (" +
-                              (fs::exists(path, ec) ? "not a readable file" : "no such file") +
-                              ")"});
-  return parseCampaign(*text, path);
+  return parseCampaign(io::readWholeFile(path), path);
 }
 
 }  // namespace uav::campaign

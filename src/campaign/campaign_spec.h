@@ -1,7 +1,7 @@
 #pragma once
 /// A campaign file (docs/campaigns.md): which scenarios, which parameters to vary over which
 /// values, how many repetitions and which outputs to keep. Loaded with the scenario loader's
-/// care: every problem is listed at once, as a sim::ScenarioError (exit status 2).
+/// care: every problem is listed at once, as a io::InputError (exit status 2).
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -52,7 +52,7 @@ struct CampaignSpec {
 inline constexpr size_t kMaxRuns = 10000000;
 
 /// Loads and validates a campaign file. Relative scenario paths and globs are relative to the
-/// campaign file's folder. Throws sim::ScenarioError listing every problem.
+/// campaign file's folder. Throws io::InputError listing every problem.
 CampaignSpec loadCampaign(const std::string& path);
 
 /// The same from JSON text; `sourcePath` names the file in messages and anchors relative paths.

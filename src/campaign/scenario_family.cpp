@@ -277,25 +277,25 @@ FamilyKeyNames FamilyKeyNames::asOptions() {
 }
 
 std::string FamilyKeyNames::operator()(const std::string& key) const {
-  if (!options_) return sim::json::childPath(path_, key);
+  if (!options_) return io::json::childPath(path_, key);
   if (key == "family") return "FAMILY";
   std::string option = "--" + key;
   std::replace(option.begin(), option.end(), '_', '-');
   return option;
 }
 
-void checkFamily(const FamilySpec& s, const FamilyKeyNames& names, sim::json::Problems& problems) {
+void checkFamily(const FamilySpec& s, const FamilyKeyNames& names, io::json::Problems& problems) {
   auto bad = [&](const char* key, const std::string& what) { problems.add(names(key), what); };
   const auto& familyList = familyNames();
   if (std::find(familyList.begin(), familyList.end(), s.family) == familyList.end())
     bad("family",
-        "expected one of " + sim::json::quotedList(familyList) + ", got \"" + s.family + "\"");
+        "expected one of " + io::json::quotedList(familyList) + ", got \"" + s.family + "\"");
   if (s.seed > uint64_t(kMaxSeed))
     bad("seed", "expected 0 .. " + std::to_string(kMaxSeed) + ", got " + std::to_string(s.seed));
   if (s.count < 1 || s.count > kMaxCount)
     bad("count", "expected 1 .. " + std::to_string(kMaxCount) + ", got " + std::to_string(s.count));
   if (!(s.sizeKm >= 1.0 && s.sizeKm <= 1.0e6))
-    bad("size_km", "expected 1 .. 1e6 km, got " + sim::json::formatNumber(s.sizeKm));
+    bad("size_km", "expected 1 .. 1e6 km, got " + io::json::formatNumber(s.sizeKm));
   if (s.radars < 0 || s.sams < 0 || s.radars + s.sams > kMaxThreats)
     bad("radars", "expected radars >= 0, sams >= 0 and at most " + std::to_string(kMaxThreats) +
                       " together, got " + std::to_string(s.radars) + " and " +
@@ -303,10 +303,10 @@ void checkFamily(const FamilySpec& s, const FamilyKeyNames& names, sim::json::Pr
   const double rMin = killRadiusMin(s), rMax = killRadiusMax(s);
   if (!(rMin > 0 && rMin <= rMax && rMax <= 0.25 * s.sizeKm))
     bad("kill_radius_km", "expected 0 < MIN <= MAX <= a quarter of " + names("size_km") + ", got " +
-                              sim::json::formatPoint(rMin, rMax));
+                              io::json::formatPoint(rMin, rMax));
   if (s.targetsMin < 1 || s.targetsMin > s.targetsMax || s.targetsMax > kMaxTargets)
     bad("targets", "expected 1 <= MIN <= MAX <= " + std::to_string(kMaxTargets) + ", got " +
-                       sim::json::formatPoint(s.targetsMin, s.targetsMax));
+                       io::json::formatPoint(s.targetsMin, s.targetsMax));
   if (s.moves < 0 || s.moves > kMaxMoves)
     bad("moves", "expected 0 .. " + std::to_string(kMaxMoves) + ", got " + std::to_string(s.moves));
   if (s.popups < 0 || s.popups > kMaxPopups)
@@ -316,24 +316,24 @@ void checkFamily(const FamilySpec& s, const FamilyKeyNames& names, sim::json::Pr
     const auto& methods = planner::methodNames();
     if (std::find(methods.begin(), methods.end(), s.method) == methods.end())
       bad("method",
-          "expected one of " + sim::json::quotedList(methods) + ", got \"" + s.method + "\"");
+          "expected one of " + io::json::quotedList(methods) + ", got \"" + s.method + "\"");
   }
 }
 
 namespace {
 
 /// A name among `options`, in the words of the loader's ObjectReader::choice.
-bool readChoice(const json& v, const std::string& name, sim::json::Problems& problems,
+bool readChoice(const json& v, const std::string& name, io::json::Problems& problems,
                 const std::vector<std::string>& options, std::string& out) {
-  const std::string expected = "one of " + sim::json::quotedList(options);
+  const std::string expected = "one of " + io::json::quotedList(options);
   if (!v.is_string()) {
-    problems.add(name, "expected " + expected + ", got " + sim::json::describeValue(v));
+    problems.add(name, "expected " + expected + ", got " + io::json::describeValue(v));
     return false;
   }
   const std::string s = v.get<std::string>();
   if (std::find(options.begin(), options.end(), s) == options.end()) {
     std::string what = "\"" + s + "\" is not allowed, expected " + expected;
-    const std::string suggestion = sim::json::closestMatch(s, options);
+    const std::string suggestion = io::json::closestMatch(s, options);
     if (!suggestion.empty()) what += " (did you mean \"" + suggestion + "\"?)";
     problems.add(name, what);
     return false;
@@ -343,23 +343,23 @@ bool readChoice(const json& v, const std::string& name, sim::json::Problems& pro
 }
 
 /// A whole number in [lo, hi] into an int.
-bool readCount(const json& v, const std::string& name, sim::json::Problems& problems, int64_t lo,
+bool readCount(const json& v, const std::string& name, io::json::Problems& problems, int64_t lo,
                int64_t hi, int& out) {
-  const auto n = sim::json::readInteger(v, name, problems, lo, hi);
+  const auto n = io::json::readInteger(v, name, problems, lo, hi);
   if (n) out = int(*n);
   return bool(n);
 }
 
 /// "kill_radius_km": a number > 0 or [MIN, MAX]; "targets": a whole number in [1, 5] or
 /// [MIN, MAX]. One number means both. MIN <= MAX is checked by checkFamily.
-bool readRange(const json& v, const std::string& name, sim::json::Problems& problems, bool whole,
+bool readRange(const json& v, const std::string& name, io::json::Problems& problems, bool whole,
                double& lo, double& hi) {
   auto one = [&](const json& x, const std::string& path) -> std::optional<double> {
     if (whole) {
-      const auto n = sim::json::readInteger(x, path, problems, 1, kMaxTargets);
+      const auto n = io::json::readInteger(x, path, problems, 1, kMaxTargets);
       return n ? std::optional<double>(double(*n)) : std::nullopt;
     }
-    return sim::json::readNumber(x, path, problems, sim::json::Range::above(0));
+    return io::json::readNumber(x, path, problems, io::json::Range::above(0));
   };
   if (v.is_number()) {
     const auto x = one(v, name);
@@ -367,8 +367,8 @@ bool readRange(const json& v, const std::string& name, sim::json::Problems& prob
     return bool(x);
   }
   if (v.is_array() && v.size() == 2) {
-    const auto a = one(v[0], sim::json::indexPath(name, 0));
-    const auto b = one(v[1], sim::json::indexPath(name, 1));
+    const auto a = one(v[0], io::json::indexPath(name, 0));
+    const auto b = one(v[1], io::json::indexPath(name, 1));
     if (a && b) {
       lo = *a;
       hi = *b;
@@ -376,18 +376,18 @@ bool readRange(const json& v, const std::string& name, sim::json::Problems& prob
     return a && b;
   }
   problems.add(name, std::string("expected ") + (whole ? "a whole number" : "a number") +
-                         " or [MIN, MAX], got " + sim::json::describeValue(v));
+                         " or [MIN, MAX], got " + io::json::describeValue(v));
   return false;
 }
 
 }  // namespace
 
 bool readFamilyValue(const std::string& key, const json& v, const std::string& name,
-                     sim::json::Problems& problems, FamilySpec& s) {
+                     io::json::Problems& problems, FamilySpec& s) {
   if (key == "family") return readChoice(v, name, problems, familyNames(), s.family);
   if (key == "method") return readChoice(v, name, problems, planner::methodNames(), s.method);
   if (key == "seed") {
-    const auto n = sim::json::readInteger(v, name, problems, 0, kMaxSeed);
+    const auto n = io::json::readInteger(v, name, problems, 0, kMaxSeed);
     if (n) s.seed = uint64_t(*n);
     return bool(n);
   }
@@ -397,7 +397,7 @@ bool readFamilyValue(const std::string& key, const json& v, const std::string& n
   if (key == "moves") return readCount(v, name, problems, 0, kMaxMoves, s.moves);
   if (key == "popups") return readCount(v, name, problems, 0, kMaxPopups, s.popups);
   if (key == "size_km") {
-    const auto x = sim::json::readNumber(v, name, problems, sim::json::Range::closed(1, 1e6));
+    const auto x = io::json::readNumber(v, name, problems, io::json::Range::closed(1, 1e6));
     if (x) s.sizeKm = *x;
     return bool(x);
   }
@@ -411,17 +411,17 @@ bool readFamilyValue(const std::string& key, const json& v, const std::string& n
     return true;
   }
   problems.add(name,
-               "is not a key of a family, expected one of " + sim::json::quotedList(familyKeys()));
+               "is not a key of a family, expected one of " + io::json::quotedList(familyKeys()));
   return false;
 }
 
-FamilySpec familyFromJson(sim::json::ObjectReader& r) {
-  using sim::json::Presence;
+FamilySpec familyFromJson(io::json::ObjectReader& r) {
+  using io::json::Presence;
   FamilySpec s;
   const size_t before = r.problems().size();
   for (const std::string& key : familyKeys()) {
     const bool required = key == "family";
-    const std::string expected = required ? "one of " + sim::json::quotedList(familyNames()) : "";
+    const std::string expected = required ? "one of " + io::json::quotedList(familyNames()) : "";
     if (const json* v = r.get(key, required ? Presence::Required : Presence::Optional, expected))
       readFamilyValue(key, *v, r.pathOf(key), r.problems(), s);
   }
@@ -458,7 +458,7 @@ namespace {
 void writeValue(const ordered_json& v, int indent, std::string& out) {
   const std::string pad(size_t(indent + 2), ' '), closing(size_t(indent), ' ');
   if (v.is_number_float()) {
-    out += sim::json::formatNumber(v.get<double>());
+    out += io::json::formatNumber(v.get<double>());
   } else if (v.is_object() && !v.empty()) {
     out += "{\n";
     size_t i = 0;

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/json_reader.h"
+#include "io/json/json_reader.h"
 
 namespace uav::campaign {
 
@@ -57,16 +57,15 @@ class FamilyKeyNames {
 /// family's values: a campaign file's "generate" object, its varied generate.* values and the
 /// options of `uavsim generate` all go through it.
 bool readFamilyValue(const std::string& key, const nlohmann::json& value, const std::string& name,
-                     sim::json::Problems& problems, FamilySpec& spec);
+                     io::json::Problems& problems, FamilySpec& spec);
 
 /// Reports every problem of a spec, the checks across keys among them (a kill radius beyond a
 /// quarter of the size), each key named by `names`.
-void checkFamily(const FamilySpec& spec, const FamilyKeyNames& names,
-                 sim::json::Problems& problems);
+void checkFamily(const FamilySpec& spec, const FamilyKeyNames& names, io::json::Problems& problems);
 
 /// Reads a spec from a JSON object (a campaign file's "generate"), reporting every problem
 /// (types, ranges, unknown keys, with readFamilyValue) and then checking it as checkFamily does.
-FamilySpec familyFromJson(sim::json::ObjectReader& reader);
+FamilySpec familyFromJson(io::json::ObjectReader& reader);
 
 /// The spec as JSON, the inverse of familyFromJson (recorded in campaign.json).
 nlohmann::json familyToJson(const FamilySpec& spec);

@@ -13,8 +13,8 @@
 #include "io/atomic_file.h"
 #include "render/figure_renderer.h"
 #include "render/png_writer.h"
+#include "scenario/scenario.h"
 #include "sim/json_report.h"
-#include "sim/scenario.h"
 
 namespace uav::cli {
 namespace {
@@ -133,11 +133,7 @@ Runner addCompareCommand(CLI::App& app) {
         {"plans", rows}};
     io::ensureDirectory(opt->out);
     io::writeFileAtomically(opt->out + "/compare.json", summary.dump(2) + "\n");
-    std::string error;
-    if (!render::writePng(opt->out + "/compare.png", image, &error)) {
-      std::cerr << opt->out << "/compare.png: " << error << "\n";
-      return int(kFailed);
-    }
+    render::writePng(opt->out + "/compare.png", image);  // io::OutputError: exit 2
 
     std::printf("scenario %s: %s from (%.0f, %.0f), k = %.2f\n", sc.name.c_str(), target.id.c_str(),
                 sc.uav.start.x(), sc.uav.start.y(), sc.planner.k);

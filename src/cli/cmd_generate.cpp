@@ -12,7 +12,7 @@
 #include "cli/commands.h"
 #include "cli/option_checks.h"
 #include "io/atomic_file.h"
-#include "sim/scenario.h"
+#include "scenario/scenario.h"
 
 namespace uav::cli {
 
@@ -88,7 +88,7 @@ Runner addGenerateCommand(CLI::App& app) {
 
   return [opt, names]() {
     campaign::FamilySpec spec;
-    sim::json::Problems problems("uavsim");
+    io::json::Problems problems("uavsim");
     campaign::readFamilyValue("family", opt->family, names("family"), problems, spec);
     for (const std::string& key : campaign::familyKeys()) {
       const auto given = opt->given.find(key);
@@ -103,13 +103,13 @@ Runner addGenerateCommand(CLI::App& app) {
       try {
         (void)sim::parseScenario(campaign::generateScenario(spec, i).dump(),
                                  campaign::scenarioName(spec, i));
-      } catch (const sim::ScenarioError& e) {
+      } catch (const io::InputError& e) {
         for (const std::string& p : e.problems()) problems.addGeneral(p);
       } catch (const std::exception& e) {
         problems.addGeneral(e.what());
       }
     }
-    if (!problems.empty()) throw sim::ScenarioError(problems.list());
+    if (!problems.empty()) throw io::InputError(problems.list());
     io::ensureDirectory(opt->out);
     for (int i = 0; i < spec.count; ++i) {
       io::writeFileAtomically(opt->out + "/" + campaign::scenarioName(spec, i) + ".json",

@@ -9,7 +9,7 @@
 #include "io/atomic_file.h"
 #include "render/figure_renderer.h"
 #include "render/png_writer.h"
-#include "sim/scenario.h"
+#include "scenario/scenario.h"
 #include "sim/world.h"
 
 namespace uav::cli {

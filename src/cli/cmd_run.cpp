@@ -17,7 +17,7 @@
 #include "io/atomic_file.h"
 #include "io/read_file.h"
 #include "io/run_folder.h"
-#include "sim/scenario.h"
+#include "scenario/scenario.h"
 #include "sim/world.h"
 
 namespace uav::cli {
@@ -112,18 +112,16 @@ Runner addRunCommand(CLI::App& app) {
 
   return [opt]() {
     // Validate everything before writing anything: a bad scenario or option leaves no folder.
-    // Read once: the text run is the text written to scenario.json. loadScenario says why a
-    // file cannot be read.
-    const std::optional<std::string> scenarioText = io::readWholeFile(opt->scenario);
-    sim::Scenario scenario = scenarioText ? sim::parseScenario(*scenarioText, opt->scenario)
-                                          : sim::loadScenario(opt->scenario);
+    // Read once: the text run is the text written to scenario.json.
+    const std::string scenarioText = sim::readScenarioFile(opt->scenario);
+    sim::Scenario scenario = sim::parseScenario(scenarioText, opt->scenario);
     applyMethod(opt->method, scenario);
     std::vector<ExportRequest> exports;
     for (const std::string& e : opt->exports) exports.push_back(parseExport(e));
     if (!exports.empty() && !scenario.geo)
-      throw sim::ScenarioError({opt->scenario + ": geo: missing: --export needs the scenario's "
-                                                "geo origin, \"geo\": {\"origin_deg\": [LAT, LON]} "
-                                                "(docs/scenario-format.md)"});
+      throw io::InputError({opt->scenario + ": geo: missing: --export needs the scenario's "
+                                            "geo origin, \"geo\": {\"origin_deg\": [LAT, LON]} "
+                                            "(docs/scenario-format.md)"});
     checkExportPaths(
         opt->out, exports,
         {{"the --video file", opt->video}, {"the scenario file being run", opt->scenario}},
@@ -170,7 +168,7 @@ Runner addRunCommand(CLI::App& app) {
     // The record, and beside it the scenario as run: `uavsim export RUNDIR` reads both.
     sim::RunOutputOptions outputs;
     outputs.finalRoadmap = !opt->noRoadmap;
-    geo::writeRunRecord(world, opt->out, *scenarioText, outputs);
+    geo::writeRunRecord(world, opt->out, scenarioText, outputs);
     const size_t frames = renderer ? renderer->finish(world) : 0;
     std::vector<std::string> exported;
     for (const ExportRequest& e : exports)

@@ -7,8 +7,8 @@
 #include "cli/method_option.h"
 #include "cli/option_checks.h"
 #include "cli/target_option.h"
+#include "scenario/scenario.h"
 #include "sim/json_report.h"
-#include "sim/scenario.h"
 
 namespace uav::cli {
 

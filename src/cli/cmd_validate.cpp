@@ -4,7 +4,7 @@
 
 #include "cli/commands.h"
 #include "cli/option_checks.h"
-#include "sim/scenario.h"
+#include "scenario/scenario.h"
 
 namespace uav::cli {
 
@@ -33,7 +33,7 @@ Runner addValidateCommand(CLI::App& app) {
         std::cout << file << ": ok (" << sc.threats.radars.size() << " radars, "
                   << sc.threats.sams.size() << " SAM sites, " << sc.targets.size() << " targets, "
                   << sc.events.size() << " events)\n";
-      } catch (const sim::ScenarioError& e) {
+      } catch (const io::InputError& e) {
         printProblems(e.problems(), std::cerr);
         status = kBadInput;
       }

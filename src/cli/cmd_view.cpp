@@ -5,7 +5,7 @@
 #include "cli/method_option.h"
 #include "cli/option_checks.h"
 #include "cli/render_options.h"
-#include "sim/scenario.h"
+#include "scenario/scenario.h"
 #include "viewer/viewer_app.h"
 #include "viewer/x11_window.h"
 

@@ -6,8 +6,8 @@
 #include "cli/option_checks.h"
 #include "geo/run_record.h"
 #include "io/atomic_file.h"
+#include "io/json/json_reader.h"
 #include "io/run_folder.h"
-#include "sim/json_reader.h"
 
 namespace uav::cli {
 namespace {
@@ -86,9 +86,9 @@ std::string exportRun(const std::string& runDir, const ExportRequest& request,
                       const ExportOptions& options) {
   const geo::RunRecord run = geo::loadRunRecord(runDir);
   if (!run.scenario.geo)
-    throw sim::ScenarioError({runDir + "/scenario.json: geo: missing: the scenario has no geo "
-                                       "origin, so its km have no place on the Earth; add \"geo\": "
-                                       "{\"origin_deg\": [LAT, LON]} (docs/scenario-format.md)"});
+    throw io::InputError({runDir + "/scenario.json: geo: missing: the scenario has no geo "
+                                   "origin, so its km have no place on the Earth; add \"geo\": "
+                                   "{\"origin_deg\": [LAT, LON]} (docs/scenario-format.md)"});
   const geo::GeoReference reference(*run.scenario.geo);
   std::string text, what;
   if (request.format == "geojson") {
@@ -101,7 +101,7 @@ std::string exportRun(const std::string& runDir, const ExportRequest& request,
     size_t waypoints = 0;
     text = geo::exportQgcPlan(run, reference, qgc, waypoints);
     what = " (" + std::to_string(waypoints) + " waypoints within " +
-           sim::json::formatNumber(qgc.toleranceM) + " m of the " + options.track + " track)";
+           io::json::formatNumber(qgc.toleranceM) + " m of the " + options.track + " track)";
   }
   io::writeFileAtomically(request.out, text);
   return request.out + ": " + request.format + " of " + run.scenario.name + what;

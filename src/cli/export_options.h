@@ -39,7 +39,7 @@ void checkExportPaths(const std::string& runDir, const std::vector<ExportRequest
                       const std::vector<OtherFile>& others, const std::string& option);
 
 /// Writes RUNDIR's run as `format` into `out` (whole or not at all); returns a line for people.
-/// Throws sim::ScenarioError (exit 2) when the scenario has no `geo` origin or a file of RUNDIR is
+/// Throws io::InputError (exit 2) when the scenario has no `geo` origin or a file of RUNDIR is
 /// bad (geo::loadRunRecord says which and where).
 std::string exportRun(const std::string& runDir, const ExportRequest& request,
                       const ExportOptions& options);

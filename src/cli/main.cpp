@@ -6,7 +6,7 @@
 
 #include "cli/commands.h"
 #include "io/atomic_file.h"
-#include "sim/scenario.h"
+#include "scenario/scenario.h"
 #include "uavsim_version.h"
 
 int main(int argc, char** argv) {
@@ -44,7 +44,7 @@ int main(int argc, char** argv) {
   try {
     for (const auto& [name, run] : commands)
       if (app.got_subcommand(name)) return run();
-  } catch (const uav::sim::ScenarioError& e) {
+  } catch (const uav::io::InputError& e) {
     uav::cli::printProblems(e.problems(), std::cerr);
     return uav::cli::kBadInput;
   } catch (const uav::io::OutputError& e) {  // --out, --video, ...: cannot be written

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "planner/method.h"
-#include "sim/scenario.h"
+#include "scenario/scenario.h"
 
 namespace uav::cli {
 

@@ -5,7 +5,7 @@
 #include <climits>
 #include <cmath>
 
-#include "sim/json_reader.h"
+#include "io/json/json_reader.h"
 
 namespace uav::cli {
 
@@ -71,7 +71,7 @@ NumberRule NumberRule::above(double lo, std::string what) {
 }
 
 std::string NumberRule::describe() const {
-  using sim::json::formatNumber;
+  using io::json::formatNumber;
   const bool hasLo = std::isfinite(lo), hasHi = std::isfinite(hi);
   std::string text = what;
   if (hasLo && hasHi)  // closed: above() has no upper bound
@@ -106,7 +106,7 @@ double parseNumber(const std::string& option, const std::string& text, const Num
   if (rule.whole && std::floor(x) != x) refuse(true);
   const bool aboveLo = rule.loOpen ? x > rule.lo : x >= rule.lo;
   if (!aboveLo || x > rule.hi) refuse(true);
-  if (x > typeMax) refuse(true, " (at most " + sim::json::formatNumber(typeMax) + ")");
+  if (x > typeMax) refuse(true, " (at most " + io::json::formatNumber(typeMax) + ")");
   return x;
 }
 

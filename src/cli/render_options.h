@@ -4,7 +4,7 @@
 #include <string>
 
 #include "figure/mission_scene.h"
-#include "sim/scenario.h"
+#include "scenario/scenario.h"
 
 namespace uav::cli {
 

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "cli/option_checks.h"
-#include "sim/scenario.h"
+#include "scenario/scenario.h"
 
 namespace uav::cli {
 

@@ -50,8 +50,7 @@ std::string exportGeoJson(const RunRecord& run, const GeoReference& geo) {
 std::string exportQgcPlan(const RunRecord& run, const GeoReference& geo, const QgcOptions& o,
                           size_t& waypoints) {
   const std::vector<planner::Vec2> km = o.plannedTrack ? firstPlanPath(run) : flownTrack(run);
-  if (km.empty())
-    throw sim::ScenarioError({run.dir + "/plans.json: no plan with a path to export"});
+  if (km.empty()) throw io::InputError({run.dir + "/plans.json: no plan with a path to export"});
   // Thinned on the ground, in the degrees printed: the legs an autopilot flies are geodesics
   // between these very waypoints.
   const std::vector<LatLon> line = mapLine(km, geo);

@@ -5,7 +5,7 @@
 /// directions far from it.
 #include <memory>
 
-#include "sim/scenario.h"
+#include "scenario/scenario.h"
 
 namespace uav::geo {
 

@@ -5,10 +5,10 @@
 
 namespace uav::geo {
 
-using sim::json::formatNumber;
-using sim::json::indexPath;
-using sim::json::Json;
-using sim::json::Problems;
+using io::json::formatNumber;
+using io::json::indexPath;
+using io::json::Json;
+using io::json::Problems;
 
 namespace {
 
@@ -26,12 +26,12 @@ std::optional<LatLon> readPosition(const Json& value, const std::string& path, P
     problems.add(path,
                  "expected [longitude, latitude] or [longitude, latitude, height] in degrees "
                  "(RFC 7946), got " +
-                     sim::json::describeValue(value));
+                     io::json::describeValue(value));
     return std::nullopt;
   }
-  const auto lon = sim::json::readNumber(value[0], indexPath(path, 0), problems);
-  const auto lat = sim::json::readNumber(value[1], indexPath(path, 1), problems);
-  if (value.size() == 3) (void)sim::json::readNumber(value[2], indexPath(path, 2), problems);
+  const auto lon = io::json::readNumber(value[0], indexPath(path, 0), problems);
+  const auto lat = io::json::readNumber(value[1], indexPath(path, 1), problems);
+  if (value.size() == 3) (void)io::json::readNumber(value[2], indexPath(path, 2), problems);
   if (!lon || !lat) return std::nullopt;
   bool ok = true;
   // [latitude, longitude], the order people say them in, is the usual mistake.
@@ -58,7 +58,7 @@ void checkBbox(const Json& value, const std::string& path, Problems& problems) {
     problems.add(path,
                  "expected [west, south, east, north] (or with heights, [west, south, min "
                  "height, east, north, max height]) in degrees, got " +
-                     sim::json::describeValue(value));
+                     io::json::describeValue(value));
     return;
   }
   const bool heights = value.size() == 6;
@@ -66,7 +66,7 @@ void checkBbox(const Json& value, const std::string& path, Problems& problems) {
   std::optional<double> v[6];
   bool numbers = true;
   for (size_t i = 0; i < value.size(); ++i)
-    if (!(v[i] = sim::json::readNumber(value[i], indexPath(path, i), problems))) numbers = false;
+    if (!(v[i] = io::json::readNumber(value[i], indexPath(path, i), problems))) numbers = false;
   if (!numbers) return;
   const struct {
     size_t at;

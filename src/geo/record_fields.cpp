@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "sim/scenario.h"
+#include "scenario/scenario.h"
 
 namespace uav::geo {
 
@@ -23,7 +23,7 @@ std::string RecordFields::join(const std::string& at, const std::string& key) {
 }
 
 void RecordFields::fail(const std::string& path, const std::string& what) const {
-  throw sim::ScenarioError({file_ + ": " + path + ": " + what});
+  throw io::InputError({file_ + ": " + path + ": " + what});
 }
 
 const json& RecordFields::need(const json& obj, const std::string& key,

@@ -6,7 +6,7 @@
 
 namespace uav::geo {
 
-/// The fields of one JSON file. Each check throws sim::ScenarioError "FILE: PATH: what is
+/// The fields of one JSON file. Each check throws io::InputError "FILE: PATH: what is
 /// wrong" (PATH as `targets[2].hit_position_km`) on the first field that is not as expected.
 class RecordFields {
  public:

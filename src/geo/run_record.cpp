@@ -9,8 +9,8 @@
 
 #include "geo/record_fields.h"
 #include "io/atomic_file.h"
+#include "io/json/json_reader.h"
 #include "io/read_file.h"
-#include "sim/json_reader.h"
 #include "sim/summary.h"
 
 namespace uav::geo {
@@ -22,15 +22,16 @@ namespace {
 constexpr const char* kTrackHeader = "time_s,x_km,y_km,heading_deg,target,plan_id";
 
 std::string readFile(const std::string& path) {
-  std::optional<std::string> text = io::readWholeFile(path);
-  if (!text)
-    throw sim::ScenarioError({path + ": cannot read it (is this the --out folder of uavsim run?)"});
-  return std::move(*text);
+  try {
+    return io::readWholeFile(path);
+  } catch (const io::InputError& e) {
+    throw io::InputError({e.problems()[0] + " (is this the --out folder of uavsim run?)"});
+  }
 }
 
 json readJson(const std::string& path) {
   json j = json::parse(readFile(path), nullptr, false);
-  if (j.is_discarded() || !j.is_object()) throw sim::ScenarioError({path + ": not a JSON object"});
+  if (j.is_discarded() || !j.is_object()) throw io::InputError({path + ": not a JSON object"});
   return j;
 }
 
@@ -95,7 +96,7 @@ double trackNumber(const std::string& field, const char* name, const std::string
   char* end = nullptr;
   const double v = std::strtod(field.c_str(), &end);
   if (field.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(v))
-    throw sim::ScenarioError({where + ": " + name + ": \"" + field + "\" is not a finite number"});
+    throw io::InputError({where + ": " + name + ": \"" + field + "\" is not a finite number"});
   return v;
 }
 
@@ -113,16 +114,16 @@ std::vector<TrackPoint> readTrack(const std::string& path, const json& summary) 
   std::istringstream csv(readFile(path));
   std::string line;
   if (!std::getline(csv, line) || line != kTrackHeader)
-    throw sim::ScenarioError({path + ":1: expected the header " + kTrackHeader + ", got \"" +
-                              line.substr(0, 80) + "\""});
+    throw io::InputError({path + ":1: expected the header " + kTrackHeader + ", got \"" +
+                          line.substr(0, 80) + "\""});
   std::vector<TrackPoint> track;
   size_t lineNo = 1;
   while (std::getline(csv, line)) {
     const std::string where = path + ":" + std::to_string(++lineNo);
     const std::vector<std::string> f = splitCommas(line);
     if (f.size() != 6)
-      throw sim::ScenarioError({where + ": expected 6 fields (" + kTrackHeader + "), got " +
-                                std::to_string(f.size()) + ": \"" + line.substr(0, 80) + "\""});
+      throw io::InputError({where + ": expected 6 fields (" + kTrackHeader + "), got " +
+                            std::to_string(f.size()) + ": \"" + line.substr(0, 80) + "\""});
     TrackPoint p;
     p.time = trackNumber(f[0], "time_s", where);
     p.km = {trackNumber(f[1], "x_km", where), trackNumber(f[2], "y_km", where)};
@@ -130,22 +131,21 @@ std::vector<TrackPoint> readTrack(const std::string& path, const json& summary) 
     char* end = nullptr;
     std::strtol(f[5].c_str(), &end, 10);
     if (f[5].empty() || *end != '\0')
-      throw sim::ScenarioError({where + ": plan_id: \"" + f[5] + "\" is not a whole number"});
+      throw io::InputError({where + ": plan_id: \"" + f[5] + "\" is not a whole number"});
     track.push_back(p);
   }
   const size_t steps = summary["steps"].get<size_t>();
   if (track.size() != steps)
-    throw sim::ScenarioError(
-        {path + ": " + std::to_string(track.size()) + " rows, but summary.json records " +
-         std::to_string(steps) +
-         " steps, one row each (the track.csv of another run, or cut short?)"});
+    throw io::InputError({path + ": " + std::to_string(track.size()) +
+                          " rows, but summary.json records " + std::to_string(steps) +
+                          " steps, one row each (the track.csv of another run, or cut short?)"});
   // Rows carry the time to the millisecond.
   const double end = summary["sim_time_s"].get<double>();
   if (!track.empty() && std::abs(track.back().time - end) > 0.0005 + 1e-9 * std::abs(end))
-    throw sim::ScenarioError({path + ":" + std::to_string(lineNo) + ": time_s " +
-                              sim::json::formatNumber(track.back().time) +
-                              " is not the end of the run, summary.json's sim_time_s " +
-                              sim::json::formatNumber(end)});
+    throw io::InputError({path + ":" + std::to_string(lineNo) + ": time_s " +
+                          io::json::formatNumber(track.back().time) +
+                          " is not the end of the run, summary.json's sim_time_s " +
+                          io::json::formatNumber(end)});
   return track;
 }
 
@@ -183,10 +183,9 @@ RunRecord loadRunRecord(const std::string& dir) {
   const std::string recorded = r.summary["scenario_fingerprint"].get<std::string>();
   const std::string actual = scenarioFingerprint(scenarioText);
   if (actual != recorded)
-    throw sim::ScenarioError({scenarioPath +
-                              ": not the scenario this run flew: its fingerprint is " + actual +
-                              ", summary.json records scenario_fingerprint " + recorded +
-                              " (the scenario.json of another run, or edited?)"});
+    throw io::InputError({scenarioPath + ": not the scenario this run flew: its fingerprint is " +
+                          actual + ", summary.json records scenario_fingerprint " + recorded +
+                          " (the scenario.json of another run, or edited?)"});
   r.scenario = sim::parseScenario(scenarioText, scenarioPath);
 
   const std::string plansPath = dir + "/plans.json";

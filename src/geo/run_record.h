@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/scenario.h"
+#include "scenario/scenario.h"
 #include "sim/summary.h"
 #include "sim/world.h"
 
@@ -39,7 +39,7 @@ void writeRunRecord(const sim::World& world, const std::string& dir,
 /// Reads RUNDIR and checks that its files are one run's: scenario.json is the scenario whose
 /// fingerprint summary.json records, track.csv has the header, one row per step of
 /// summary.json's `steps` and finite numbers, plans.json has one plan per replan of the summary
-/// with finite points, and every field export reads has its type. Throws sim::ScenarioError
+/// with finite points, and every field export reads has its type. Throws io::InputError
 /// (bad input, exit 2) naming the file and the line (track.csv) or field (JSON) that is wrong.
 RunRecord loadRunRecord(const std::string& dir);
 

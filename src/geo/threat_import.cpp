@@ -8,16 +8,16 @@
 #include "geo/geo_reference.h"
 #include "geo/geojson_checks.h"
 #include "geo/run_features.h"
+#include "io/json/json_reader.h"
 #include "io/read_file.h"
-#include "sim/json_reader.h"
 
 namespace uav::geo {
 
+using io::json::Json;
+using io::json::ObjectReader;
+using io::json::Presence;
+using io::json::Range;
 using nlohmann::ordered_json;
-using sim::json::Json;
-using sim::json::ObjectReader;
-using sim::json::Presence;
-using sim::json::Range;
 
 namespace {
 
@@ -47,9 +47,9 @@ bool isExportKind(const std::string& kind) {
 /// The threat of one feature, or nothing (the problems reported, or skipped as an export's
 /// feature that is no threat).
 std::optional<Candidate> readFeature(const Json& feature, size_t index,
-                                     sim::json::Problems& problems,
+                                     io::json::Problems& problems,
                                      std::map<std::string, size_t>& skipped) {
-  const std::string at = sim::json::indexPath("features", index);
+  const std::string at = io::json::indexPath("features", index);
   ObjectReader f(feature, at, problems);
   if (!f.valid()) return std::nullopt;
   if (auto type = f.string("type", Presence::Required); type && *type != "Feature")
@@ -61,7 +61,7 @@ std::optional<Candidate> readFeature(const Json& feature, size_t index,
   const Json* rawProperties = f.get("properties", Presence::Required, "an object");
   if (rawProperties && !rawProperties->is_object() && !rawProperties->is_null()) {
     problems.add(f.pathOf("properties"),
-                 "expected an object, got " + sim::json::describeValue(*rawProperties));
+                 "expected an object, got " + io::json::describeValue(*rawProperties));
     f.has("geometry");
     f.finish();
     return std::nullopt;
@@ -141,11 +141,10 @@ std::optional<Candidate> readFeature(const Json& feature, size_t index,
 }  // namespace
 
 ThreatLayer importThreatLayer(const std::string& path, const sim::GeoSpec& origin) {
-  const std::optional<std::string> text = io::readWholeFile(path);
-  if (!text) throw sim::ScenarioError({path + ": cannot read the file"});
-  sim::json::Problems problems(path);
-  const auto doc = sim::json::parseJson(*text, problems);
-  if (!doc) throw sim::ScenarioError(problems.list());
+  const std::string text = io::readWholeFile(path);
+  io::json::Problems problems(path);
+  const auto doc = io::json::parseJson(text, problems);
+  if (!doc) throw io::InputError(problems.list());
   ThreatLayer layer;
   std::vector<Candidate> threats;
   ObjectReader root(*doc, "", problems);
@@ -184,7 +183,7 @@ ThreatLayer importThreatLayer(const std::string& path, const sim::GeoSpec& origi
       }
     }
   }
-  if (!problems.empty()) throw sim::ScenarioError(problems.list());
+  if (!problems.empty()) throw io::InputError(problems.list());
 
   const GeoReference geo(origin);
   ordered_json radars = ordered_json::array(), sams = ordered_json::array();

@@ -7,12 +7,12 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "sim/scenario.h"
+#include "scenario/scenario.h"
 
 namespace uav::geo {
 
 /// {"radars": [...], "sams": [...]} as a scenario file holds them, positions in km to 0.1 mm.
-/// Throws sim::ScenarioError naming each bad feature by index and property
+/// Throws io::InputError naming each bad feature by index and property
 /// ("FILE: features[3].properties.kill_radius_km: ..."): exit 2.
 nlohmann::ordered_json importThreats(const std::string& path, const sim::GeoSpec& origin);
 

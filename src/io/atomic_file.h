@@ -5,15 +5,9 @@
 #include <string>
 #include <string_view>
 
-namespace uav::io {
+#include "io/errors.h"
 
-/// An output that cannot be written (a folder that cannot be made, a file that cannot be
-/// opened, written or put into place, a full disk): bad input on the command line, exit status
-/// 2. The message starts with the path.
-class OutputError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+namespace uav::io {
 
 /// Writes `size` bytes to `path` so that the path holds either its old content or all of the
 /// new one, never a part. The bytes go to an unnamed file in the same folder (O_TMPFILE), which

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "sim/json_reader.h"
+#include "io/json/json_reader.h"
 
 namespace uav::python {
 namespace {
@@ -39,8 +39,8 @@ std::string describeObject(py::handle obj) {
 }
 
 double numberIn(py::handle obj, const std::string& name, double lo, double hi) {
-  const std::string wanted = name + " must be a number in [" + sim::json::formatNumber(lo) + ", " +
-                             sim::json::formatNumber(hi) + "]";
+  const std::string wanted = name + " must be a number in [" + io::json::formatNumber(lo) + ", " +
+                             io::json::formatNumber(hi) + "]";
   if (!isRealNumber(obj)) throw py::type_error(wanted + ", got " + describeObject(obj));
   double x = NAN;
   try {
@@ -49,7 +49,7 @@ double numberIn(py::handle obj, const std::string& name, double lo, double hi) {
     throw py::value_error(wanted + ", got " + std::string(py::repr(obj)).substr(0, 40) + "...");
   }
   if (!std::isfinite(x) || x < lo || x > hi)
-    throw py::value_error(wanted + ", got " + sim::json::formatNumber(x));
+    throw py::value_error(wanted + ", got " + io::json::formatNumber(x));
   return x;
 }
 

@@ -7,11 +7,11 @@
 #include "geo/run_record.h"
 #include "geo/threat_import.h"
 #include "io/atomic_file.h"
+#include "io/json/json_reader.h"
 #include "python/arguments.h"
 #include "python/interruptible.h"
 #include "python/json_convert.h"
 #include "python/world_binding.h"
-#include "sim/json_reader.h"
 #include "sim/summary.h"
 
 namespace uav::python {
@@ -71,10 +71,10 @@ std::string exportRun(const py::object& runOrWorld, const py::object& format,
     run = geo::loadRunRecord(dir);
   }
   if (!run.scenario.geo)
-    throw sim::ScenarioError({(world ? run.dir : run.dir + "/scenario.json") +
-                              ": geo: missing: the scenario has no geo origin, so its km have "
-                              "no place on the Earth; add \"geo\": {\"origin_deg\": [LAT, LON]} "
-                              "(docs/scenario-format.md)"});
+    throw io::InputError({(world ? run.dir : run.dir + "/scenario.json") +
+                          ": geo: missing: the scenario has no geo origin, so its km have "
+                          "no place on the Earth; add \"geo\": {\"origin_deg\": [LAT, LON]} "
+                          "(docs/scenario-format.md)"});
   std::string text, detail;
   {
     const py::gil_scoped_release release;
@@ -87,7 +87,7 @@ std::string exportRun(const py::object& runOrWorld, const py::object& format,
       size_t waypoints = 0;
       text = geo::exportQgcPlan(run, reference, qgc, waypoints);
       detail = " (" + std::to_string(waypoints) + " waypoints within " +
-               sim::json::formatNumber(qgc.toleranceM) + " m of the " +
+               io::json::formatNumber(qgc.toleranceM) + " m of the " +
                (qgc.plannedTrack ? "planned" : "flown") + " track)";
     }
     io::writeFileAtomically(out, text);

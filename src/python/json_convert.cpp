@@ -9,8 +9,8 @@
 namespace uav::python {
 namespace {
 
+using io::json::Problems;
 using nlohmann::json;
-using sim::json::Problems;
 
 // Deeper than any scenario: a bound on the recursion, so that no value can overflow the stack.
 constexpr int kMaxDepth = 200;
@@ -61,7 +61,7 @@ class Converter {
     if (PyFloat_Check(v.ptr()) || py::isinstance(v, numpy_.attr("floating"))) {
       const double x = py::float_(py::reinterpret_borrow<py::object>(v));
       if (!std::isfinite(x)) {
-        problem(path, "must be a finite number, got " + sim::json::formatNumber(x) +
+        problem(path, "must be a finite number, got " + io::json::formatNumber(x) +
                           " (JSON has no NaN or infinity)");
         return nullptr;
       }
@@ -134,7 +134,7 @@ class Converter {
     json out = json::array();
     const py::sequence items = py::reinterpret_borrow<py::sequence>(v);
     for (size_t i = 0; i < items.size(); ++i)
-      out.push_back(convert(items[i], sim::json::indexPath(path, i), depth + 1));
+      out.push_back(convert(items[i], io::json::indexPath(path, i), depth + 1));
     return out;
   }
 
@@ -151,7 +151,7 @@ class Converter {
         problem(path, "a key that is not valid Unicode (a lone surrogate) is not JSON");
         continue;
       }
-      out[name] = convert(mapping[key], sim::json::childPath(path, name), depth + 1);
+      out[name] = convert(mapping[key], io::json::childPath(path, name), depth + 1);
     }
     return out;
   }
@@ -166,7 +166,7 @@ class Converter {
 
 }  // namespace
 
-nlohmann::json jsonFromPython(py::handle value, sim::json::Problems& problems) {
+nlohmann::json jsonFromPython(py::handle value, io::json::Problems& problems) {
   Converter converter(problems);
   nlohmann::json out = converter.convert(value, "", 0);
   converter.finish();

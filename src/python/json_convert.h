@@ -7,7 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "sim/json_reader.h"
+#include "io/json/json_reader.h"
 
 namespace uav::python {
 
@@ -17,7 +17,7 @@ namespace py = pybind11;
 /// bools they hold. Adds one problem per value that JSON cannot hold (NaN or infinity, a key
 /// that is not a str, an object of another type, nesting deeper than 200 levels, a container
 /// that holds itself) to `problems`, and leaves it out.
-nlohmann::json jsonFromPython(py::handle value, sim::json::Problems& problems);
+nlohmann::json jsonFromPython(py::handle value, io::json::Problems& problems);
 
 /// JSON into Python dicts, lists, str, numbers, bools and None, through Python's json module
 /// (exact for doubles: both sides write and read the shortest text that reads back the same).

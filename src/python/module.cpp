@@ -12,7 +12,7 @@
 #include "python/plan_binding.h"
 #include "python/scenario_binding.h"
 #include "python/world_binding.h"
-#include "sim/scenario.h"
+#include "scenario/scenario.h"
 #include "uavsim_version.h"
 
 namespace py = pybind11;
@@ -33,11 +33,11 @@ PYBIND11_MODULE(uavsim, m) {
   py::options options;
   options.disable_function_signatures();
 
-  static py::exception<uav::sim::ScenarioError> scenarioError(m, "ScenarioError", PyExc_ValueError);
+  static py::exception<uav::io::InputError> scenarioError(m, "ScenarioError", PyExc_ValueError);
   py::register_exception_translator([](std::exception_ptr p) {
     try {
       if (p) std::rethrow_exception(p);
-    } catch (const uav::sim::ScenarioError& e) {
+    } catch (const uav::io::InputError& e) {
       // An instance of the class (py::exception's call would only set a message), to carry
       // the list of problems as an attribute.
       const auto type = py::reinterpret_borrow<py::object>(scenarioError.ptr());

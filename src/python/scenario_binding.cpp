@@ -2,10 +2,10 @@
 
 #include <numbers>
 
+#include "io/json/json_reader.h"
 #include "python/arguments.h"
 #include "python/interruptible.h"
 #include "python/json_convert.h"
-#include "sim/json_reader.h"
 
 namespace uav::python {
 namespace {
@@ -83,9 +83,9 @@ sim::Scenario fromDict(const py::object& d) {
         "d must be a dict shaped like a scenario file (docs/scenario-format.md), "
         "got " +
         describeObject(d));
-  sim::json::Problems problems(kDictSource);
+  io::json::Problems problems(kDictSource);
   const nlohmann::json document = jsonFromPython(d, problems);
-  if (!problems.empty()) throw sim::ScenarioError(problems.list());
+  if (!problems.empty()) throw io::InputError(problems.list());
   return parseOnItsOwnThread(document.dump());
 }
 

@@ -2,7 +2,7 @@
 // uavsim.Scenario, uavsim.load_scenario and Scenario.from_dict.
 #include <pybind11/pybind11.h>
 
-#include "sim/scenario.h"
+#include "scenario/scenario.h"
 
 namespace uav::python {
 

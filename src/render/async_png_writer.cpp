@@ -51,7 +51,12 @@ void AsyncPngWriter::work() {
     }
     notFull_.notify_one();
     std::string error;
-    const bool ok = writePng(job.path, job.image, &error);
+    try {
+      writePng(job.path, job.image);
+    } catch (const std::exception& e) {
+      error = e.what();
+    }
+    const bool ok = error.empty();
     {
       std::lock_guard lock(mutex_);
       --busy_;

@@ -2,6 +2,8 @@
 
 #include <cstring>
 
+#include "io/errors.h"
+
 // The one translation unit with stb_image's implementation; STATIC keeps its symbols private
 // (Debian's libstb, linked for Dear ImGui, exports the same names). PNG only.
 #define STB_IMAGE_IMPLEMENTATION
@@ -12,16 +14,14 @@
 
 namespace uav::render {
 
-std::optional<Image> readPng(const std::string& path, std::string* error) {
+Image readPng(const std::string& path) {
   int width = 0;
   int height = 0;
   int channels = 0;
   stbi_uc* pixels = stbi_load(path.c_str(), &width, &height, &channels, 3);
   if (pixels == nullptr) {
-    if (error != nullptr) {
-      *error = "readPng " + path + ": " + (stbi_failure_reason() ? stbi_failure_reason() : "?");
-    }
-    return std::nullopt;
+    const char* why = stbi_failure_reason();
+    throw io::InputError({path + ": cannot read the PNG: " + (why ? why : "unknown reason")});
   }
   Image image{width, height, {}};
   image.rgb.resize(image.byteCount());

@@ -1,6 +1,5 @@
 #pragma once
 
-#include <optional>
 #include <string>
 
 #include "render/image.h"
@@ -8,7 +7,7 @@
 namespace uav::render {
 
 /// Reads a PNG (any bit depth or colour type stb_image accepts) as RGB8; alpha is dropped
-/// (not composited). Returns nullopt on failure; `error` (if given) names the file and cause.
-std::optional<Image> readPng(const std::string& path, std::string* error = nullptr);
+/// (not composited). Throws io::InputError naming the file and why it cannot be read.
+Image readPng(const std::string& path);
 
 }  // namespace uav::render

@@ -47,11 +47,6 @@ void appendBytes(void* context, void* data, int size) {
   out->insert(out->end(), bytes, bytes + size);
 }
 
-bool fail(std::string* error, const std::string& message) {
-  if (error != nullptr) *error = message;
-  return false;
-}
-
 }  // namespace
 
 std::vector<unsigned char> encodePng(const Image& image) {
@@ -71,20 +66,16 @@ std::vector<unsigned char> encodePng(const Image& image) {
   return bytes;
 }
 
-bool writePng(const std::string& path, const Image& image, std::string* error) {
+void writePng(const std::string& path, const Image& image) {
   if (!image.valid()) {
-    return fail(error, "writePng " + path + ": invalid image " + std::to_string(image.width) + "x" +
-                           std::to_string(image.height) + " with " +
-                           std::to_string(image.rgb.size()) + " bytes");
+    throw std::invalid_argument("writePng " + path + ": invalid image " +
+                                std::to_string(image.width) + "x" + std::to_string(image.height) +
+                                " with " + std::to_string(image.rgb.size()) + " bytes");
   }
   const std::vector<unsigned char> bytes = encodePng(image);
-  if (bytes.empty()) return fail(error, "writePng " + path + ": PNG encoding failed");
-  try {
-    io::writeFileAtomically(path, bytes.data(), bytes.size());
-  } catch (const io::OutputError& e) {
-    return fail(error, e.what());
-  }
-  return true;
+  // stb fails only where it cannot allocate: the output, not the input, is what cannot be made.
+  if (bytes.empty()) throw io::OutputError(path + ": PNG encoding failed");
+  io::writeFileAtomically(path, bytes.data(), bytes.size());
 }
 
 }  // namespace uav::render

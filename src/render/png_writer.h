@@ -13,9 +13,10 @@
 namespace uav::render {
 
 /// Encodes `image` as an 8-bit RGB PNG (stb_image_write, fixed settings: the same pixels always
-/// give the same bytes) and writes it to `path + ".tmp"`, then renames it to `path`, so a
-/// reader never sees a partial file. Returns false on failure; `error` (if given) says why.
-bool writePng(const std::string& path, const Image& image, std::string* error = nullptr);
+/// give the same bytes) and writes it whole or not at all (io::writeFileAtomically). Throws
+/// io::OutputError naming the path when it cannot be written, std::invalid_argument for an
+/// image without pixels.
+void writePng(const std::string& path, const Image& image);
 
 /// Encodes `image` as PNG bytes in memory (the exact bytes writePng writes).
 std::vector<unsigned char> encodePng(const Image& image);

@@ -9,9 +9,9 @@
 #include <unordered_map>
 
 #include "planner/planner.h"
+#include "scenario/scenario.h"
 #include "sim/flight.h"
 #include "sim/recording.h"
-#include "sim/scenario.h"
 
 namespace uav::sim {
 

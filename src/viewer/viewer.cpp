@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "io/errors.h"
 #include "render/png_writer.h"
 
 namespace uav::viewer {
@@ -152,9 +153,10 @@ std::string Viewer::pngName() const {
 
 std::optional<std::string> Viewer::savePng(render::FigureRenderer& renderer) {
   const std::string path = (std::filesystem::path(options_.saveDir) / pngName()).string();
-  std::string error;
-  if (!render::writePng(path, renderer.render(scene()), &error)) {
-    message_ = "not saved: " + path + ": " + error;
+  try {
+    render::writePng(path, renderer.render(scene()));
+  } catch (const io::OutputError& e) {  // said on screen; the viewer goes on
+    message_ = std::string("not saved: ") + e.what();
     return std::nullopt;
   }
   message_ = "saved " + path;

@@ -13,7 +13,7 @@
 #include "render/figure_renderer.h"
 #include "render/scene.h"
 #include "render/ui_input.h"
-#include "sim/scenario.h"
+#include "scenario/scenario.h"
 #include "sim/world.h"
 
 namespace uav::viewer {

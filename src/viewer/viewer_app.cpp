@@ -126,10 +126,7 @@ ViewerResult runViewer(const ViewerLaunch& launch) {
     if (lastFrame > 0 && result.framesPresented >= lastFrame) {
       if (!launch.screenshot.empty()) {
         const render::Image shot = window.readBack(image.width, image.height);
-        std::string error;
-        if (!render::writePng(launch.screenshot, shot, &error)) {
-          throw std::runtime_error(launch.screenshot + ": " + error);
-        }
+        render::writePng(launch.screenshot, shot);  // io::OutputError naming it: exit 2
         result.screenshot = launch.screenshot;
         result.screenshotWidth = shot.width;
         result.screenshotHeight = shot.height;

@@ -4,7 +4,7 @@
 #include <optional>
 #include <string>
 
-#include "sim/scenario.h"
+#include "scenario/scenario.h"
 #include "viewer/control_panel.h"
 #include "viewer/viewer.h"
 

@@ -40,7 +40,7 @@ class CampaignFolder {
 std::string problemsOf(const std::string& text, const CampaignFolder& f) {
   try {
     (void)CampaignPlan(loadCampaign(f.write(text)));
-  } catch (const sim::ScenarioError& e) {
+  } catch (const io::InputError& e) {
     return e.what();
   }
   return "";

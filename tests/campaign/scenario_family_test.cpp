@@ -9,7 +9,7 @@
 #include <sstream>
 
 #include "campaign/portable_random.h"
-#include "sim/scenario.h"
+#include "scenario/scenario.h"
 
 namespace uav::campaign {
 namespace {
@@ -134,7 +134,7 @@ TEST(ScenarioFamily, CheckFamilyNamesEachBadKey) {
   spec.count = 0;
   spec.targetsMin = 0;
   spec.moves = -1;
-  sim::json::Problems problems("x.json");
+  io::json::Problems problems("x.json");
   checkFamily(spec, FamilyKeyNames::inFile("generate"), problems);
   std::string all;
   for (const std::string& p : problems.list()) all += p + "\n";
@@ -153,7 +153,7 @@ TEST(ScenarioFamily, ReadFamilyValueTakesTheLoadersRulesAndNamesTheKey) {
   EXPECT_EQ(options("kill_radius_km"), "--kill-radius-km");
   EXPECT_EQ(options("family"), "FAMILY");
   FamilySpec spec;
-  sim::json::Problems problems("uavsim");
+  io::json::Problems problems("uavsim");
   EXPECT_TRUE(readFamilyValue("seed", 7, options("seed"), problems, spec));
   EXPECT_EQ(spec.seed, 7u);
   EXPECT_TRUE(readFamilyValue("targets", nlohmann::json::array({2, 4}), options("targets"),

@@ -227,10 +227,10 @@ TEST(CampaignCli, ReportWritesTheTableTheSummaryAndTheFigure) {
       << csv.substr(0, 200);
   const std::string md = slurp(d / "out/report.md");
   EXPECT_NE(md.find("40 of 40 runs finished"), std::string::npos) << md;
-  const auto png = uav::render::readPng((d / "out/report.png").string());
-  ASSERT_TRUE(png.has_value());
-  EXPECT_GE(png->width, 800);
-  EXPECT_GE(png->height, 600);
+  const uav::render::Image png =
+      uav::render::readPng((d / "out/report.png").string());  // throws naming the file
+  EXPECT_GE(png.width, 800);
+  EXPECT_GE(png.height, 600);
   fs::remove_all(d);
 }
 

@@ -384,10 +384,10 @@ TEST(Cli, RunWritesTheRecordAndTheFigures) {
   ASSERT_EQ(r.status, 0) << r.out;
   for (const char* f : {"summary.json", "track.csv", "figure.png", "leg-1.png"})
     EXPECT_TRUE(fs::exists(out / f)) << f;
-  const auto img = uav::render::readPng((out / "figure.png").string());
-  ASSERT_TRUE(img);
-  EXPECT_EQ(img->width, 320);
-  EXPECT_EQ(img->height, 240);
+  const uav::render::Image img =
+      uav::render::readPng((out / "figure.png").string());  // throws naming the file
+  EXPECT_EQ(img.width, 320);
+  EXPECT_EQ(img.height, 240);
   std::ifstream in(out / "summary.json");
   EXPECT_EQ(nlohmann::json::parse(in).at("outcome"), "all_targets_hit");
   fs::remove_all(out.parent_path());
@@ -399,10 +399,9 @@ TEST(Cli, RenderWritesOneFrameAtTheRequestedTime) {
       run("render scenarios/paper-fig4.json --at 3000 --size 400x300 --out " + png.string());
   ASSERT_EQ(r.status, 0) << r.out;
   EXPECT_NE(r.out.find("at t = 3000 s"), std::string::npos) << r.out;
-  const auto img = uav::render::readPng(png.string());
-  ASSERT_TRUE(img);
-  EXPECT_EQ(img->width, 400);
-  EXPECT_EQ(img->height, 300);
+  const uav::render::Image img = uav::render::readPng(png.string());  // throws naming the file
+  EXPECT_EQ(img.width, 400);
+  EXPECT_EQ(img.height, 300);
   fs::remove(png);
 }
 
@@ -576,10 +575,10 @@ TEST(Cli, CompareWritesTheFigureAndTheNumbersForEveryScenario) {
     }
     EXPECT_EQ(j["best_method"], "refined") << entry.path();
     EXPECT_DOUBLE_EQ(refined, least);
-    const auto png = uav::render::readPng((out / "compare.png").string());
-    ASSERT_TRUE(png);
-    EXPECT_EQ(png->width, 480);
-    EXPECT_EQ(png->height, 480);
+    const uav::render::Image png =
+        uav::render::readPng((out / "compare.png").string());  // throws naming the file
+    EXPECT_EQ(png.width, 480);
+    EXPECT_EQ(png.height, 480);
   }
   const fs::path a = scratch("compare-a"), b = scratch("compare-b");
   for (const fs::path& d : {a, b})

@@ -87,8 +87,7 @@ void expectWholeOutputs(const fs::path& dir, const std::string& what) {
       while (std::getline(lines, line))
         EXPECT_EQ(std::count(line.begin(), line.end(), ','), columns);
     } else if (ext == ".png") {
-      std::string error;
-      EXPECT_TRUE(uav::render::readPng(e.path().string(), &error).has_value()) << error;
+      EXPECT_NO_THROW((void)uav::render::readPng(e.path().string())) << e.path();
     } else {
       ADD_FAILURE() << "not an output of uavsim run";
     }

@@ -11,7 +11,7 @@
 #include "planner/methods/baseline/grid_search.h"
 #include "planner/methods/baseline/ompl_search.h"
 #include "planner/planner.h"
-#include "sim/scenario.h"
+#include "scenario/scenario.h"
 
 namespace uav::compare {
 namespace {

@@ -104,11 +104,7 @@ int main(int argc, char** argv) {
       if (std::getenv("DENSITY_DEMO_BREAKDOWN") != nullptr) breakdown(renderer, makeScene());
       const std::string path = dir + "/uniform-" + std::to_string(radars) + "-" +
                                std::to_string(size) + (heat ? "-heat" : "") + ".png";
-      std::string error;
-      if (!uav::render::writePng(path, image, &error)) {
-        std::fprintf(stderr, "%s\n", error.c_str());
-        return 1;
-      }
+      uav::render::writePng(path, image);  // io::OutputError: reported below
       std::printf("wrote %s\n", path.c_str());
     }
   } catch (const std::exception& e) {

@@ -264,11 +264,9 @@ TEST(RunRenderer, FramesAllHaveTheRequestedSizeAndTwoRunsAreByteIdentical) {
   }
   size_t checked = 0;
   for (const auto& entry : std::filesystem::directory_iterator(dirs[0] / "frames")) {
-    std::string error;
-    const std::optional<render::Image> img = render::readPng(entry.path().string(), &error);
-    ASSERT_TRUE(img) << error;
-    EXPECT_EQ(img->width, 320);
-    EXPECT_EQ(img->height, 240);
+    const render::Image img = render::readPng(entry.path().string());  // throws naming it
+    EXPECT_EQ(img.width, 320);
+    EXPECT_EQ(img.height, 240);
     EXPECT_EQ(fileBytes(entry.path()), fileBytes(dirs[1] / "frames" / entry.path().filename()))
         << entry.path().filename() << " differs between two runs";
     ++checked;

@@ -2,7 +2,7 @@
 // Worlds advanced to fixed times, for figure tests. Tests run from the source root.
 #include <string>
 
-#include "sim/scenario.h"
+#include "scenario/scenario.h"
 #include "sim/world.h"
 
 namespace uav::testing {

@@ -8,7 +8,7 @@
 #include <string>
 
 #include "planner/field_generators.h"
-#include "sim/scenario.h"
+#include "scenario/scenario.h"
 #include "sim/world.h"
 
 namespace uav::testing {

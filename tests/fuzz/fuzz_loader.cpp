@@ -1,5 +1,5 @@
 // Fuzz target: the scenario loader, bytes in. Whatever the bytes, parseScenario gives a valid
-// scenario or a ScenarioError whose every problem names the file; nothing else escapes. A
+// scenario or an InputError whose every problem names the file; nothing else escapes. A
 // scenario that loads is run for a few steps (what loads must also fly).
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 #include <string>
 
 #include "fuzz_check.h"
-#include "sim/scenario.h"
+#include "scenario/scenario.h"
 #include "sim/world.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
@@ -19,8 +19,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     // A small threat limit: an input of a few kB cannot hold more, and the limit's own message
     // is then reachable too.
     sc = parseScenario(text, "fuzz.json", ScenarioLimits{64});
-  } catch (const ScenarioError& e) {
-    FUZZ_CHECK(!e.problems().empty(), "a ScenarioError without problems");
+  } catch (const uav::io::InputError& e) {
+    FUZZ_CHECK(!e.problems().empty(), "an InputError without problems");
     for (const std::string& p : e.problems())
       FUZZ_CHECK(p.rfind("fuzz.json", 0) == 0, "a problem not naming the file: %s", p.c_str());
     return 0;

@@ -175,7 +175,7 @@ TEST(ImportThreats, NamesEachBadFeatureByIndexAndProperty) {
   try {
     (void)importThreats(path.string(), {15, 35});
     FAIL() << "expected problems";
-  } catch (const sim::ScenarioError& e) {
+  } catch (const io::InputError& e) {
     const std::string all = e.what();
     EXPECT_NE(all.find("features[1].properties.kill_radius_km: required key is missing"),
               std::string::npos)

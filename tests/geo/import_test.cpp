@@ -29,7 +29,7 @@ std::string problemsOf(const std::string& text, const std::string& tag) {
   try {
     (void)importText(text, tag);
     return "";
-  } catch (const sim::ScenarioError& e) {
+  } catch (const io::InputError& e) {
     return e.what();
   }
 }

@@ -6,7 +6,7 @@
 #include "planner/methods/baseline/ompl_search.h"
 #include "planner/planner.h"
 #include "random_field.h"
-#include "sim/scenario.h"
+#include "scenario/scenario.h"
 
 namespace uav::planner {
 namespace {

@@ -10,7 +10,7 @@
 #include "planner/fine_cost.h"
 #include "planner/grid_cells.h"
 #include "planner/planner.h"
-#include "sim/scenario.h"
+#include "scenario/scenario.h"
 
 namespace uav::planner {
 namespace {

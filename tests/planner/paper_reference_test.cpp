@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "planner/planner.h"
-#include "sim/scenario.h"
+#include "scenario/scenario.h"
 #include "sim/world.h"
 
 namespace uav::planner {

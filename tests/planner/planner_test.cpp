@@ -6,7 +6,7 @@
 #include <numbers>
 
 #include "random_field.h"
-#include "sim/scenario.h"
+#include "scenario/scenario.h"
 
 namespace uav::planner {
 namespace {

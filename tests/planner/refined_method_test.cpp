@@ -9,7 +9,7 @@
 #include "planner/methods/lead_in.h"
 #include "planner/planner.h"
 #include "random_field.h"
-#include "sim/scenario.h"
+#include "scenario/scenario.h"
 #include "tangent_graph.h"
 
 namespace uav::planner {

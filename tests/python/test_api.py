@@ -105,7 +105,7 @@ def test_export_checks_its_arguments(paper_run, paper, tmp_path):
         uavsim.export(paper, "kml", tmp_path / "x")
     with pytest.raises(ValueError, match=r"^run_or_world: the World has not been stepped yet"):
         uavsim.export(uavsim.World(paper), "kml", tmp_path / "x")
-    with pytest.raises(uavsim.ScenarioError, match=r"no-run/summary.json: cannot read it \(is this the --out folder of uavsim run\?\)"):
+    with pytest.raises(uavsim.ScenarioError, match=r"no-run/summary.json: cannot read the file: No such file or directory \(is this the --out folder of uavsim run\?\)"):
         uavsim.export(tmp_path / "no-run", "kml", tmp_path / "x")
     with pytest.raises(OSError, match=r"no-such-folder"):
         uavsim.export(world, "kml", tmp_path / "no-such-folder" / "x.kml")

@@ -5,8 +5,10 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <optional>
 #include <string_view>
 
+#include "io/errors.h"
 #include "render/png_reader.h"
 #include "render/png_writer.h"
 
@@ -44,9 +46,11 @@ std::string goldenFailureDir() {
 
 render::ImageComparison compareWithGolden(const render::Image& actual, const std::string& name,
                                           const GoldenTolerance& tolerance) {
-  const auto expected = render::readPng(goldenPath(name));
-  if (!expected) return render::ImageComparison{};
-  return render::compareImages(actual, *expected, tolerance.channel);
+  try {
+    return render::compareImages(actual, render::readPng(goldenPath(name)), tolerance.channel);
+  } catch (const io::InputError&) {
+    return render::ImageComparison{};  // no golden: nothing compared, which fails within()
+  }
 }
 
 void expectMatchesGolden(const render::Image& actual, const std::string& name,
@@ -61,16 +65,16 @@ void expectMatchesGolden(const render::Image& actual, const std::string& name,
     }
     std::error_code ec;
     std::filesystem::create_directories(std::filesystem::path(path).parent_path(), ec);
-    std::string error;
-    EXPECT_TRUE(render::writePng(path, actual, &error)) << error;
+    EXPECT_NO_THROW(render::writePng(path, actual)) << path;
     std::cout << "[golden] updated " << path << "\n";
     return;
   }
 
-  std::string readError;
-  const auto expected = render::readPng(path, &readError);
-  if (!expected) {
-    ADD_FAILURE() << "golden " << name << " missing or unreadable (" << readError
+  std::optional<render::Image> expected;
+  try {
+    expected = render::readPng(path);
+  } catch (const io::InputError& e) {
+    ADD_FAILURE() << "golden " << name << " missing or unreadable (" << e.what()
                   << "). Create it deliberately with UAVSIM_UPDATE_GOLDEN=1 (see "
                      "tests/golden/README.md).";
     return;

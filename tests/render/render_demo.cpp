@@ -25,11 +25,7 @@ int main(int argc, char** argv) {
       spec.hud = hud;
       const auto image = renderer.render(uav::render::syntheticFigureScene(spec));
       const std::string path = dir + (hud ? "/figure_hud.png" : "/figure.png");
-      std::string error;
-      if (!uav::render::writePng(path, image, &error)) {
-        std::fprintf(stderr, "%s\n", error.c_str());
-        return 1;
-      }
+      uav::render::writePng(path, image);  // io::OutputError: reported below
       std::printf("wrote %s\n", path.c_str());
     }
     // Every marker shape, small and large, and aircraft at several headings.

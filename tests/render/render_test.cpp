@@ -6,11 +6,13 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <memory>
 #include <numbers>
 #include <stdexcept>
 #include <string>
 
+#include "io/errors.h"
 #include "render/figure_renderer.h"
 #include "render/image_compare.h"
 #include "render/plot_layout.h"
@@ -246,16 +248,30 @@ TEST(Png, WriteReadRoundTripIsExactAndDeterministic) {
   const Image image = renderer().render(syntheticFigureScene());
   const fs::path dir = tempDir("png");
   const std::string path = (dir / "figure.png").string();
-  std::string error;
-  ASSERT_TRUE(writePng(path, image, &error)) << error;
+  writePng(path, image);
   EXPECT_FALSE(fs::exists(path + ".tmp"));
-  const auto back = readPng(path, &error);
-  ASSERT_TRUE(back.has_value()) << error;
-  EXPECT_TRUE(*back == image);
+  const Image back = readPng(path);  // throws naming the file
+  EXPECT_TRUE(back == image);
   EXPECT_EQ(encodePng(image), encodePng(image));
-  EXPECT_FALSE(writePng((dir / "no_such_dir" / "x.png").string(), image, &error));
-  EXPECT_NE(error.find("no_such_dir"), std::string::npos) << error;
-  EXPECT_FALSE(readPng((dir / "missing.png").string()).has_value());
+  // A path that cannot be written, or read, is an error naming it: no bool to forget.
+  try {
+    writePng((dir / "no_such_dir" / "x.png").string(), image);
+    ADD_FAILURE() << "wrote into a missing folder";
+  } catch (const uav::io::OutputError& e) {
+    EXPECT_NE(std::string(e.what()).find("no_such_dir/x.png"), std::string::npos) << e.what();
+  }
+  try {
+    (void)readPng((dir / "missing.png").string());
+    ADD_FAILURE() << "read a missing file";
+  } catch (const uav::io::InputError& e) {
+    ASSERT_EQ(e.problems().size(), 1u);
+    EXPECT_EQ(e.problems()[0].rfind((dir / "missing.png").string() + ": cannot read the PNG: ", 0),
+              0u)
+        << e.what();
+  }
+  std::ofstream((dir / "text.png").string()) << "not a PNG";
+  EXPECT_THROW((void)readPng((dir / "text.png").string()), uav::io::InputError);
+  EXPECT_THROW(writePng(path, Image{}), std::invalid_argument);
 }
 
 TEST(Png, AsyncWriterWritesEveryFile) {
@@ -285,9 +301,9 @@ TEST(Png, AsyncWriterWritesEveryFile) {
     EXPECT_NE(second.firstError.find("missing_dir"), std::string::npos) << second.firstError;
   }
   for (int i = 0; i < 8; ++i) {
-    const auto back = readPng((dir / ("frame_" + std::to_string(i) + ".png")).string());
-    ASSERT_TRUE(back.has_value()) << i;
-    EXPECT_TRUE(*back == images[i]) << i;
+    const Image back = readPng(
+        (dir / ("frame_" + std::to_string(i) + ".png")).string());  // throws naming the file
+    EXPECT_TRUE(back == images[i]) << i;
   }
 }
 

@@ -1,7 +1,4 @@
-# Simulation tests: scenario loading and validation (more suites append below).
-uavsim_test(scenario_test unit scenario_test.cpp)
-target_link_libraries(scenario_test PRIVATE uavsim_sim)
-
+# Simulation tests (the scenario's own are in tests/scenario).
 # The time-stepped world: replanning, hits, safety, determinism (label sim).
 uavsim_test(world_test sim world_test.cpp)
 target_link_libraries(world_test PRIVATE uavsim_sim)
@@ -9,10 +6,6 @@ target_link_libraries(world_test PRIVATE uavsim_sim)
 # Random missions: every run ends, safely, deterministically (label sim).
 uavsim_test(random_world_test sim random_world_test.cpp)
 target_link_libraries(random_world_test PRIVATE uavsim_sim)
-
-# Mutated scenario files load or fail with named problems, never crash (label unit).
-uavsim_test(scenario_fuzz_test unit scenario_fuzz_test.cpp)
-target_link_libraries(scenario_fuzz_test PRIVATE uavsim_sim)
 
 # Outputs written piece by piece: the JSON stream, the atomic file writer, plans.json byte for
 # byte, the ceiling on events (label unit).

@@ -40,7 +40,7 @@ Scenario parse(const json& j) {
 std::string problemsOf(const json& j) {
   try {
     parse(j);
-  } catch (const ScenarioError& e) {
+  } catch (const uav::io::InputError& e) {
     std::string all;
     for (const std::string& p : e.problems()) all += p + "\n";
     return all;
@@ -135,7 +135,7 @@ TEST(GeometryAnswers, AGridCellIsCheckedOnlyWhenTheGridMethodIsChosen) {
   j["planner"]["grid"] = {{"cell_km", 0.001}};
   EXPECT_EQ(problemsOf(j), "");  // the paper method never reads it
   const Scenario paper = parse(j);
-  EXPECT_THROW(checkMethodSettings(planner::Method::Grid, paper, "--method"), ScenarioError);
+  EXPECT_THROW(checkMethodSettings(planner::Method::Grid, paper, "--method"), uav::io::InputError);
   EXPECT_NO_THROW(checkMethodSettings(planner::Method::Refined, paper, "--method"));
   j["planner"]["method"] = "grid";
   EXPECT_NE(

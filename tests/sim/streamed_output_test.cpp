@@ -12,9 +12,9 @@
 
 #include "io/atomic_file.h"
 #include "planner/planner.h"
+#include "scenario/scenario.h"
 #include "sim/json_report.h"
 #include "sim/json_stream.h"
-#include "sim/scenario.h"
 #include "sim/summary.h"
 #include "sim/world.h"
 
@@ -219,7 +219,7 @@ TEST(ScenarioLimits, TenThousandEventsLoadAndOneMoreIsRefusedNamingEventsAndTheC
   try {
     parseScenario(paperWithEvents(10001), "many.json");
     FAIL() << "10,001 events load";
-  } catch (const ScenarioError& e) {
+  } catch (const uav::io::InputError& e) {
     ASSERT_EQ(e.problems().size(), 1u) << e.what();
     EXPECT_EQ(e.problems()[0],
               "many.json: events: 10001 events, more than the 10000 a scenario may hold "

@@ -11,7 +11,7 @@
 #include "render/figure_renderer.h"
 #include "render/image_compare.h"
 #include "render/synthetic_scene.h"
-#include "sim/scenario.h"
+#include "scenario/scenario.h"
 #include "viewer/control_panel.h"
 #include "viewer/viewer.h"
 

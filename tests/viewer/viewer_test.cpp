@@ -10,7 +10,7 @@
 #include "figure/mission_scene.h"
 #include "render/figure_renderer.h"
 #include "render/png_reader.h"
-#include "sim/scenario.h"
+#include "scenario/scenario.h"
 
 namespace uav::viewer {
 namespace {
@@ -212,9 +212,8 @@ TEST(Viewer, SavePngWritesTheHeadlessFrame) {
   ASSERT_TRUE(path.has_value()) << v.lastMessage();
   EXPECT_EQ(std::filesystem::path(*path).filename(), "paper-fig4-t006000.png");
   EXPECT_NE(v.lastMessage().find(*path), std::string::npos);
-  const auto saved = render::readPng(*path);
-  ASSERT_TRUE(saved.has_value());
-  EXPECT_TRUE(*saved == renderer.render(figure::missionScene(v.world(), o.figure)));
+  const render::Image saved = render::readPng(*path);  // throws naming the file
+  EXPECT_TRUE(saved == renderer.render(figure::missionScene(v.world(), o.figure)));
 
   ViewerOptions bad = o;
   bad.saveDir = (dir / "missing" / "deeper").string();

@@ -75,9 +75,7 @@ class ViewerX11 : public ::testing::Test {
   }
 
   static render::Image png(const fs::path& p) {
-    auto image = render::readPng(p.string());
-    if (!image) ADD_FAILURE() << "cannot read " << p;
-    return image.value_or(render::Image{});
+    return render::readPng(p.string());  // throws naming the file
   }
 
   static render::Image headless(const std::string& args) {

@@ -1,4 +1,4 @@
-#include "sim/json_reader.h"
+#include "io/json/json_reader.h"
 
 #include <algorithm>
 #include <cctype>
@@ -7,7 +7,7 @@
 #include <set>
 #include <unordered_set>
 
-namespace uav::sim::json {
+namespace uav::io::json {
 
 // ---------------------------------------------------------------------------------------------
 // Problems
@@ -564,4 +564,4 @@ void ObjectReader::finish() {
   missing_.clear();
 }
 
-}  // namespace uav::sim::json
+}  // namespace uav::io::json

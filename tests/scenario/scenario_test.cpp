@@ -1,6 +1,6 @@
 // Scenario loading and validation: every field read and converted, every kind of problem
 // reported with its file and JSON path, all problems of a file at once.
-#include "sim/scenario.h"
+#include "scenario/scenario.h"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -40,7 +40,7 @@ std::string patched(const std::string& patch) {
 std::vector<std::string> problemsOf(const std::string& text) {
   try {
     parseScenario(text, "x.json");
-  } catch (const ScenarioError& e) {
+  } catch (const uav::io::InputError& e) {
     EXPECT_FALSE(e.problems().empty());
     return e.problems();
   }
@@ -80,7 +80,7 @@ TEST(Scenario, MoreThreatsThanTheLimitAreOneClearProblem) {
   try {
     parseScenario(j.dump(), "f.json", ScenarioLimits{threats - 1});
     FAIL() << "accepted";
-  } catch (const ScenarioError& e) {
+  } catch (const uav::io::InputError& e) {
     ASSERT_EQ(e.problems().size(), 1u) << e.what();
     EXPECT_EQ(e.problems()[0], "f.json: threats: " + std::to_string(threats) +
                                    " radars and SAM sites, more than the " +
@@ -103,7 +103,7 @@ TEST(Scenario, WellFormedAndBadThreatsReadAlike) {
   try {
     parseScenario(j.dump(), "f.json");
     FAIL() << "accepted an unknown key";
-  } catch (const ScenarioError& e) {
+  } catch (const uav::io::InputError& e) {
     ASSERT_EQ(e.problems().size(), 2u) << e.what();
     EXPECT_NE(e.problems()[0].find("threats.radars[0].colour: unknown key"), std::string::npos);
     EXPECT_NE(e.problems()[1].find("threats.sams[0].colour: unknown key"), std::string::npos);
@@ -380,7 +380,7 @@ TEST(Scenario, SeveralProblemsAreAllReported) {
   try {
     parseScenario(patched(R"({"name": "", "planner": {"k": 2}})"), "x.json");
     FAIL() << "accepted";
-  } catch (const ScenarioError& e) {
+  } catch (const uav::io::InputError& e) {
     EXPECT_EQ(std::string(e.what()), e.problems()[0] + "\n" + e.problems()[1]);
   }
 }
@@ -630,7 +630,7 @@ TEST(Scenario, UnreadableFileNamesTheFile) {
   try {
     loadScenario(path);
     FAIL() << "loaded a missing file";
-  } catch (const ScenarioError& e) {
+  } catch (const uav::io::InputError& e) {
     ASSERT_EQ(e.problems().size(), 1u);
     EXPECT_EQ(e.problems()[0].rfind(path + ": cannot read the file", 0), 0u) << e.problems()[0];
   }
@@ -638,7 +638,7 @@ TEST(Scenario, UnreadableFileNamesTheFile) {
   try {
     loadScenario(dir);
     FAIL() << "loaded a directory";
-  } catch (const ScenarioError& e) {
+  } catch (const uav::io::InputError& e) {
     EXPECT_EQ(e.problems().at(0).rfind(dir + ": cannot read the file", 0), 0u) << e.problems()[0];
   }
 }
@@ -660,7 +660,7 @@ TEST(Scenario, LoadsFromAFileAndNamesItInMessages) {
   try {
     loadScenario(path.string());
     ADD_FAILURE() << "accepted k = 2";
-  } catch (const ScenarioError& e) {
+  } catch (const uav::io::InputError& e) {
     EXPECT_EQ(e.problems().at(0),
               path.string() + ": planner.k: 2 is out of range, expected a number in [0, 1]");
   }
@@ -675,7 +675,7 @@ TEST(Scenario, ShippedScenariosLoad) {
     EXPECT_NO_THROW({
       try {
         loadScenario(entry.path().string());
-      } catch (const ScenarioError& e) {
+      } catch (const uav::io::InputError& e) {
         ADD_FAILURE() << e.what();
         throw;
       }
@@ -712,7 +712,7 @@ TEST(ScenarioBounds, RejectsValuesThatWouldHangTheRun) {
   auto problemOf = [&](const std::string& text) -> std::string {
     try {
       parseScenario(text, "b.json");
-    } catch (const ScenarioError& e) {
+    } catch (const uav::io::InputError& e) {
       return e.what();
     }
     return "";

@@ -1,5 +1,5 @@
 // Mutation fuzzing of scenario files: whatever a file holds, loading either gives a valid
-// scenario or a ScenarioError naming the problems; never another exception, a crash or a hang.
+// scenario or an InputError naming the problems; never another exception, a crash or a hang.
 // A file that loads is then run for a few steps.
 #include <gtest/gtest.h>
 
@@ -8,7 +8,7 @@
 #include <random>
 #include <sstream>
 
-#include "sim/scenario.h"
+#include "scenario/scenario.h"
 #include "sim/world.h"
 
 namespace uav::sim {
@@ -80,7 +80,7 @@ TEST(ScenarioFuzz, MutatedFilesLoadOrFailCleanly) {
         ++loaded;
         World w(std::move(sc));
         for (int s = 0; s < 20 && !w.done(); ++s) w.step();
-      } catch (const ScenarioError& e) {
+      } catch (const uav::io::InputError& e) {
         ++rejected;
         ASSERT_FALSE(e.problems().empty());
         for (const std::string& p : e.problems()) EXPECT_EQ(p.rfind("fuzz.json", 0), 0u) << p;

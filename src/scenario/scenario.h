@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "io/errors.h"
 #include "planner/planner.h"
 #include "planner/threat_field.h"
 
@@ -97,24 +98,16 @@ inline constexpr size_t kMaxThreats = 1000000;
 extern const double kDefaultRadarGainKm4;
 extern const double kDefaultSamGain;
 
-/// Every problem found in a scenario file, each one line "FILE: JSON.PATH: what is wrong"
-/// ("FILE:LINE:COLUMN: ..." for JSON syntax errors); what() joins them with newlines.
-class ScenarioError : public std::runtime_error {
- public:
-  explicit ScenarioError(std::vector<std::string> problems);
-  const std::vector<std::string>& problems() const { return problems_; }
+/// The text of a scenario file. Throws io::InputError "FILE: cannot read the file: REASON".
+std::string readScenarioFile(const std::string& path);
 
- private:
-  std::vector<std::string> problems_;
-};
-
-/// Loads and validates a scenario file. Throws ScenarioError listing every problem found
+/// Loads and validates a scenario file. Throws io::InputError listing every problem found
 /// (unknown keys, wrong types, out-of-range values, with the JSON path of each).
 Scenario loadScenario(const std::string& path);
 
 /// Refuses, as the loader would have had the file chosen `method`, the settings of `method` that
 /// cannot be used on this scenario (the grid method's planner.grid.cell_km): throws
-/// ScenarioError naming the file, the key and `how` the method was chosen (e.g. "--method").
+/// io::InputError naming the file, the key and `how` the method was chosen (e.g. "--method").
 void checkMethodSettings(planner::Method method, const Scenario& sc, const std::string& how);
 
 /// What a scenario may hold (tests lower it to check the message past it).

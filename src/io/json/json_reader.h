@@ -13,7 +13,7 @@
 #include <utility>
 #include <vector>
 
-namespace uav::sim::json {
+namespace uav::io::json {
 
 using Json = nlohmann::json;
 
@@ -145,4 +145,4 @@ class ObjectReader {
   std::vector<std::pair<std::string, std::string>> missing_;  ///< required: key, expected
 };
 
-}  // namespace uav::sim::json
+}  // namespace uav::io::json

@@ -1,19 +1,16 @@
-#include "sim/scenario.h"
+#include "scenario/scenario.h"
 
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
-#include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <numbers>
-#include <sstream>
 #include <string_view>
 #include <unordered_map>
 
+#include "io/json/json_reader.h"
+#include "io/read_file.h"
 #include "planner/method_registry.h"
-#include "sim/json_reader.h"
 
 namespace uav::sim {
 
@@ -24,22 +21,7 @@ const double kDefaultSamGain = 1000.0;
 
 namespace {
 
-std::string joinLines(const std::vector<std::string>& lines) {
-  std::string out;
-  for (size_t i = 0; i < lines.size(); ++i) {
-    if (i > 0) out += '\n';
-    out += lines[i];
-  }
-  return out;
-}
-
-}  // namespace
-
-ScenarioError::ScenarioError(std::vector<std::string> problems)
-    : std::runtime_error(joinLines(problems)), problems_(std::move(problems)) {}
-
-namespace {
-
+namespace json = io::json;
 using json::Json;
 using json::ObjectReader;
 using json::Presence;
@@ -701,8 +683,8 @@ void checkMethodSettings(const Draft& draft, Problems& problems) {
 
 void checkMethodSettings(planner::Method method, const Scenario& sc, const std::string& how) {
   if (auto p = planner::methodSettingsProblem(method, sc.planner, sc.threats.battlefield))
-    throw ScenarioError({sc.sourcePath + ": " + p->key + ": " + p->why + " (the " +
-                         std::string(method.name()) + " method, " + how + ")"});
+    throw io::InputError({sc.sourcePath + ": " + p->key + ": " + p->why + " (the " +
+                          std::string(method.name()) + " method, " + how + ")"});
 }
 
 namespace {
@@ -810,7 +792,7 @@ Scenario parseScenario(const std::string& jsonText, const std::string& sourceNam
                        const ScenarioLimits& limits) {
   Problems problems(sourceName);
   const std::optional<Json> document = json::parseJson(jsonText, problems);
-  if (!document) throw ScenarioError(problems.list());
+  if (!document) throw io::InputError(problems.list());
 
   Draft draft;
   draft.scenario.sourcePath = sourceName;
@@ -834,7 +816,7 @@ Scenario parseScenario(const std::string& jsonText, const std::string& sourceNam
   checkIds(draft, problems);
   checkKillZones(draft, problems);
   const std::vector<const EventDraft*> timeline = checkEventTimeline(draft, problems);
-  if (!problems.empty()) throw ScenarioError(problems.list());
+  if (!problems.empty()) throw io::InputError(problems.list());
 
   Scenario& scenario = draft.scenario;
   scenario.threats.radars.reserve(draft.radars.size());
@@ -846,22 +828,17 @@ Scenario parseScenario(const std::string& jsonText, const std::string& sourceNam
   return scenario;
 }
 
-Scenario loadScenario(const std::string& path) {
+std::string readScenarioFile(const std::string& path) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) {
-    throw ScenarioError({path + ": cannot read the file: it is a directory, expected a "
-                                "scenario file (JSON)"});
+    throw io::InputError({path + ": cannot read the file: it is a directory, expected a "
+                                 "scenario file (JSON)"});
   }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    throw ScenarioError({path + ": cannot read the file: " + std::strerror(errno)});
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) {
-    throw ScenarioError({path + ": cannot read the file: " + std::strerror(errno)});
-  }
-  return parseScenario(text.str(), path);
+  return io::readWholeFile(path);
+}
+
+Scenario loadScenario(const std::string& path) {
+  return parseScenario(readScenarioFile(path), path);
 }
 
 }  // namespace uav::sim
