@@ -23,9 +23,21 @@ struct Rect {
   bool contains(const Vec2& p) const {
     return p.x() >= min.x() && p.x() <= max.x() && p.y() >= min.y() && p.y() <= max.y();
   }
+  /// contains(p) with `slack` km to spare on every side.
+  bool contains(const Vec2& p, double slack) const {
+    return p.x() >= min.x() - slack && p.x() <= max.x() + slack && p.y() >= min.y() - slack &&
+           p.y() <= max.y() + slack;
+  }
   double width() const { return max.x() - min.x(); }
   double height() const { return max.y() - min.y(); }
   double diagonal() const { return (max - min).norm(); }
+  /// Rounding's share of this field, km: two points closer than this are one, a point this far
+  /// outside is inside. 1e-9 of the diagonal (at least 1e-9 km), so that every such test scales
+  /// with the field; 0 for a field whose size is not finite.
+  double tolerance() const {
+    const double d = diagonal();
+    return std::isfinite(d) ? 1e-9 * std::max(1.0, d) : 0.0;
+  }
 };
 
 /// Point of segment [a, b] nearest to p.

@@ -21,7 +21,7 @@ std::string_view toString(PlanStatus s) {
 
 double clearMargin(const ThreatField& field, const Polyline& path, const ThreatIndex* index) {
   if (path.size() < 2) return field.radarMargin(path.empty() ? Vec2(0, 0) : path.front());
-  const double tol = 1e-9 * std::max(1.0, field.battlefield.diagonal());
+  const double tol = field.battlefield.tolerance();
   const size_t last = path.size() - 2;
   double margin = INFINITY;
   for (size_t i = 0; i + 1 < path.size(); ++i) {
@@ -56,7 +56,7 @@ Polyline leaveKillCircle(const ThreatField& field, const Vec2& p, double clearan
       nearest = &r;
     }
   }
-  const double tol = 1e-9 * std::max(1.0, field.battlefield.diagonal());
+  const double tol = field.battlefield.tolerance();
   if (nearest == nullptr || best >= 2.0 * clearance || best < -tol) return {};
   const Vec2 away = p - nearest->position;
   const double d = away.norm();
@@ -72,7 +72,7 @@ Polyline leaveKillCircle(const ThreatField& field, const Vec2& p, double clearan
 }
 
 bool endsInKillZone(const ThreatField& f, const Vec2& start, const Vec2& goal, Plan& plan) {
-  const double tol = 1e-9 * std::max(1.0, f.battlefield.diagonal());
+  const double tol = f.battlefield.tolerance();
   if (f.radarMargin(start) < -tol) {
     plan.status = PlanStatus::StartInKillZone;
     plan.reason = "the start lies inside a radar's kill zone";
@@ -99,11 +99,9 @@ void finishPlan(const ThreatField& field, Plan& plan, const ThreatIndex* index) 
   // The APF knows nothing of the battlefield's border: a walk may leave the field, and a plan
   // that does is no plan (the completeness fallbacks then find one inside).
   const Rect& r = field.battlefield;
-  const double tol = 1e-9 * std::max(1.0, r.diagonal());
-  const bool inside = std::all_of(plan.path.begin(), plan.path.end(), [&](const Vec2& p) {
-    return p.x() >= r.min.x() - tol && p.x() <= r.max.x() + tol && p.y() >= r.min.y() - tol &&
-           p.y() <= r.max.y() + tol;
-  });
+  const double tol = r.tolerance();
+  const bool inside = std::all_of(plan.path.begin(), plan.path.end(),
+                                  [&](const Vec2& p) { return r.contains(p, tol); });
   plan.status = plan.minRadarMargin > 0.0 && inside ? PlanStatus::Found : PlanStatus::NoSafePath;
   if (!inside)
     plan.reason = "the path leaves the battlefield";

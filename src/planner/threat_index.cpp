@@ -239,11 +239,9 @@ bool ThreatIndex::lethal(const Polyline& line) const {
 }
 
 bool flyable(const Rect& battlefield, const ThreatIndex& index, const Polyline& path) {
-  const double tol = 1e-9 * std::max(1.0, battlefield.diagonal());
+  const double tol = battlefield.tolerance();
   for (const Vec2& p : path)
-    if (p.x() < battlefield.min.x() - tol || p.x() > battlefield.max.x() + tol ||
-        p.y() < battlefield.min.y() - tol || p.y() > battlefield.max.y() + tol)
-      return false;
+    if (!battlefield.contains(p, tol)) return false;
   for (size_t i = 1; i < path.size(); ++i)
     if (index.lethal(path[i - 1], path[i])) return false;
   return true;

@@ -23,16 +23,6 @@ double roomToCircle(const planner::Rect& b, const Vec2& p, double h, double r) {
   return best;
 }
 
-double boundsTolerance(const planner::Rect& b) {
-  const double d = b.diagonal();
-  return std::isfinite(d) ? 1e-9 * std::max(1.0, d) : 0.0;
-}
-
-bool within(const planner::Rect& b, const Vec2& p, double tol) {
-  return p.x() >= b.min.x() - tol && p.x() <= b.max.x() + tol && p.y() >= b.min.y() - tol &&
-         p.y() <= b.max.y() + tol;
-}
-
 }  // namespace
 
 double largestTurnRadiusInside(const planner::Rect& b, const FlightState& s) {
@@ -157,12 +147,12 @@ PathFollower::SubStep PathFollower::subStep(FlightState& s, double ds, const Fli
     const double h = wrapAngle(s.heading + turn);
     return Vec2(s.position + ds * Vec2(std::cos(h), std::sin(h)));
   };
-  const double tol = boundsTolerance(lim.bounds);
+  const double tol = lim.bounds.tolerance();
   // A battlefield narrower than the turn circle has room nowhere: then inside is all it asks.
   const bool circleFits = 2.0 * radius <= std::min(lim.bounds.width(), lim.bounds.height());
   // The room after the sub-step with `turn`, which ends at q = stepWith(turn).
   auto room = [&](double turn, const Vec2& q) {
-    if (!circleFits) return within(lim.bounds, q, tol) ? 0.0 : -INFINITY;
+    if (!circleFits) return lim.bounds.contains(q, tol) ? 0.0 : -INFINITY;
     return roomToCircle(lim.bounds, q, wrapAngle(s.heading + turn), radius);
   };
   double turn = wanted;
@@ -178,7 +168,7 @@ PathFollower::SubStep PathFollower::subStep(FlightState& s, double ds, const Fli
       const Vec2 q = stepWith(t);
       const double m = threats.radarMargin(s.position, q);
       const double r = room(t, q);
-      const int tier = m > 0.0 ? (r >= -tol ? 2 : within(lim.bounds, q, tol) ? 1 : 0) : 0;
+      const int tier = m > 0.0 ? (r >= -tol ? 2 : lim.bounds.contains(q, tol) ? 1 : 0) : 0;
       bool better = tier > bestTier;
       if (tier == bestTier) {
         if (tier == 2) better = std::abs(t - wanted) < std::abs(turn - wanted);
@@ -194,7 +184,7 @@ PathFollower::SubStep PathFollower::subStep(FlightState& s, double ds, const Fli
       }
     }
   }
-  if (!within(lim.bounds, next, tol)) {
+  if (!lim.bounds.contains(next, tol)) {
     trouble_ = FlightTrouble::CannotStayInside;  // stopped before the border
     return {};
   }

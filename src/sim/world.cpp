@@ -225,7 +225,7 @@ const planner::Radar* World::killZoneAroundUav() const {
   // Strictly inside, beyond rounding: a UAV on a kill circle plans away from it, as a start on
   // a circle does (plan.h, endsInKillZone).
   const planner::ThreatField& field = planner_->field();
-  const double tol = 1e-9 * std::max(1.0, field.battlefield.diagonal());
+  const double tol = field.battlefield.tolerance();
   const planner::Radar* by = nullptr;
   double worst = -tol;
   for (const planner::Radar& r : field.radars) {
@@ -369,7 +369,7 @@ void World::replan(ReplanReason reason) {
 
 bool World::flyUav(double dt) {
   const double distance = scenario_.uav.speed * dt;
-  const double tol = 1e-9 * std::max(1.0, planner_->field().battlefield.diagonal());
+  const double tol = planner_->field().battlefield.tolerance();
   double flown = 0.0;
   std::optional<double> enteredAfter;
   const planner::Radar* enteredZone = nullptr;

@@ -93,3 +93,23 @@ TEST(LeadIn, StartsAlongTheHeadingTurnsWithinTheLimitAndJoinsThePath) {
 
 }  // namespace
 }  // namespace uav::planner
+
+namespace uav::planner {
+namespace {
+
+// One rounding allowance for every "same point" and "inside" test of a field.
+TEST(Rect, ToleranceScalesWithTheFieldAndContainsAllowsIt) {
+  const Rect paper{{0, 0}, {4000, 4000}};
+  EXPECT_DOUBLE_EQ(paper.tolerance(), 1e-9 * paper.diagonal());
+  EXPECT_EQ(Rect({{0, 0}, {0.5, 0.5}}).tolerance(), 1e-9);  // at least 1e-9 km
+  EXPECT_EQ(Rect({{0, 0}, {INFINITY, 1}}).tolerance(), 0.0);
+  const double tol = paper.tolerance();
+  EXPECT_FALSE(paper.contains({-tol, 10}));
+  EXPECT_TRUE(paper.contains({-tol, 10}, tol));
+  EXPECT_TRUE(paper.contains({4000 + tol, 4000 + tol}, tol));
+  EXPECT_FALSE(paper.contains({4000 + 3 * tol, 10}, tol));
+  EXPECT_FALSE(paper.contains({NAN, 10}, tol));
+}
+
+}  // namespace
+}  // namespace uav::planner

@@ -68,7 +68,7 @@ void CorridorGraph::addPortals() {
       std::sqrt(rect.width() * rect.height() /
                 static_cast<double>(std::max<size_t>(diagram_.cells.size(), 1)));
   const double spacing = 0.5 * cellSize;
-  const double vertexInset = 1e-9 * std::max(1.0, rect.diagonal());
+  const double vertexInset = rect.tolerance();
   uint32_t stretchId = 0;
   // Nodes on the free stretches of the side [a, b] (the side minus the disc of generator g),
   // each node in the cells ca and cb (cb < 0: a border side, of one cell only).

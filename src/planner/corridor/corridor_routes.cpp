@@ -127,7 +127,7 @@ std::vector<CorridorRoute> CorridorGraph::routes(const Vec2& start, const Vec2& 
   std::vector<CorridorRoute> out;
   const Rect& rect = field_.battlefield;
   if (!rect.contains(start) || !rect.contains(goal) || count == 0) return out;
-  const double tol = 1e-9 * std::max(1.0, rect.diagonal());
+  const double tol = rect.tolerance();
   if (field_.radarMargin(start) < -tol || field_.radarMargin(goal) < -tol) return out;
 
   // A point on a kill circle first leaves it along the radius; the graph joins from there.

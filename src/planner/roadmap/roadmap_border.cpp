@@ -10,7 +10,7 @@ namespace uav::planner {
 
 VoronoiRoadmap withBorder(const VoronoiRoadmap& map, const Rect& r) {
   VoronoiRoadmap out = map;
-  const double eps = 1e-9 * std::max(1.0, r.diagonal());
+  const double eps = r.tolerance();
   // Position along the perimeter, counter-clockwise from the lower-left corner, or -1 for a
   // point off the border.
   auto perimeter = [&](const Vec2& p) {

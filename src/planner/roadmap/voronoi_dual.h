@@ -48,7 +48,7 @@ inline double rayLength(const Rect& rect) {
 }
 /// Node merging distance: cocircular threats give Voronoi vertices equal up to rounding.
 inline double mergeDistance(const Rect& rect) {
-  return 1e-9 * std::max(1.0, rect.diagonal());
+  return rect.tolerance();
 }
 /// Appends the clipped dual of the finite Delaunay edge (face, i) of a 2-D triangulation.
 void addDualOf(const ThreatField& field, const Delaunay& dt, Delaunay::Face_handle face, int i,
