@@ -89,6 +89,20 @@ target_compile_options(uavsim_options INTERFACE -Wall -Wextra -ffp-contract=off 
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
   target_compile_options(uavsim_options INTERFACE -Wno-restrict)
 endif()
+# Warnings as errors: what CI's builds use (scripts/test.sh, test-sanitized.sh, fuzz.sh), so a
+# warning fails CI rather than piling up. Off by default: a newer compiler's new warnings should
+# not stop a user's build.
+option(UAVSIM_WERROR "Treat warnings in uavsim's own code as errors" OFF)
+if(UAVSIM_WERROR)
+  target_compile_options(uavsim_options INTERFACE -Werror)
+  # Under the sanitizers GCC 12's -Wmaybe-uninitialized fires inside libstdc++ (std::function
+  # in <regex>, std::optional moves): the instrumentation hides the initialisation from the
+  # flow analysis (GCC documents that sanitizers may add false positives to it). The ordinary
+  # build keeps the warning as an error.
+  if(UAVSIM_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_compile_options(uavsim_options INTERFACE -Wno-maybe-uninitialized)
+  endif()
+endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(CGAL REQUIRED)

@@ -31,7 +31,7 @@ targets=("$@")
 scripts/install-deps.sh fuzz
 cmake -S . -B build-fuzz -G Ninja -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_BUILD_TYPE=Release \
   -DCMAKE_CXX_FLAGS_RELEASE="-O2 -DNDEBUG" -DUAVSIM_SANITIZE=address,undefined -DUAVSIM_FUZZ=ON \
-  -DUAVSIM_BUILD_BENCH=OFF
+  -DUAVSIM_BUILD_BENCH=OFF -DUAVSIM_WERROR=ON
 cmake --build build-fuzz -j "$(nproc)" --target "${targets[@]/#/fuzz_}"
 
 declare -A max_len=([loader]=8192 [planner]=512 [world]=1024)

@@ -10,6 +10,6 @@ scripts/install-deps.sh
 # contraction, no fast-math (CMakeLists.txt), so the golden images are compared as they are.
 # No benchmarks: they measure speed, which a sanitized build does not have.
 cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O1 -DNDEBUG" \
-  -DUAVSIM_SANITIZE=address,undefined -DUAVSIM_BUILD_BENCH=OFF
+  -DUAVSIM_SANITIZE=address,undefined -DUAVSIM_BUILD_BENCH=OFF -DUAVSIM_WERROR=ON
 cmake --build build-asan -j "$(nproc)"
 ctest --test-dir build-asan --output-on-failure -j "$(nproc)" "$@"

@@ -19,7 +19,7 @@ ctest_args=()
 for arg in "$@"; do
   if [ "$arg" = --full ]; then full=1; else ctest_args+=("$arg"); fi
 done
-scripts/build.sh
+scripts/build.sh -DUAVSIM_WERROR=ON  # a warning fails the tests, as in CI
 ctest --test-dir build --output-on-failure -j "$(nproc)" "${ctest_args[@]}"
 if [ "$full" = 0 ]; then
   echo "test: the ordinary suite passed; scripts/test.sh --full adds the package, the sanitized suite and the fuzzing"

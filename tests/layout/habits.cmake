@@ -2,7 +2,8 @@
 # same double as M_PI, which is POSIX rather than C++ and needs _USE_MATH_DEFINES elsewhere); no
 # comment cites a file outside the repository (the paper's reading notes are
 # docs/paper-notes.md) or a work item ("issue 8") the next engineer cannot open; "optimise", the
-# project's British spelling, in names and prose alike (libraries' API names stay theirs).
+# project's British spelling, in names and prose alike (libraries' API names stay theirs); CI's
+# builds with warnings as errors.
 # Run as: cmake -DROOT=<source dir> -P habits.cmake (the ctest Layout.HabitsHold).
 file(GLOB_RECURSE sources RELATIVE ${ROOT} ${ROOT}/src/*.h ${ROOT}/src/*.cpp ${ROOT}/tests/*.h
      ${ROOT}/tests/*.cpp ${ROOT}/bench/*.h ${ROOT}/bench/*.cpp)
@@ -22,6 +23,13 @@ foreach(f IN LISTS sources)
       string(APPEND offences "  ${f}: 'optimiz' where the project spells 'optimis': ${line}\n")
     endif()
   endforeach()
+endforeach()
+# CI's builds treat warnings as errors: each script that configures one asks for it.
+foreach(script scripts/test.sh scripts/test-sanitized.sh scripts/fuzz.sh)
+  file(READ ${ROOT}/${script} text)
+  if(NOT text MATCHES "-DUAVSIM_WERROR=ON")
+    string(APPEND offences "  ${script}: configures a CI build without -DUAVSIM_WERROR=ON\n")
+  endif()
 endforeach()
 if(offences)
   message(FATAL_ERROR "habits broken:\n${offences}")
