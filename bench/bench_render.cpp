@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <string>
 
+#include "render/async_png_writer.h"
 #include "render/figure_renderer.h"
 #include "render/png_writer.h"
 #include "render/synthetic_scene.h"

@@ -6,8 +6,8 @@
 #include <string>
 
 #include "figure/mission_scene.h"
+#include "render/async_png_writer.h"
 #include "render/figure_renderer.h"
-#include "render/png_writer.h"
 #include "render/video_writer.h"
 
 namespace uav::figure {

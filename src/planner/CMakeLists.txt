@@ -17,7 +17,6 @@ add_library(uavsim_planner STATIC
   method.cpp
   plan.cpp
   planner.cpp
-  planner_update.cpp
   threat_field.cpp
   threat_index.cpp
   corridor/corridor_graph.cpp

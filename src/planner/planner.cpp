@@ -1,6 +1,11 @@
+// The Planner: one field's shared parts built (the roadmap, its edge costs, the index, the
+// graph), plans asked of the method registry, and threat changes applied (a rebuild on small
+// fields, in place at scale).
 #include "planner/planner.h"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 
 #include "planner/corridor/corridor_graph.h"
 #include "planner/fine_cost.h"
@@ -110,6 +115,264 @@ Plan Planner::plan(Method method, const PlanRequest& request) const {
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   if (request.yardstick) addFineCost(costModel(), pieceLength_, plan);
   return plan;
+}
+
+// Threat changes (Planner::apply).
+
+namespace {
+
+/// A threat's exact share of an edge's cost parts, as segmentCost sums it (the paper's three
+/// sample points), so that adding it to an edge costed by the sums gives the edge's cost in the
+/// changed field.
+double radarShare(const Radar& r, const Vec2& a, const Vec2& b) {
+  const Vec2 ab = b - a;
+  double sum = 0.0;
+  for (double f : kSampleFractions) sum += radarTerm(r, a + f * ab);
+  return ab.norm() / 3.0 * sum;
+}
+
+double samShare(const SamSite& s, const Vec2& a, const Vec2& b) {
+  const Vec2 ab = b - a;
+  double sum = 0.0;
+  for (double f : kSampleFractions) sum += samTerm(s, a + f * ab);
+  return sum;
+}
+
+/// The change made to a list of threats as the scenario's events always made it: appended, or
+/// every threat with the id erased (order kept).
+void applyToField(const ThreatChange& c, ThreatField& field) {
+  switch (c.kind) {
+    case ThreatChange::Kind::AddRadar:
+      field.radars.push_back(c.radar);
+      break;
+    case ThreatChange::Kind::AddSam:
+      field.sams.push_back(c.sam);
+      break;
+    case ThreatChange::Kind::Remove:
+      std::erase_if(field.radars, [&](const Radar& r) { return r.id == c.id; });
+      std::erase_if(field.sams, [&](const SamSite& s) { return s.id == c.id; });
+      break;
+  }
+}
+
+bool hasThreat(const ThreatField& field, const std::string& id) {
+  return std::any_of(field.radars.begin(), field.radars.end(),
+                     [&](const Radar& r) { return r.id == id; }) ||
+         std::any_of(field.sams.begin(), field.sams.end(),
+                     [&](const SamSite& s) { return s.id == id; });
+}
+
+/// At least how many threats the field holds after the changes: each removal may take every
+/// threat of its id, additions only add.
+size_t fewestThreatsAfter(const ThreatField& field, const std::vector<ThreatChange>& changes) {
+  size_t removable = 0;
+  for (const ThreatChange& c : changes) {
+    if (c.kind != ThreatChange::Kind::Remove) continue;
+    removable += std::count_if(field.radars.begin(), field.radars.end(),
+                               [&](const Radar& r) { return r.id == c.id; });
+    removable += std::count_if(field.sams.begin(), field.sams.end(),
+                               [&](const SamSite& s) { return s.id == c.id; });
+  }
+  return field.threatCount() - std::min(removable, field.threatCount());
+}
+
+}  // namespace
+
+ThreatUpdate Planner::apply(const std::vector<ThreatChange>& changes) {
+  ThreatUpdate done;
+  if (changes.empty()) return done;
+  const size_t exactUpTo = ThreatSumOptions{}.exactUpTo;
+  // Small after the changes (or exact now): one rebuild, exactly as a new planner would be.
+  // Decided on a copy of the field only when it may end small: at scale a copy of every threat
+  // would be most of a pop-up's cost.
+  if (sums_.exact() || fewestThreatsAfter(field_, changes) <= exactUpTo) {
+    ThreatField after = field_;
+    for (const ThreatChange& c : changes) {
+      if (c.kind == ThreatChange::Kind::Remove && !hasThreat(after, c.id)) ++done.unknown;
+      applyToField(c, after);
+    }
+    if (sums_.exact() || after.threatCount() <= exactUpTo) {
+      field_ = std::move(after);
+      rebuild();
+      ++done.rebuilds;
+      return done;
+    }
+    done.unknown = 0;  // counted again below, as the changes are made
+  }
+  for (const ThreatChange& c : changes) {
+    bool inPlace = true;
+    switch (c.kind) {
+      case ThreatChange::Kind::AddRadar:
+        inPlace = addInPlace(c.radar);
+        break;
+      case ThreatChange::Kind::AddSam:
+        inPlace = addInPlace(c.sam);
+        break;
+      case ThreatChange::Kind::Remove:
+        if (!hasThreat(field_, c.id)) ++done.unknown;
+        while (hasThreat(field_, c.id)) inPlace = removeInPlace(c.id) && inPlace;
+        break;
+    }
+    if (!inPlace) {
+      ++done.rebuilds;
+    } else if (++changesInPlace_ >= kChangesBeforeRebuild) {
+      rebuild();  // the sums' and index's lists of changes would slow every query
+      ++done.rebuilds;
+    } else {
+      ++done.updates;
+    }
+  }
+  return done;
+}
+
+void Planner::costEdges(const std::vector<uint32_t>& ids) {
+  const VoronoiRoadmap& map = roadmap();
+  parallelFor(
+      ids.size(), 0,
+      [&](size_t k) {
+        const RoadmapEdge& e = map.edges[ids[k]];
+        edgeCosts_[ids[k]] = segmentCost(sums_, index_, map.edgeStart(e), map.edgeEnd(e));
+      },
+      64);
+}
+
+bool Planner::insertGenerator(uint32_t t) {
+  VoronoiUpdater::EdgeChanges changes;
+  if (!voronoi_->insert(field_, t, changes)) {
+    rebuild();
+    return false;
+  }
+  changes.applyTo(edgeCosts_);
+  costEdges(changes.added);
+  costEdges(changes.reshaped);
+  const Vec2 p = field_.threatPosition(t);
+  if (!insideConvex(hull_, p)) {  // the hull grows only by a point outside it
+    Polyline sites = hull_;
+    sites.push_back(p);
+    hull_ = convexHull(std::move(sites));
+  }
+  finishUpdate();
+  return true;
+}
+
+bool Planner::addInPlace(const Radar& r) {
+  const auto t = static_cast<uint32_t>(field_.radars.size());
+  field_.radars.push_back(r);
+  if (!field_.sams.empty()) voronoi_->shiftIndices(t, +1);  // the SAM sites follow the radars
+  sums_.add(r);
+  index_.addRadar(r);
+  // Every edge there was gains the radar's exact term (and is lethal if it crosses its kill
+  // zone); the edges around it are then taken out and recomputed.
+  const VoronoiRoadmap& map = roadmap();
+  parallelFor(edgeCosts_.size(), 0, [&](size_t i) {
+    const Vec2 a = map.edgeStart(map.edges[i]), b = map.edgeEnd(map.edges[i]);
+    CostParts& c = edgeCosts_[i];
+    c.radar += radarShare(r, a, b);
+    if (killMargin(distancePointSegment(a, b, r.position), r.killRadius) <= 0.0 ||
+        !std::isfinite(c.radar))
+      c.lethal = true;
+  });
+  return insertGenerator(t);
+}
+
+bool Planner::addInPlace(const SamSite& s) {
+  const auto t = static_cast<uint32_t>(field_.threatCount());
+  field_.sams.push_back(s);
+  sums_.add(s);
+  index_.addSam(s);
+  const VoronoiRoadmap& map = roadmap();
+  parallelFor(edgeCosts_.size(), 0, [&](size_t i) {
+    edgeCosts_[i].sam += samShare(s, map.edgeStart(map.edges[i]), map.edgeEnd(map.edges[i]));
+  });
+  return insertGenerator(t);
+}
+
+bool Planner::removeInPlace(const std::string& id) {
+  const auto radarIt = std::find_if(field_.radars.begin(), field_.radars.end(),
+                                    [&](const Radar& r) { return r.id == id; });
+  const bool isRadar = radarIt != field_.radars.end();
+  const auto radars = static_cast<uint32_t>(field_.radars.size());
+  uint32_t t = 0;  // threat index
+  Radar goneRadar;
+  SamSite goneSam;
+  if (isRadar) {
+    t = static_cast<uint32_t>(radarIt - field_.radars.begin());
+    goneRadar = *radarIt;
+  } else {
+    const auto samIt = std::find_if(field_.sams.begin(), field_.sams.end(),
+                                    [&](const SamSite& s) { return s.id == id; });
+    t = radars + static_cast<uint32_t>(samIt - field_.sams.begin());
+    goneSam = *samIt;
+  }
+  const Vec2 gonePos = field_.threatPosition(t);
+
+  VoronoiUpdater::EdgeChanges changes;
+  const bool inPlace = voronoi_->remove(field_, t, changes);
+  // The list loses the threat: the last of its kind takes its place.
+  if (isRadar) {
+    const uint32_t last = radars - 1;
+    field_.radars[t] = field_.radars[last];
+    field_.radars.pop_back();
+    if (!inPlace) {
+      rebuild();
+      return false;
+    }
+    // The SAM sites' indices first: renaming computes the moved radar's edges from the
+    // generators' indices, which must be those of field_ by then.
+    if (!field_.sams.empty()) voronoi_->shiftIndices(radars, -1);
+    if (t != last) voronoi_->renameIndex(field_, last, t, changes);
+    sums_.remove(goneRadar);
+    index_.removeRadar(t);
+  } else {
+    const uint32_t j = t - radars, last = static_cast<uint32_t>(field_.sams.size() - 1);
+    field_.sams[j] = field_.sams[last];
+    field_.sams.pop_back();
+    if (!inPlace) {
+      rebuild();
+      return false;
+    }
+    if (j != last) voronoi_->renameIndex(field_, radars + last, t, changes);
+    sums_.remove(goneSam);
+    index_.removeSam(j);
+  }
+
+  const VoronoiRoadmap& map = roadmap();
+  changes.applyTo(edgeCosts_);
+  std::vector<uint32_t> recost = changes.added;
+  recost.insert(recost.end(), changes.reshaped.begin(), changes.reshaped.end());
+  std::vector<char> again(map.edges.size(), 0);
+  for (uint32_t i : changes.added) again[i] = 2;  // costed from scratch below anyway
+  parallelFor(map.edges.size(), 0, [&](size_t i) {
+    if (again[i]) return;
+    const Vec2 a = map.edgeStart(map.edges[i]), b = map.edgeEnd(map.edges[i]);
+    CostParts& c = edgeCosts_[i];
+    if (!isRadar) {
+      c.sam -= samShare(goneSam, a, b);
+      return;
+    }
+    // An edge whose cost was infinite, or that the radar made lethal, is costed again from
+    // scratch (its kill-zone verdict may change; infinity minus its share is no number).
+    if (!std::isfinite(c.radar) ||
+        (c.lethal &&
+         killMargin(distancePointSegment(a, b, goneRadar.position), goneRadar.killRadius) <= 0.0))
+      again[i] = 1;
+    else
+      c.radar -= radarShare(goneRadar, a, b);
+  });
+  for (uint32_t i = 0; i < map.edges.size(); ++i)
+    if (again[i] == 1) recost.push_back(i);
+  std::sort(recost.begin(), recost.end());
+  recost.erase(std::unique(recost.begin(), recost.end()), recost.end());
+  costEdges(recost);
+
+  // The hull changes only when it loses a corner.
+  if (std::find(hull_.begin(), hull_.end(), gonePos) != hull_.end()) {
+    Polyline sites;
+    for (size_t i = 0; i < field_.threatCount(); ++i) sites.push_back(field_.threatPosition(i));
+    hull_ = convexHull(std::move(sites));
+  }
+  finishUpdate();
+  return true;
 }
 
 }  // namespace uav::planner

@@ -1,3 +1,5 @@
+#include "render/async_png_writer.h"
+
 #include <algorithm>
 
 #include "render/png_writer.h"

@@ -13,6 +13,7 @@
 #include <string>
 
 #include "io/errors.h"
+#include "render/async_png_writer.h"
 #include "render/figure_renderer.h"
 #include "render/image_compare.h"
 #include "render/plot_layout.h"

@@ -1,13 +1,16 @@
-// The corridor graph's construction: portals, nodes, arcs and their costs. The search is in
-// corridor_routes.cpp.
+// The corridor graph's construction: portals, nodes, arcs and their costs, and the links of a
+// free point into its cell. The search over it is CorridorSearch (corridor_routes.h).
 #include "planner/corridor/corridor_graph.h"
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <numbers>
 
+#include "planner/corridor/corridor_routes.h"
 #include "planner/corridor/detour.h"
+#include "planner/plan.h"
 #include "planner/planner.h"
 
 namespace uav::planner {
@@ -223,6 +226,38 @@ void CorridorGraph::addArcs() {
 Polyline CorridorGraph::arcPath(size_t i) const {
   const Arc& a = arcs_[i];
   return Polyline(points_.begin() + a.first, points_.begin() + a.first + a.count);
+}
+
+std::vector<CorridorRoute> CorridorGraph::routes(const Vec2& start, const Vec2& goal, double k,
+                                                 size_t count, double slack) const {
+  return CorridorSearch(*this).routes(start, goal, k, count, slack);
+}
+
+CorridorBlock CorridorGraph::blocked(const Vec2& start, const Vec2& goal) const {
+  return CorridorSearch(*this).blocked(start, goal);
+}
+
+Polyline CorridorGraph::leaveCircle(const Vec2& p) const {
+  return leaveKillCircle(field_, p, clearance_);
+}
+
+std::vector<CorridorGraph::Link> CorridorGraph::links(const Vec2& p, int32_t cell,
+                                                      const Vec2* other) const {
+  std::vector<Link> out;
+  if (cell < 0) return out;
+  for (uint32_t node : cellNodes_[cell]) {
+    for (Polyline& path : detours(p, nodes_[node], cell)) {
+      const CostParts cost = arcCost(path, pieceFor(cell, path), nullptr, &nodeDensity_[node]);
+      out.push_back({node, std::move(path), cost});
+    }
+  }
+  if (other != nullptr) {
+    for (Polyline& path : detours(p, *other, cell)) {
+      const CostParts cost = arcCost(path, pieceFor(cell, path), nullptr, nullptr);
+      out.push_back({std::numeric_limits<uint32_t>::max(), std::move(path), cost});  // to `other`
+    }
+  }
+  return out;
 }
 
 }  // namespace uav::planner

@@ -76,7 +76,7 @@ class CorridorGraph {
     Polyline path;  ///< from the point to the node (or to the goal)
     CostParts cost;
   };
-  struct Search;
+  friend class CorridorSearch;  // routes() and blocked() (corridor_routes.h)
 
   void addPortals();
   void addArcs();

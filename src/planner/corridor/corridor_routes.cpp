@@ -1,6 +1,8 @@
 // The corridor graph's search: links from the start and the goal into their cells, a Dijkstra
 // from each end, and alternative routes through other nodes ("via" routes) kept when they go
-// round the kill discs another way. Construction is in corridor_graph.cpp.
+// round the kill discs another way.
+#include "planner/corridor/corridor_routes.h"
+
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -8,7 +10,6 @@
 #include <queue>
 #include <sstream>
 
-#include "planner/corridor/corridor_graph.h"
 #include "planner/plan.h"
 
 namespace uav::planner {
@@ -24,15 +25,28 @@ void append(Polyline& line, const Polyline& more) {
 
 }  // namespace
 
+CorridorSearch::CorridorSearch(const CorridorGraph& graph)
+    : g_(graph),
+      field_(graph.field_),
+      diagram_(graph.diagram_),
+      density_(graph.density_),
+      homotopy_(graph.homotopy_),
+      clearance_(graph.clearance_),
+      nodes_(graph.nodes_),
+      cellNodes_(graph.cellNodes_),
+      arcs_(graph.arcs_),
+      offsets_(graph.offsets_),
+      adjacency_(graph.adjacency_) {}
+
 /// One Dijkstra from a set of links into the graph, stopped once labels pass `limit`.
-struct CorridorGraph::Search {
+struct CorridorSearch::Dijkstra {
   std::vector<double> label;
   std::vector<uint32_t> viaArc;   ///< arc that reached the node, or kNone for a link
   std::vector<uint32_t> viaLink;  ///< link that reached the node (when viaArc is kNone)
   std::vector<char> settled;
 
-  Search(const CorridorGraph& g, const std::vector<Link>& links, double k,
-         const std::function<double(uint32_t, double)>& onSettle) {
+  Dijkstra(const CorridorGraph& g, const std::vector<Link>& links, double k,
+           const std::function<double(uint32_t, double)>& onSettle) {
     const size_t n = g.nodes_.size();
     label.assign(n, kInf);
     viaArc.assign(n, kNone);
@@ -99,31 +113,8 @@ struct CorridorGraph::Search {
   }
 };
 
-Polyline CorridorGraph::leaveCircle(const Vec2& p) const {
-  return leaveKillCircle(field_, p, clearance_);
-}
-
-std::vector<CorridorGraph::Link> CorridorGraph::links(const Vec2& p, int32_t cell,
-                                                      const Vec2* other) const {
-  std::vector<Link> out;
-  if (cell < 0) return out;
-  for (uint32_t node : cellNodes_[cell]) {
-    for (Polyline& path : detours(p, nodes_[node], cell)) {
-      const CostParts cost = arcCost(path, pieceFor(cell, path), nullptr, &nodeDensity_[node]);
-      out.push_back({node, std::move(path), cost});
-    }
-  }
-  if (other != nullptr) {
-    for (Polyline& path : detours(p, *other, cell)) {
-      const CostParts cost = arcCost(path, pieceFor(cell, path), nullptr, nullptr);
-      out.push_back({kNone, std::move(path), cost});
-    }
-  }
-  return out;
-}
-
-std::vector<CorridorRoute> CorridorGraph::routes(const Vec2& start, const Vec2& goal, double k,
-                                                 size_t count, double slack) const {
+std::vector<CorridorRoute> CorridorSearch::routes(const Vec2& start, const Vec2& goal, double k,
+                                                  size_t count, double slack) const {
   std::vector<CorridorRoute> out;
   const Rect& rect = field_.battlefield;
   if (!rect.contains(start) || !rect.contains(goal) || count == 0) return out;
@@ -176,7 +167,7 @@ std::vector<CorridorRoute> CorridorGraph::routes(const Vec2& start, const Vec2& 
     }
   }
   const double factor = count > 1 ? 1.0 + slack : 1.0;
-  const Search fwd(*this, fromStart, k, [&](uint32_t v, double d) {
+  const Dijkstra fwd(g_, fromStart, k, [&](uint32_t v, double d) {
     const auto [w, link] = bestGoalLink(v);
     if (link != kNone && d + w < best) {
       best = d + w;
@@ -200,7 +191,7 @@ std::vector<CorridorRoute> CorridorGraph::routes(const Vec2& start, const Vec2& 
   if (bestDirect != kNone) {
     finish(fromStart[bestDirect].path, fromStart[bestDirect].cost);
   } else {
-    auto [path, cost] = fwd.pathTo(*this, fromStart, bestNode, &routeNodes);
+    auto [path, cost] = fwd.pathTo(g_, fromStart, bestNode, &routeNodes);
     const Link& exit = fromGoal[bestGoalLink(bestNode).second];
     Polyline tail = exit.path;
     std::reverse(tail.begin(), tail.end());
@@ -212,7 +203,7 @@ std::vector<CorridorRoute> CorridorGraph::routes(const Vec2& start, const Vec2& 
 
   // Alternatives: through node v, the start tree's path to v and the goal tree's path back.
   const double limit = best * (1.0 + slack);
-  const Search bwd(*this, fromGoal, k, [&](uint32_t, double) { return limit; });
+  const Dijkstra bwd(g_, fromGoal, k, [&](uint32_t, double) { return limit; });
   struct Via {
     double total;
     uint32_t node;  ///< kNone: a direct link
@@ -246,8 +237,8 @@ std::vector<CorridorRoute> CorridorGraph::routes(const Vec2& start, const Vec2& 
       path = fromStart[via.link].path;
       cost = fromStart[via.link].cost;
     } else {
-      auto [head, headCost] = fwd.pathTo(*this, fromStart, via.node, &routeNodes);
-      auto [back, backCost] = bwd.pathTo(*this, fromGoal, via.node, &routeNodes);
+      auto [head, headCost] = fwd.pathTo(g_, fromStart, via.node, &routeNodes);
+      auto [back, backCost] = bwd.pathTo(g_, fromGoal, via.node, &routeNodes);
       std::reverse(back.begin(), back.end());
       path = std::move(head);
       append(path, back);
@@ -266,7 +257,7 @@ std::vector<CorridorRoute> CorridorGraph::routes(const Vec2& start, const Vec2& 
   return out;
 }
 
-CorridorBlock CorridorGraph::blocked(const Vec2& start, const Vec2& goal) const {
+CorridorBlock CorridorSearch::blocked(const Vec2& start, const Vec2& goal) const {
   CorridorBlock b;
   const Rect& rect = field_.battlefield;
   auto inside = [&](const Vec2& p) -> std::string {
