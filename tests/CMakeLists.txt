@@ -10,6 +10,7 @@ endfunction()
 
 add_subdirectory(planner)
 add_subdirectory(scenario)
+add_subdirectory(team)
 add_subdirectory(sim)
 add_subdirectory(render)
 add_subdirectory(figure)

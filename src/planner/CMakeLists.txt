@@ -14,6 +14,7 @@ add_library(uavsim_planner STATIC
   ${uavsim_method_sources}
   fine_cost.cpp
   grid_cells.cpp
+  leg_costs.cpp
   method.cpp
   plan.cpp
   planner.cpp
