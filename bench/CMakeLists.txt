@@ -31,3 +31,8 @@ target_compile_definitions(soak PRIVATE UAVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}
 add_executable(bench_campaign bench_campaign.cpp)
 target_link_libraries(bench_campaign PRIVATE uavsim_campaign benchmark::benchmark uavsim_options)
 target_compile_definitions(bench_campaign PRIVATE UAVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The team's allocation: exact against fast, time against size, the leg costs (docs/teams.md).
+add_executable(bench_team bench_team.cpp)
+target_link_libraries(bench_team PRIVATE uavsim_team uavsim_scenario uavsim_planner benchmark::benchmark uavsim_options)
+target_compile_definitions(bench_team PRIVATE UAVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -32,6 +32,14 @@ add_test(NAME Layout.HabitsHold
          COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P
                  ${CMAKE_CURRENT_SOURCE_DIR}/layout/habits.cmake)
 set_tests_properties(Layout.HabitsHold PROPERTIES LABELS unit)
+# Each class is implemented in the file of its header (python3: Debian's, always there).
+find_program(UAVSIM_PYTHON3 NAMES python3)
+if(UAVSIM_PYTHON3)
+  add_test(NAME Layout.OneClassOneHeader
+           COMMAND ${UAVSIM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/layout/one_class_one_header.py
+                   ${PROJECT_SOURCE_DIR})
+  set_tests_properties(Layout.OneClassOneHeader PROPERTIES LABELS unit)
+endif()
 # docs/planner.md's toy method still fits the registry (scripts/try-toy-method.sh builds it).
 find_program(UAVSIM_GIT NAMES git)
 if(UAVSIM_GIT)

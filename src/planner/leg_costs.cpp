@@ -44,10 +44,11 @@ std::vector<Join> joinsOf(const Planner& planner, const Vec2& p, size_t count) {
 
 }  // namespace
 
-std::vector<std::vector<double>> legCosts(const Planner& planner, const std::vector<Vec2>& points,
-                                          size_t joins) {
+std::vector<std::vector<LegEstimate>> legEstimates(const Planner& planner,
+                                                   const std::vector<Vec2>& points, size_t joins) {
   const size_t n = points.size();
-  std::vector<std::vector<double>> out(n, std::vector<double>(n, INFINITY));
+  const std::vector<Vec2>& nodes = planner.roadmap().nodes;
+  std::vector<std::vector<LegEstimate>> out(n, std::vector<LegEstimate>(n));
   std::vector<std::vector<Join>> join(n);
   std::vector<uint32_t> targets;
   for (size_t i = 0; i < n; ++i) {
@@ -57,19 +58,30 @@ std::vector<std::vector<double>> legCosts(const Planner& planner, const std::vec
   std::sort(targets.begin(), targets.end());
   targets.erase(std::unique(targets.begin(), targets.end()), targets.end());
   for (size_t i = 0; i < n; ++i) {
-    out[i][i] = 0.0;
+    out[i][i] = {0.0, 0.0};
     for (size_t j = 0; j < n; ++j)
-      if (j != i) out[i][j] = straightCost(planner, points[i], points[j]);
+      if (j != i)
+        out[i][j] = {straightCost(planner, points[i], points[j]), (points[j] - points[i]).norm()};
     if (join[i].empty() || targets.empty()) continue;
     std::vector<Source> sources;
     for (const Join& s : join[i]) sources.push_back({s.node, s.cost});
     const std::vector<ShortestPath> found = dijkstra(planner.graph(), sources, targets);
-    std::vector<double> label(planner.roadmap().nodes.size(), INFINITY);
-    for (size_t t = 0; t < targets.size(); ++t)
-      if (found[t].status == SearchStatus::Found) label[targets[t]] = found[t].cost;
+    // Per roadmap node reached: the least J from points[i] and the length of that way.
+    std::vector<LegEstimate> reached(nodes.size());
+    for (size_t t = 0; t < targets.size(); ++t) {
+      const ShortestPath& sp = found[t];
+      if (sp.status != SearchStatus::Found) continue;
+      double length = (nodes[sp.nodes.front()] - points[i]).norm();
+      for (uint32_t e : sp.edges) length += planner.edgeCosts()[e].fuel;
+      reached[targets[t]] = {sp.cost, length};
+    }
     for (size_t j = 0; j < n; ++j) {
       if (j == i) continue;
-      for (const Join& e : join[j]) out[i][j] = std::min(out[i][j], label[e.node] + e.cost);
+      for (const Join& e : join[j]) {
+        const LegEstimate& r = reached[e.node];
+        if (r.cost + e.cost < out[i][j].cost)
+          out[i][j] = {r.cost + e.cost, r.lengthKm + (points[j] - nodes[e.node]).norm()};
+      }
     }
   }
   return out;

@@ -4,6 +4,7 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <random>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -12,6 +13,8 @@ namespace uav::team {
 namespace {
 
 constexpr double kInf = INFINITY;
+constexpr int kRuinRounds = 200;
+constexpr uint32_t kRuinSeed = 20261223;
 
 double routeCost(const LegCosts& c, size_t u, const std::vector<size_t>& route) {
   double sum = 0.0;
@@ -151,6 +154,38 @@ bool improveOnce(const LegCosts& c, Objective o, std::vector<std::vector<size_t>
       }
     }
   }
+  // A stretch of one route flown the other way round (2-opt).
+  for (size_t u = 0; u < routes.size(); ++u)
+    for (size_t i = 0; i + 1 < routes[u].size(); ++i)
+      for (size_t j = i + 2; j <= routes[u].size(); ++j) {
+        auto first = routes[u].begin() + static_cast<std::ptrdiff_t>(i);
+        auto last = routes[u].begin() + static_cast<std::ptrdiff_t>(j);
+        std::reverse(first, last);
+        if (keyOf(c, o, routes) < now) return true;
+        std::reverse(first, last);
+      }
+  // Two UAVs trading the tails of their routes (after any place of each, "2-opt*"): a faster
+  // or nearer UAV taking over a chain of targets, which no move of one target reaches; with
+  // whole routes as tails, two UAVs trading their routes.
+  for (size_t u = 0; u < routes.size(); ++u)
+    for (size_t v = 0; v < routes.size(); ++v) {
+      if (u == v) continue;
+      for (size_t i = 0; i <= routes[u].size(); ++i)
+        for (size_t j = 0; j <= routes[v].size(); ++j) {
+          if (i == routes[u].size() && j == routes[v].size()) continue;  // nothing traded
+          std::vector<std::vector<size_t>> trial = routes;
+          trial[u].assign(routes[u].begin(), routes[u].begin() + static_cast<std::ptrdiff_t>(i));
+          trial[u].insert(trial[u].end(), routes[v].begin() + static_cast<std::ptrdiff_t>(j),
+                          routes[v].end());
+          trial[v].assign(routes[v].begin(), routes[v].begin() + static_cast<std::ptrdiff_t>(j));
+          trial[v].insert(trial[v].end(), routes[u].begin() + static_cast<std::ptrdiff_t>(i),
+                          routes[u].end());
+          if (keyOf(c, o, trial) < now) {
+            routes = std::move(trial);
+            return true;
+          }
+        }
+    }
   for (size_t u = 0; u < routes.size(); ++u)
     for (size_t i = 0; i < routes[u].size(); ++i)
       for (size_t v = u; v < routes.size(); ++v)
@@ -258,8 +293,60 @@ Allocation allocateFast(const LegCosts& costs, Objective objective) {
     }
   }
   // Local search; each move lowers the key, so it ends; the cap only bounds the time.
-  for (int round = 0; round < 10000 && improveOnce(costs, objective, out.routes); ++round) {
+  auto polish = [&](std::vector<std::vector<size_t>>& routes) {
+    for (int round = 0; round < 10000 && improveOnce(costs, objective, routes); ++round) {
+    }
+  };
+  polish(out.routes);
+  // Ruin and recreate: a few targets taken out at random and put back by cheapest insertion,
+  // kept when the key drops; a local optimum of single moves is left this way. Seeded: the
+  // same costs give the same answer.
+  std::mt19937 rng(kRuinSeed);
+  Key best = keyOf(costs, objective, out.routes);
+  const size_t placedCount = n - std::count(placed.begin(), placed.end(), 0);
+  for (int round = 0; round < kRuinRounds && placedCount >= 2; ++round) {
+    std::vector<std::vector<size_t>> trial = out.routes;
+    const size_t ruin = std::min(placedCount, 2 + rng() % std::max<size_t>(1, placedCount / 2));
+    std::vector<size_t> removed;
+    for (size_t r = 0; r < ruin; ++r) {
+      size_t pick = rng() % (placedCount - r);  // the pick-th target still in a route
+      for (auto& route : trial) {
+        if (pick < route.size()) {
+          removed.push_back(route[pick]);
+          route.erase(route.begin() + static_cast<std::ptrdiff_t>(pick));
+          break;
+        }
+        pick -= route.size();
+      }
+    }
+    bool ok = true;
+    while (!removed.empty() && ok) {  // the target whose best insertion costs least first
+      Key bestInsert{kInf, kInf};
+      size_t bestIndex = removed.size();
+      std::vector<std::vector<size_t>> bestRoutes;
+      for (size_t r = 0; r < removed.size(); ++r) {
+        std::vector<std::vector<size_t>> attempt = trial;
+        Key k;
+        if (insertCheapest(costs, objective, attempt, removed[r], &k) && k < bestInsert) {
+          bestInsert = k;
+          bestIndex = r;
+          bestRoutes = std::move(attempt);
+        }
+      }
+      ok = bestIndex < removed.size();
+      if (ok) {
+        trial = std::move(bestRoutes);
+        removed.erase(removed.begin() + static_cast<std::ptrdiff_t>(bestIndex));
+      }
+    }
+    if (!ok) continue;  // a target could not go back (legs it needs are impossible)
+    const Key k = keyOf(costs, objective, trial);
+    if (k < best) {
+      best = k;
+      out.routes = std::move(trial);
+    }
   }
+  polish(out.routes);
   out.value = m == 0 ? 0.0 : evaluate(costs, objective, out.routes);
   fillUnassigned(out, n);
   return out;

@@ -56,8 +56,10 @@ inline constexpr size_t kExactMaxTargets = 12;
 
 /// A good allocation fast: cheapest insertion (each step the target, UAV and place whose
 /// insertion raises the objective least), then local search (a target moved to another place
-/// or UAV, two targets swapped) until no move improves it. No guarantee of optimality;
-/// bench_team measures the gap.
+/// or UAV, two targets swapped, a stretch of a route reversed, two UAVs trading the tails of
+/// their routes) until no move improves it, then 200 rounds of ruin and recreate (two to half
+/// of the targets taken out at random, seeded, and put back cheapest first; kept when better)
+/// and local search again. No guarantee of optimality; bench_team measures the gap.
 Allocation allocateFast(const LegCosts& costs, Objective objective);
 
 /// allocateExact where it is quick (targets <= kAutoExactTargets), else allocateFast.
