@@ -1,6 +1,7 @@
 # The uavsim program: argument parsing and wiring, no algorithms.
 add_executable(uavsim
   cmd_campaign.cpp
+  cmd_allocate.cpp
   cmd_compare.cpp
   cmd_export.cpp
   cmd_generate.cpp
@@ -19,7 +20,7 @@ add_executable(uavsim
   option_checks.cpp
   render_options.cpp
 )
-target_link_libraries(uavsim PRIVATE uavsim_geo uavsim_campaign uavsim_viewer uavsim_figure uavsim_sim uavsim_planner CLI11::CLI11 nlohmann_json::nlohmann_json uavsim_version uavsim_options)
+target_link_libraries(uavsim PRIVATE uavsim_geo uavsim_campaign uavsim_viewer uavsim_figure uavsim_sim uavsim_team uavsim_planner CLI11::CLI11 nlohmann_json::nlohmann_json uavsim_version uavsim_options)
 uavsim_sanitizer_defaults(uavsim)
 # uavsim report runs the figure script (data_files.cpp): installed, from <prefix>/share/uavsim
 # found relative to the program's own folder; from a build tree, from the source tree.

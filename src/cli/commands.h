@@ -36,5 +36,6 @@ Runner addReportCommand(CLI::App& app);
 Runner addExportCommand(CLI::App& app);
 Runner addImportThreatsCommand(CLI::App& app);
 Runner addMethodsCommand(CLI::App& app);
+Runner addAllocateCommand(CLI::App& app);
 
 }  // namespace uav::cli

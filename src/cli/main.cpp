@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
       {"export", uav::cli::addExportCommand(app)},
       {"import-threats", uav::cli::addImportThreatsCommand(app)},
       {"methods", uav::cli::addMethodsCommand(app)},
+      {"allocate", uav::cli::addAllocateCommand(app)},
   };
 
   try {

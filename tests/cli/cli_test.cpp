@@ -641,3 +641,45 @@ TEST(Cli, MethodsListsTheRegistryAndDocsPlannerCarriesTheSameTable) {
 }
 
 }  // namespace
+
+namespace {
+
+// A team's allocation from the command line: every target once, the value the objective's.
+TEST(Cli, AllocateGivesEveryTargetToOneUavOfTheTeamAndRefusesABadUav) {
+  for (const std::string objective : {"total_cost", "makespan"}) {
+    const Result r =
+        run("allocate scenarios/paper-fig4.json --uav 3600,100 --uav 2000,3900,0.5 "
+            "--objective " +
+            objective + " --json");
+    ASSERT_EQ(r.status, 0) << r.out;
+    const nlohmann::json j = nlohmann::json::parse(r.out);
+    ASSERT_EQ(j["uavs"].size(), 3u);
+    std::vector<std::string> seen;
+    double sum = 0.0, most = 0.0;
+    for (const auto& u : j["uavs"]) {
+      for (const auto& t : u["targets"]) seen.push_back(t);
+      sum += u["value"].get<double>();
+      most = std::max(most, u["value"].get<double>());
+    }
+    std::sort(seen.begin(), seen.end());
+    EXPECT_EQ(seen, (std::vector<std::string>{"T1", "T2", "T3"})) << objective;
+    EXPECT_TRUE(j["unassigned"].empty());
+    EXPECT_NEAR(j["value"].get<double>(), objective == "makespan" ? most : sum, 1e-9 * sum);
+    EXPECT_EQ(j["uavs"][2]["speed_km_s"], 0.5);
+  }
+  // The exact and the fast method agree on three targets; a UAV in a kill zone gets nothing.
+  const Result exact = run("allocate scenarios/paper-fig4.json --uav 1200,1200 --method exact");
+  EXPECT_EQ(exact.status, 0) << exact.out;
+  EXPECT_NE(exact.out.find("U2 from (1200.0, 1200.0) km at 0.250 km/s: none (it can reach no "
+                           "target)"),
+            std::string::npos)
+      << exact.out;
+  for (const std::string bad : {"--uav 4000", "--uav 1,2,0", "--uav 5000,0", "--uav a,b",
+                                "--objective fastest", "--method best"}) {
+    const Result r = run("allocate scenarios/paper-fig4.json " + bad);
+    EXPECT_EQ(r.status, 2) << bad << ": " << r.out;
+    EXPECT_NE(r.out.find(bad.substr(0, bad.find(' '))), std::string::npos) << r.out;
+  }
+}
+
+}  // namespace
