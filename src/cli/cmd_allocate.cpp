@@ -110,8 +110,9 @@ Runner addAllocateCommand(CLI::App& app) {
                                {"uavs", uavs},          {"unassigned", unassigned}};
       std::cout << out.dump(2) << "\n";
     } else {
-      std::printf("scenario %s: %zu targets, %zu UAVs, %s (%s): %.1f%s\n", sc.name.c_str(),
-                  sc.targets.size(), members.size(), opt->objective.c_str(), opt->method.c_str(),
+      std::printf("scenario %s: %zu target%s, %zu UAV%s, %s (%s): %.1f%s\n", sc.name.c_str(),
+                  sc.targets.size(), sc.targets.size() == 1 ? "" : "s", members.size(),
+                  members.size() == 1 ? "" : "s", opt->objective.c_str(), opt->method.c_str(),
                   a.value, objective == team::Objective::Makespan ? " s" : "");
       for (size_t u = 0; u < members.size(); ++u) {
         std::string list;

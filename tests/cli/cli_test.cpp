@@ -674,6 +674,11 @@ TEST(Cli, AllocateGivesEveryTargetToOneUavOfTheTeamAndRefusesABadUav) {
                            "target)"),
             std::string::npos)
       << exact.out;
+  // A target walled in by kill zones is out of every UAV's reach: a negative answer, status 1.
+  const Result walled = run("allocate tests/sim/data/walled-target.json");
+  EXPECT_EQ(walled.status, 1) << walled.out;
+  EXPECT_NE(walled.out.find("1 target, 1 UAV,"), std::string::npos) << walled.out;
+  EXPECT_NE(walled.out.find("no UAV can reach: T1"), std::string::npos) << walled.out;
   for (const std::string bad : {"--uav 4000", "--uav 1,2,0", "--uav 5000,0", "--uav a,b",
                                 "--objective fastest", "--method best"}) {
     const Result r = run("allocate scenarios/paper-fig4.json " + bad);
