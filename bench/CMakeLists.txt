@@ -36,3 +36,4 @@ target_compile_definitions(bench_campaign PRIVATE UAVSIM_SOURCE_DIR="${PROJECT_S
 add_executable(bench_team bench_team.cpp)
 target_link_libraries(bench_team PRIVATE uavsim_team uavsim_scenario uavsim_planner benchmark::benchmark uavsim_options)
 target_compile_definitions(bench_team PRIVATE UAVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_include_directories(bench_team PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # team/seeded_costs.h

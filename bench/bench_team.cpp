@@ -15,6 +15,7 @@
 #include "planner/planner.h"
 #include "scenario/scenario.h"
 #include "team/allocation.h"
+#include "team/seeded_costs.h"
 #include "team/team_costs.h"
 
 namespace {
@@ -23,35 +24,23 @@ using uav::team::Allocation;
 using uav::team::LegCosts;
 using uav::team::Objective;
 
-/// UAVs and targets at seeded points of a 1,000 km square; costs the distances, times a pace of
-/// 0.5-1.5 per UAV (UAVs of different speeds, when costs are times).
-LegCosts instance(uint32_t seed, size_t uavs, size_t targets) {
-  std::mt19937 rng(seed);
-  auto unit = [&] { return rng() / 4294967296.0; };
-  std::vector<double> x(targets), y(targets);
-  for (size_t t = 0; t < targets; ++t) x[t] = 1000 * unit(), y[t] = 1000 * unit();
-  LegCosts c(uavs, targets);
-  for (size_t u = 0; u < uavs; ++u) {
-    const double ux = 1000 * unit(), uy = 1000 * unit(), pace = 0.5 + unit();
-    for (size_t to = 0; to < targets; ++to) {
-      c.setLeg(u, LegCosts::kStart, to, pace * std::hypot(x[to] - ux, y[to] - uy));
-      for (size_t from = 0; from < targets; ++from)
-        if (from != to) c.setLeg(u, from, to, pace * std::hypot(x[to] - x[from], y[to] - y[from]));
-    }
-  }
-  return c;
-}
-
 constexpr int kInstances = 20;
+
+/// kInstances seeded instances in a 1,000 km square (seeded_costs.h), all legs possible.
+std::vector<LegCosts> instances(const benchmark::State& state) {
+  std::vector<LegCosts> all;
+  for (int i = 0; i < kInstances; ++i)
+    all.push_back(
+        uav::team::test::seededCosts(100 + i, state.range(0), state.range(1), 1000.0, false));
+  return all;
+}
 
 Objective objectiveOf(const benchmark::State& state) {
   return state.range(2) ? Objective::Makespan : Objective::TotalCost;
 }
 
 void BM_Exact(benchmark::State& state) {
-  const size_t uavs = state.range(0), targets = state.range(1);
-  std::vector<LegCosts> all;
-  for (int i = 0; i < kInstances; ++i) all.push_back(instance(100 + i, uavs, targets));
+  const std::vector<LegCosts> all = instances(state);
   size_t i = 0;
   for (auto _ : state)
     benchmark::DoNotOptimize(allocateExact(all[i++ % all.size()], objectiveOf(state)).value);
@@ -60,13 +49,11 @@ void BM_Exact(benchmark::State& state) {
 /// The fast method's time, and (where the exact one can be run) its gap over the optimum on the
 /// same instances: mean and worst, in per cent.
 void BM_Fast(benchmark::State& state) {
-  const size_t uavs = state.range(0), targets = state.range(1);
-  std::vector<LegCosts> all;
-  for (int i = 0; i < kInstances; ++i) all.push_back(instance(100 + i, uavs, targets));
+  const std::vector<LegCosts> all = instances(state);
   size_t i = 0;
   for (auto _ : state)
     benchmark::DoNotOptimize(allocateFast(all[i++ % all.size()], objectiveOf(state)).value);
-  if (targets > uav::team::kExactMaxTargets) return;
+  if (static_cast<size_t>(state.range(1)) > uav::team::kExactMaxTargets) return;
   double sum = 0.0, worst = 0.0;
   for (const LegCosts& c : all) {
     const double fast = allocateFast(c, objectiveOf(state)).value;
@@ -109,26 +96,6 @@ void BM_PaperLegCosts(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(uav::planner::legEstimates(planner, points).size());
 }
 
-/// Every way to give each target to a UAV at a place in its route: the oracle.
-double enumerate(const LegCosts& c, Objective o) {
-  double best = INFINITY;
-  std::vector<std::vector<size_t>> routes(c.uavs());
-  auto search = [&](auto&& self, size_t t) -> void {
-    if (t == c.targets()) {
-      best = std::min(best, uav::team::evaluate(c, o, routes));
-      return;
-    }
-    for (auto& r : routes)
-      for (size_t at = 0; at <= r.size(); ++at) {
-        r.insert(r.begin() + static_cast<std::ptrdiff_t>(at), t);
-        self(self, t + 1);
-        r.erase(r.begin() + static_cast<std::ptrdiff_t>(at));
-      }
-  };
-  search(search, 0);
-  return best;
-}
-
 /// The exactness target: on 200 seeded teams of the paper's field (1-4 UAVs at free
 /// points, 1-8 free targets, costs from the planner), the exact allocation equals enumeration.
 /// Counters: instances, mismatches (should be 0), the slowest exact allocation (ms; the costs'
@@ -158,7 +125,7 @@ void BM_PaperExactAgainstEnumeration(benchmark::State& state) {
       auto t0 = std::chrono::steady_clock::now();
       const double exact = allocateExact(c, o).value;
       auto t1 = std::chrono::steady_clock::now();
-      const double best = enumerate(c, o);
+      const double best = uav::team::test::bestByEnumeration(c, o);
       auto t2 = std::chrono::steady_clock::now();
       slowestExact =
           std::max(slowestExact, std::chrono::duration<double, std::milli>(t1 - t0).count());

@@ -85,11 +85,6 @@ Runner addAllocateCommand(CLI::App& app) {
         if (std::isfinite(costs.leg(u, team::LegCosts::kStart, t))) return false;
       return true;
     };
-    auto routeValue = [&](size_t u) {
-      std::vector<std::vector<size_t>> one(members.size());
-      one[u] = a.routes[u];
-      return team::evaluate(costs, objective, one);
-    };
 
     if (opt->json) {
       nlohmann::json uavs = nlohmann::json::array();
@@ -101,7 +96,7 @@ Runner addAllocateCommand(CLI::App& app) {
                         {"speed_km_s", members[u].speedKmPerS},
                         {"targets", targets},
                         {"reaches_no_target", reachesNone(u)},
-                        {"value", routeValue(u)}});
+                        {"value", team::routeCost(costs, u, a.routes[u])}});
       }
       nlohmann::json unassigned = nlohmann::json::array();
       for (size_t t : a.unassigned) unassigned.push_back(sc.targets[t].id);

@@ -16,6 +16,8 @@ constexpr double kInf = INFINITY;
 constexpr int kRuinRounds = 200;
 constexpr uint32_t kRuinSeed = 20261223;
 
+}  // namespace
+
 double routeCost(const LegCosts& c, size_t u, const std::vector<size_t>& route) {
   double sum = 0.0;
   size_t from = LegCosts::kStart;
@@ -25,6 +27,8 @@ double routeCost(const LegCosts& c, size_t u, const std::vector<size_t>& route) 
   }
   return sum;
 }
+
+namespace {
 
 double combine(Objective o, double a, double b) {
   return o == Objective::TotalCost ? a + b : std::max(a, b);
@@ -137,6 +141,31 @@ bool insertCheapest(const LegCosts& c, Objective o, std::vector<std::vector<size
   routes[bestU].insert(routes[bestU].begin() + static_cast<std::ptrdiff_t>(bestAt), t);
   if (reached) *reached = best;
   return true;
+}
+
+/// Inserts `targets`, each round the one (of those left, in their order on ties) whose
+/// cheapest insertion leaves the least key, until none left can be inserted; returns those.
+std::vector<size_t> insertAllCheapest(const LegCosts& c, Objective o,
+                                      std::vector<std::vector<size_t>>& routes,
+                                      std::vector<size_t> targets) {
+  while (!targets.empty()) {
+    Key best{kInf, kInf};
+    size_t bestIndex = targets.size();
+    std::vector<std::vector<size_t>> bestRoutes;
+    for (size_t i = 0; i < targets.size(); ++i) {
+      std::vector<std::vector<size_t>> attempt = routes;
+      Key k;
+      if (insertCheapest(c, o, attempt, targets[i], &k) && k < best) {
+        best = k;
+        bestIndex = i;
+        bestRoutes = std::move(attempt);
+      }
+    }
+    if (bestIndex == targets.size()) break;
+    routes = std::move(bestRoutes);
+    targets.erase(targets.begin() + static_cast<std::ptrdiff_t>(bestIndex));
+  }
+  return targets;
 }
 
 /// One improving move (a target moved to its best place, or two targets swapped), or false.
@@ -268,30 +297,10 @@ Allocation allocateFast(const LegCosts& costs, Objective objective) {
   const size_t n = costs.targets(), m = costs.uavs();
   Allocation out;
   out.routes.assign(m, {});
-  // Cheapest insertion: each round, of the targets left, the one whose best insertion leaves
-  // the least key (ties: the lowest index).
-  std::vector<char> placed(n, 0);
-  for (bool progress = true; progress;) {
-    progress = false;
-    Key best{kInf, kInf};
-    size_t bestT = n;
-    std::vector<std::vector<size_t>> bestRoutes;
-    for (size_t t = 0; t < n; ++t) {
-      if (placed[t]) continue;
-      std::vector<std::vector<size_t>> trial = out.routes;
-      Key k;
-      if (insertCheapest(costs, objective, trial, t, &k) && k < best) {
-        best = k;
-        bestT = t;
-        bestRoutes = std::move(trial);
-      }
-    }
-    if (bestT < n) {
-      placed[bestT] = 1;
-      out.routes = std::move(bestRoutes);
-      progress = true;
-    }
-  }
+  // Cheapest insertion of every target (ties: the lowest index); what no UAV can reach stays out.
+  std::vector<size_t> all(n);
+  for (size_t t = 0; t < n; ++t) all[t] = t;
+  const size_t placedCount = n - insertAllCheapest(costs, objective, out.routes, all).size();
   // Local search; each move lowers the key, so it ends; the cap only bounds the time.
   auto polish = [&](std::vector<std::vector<size_t>>& routes) {
     for (int round = 0; round < 10000 && improveOnce(costs, objective, routes); ++round) {
@@ -303,7 +312,6 @@ Allocation allocateFast(const LegCosts& costs, Objective objective) {
   // same costs give the same answer.
   std::mt19937 rng(kRuinSeed);
   Key best = keyOf(costs, objective, out.routes);
-  const size_t placedCount = n - std::count(placed.begin(), placed.end(), 0);
   for (int round = 0; round < kRuinRounds && placedCount >= 2; ++round) {
     std::vector<std::vector<size_t>> trial = out.routes;
     const size_t ruin = std::min(placedCount, 2 + rng() % std::max<size_t>(1, placedCount / 2));
@@ -319,27 +327,8 @@ Allocation allocateFast(const LegCosts& costs, Objective objective) {
         pick -= route.size();
       }
     }
-    bool ok = true;
-    while (!removed.empty() && ok) {  // the target whose best insertion costs least first
-      Key bestInsert{kInf, kInf};
-      size_t bestIndex = removed.size();
-      std::vector<std::vector<size_t>> bestRoutes;
-      for (size_t r = 0; r < removed.size(); ++r) {
-        std::vector<std::vector<size_t>> attempt = trial;
-        Key k;
-        if (insertCheapest(costs, objective, attempt, removed[r], &k) && k < bestInsert) {
-          bestInsert = k;
-          bestIndex = r;
-          bestRoutes = std::move(attempt);
-        }
-      }
-      ok = bestIndex < removed.size();
-      if (ok) {
-        trial = std::move(bestRoutes);
-        removed.erase(removed.begin() + static_cast<std::ptrdiff_t>(bestIndex));
-      }
-    }
-    if (!ok) continue;  // a target could not go back (legs it needs are impossible)
+    // A target that cannot go back (legs it needs are impossible) spoils the round.
+    if (!insertAllCheapest(costs, objective, trial, removed).empty()) continue;
     const Key k = keyOf(costs, objective, trial);
     if (k < best) {
       best = k;

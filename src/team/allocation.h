@@ -44,6 +44,9 @@ struct Allocation {
   double value = 0.0;                       ///< the objective of the routes
 };
 
+/// The cost of UAV u flying `route` from its start (infinite when a leg cannot be flown).
+double routeCost(const LegCosts& costs, size_t u, const std::vector<size_t>& route);
+
 /// The objective of `routes` (infinite when a leg cannot be flown).
 double evaluate(const LegCosts& costs, Objective objective,
                 const std::vector<std::vector<size_t>>& routes);

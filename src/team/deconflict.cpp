@@ -30,11 +30,11 @@ TimingResolution deconflictByTiming(const std::vector<PlannedFlight>& flights,
   for (size_t u = 0; u < flights.size(); ++u) {
     double chosen = -1.0;
     for (double d = 0.0; d <= maxDelayS + 1e-9 && chosen < 0.0; d += stepS) {
-      std::vector<TimedTrack> tracks = fixed;
-      tracks.push_back(predictedTrack(flights[u], d));
+      // Only its own pairs: the earlier UAVs' conflicts with each other are as they are.
+      const TimedTrack mine = predictedTrack(flights[u], d);
       bool clear = true;
-      for (const SeparationConflict& c : checkSeparation(tracks, minSeparationKm).conflicts)
-        if (c.b == u) clear = false;  // only its own conflicts: earlier ones are as they are
+      for (size_t e = 0; e < fixed.size() && clear; ++e)
+        clear = checkSeparation({fixed[e], mine}, minSeparationKm).conflicts.empty();
       if (clear) chosen = d;
     }
     if (chosen < 0.0) {

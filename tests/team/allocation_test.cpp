@@ -10,36 +10,15 @@
 #include <vector>
 
 #include "sanitized.h"
+#include "team/seeded_costs.h"
 
 namespace uav::team {
 namespace {
 
 using Routes = std::vector<std::vector<size_t>>;
 
-/// Seeded instances: UAVs and targets at random points of a 100 km square, leg costs the
-/// distances (scaled per UAV, as times of UAVs of different speeds are), and with `holes` some
-/// legs impossible (a target a UAV cannot reach, a pair of targets no path joins).
 LegCosts randomCosts(uint32_t seed, size_t uavs, size_t targets, bool holes) {
-  std::mt19937 rng(seed);
-  auto unit = [&] { return rng() / 4294967296.0; };
-  std::vector<double> tx(targets), ty(targets);
-  for (size_t t = 0; t < targets; ++t) tx[t] = 100 * unit(), ty[t] = 100 * unit();
-  LegCosts c(uavs, targets);
-  for (size_t u = 0; u < uavs; ++u) {
-    const double ux = 100 * unit(), uy = 100 * unit(), pace = 0.5 + unit();
-    for (size_t to = 0; to < targets; ++to) {
-      const bool blocked = holes && unit() < 0.15;
-      c.setLeg(u, LegCosts::kStart, to,
-               blocked ? INFINITY : pace * std::hypot(tx[to] - ux, ty[to] - uy));
-      for (size_t from = 0; from < targets; ++from) {
-        if (from == to) continue;
-        const bool cut = holes && unit() < 0.1;
-        c.setLeg(u, from, to,
-                 cut ? INFINITY : pace * std::hypot(tx[to] - tx[from], ty[to] - ty[from]));
-      }
-    }
-  }
-  return c;
+  return test::seededCosts(seed, uavs, targets, 100.0, holes);  // a 100 km square
 }
 
 /// Every way to give each target to a UAV at a place in its route, or to none.

@@ -11,6 +11,7 @@
 #include "planner/planner.h"
 #include "sanitized.h"
 #include "scenario/scenario.h"
+#include "team/seeded_costs.h"
 
 namespace uav::team {
 namespace {
@@ -37,25 +38,7 @@ std::vector<Vec2> freePoints(std::mt19937& rng, size_t count) {
   return out;
 }
 
-double bestByEnumeration(const LegCosts& c, Objective o) {
-  // Every way to give each target to a UAV at a place in its route (all are reachable here).
-  double best = INFINITY;
-  std::vector<std::vector<size_t>> routes(c.uavs());
-  auto search = [&](auto&& self, size_t t) -> void {
-    if (t == c.targets()) {
-      best = std::min(best, evaluate(c, o, routes));
-      return;
-    }
-    for (auto& r : routes)
-      for (size_t at = 0; at <= r.size(); ++at) {
-        r.insert(r.begin() + static_cast<std::ptrdiff_t>(at), t);
-        self(self, t + 1);
-        r.erase(r.begin() + static_cast<std::ptrdiff_t>(at));
-      }
-  };
-  search(search, 0);
-  return best;
-}
+using test::bestByEnumeration;
 
 TEST(TeamCosts, ExactAllocationOnThePlannersCostsEqualsEnumerationOnTwoHundredTeams) {
   std::mt19937 rng(2026);
