@@ -64,7 +64,9 @@ std::vector<ThreatLifetime> threatLifetimes(const sim::Scenario& scenario) {
           current.erase(it);
         }
         break;
-      case sim::ThreatEvent::Kind::SetWeight:
+      case sim::ThreatEvent::Kind::SetWeight:  // not a threat
+      case sim::ThreatEvent::Kind::UavLost:
+      case sim::ThreatEvent::Kind::AddTarget:
         break;
     }
   }

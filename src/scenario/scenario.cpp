@@ -1,6 +1,7 @@
 #include "scenario/scenario.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -76,6 +77,7 @@ struct TargetDraft {
   std::vector<std::string> movePaths;
   /// Moves up to this count parsed fully, so their destinations can be followed.
   size_t validMovePrefix = 0;
+  std::string requiredPath;  ///< where required_uavs was given, if it was
 };
 
 struct EventDraft {
@@ -85,13 +87,20 @@ struct EventDraft {
   bool placed = false;
   RadarDraft radar;
   SamDraft sam;
+  TargetDraft target;  ///< add_target
   std::string idPath;  ///< path of the id it adds or removes
+};
+
+struct UavDraft {
+  UavSpec uav;
+  std::string path;  ///< "uav" or "uavs[i]"
+  bool startOk = false;
 };
 
 struct Draft {
   Scenario scenario;
   bool battlefieldOk = false;
-  bool startOk = false;
+  std::vector<UavDraft> uavs;
   std::vector<RadarDraft> radars;
   std::vector<SamDraft> sams;
   std::vector<TargetDraft> targets;
@@ -132,24 +141,109 @@ void readBattlefield(ObjectReader& root, Draft& draft) {
   draft.battlefieldOk = true;
 }
 
-void readUav(ObjectReader& root, Draft& draft) {
-  auto section = root.object("uav", kRequired);
-  if (!section) return;
-  UavSpec& uav = draft.scenario.uav;
-  if (auto p = section->point("start_km", kRequired)) {
+/// The keys of one UAV, in "uav" or in an element of "uavs" (where `id` is required).
+UavDraft readUavFields(ObjectReader& section, bool inTeam) {
+  UavDraft draft;
+  draft.path = section.path();
+  UavSpec& uav = draft.uav;
+  if (inTeam) {
+    if (auto id = section.string("id", kRequired, true)) {
+      // It names the UAV's files of a run (track-ID.csv): no character a path would change.
+      const bool plain =
+          id->size() <= 64 && std::all_of(id->begin(), id->end(), [](unsigned char c) {
+            return std::isalnum(c) || c == '-' || c == '_';
+          });
+      if (plain) {
+        uav.id = *id;
+      } else {
+        section.problems().add(section.pathOf("id"),
+                               inQuotes(*id) +
+                                   " is not 1 to 64 letters, digits, - and _ (it "
+                                   "names the UAV's files, track-ID.csv)");
+      }
+    }
+  }
+  if (auto p = section.point("start_km", kRequired)) {
     uav.start = toVec(*p);
     draft.startOk = true;
   }
-  if (auto h = section->number("heading_deg", kOptional)) {
+  if (auto h = section.number("heading_deg", kOptional)) {
     uav.headingRad = headingFromDegrees(*h);
   }
-  if (auto v = section->number("speed_km_s", kRequired, Range::above(0.0))) uav.speed = *v;
-  if (auto t = section->number("max_turn_deg_per_km", kRequired, Range::aboveUpTo(0.0, 180.0))) {
+  const auto speed = section.number("speed_km_s", kRequired, Range::above(0.0));
+  if (speed) uav.speed = *speed;
+  if (auto t = section.number("max_turn_deg_per_km", kRequired, Range::aboveUpTo(0.0, 180.0))) {
     uav.maxTurnRad = *t * kRadPerDeg;
   }
-  if (auto r = section->number("hit_radius_km", kRequired, Range::above(0.0))) uav.hitRadius = *r;
-  if (auto s = section->number("sensing_range_km", kOptional, Range::above(0.0))) {
+  if (auto r = section.number("hit_radius_km", kRequired, Range::above(0.0))) uav.hitRadius = *r;
+  if (auto s = section.number("sensing_range_km", kOptional, Range::above(0.0))) {
     uav.sensingRange = *s;
+  }
+  uav.minSpeed = uav.maxSpeed = uav.speed;
+  if (inTeam) {
+    if (auto range = section.point("speed_range_km_s", kOptional, "km/s")) {
+      const double lo = (*range)[0], hi = (*range)[1];
+      const std::string key = section.pathOf("speed_range_km_s");
+      if (!(lo > 0.0) || hi < lo) {
+        section.problems().add(key, "[" + json::formatNumber(lo) + ", " + json::formatNumber(hi) +
+                                        "] is not [min, max] with 0 < min <= max");
+      } else if (speed && (*speed < lo || *speed > hi)) {
+        section.problems().add(key, "[" + json::formatNumber(lo) + ", " + json::formatNumber(hi) +
+                                        "] does not hold speed_km_s " + json::formatNumber(*speed) +
+                                        ", expected min <= speed_km_s <= max");
+      } else {
+        uav.minSpeed = lo;
+        uav.maxSpeed = hi;
+      }
+    }
+  }
+  section.finish();
+  return draft;
+}
+
+/// "uav" (the paper's one UAV) or "uavs" (a team, docs/teams.md): exactly one of the two.
+void readUavs(ObjectReader& root, Draft& draft) {
+  const bool one = root.has("uav"), team = root.has("uavs");
+  if (one && team) {
+    // The team is read all the same, so that its own problems are told at once too.
+    root.problems().add("uavs",
+                        "given with \"uav\", expected either \"uav\" (one UAV) or "
+                        "\"uavs\" (a team)");
+  }
+  if (!team) {
+    if (auto section = root.object("uav", kRequired))
+      draft.uavs.push_back(readUavFields(*section, false));
+    return;
+  }
+  draft.scenario.isTeam = true;
+  const Json* uavs = root.array("uavs", kRequired, "an array of UAVs");
+  if (uavs == nullptr) return;
+  if (uavs->empty() || uavs->size() > kMaxUavs) {
+    root.problems().add("uavs", "holds " + std::to_string(uavs->size()) + " UAVs, expected 1 to " +
+                                    std::to_string(kMaxUavs));
+    return;
+  }
+  for (size_t i = 0; i < uavs->size(); ++i) {
+    ObjectReader section((*uavs)[i], json::indexPath("uavs", i), root.problems());
+    if (section.valid()) draft.uavs.push_back(readUavFields(section, true));
+  }
+}
+
+void readTeam(ObjectReader& root, Draft& draft) {
+  auto section = root.object("team", kOptional);
+  if (!section) return;
+  draft.scenario.isTeam = true;
+  TeamSpec& team = draft.scenario.team;
+  if (auto v = section->choice("objective", kOptional, {"total_cost", "makespan"}))
+    team.objective = *v == "makespan" ? TeamObjective::Makespan : TeamObjective::TotalCost;
+  if (auto v = section->number("min_separation_km", kOptional, Range::atLeast(0.0)))
+    team.minSeparationKm = *v;
+  if (auto v = section->choice("sensing", kOptional, {"shared", "private"}))
+    team.sensing = *v == "private" ? TeamSensing::Private : TeamSensing::Shared;
+  if (auto v = section->choice("allocation", kOptional, {"auto", "exact", "fast"})) {
+    team.allocation = *v == "exact"  ? TeamAllocationMethod::Exact
+                      : *v == "fast" ? TeamAllocationMethod::Fast
+                                     : TeamAllocationMethod::Auto;
   }
   section->finish();
 }
@@ -372,6 +466,11 @@ TargetDraft readTarget(const Json& value, const std::string& path, Problems& pro
     draft.target.position = toVec(*p);
     draft.positionOk = true;
   }
+  if (auto n = t.integer("required_uavs", kOptional, 1, static_cast<int64_t>(kMaxUavs))) {
+    draft.target.requiredUavs = static_cast<int>(*n);
+    draft.requiredPath = t.pathOf("required_uavs");
+  }
+  if (auto w = t.number("window_s", kOptional, Range::atLeast(0.0))) draft.target.windowS = *w;
   if (const Json* moves = t.array("moves", kOptional, "an array of moves")) {
     bool prefixOk = true;
     std::optional<double> previousTime;
@@ -478,12 +577,18 @@ void readPlanner(ObjectReader& root, Draft& draft) {
     readMethodSettings(*section, params);
     section->finish();
   }
-  // The connectors are flown by the UAV: no sharper per step than it can turn over one step.
-  params.apf.maxTurn = std::min(std::numbers::pi, draft.scenario.uav.maxTurnRad * params.apf.step);
+  // The connectors are flown by the UAVs: no sharper per step than any can turn over one step.
+  double maxTurnRad = UavSpec{}.maxTurnRad;
+  if (!draft.uavs.empty()) {
+    maxTurnRad = draft.uavs.front().uav.maxTurnRad;
+    for (const UavDraft& u : draft.uavs) maxTurnRad = std::min(maxTurnRad, u.uav.maxTurnRad);
+  }
+  params.apf.maxTurn = std::min(std::numbers::pi, maxTurnRad * params.apf.step);
 }
 
 const std::vector<std::string>& eventTypes() {
-  static const std::vector<std::string> types = {"add_radar", "add_sam", "remove_threat", "set_k"};
+  static const std::vector<std::string> types = {"add_radar", "add_sam",  "remove_threat",
+                                                 "set_k",     "uav_lost", "add_target"};
   return types;
 }
 
@@ -498,7 +603,7 @@ EventDraft readEvent(const Json& value, const std::string& path, Problems& probl
   const auto type = e.choice("type", kRequired, eventTypes());
   if (!type) {
     // Unknown type: its other keys cannot be judged; do not call them unknown.
-    for (const char* key : {"radar", "sam", "id", "k"}) e.has(key);
+    for (const char* key : {"radar", "sam", "id", "k", "uav", "target"}) e.has(key);
   } else if (*type == "add_radar") {
     event.kind = ThreatEvent::Kind::AddRadar;
     if (const Json* radar = e.get("radar", kRequired, "an object (a radar)")) {
@@ -517,6 +622,17 @@ EventDraft readEvent(const Json& value, const std::string& path, Problems& probl
     event.kind = ThreatEvent::Kind::Remove;
     if (auto id = e.string("id", kRequired, true)) event.threatId = *id;
     draft.idPath = e.pathOf("id");
+  } else if (*type == "uav_lost") {
+    event.kind = ThreatEvent::Kind::UavLost;
+    if (auto id = e.string("uav", kRequired, true)) event.uavId = *id;
+    draft.idPath = e.pathOf("uav");
+  } else if (*type == "add_target") {
+    event.kind = ThreatEvent::Kind::AddTarget;
+    if (const Json* target = e.get("target", kRequired, "an object (a target)")) {
+      draft.target = readTarget(*target, e.pathOf("target"), problems);
+      event.target = draft.target.target;
+      draft.idPath = json::childPath(e.pathOf("target"), "id");
+    }
   } else {
     event.kind = ThreatEvent::Kind::SetWeight;
     if (auto k = e.number("k", kRequired, Range::closed(0.0, 1.0))) event.k = *k;
@@ -644,9 +760,11 @@ void checkPositions(const Draft& draft, Problems& problems) {
   for (const auto& s : draft.sams) {
     if (s.positionOk) checkInside(draft, problems, s.path + ".position_km", "", s.sam.position);
   }
-  if (draft.startOk) checkInside(draft, problems, "uav.start_km", "", draft.scenario.uav.start);
-  for (const auto& t : draft.targets) {
-    if (!t.positionOk) continue;
+  for (const UavDraft& u : draft.uavs) {
+    if (u.startOk) checkInside(draft, problems, u.path + ".start_km", "", u.uav.start);
+  }
+  auto checkTarget = [&](const TargetDraft& t) {
+    if (!t.positionOk) return;
     checkInside(draft, problems, t.path + ".position_km", "", t.target.position);
     Vec2 p = t.target.position;
     for (size_t i = 0; i < t.validMovePrefix; ++i) {
@@ -656,8 +774,10 @@ void checkPositions(const Draft& draft, Problems& problems) {
                                  Vec2(std::cos(move.directionRad), std::sin(move.directionRad)));
       checkInside(draft, problems, t.movePaths[i], "destination ", p);
     }
-  }
+  };
+  for (const auto& t : draft.targets) checkTarget(t);
   for (const auto& e : draft.events) {
+    if (e.event.kind == ThreatEvent::Kind::AddTarget) checkTarget(e.target);
     if (e.event.kind == ThreatEvent::Kind::AddRadar && e.radar.positionOk) {
       checkInside(draft, problems, e.radar.path + ".position_km", "", e.event.radar.position);
     }
@@ -706,14 +826,17 @@ void checkIds(const Draft& draft, Problems& problems) {
   for (const auto& s : draft.sams) claim(s.sam.id, s.path);
 
   std::map<std::string, std::string> targetIds;
-  for (const auto& t : draft.targets) {
-    if (t.target.id.empty()) continue;
+  auto claimTarget = [&](const TargetDraft& t) {
+    if (t.target.id.empty()) return;
     const auto [it, fresh] = targetIds.emplace(t.target.id, t.path);
     if (!fresh) {
       problems.add(t.path + ".id", inQuotes(t.target.id) + " is already the id of " + it->second +
                                        ", expected unique target ids");
     }
-  }
+  };
+  for (const auto& t : draft.targets) claimTarget(t);
+  for (const auto& e : draft.events)
+    if (e.event.kind == ThreatEvent::Kind::AddTarget) claimTarget(e.target);
 }
 
 void checkKillZones(const Draft& draft, Problems& problems) {
@@ -728,10 +851,72 @@ void checkKillZones(const Draft& draft, Problems& problems) {
       }
     }
   };
-  if (draft.startOk) check("uav.start_km", "the UAV", draft.scenario.uav.start);
+  for (const UavDraft& u : draft.uavs) {
+    if (u.startOk)
+      check(u.path + ".start_km", draft.scenario.isTeam ? "UAV " + inQuotes(u.uav.id) : "the UAV",
+            u.uav.start);
+  }
   for (const auto& t : draft.targets) {
     if (t.positionOk)
       check(t.path + ".position_km", "target " + inQuotes(t.target.id), t.target.position);
+  }
+  for (const auto& e : draft.events) {
+    const TargetDraft& t = e.target;
+    if (e.event.kind == ThreatEvent::Kind::AddTarget && t.positionOk)
+      check(t.path + ".position_km", "target " + inQuotes(t.target.id), t.target.position);
+  }
+}
+
+/// A team's checks: UAV ids unique, no target needing more UAVs than the team has, a lost UAV
+/// one of the team (lost once), an added target's moves after it appears. Also decides
+/// isTeam from the team's keys.
+void checkTeam(Draft& draft, Problems& problems) {
+  std::map<std::string, std::string> uavIds;  // id -> path
+  for (const UavDraft& u : draft.uavs) {
+    if (!draft.scenario.isTeam || u.uav.id.empty()) continue;
+    const auto [it, fresh] = uavIds.emplace(u.uav.id, u.path);
+    if (!fresh)
+      problems.add(u.path + ".id", inQuotes(u.uav.id) + " is already the id of " + it->second +
+                                       ", expected unique UAV ids");
+  }
+  const size_t team = draft.uavs.size();
+  auto checkRequired = [&](const TargetDraft& t) {
+    if (t.target.requiredUavs > 1) draft.scenario.isTeam = true;
+    if (!t.requiredPath.empty() && !draft.uavs.empty() &&
+        static_cast<size_t>(t.target.requiredUavs) > team)
+      problems.add(t.requiredPath, std::to_string(t.target.requiredUavs) +
+                                       " UAVs at once, but the scenario has " +
+                                       std::to_string(team) + (team == 1 ? " UAV" : " UAVs"));
+  };
+  for (const TargetDraft& t : draft.targets) checkRequired(t);
+  std::map<std::string, std::string> lost;  // id -> path of the event
+  for (const EventDraft& e : draft.events) {
+    if (e.event.kind == ThreatEvent::Kind::AddTarget) {
+      draft.scenario.isTeam = true;
+      checkRequired(e.target);
+      for (size_t i = 0; i < e.target.target.moves.size() && i < e.target.movePaths.size(); ++i) {
+        const double at = e.target.target.moves[i].atTime;
+        if (e.placed && at < e.event.atTime)
+          problems.add(json::childPath(e.target.movePaths[i], "at_s"),
+                       json::formatNumber(at) + " is before the target appears (at_s " +
+                           json::formatNumber(e.event.atTime) + "), expected its moves after");
+      }
+    }
+    if (e.event.kind != ThreatEvent::Kind::UavLost) continue;
+    draft.scenario.isTeam = true;
+    const std::string& id = e.event.uavId;
+    if (id.empty()) continue;  // reported
+    const bool known = std::any_of(draft.uavs.begin(), draft.uavs.end(),
+                                   [&](const UavDraft& u) { return u.uav.id == id; });
+    if (!known) {
+      std::vector<std::string> ids;
+      for (const UavDraft& u : draft.uavs) ids.push_back(u.uav.id);
+      problems.add(e.idPath, inQuotes(id) + " is not a UAV of the scenario, expected one of " +
+                                 json::quotedList(ids));
+    } else if (const auto [it, fresh] = lost.emplace(id, e.path); !fresh) {
+      problems.add(e.idPath, inQuotes(id) + " is already lost by " + it->second +
+                                 ", expected each UAV lost at most once");
+    }
   }
 }
 
@@ -766,6 +951,8 @@ std::vector<const EventDraft*> checkEventTimeline(const Draft& draft, Problems& 
         id = e->event.threatId;
         break;
       case ThreatEvent::Kind::SetWeight:
+      case ThreatEvent::Kind::UavLost:
+      case ThreatEvent::Kind::AddTarget:
         continue;
     }
     if (id.empty()) continue;  // already reported
@@ -800,7 +987,8 @@ Scenario parseScenario(const std::string& jsonText, const std::string& sourceNam
   if (auto name = root.string("name", kRequired, true)) draft.scenario.name = *name;
   if (auto d = root.string("description", kOptional)) draft.scenario.description = *d;
   readBattlefield(root, draft);
-  readUav(root, draft);
+  readUavs(root, draft);
+  readTeam(root, draft);
   readThreats(root, draft, limits.maxThreats);
   readTargets(root, draft);
   readPlanner(root, draft);
@@ -815,6 +1003,7 @@ Scenario parseScenario(const std::string& jsonText, const std::string& sourceNam
   checkMethodSettings(draft, problems);
   checkIds(draft, problems);
   checkKillZones(draft, problems);
+  checkTeam(draft, problems);
   const std::vector<const EventDraft*> timeline = checkEventTimeline(draft, problems);
   if (!problems.empty()) throw io::InputError(problems.list());
 
@@ -824,6 +1013,8 @@ Scenario parseScenario(const std::string& jsonText, const std::string& sourceNam
   for (auto& r : draft.radars) scenario.threats.radars.push_back(std::move(r.radar));
   for (auto& s : draft.sams) scenario.threats.sams.push_back(std::move(s.sam));
   for (const auto& t : draft.targets) scenario.targets.push_back(t.target);
+  for (const UavDraft& u : draft.uavs) scenario.uavs.push_back(u.uav);
+  scenario.uav = scenario.uavs.front();
   for (const EventDraft* e : timeline) scenario.events.push_back(e->event);
   return scenario;
 }

@@ -14,8 +14,9 @@ namespace uav::sim {
 
 using planner::Vec2;
 
-/// The UAV at the start of the mission.
+/// A UAV at the start of the mission.
 struct UavSpec {
+  std::string id = "UAV";   ///< a team's names its UAVs; a lone `uav` is "UAV"
   Vec2 start{0.0, 0.0};     ///< km
   double headingRad = NAN;  ///< initial heading; NaN = towards the first plan
   double speed = 0.25;      ///< km/s
@@ -23,6 +24,10 @@ struct UavSpec {
       std::numbers::pi / 3.0;      ///< largest heading change per km flown (paper: 60 degrees)
   double hitRadius = 2.0;          ///< a target within this distance is hit, km
   double sensingRange = INFINITY;  ///< target moves farther than this are not seen, km
+  /// The speeds it may fly to keep a simultaneous attack's time, km/s; both `speed` unless
+  /// the file gives speed_range_km_s (minSpeed <= speed <= maxSpeed).
+  double minSpeed = 0.25;
+  double maxSpeed = 0.25;
 };
 
 /// One discrete move of a target: at a time, either to a point or a distance along a heading.
@@ -37,17 +42,24 @@ struct TargetSpec {
   std::string id;
   Vec2 position{0.0, 0.0};        ///< initial position, km
   std::vector<TargetMove> moves;  ///< sorted by time
+  /// A team's target may need several UAVs at once: they reach it within windowS of each other
+  /// (docs/teams.md). A lone UAV's targets need one.
+  int requiredUavs = 1;
+  double windowS = 10.0;
 };
 
-/// Timed events beyond target moves (their effect: sim::World).
+/// Timed events beyond target moves (their effect: sim::World, and team::TeamWorld for the
+/// team's UavLost and AddTarget).
 struct ThreatEvent {
-  enum class Kind { AddRadar, AddSam, Remove, SetWeight };
+  enum class Kind { AddRadar, AddSam, Remove, SetWeight, UavLost, AddTarget };
   Kind kind = Kind::SetWeight;
   double atTime = 0.0;   ///< s
   planner::Radar radar;  ///< AddRadar
   planner::SamSite sam;  ///< AddSam
   std::string threatId;  ///< Remove: id of a radar or SAM site
   double k = 0.5;        ///< SetWeight
+  std::string uavId;     ///< UavLost: the UAV lost
+  TargetSpec target;     ///< AddTarget: the target that appears (its moves come after)
 };
 
 enum class TargetOrder { Scenario, LeastCost };
@@ -65,6 +77,22 @@ struct RenderSpec {
   std::string title;  ///< empty = the scenario name
 };
 
+/// What a team minimises when it allocates targets (team::Objective).
+enum class TeamObjective { TotalCost, Makespan };
+/// Who learns of a target's move: every UAV when one sees it (shared), or only the UAVs that
+/// see it themselves (private).
+enum class TeamSensing { Shared, Private };
+/// How the team allocates: exact up to 10 targets then fast (auto), or always one of them.
+enum class TeamAllocationMethod { Auto, Exact, Fast };
+
+/// The team's settings ("team" in the file; docs/scenario-format.md).
+struct TeamSpec {
+  TeamObjective objective = TeamObjective::TotalCost;
+  double minSeparationKm = 1.0;  ///< flown tracks keep at least this apart
+  TeamSensing sensing = TeamSensing::Shared;
+  TeamAllocationMethod allocation = TeamAllocationMethod::Auto;
+};
+
 /// Where the battlefield lies on the Earth (optional): its origin (0, 0) km at a latitude and
 /// longitude on WGS84, x east and y north (src/geo maps km to degrees and back).
 struct GeoSpec {
@@ -77,7 +105,16 @@ struct Scenario {
   std::string description;
   std::string sourcePath;  ///< the file it was loaded from, for messages
   planner::ThreatField threats;
+  /// The UAV (the paper's one; with a team, its first, so that one-UAV tools such as `plan`
+  /// use it).
   UavSpec uav;
+  /// Every UAV: {uav} for a file with "uav", the file's "uavs" for a team.
+  std::vector<UavSpec> uavs;
+  /// True when the file uses a team's keys ("uavs", "team", required_uavs above 1, a uav_lost
+  /// or add_target event): the mission is flown by team::TeamWorld. Otherwise by sim::World,
+  /// exactly as before teams.
+  bool isTeam = false;
+  TeamSpec team;
   std::vector<TargetSpec> targets;
   /// planner.apf.maxTurn is not read from the file: it is uav.maxTurnRad * apf.step (at
   /// most pi), so the APF connectors turn no sharper than the UAV can fly.
@@ -92,6 +129,9 @@ struct Scenario {
 /// are measured up to 100,000 (docs/performance.md); a million still loads and plans, in
 /// minutes. Past it the loader says so (exit 2) rather than running out of memory or time.
 inline constexpr size_t kMaxThreats = 1000000;
+/// The most UAVs a team may have: allocation and separation are measured up to 20 UAVs
+/// (bench_team); a hundred still allocate in seconds.
+inline constexpr size_t kMaxUavs = 100;
 
 /// Gain of a radar (km^4) and of a SAM site used when neither the threat nor the file's
 /// "planner" section gives one (defined, and tuned, in scenario.cpp).

@@ -12,7 +12,15 @@ namespace uav::sim {
 
 using planner::Vec2;
 
-enum class ReplanReason { Initial, TargetMoved, TargetHit, WeightChanged, ThreatChanged };
+/// Why a plan was made. Reallocated: a team gave the UAV another target (team::TeamWorld).
+enum class ReplanReason {
+  Initial,
+  TargetMoved,
+  TargetHit,
+  WeightChanged,
+  ThreatChanged,
+  Reallocated
+};
 std::string_view toString(ReplanReason r);
 
 /// One call of the planner during a run.

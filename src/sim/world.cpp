@@ -6,6 +6,7 @@
 #include <cstring>
 #include <numbers>
 #include <sstream>
+#include <stdexcept>
 
 namespace uav::sim {
 namespace {
@@ -42,6 +43,12 @@ std::string describe(const ThreatEvent& e) {
     case ThreatEvent::Kind::SetWeight:
       o << "k changes to " << e.k;
       break;
+    case ThreatEvent::Kind::UavLost:
+      o << "UAV " << e.uavId << " is lost";
+      break;
+    case ThreatEvent::Kind::AddTarget:
+      o << "target " << e.target.id << " appears";
+      break;
   }
   return o.str();
 }
@@ -60,6 +67,8 @@ std::string_view toString(ReplanReason r) {
       return "weight_changed";
     case ReplanReason::ThreatChanged:
       return "threat_changed";
+    case ReplanReason::Reallocated:
+      return "reallocated";
   }
   return "unknown";
 }
@@ -85,6 +94,10 @@ std::string_view toString(Outcome o) {
 }
 
 World::World(Scenario scenario) : scenario_(std::move(scenario)) {
+  if (scenario_.isTeam)
+    throw std::invalid_argument(scenario_.sourcePath +
+                                ": a team's scenario (uavs, team, required_uavs, uav_lost or "
+                                "add_target): team::TeamWorld flies it, not sim::World");
   dt_ = scenario_.sim.dt;
   limits_.maxTurnPerKm = scenario_.uav.maxTurnRad;
   limits_.bounds = scenario_.threats.battlefield;
@@ -199,6 +212,9 @@ void World::applyEvents() {
       case ThreatEvent::Kind::SetWeight:
         planner_->setWeight(e.k);
         if (!pendingReplan_) pendingReplan_ = ReplanReason::WeightChanged;
+        break;
+      case ThreatEvent::Kind::UavLost:  // a team's events: the constructor refuses a team
+      case ThreatEvent::Kind::AddTarget:
         break;
     }
   }
