@@ -12,6 +12,7 @@
 #include "cli/method_option.h"
 #include "cli/option_checks.h"
 #include "cli/render_options.h"
+#include "cli/run_team.h"
 #include "figure/run_renderer.h"
 #include "geo/run_record.h"
 #include "io/atomic_file.h"
@@ -122,6 +123,24 @@ Runner addRunCommand(CLI::App& app) {
       throw io::InputError({opt->scenario + ": geo: missing: --export needs the scenario's "
                                             "geo origin, \"geo\": {\"origin_deg\": [LAT, LON]} "
                                             "(docs/scenario-format.md)"});
+    if (scenario.isTeam) {
+      // A team's run (docs/teams.md): its record and figure; frames, video and export follow.
+      for (const auto& [given, what] :
+           {std::pair{opt->frames, "--frames"}, std::pair{!opt->video.empty(), "--video"},
+            std::pair{!exports.empty(), "--export"}}) {
+        if (given)
+          throw CLI::ValidationError(what, std::string("not yet for a team's scenario (") +
+                                               opt->scenario + " has uavs or team keys)");
+      }
+      io::ensureDirectory(opt->out);
+      const io::RunFolderLock lock(opt->out);
+      takeOverRunFolder(opt->out, opt->force);
+      TeamRunRequest request{opt->scenario, scenarioText,    opt->out,
+                             opt->quiet,    !opt->noFigures, {}};
+      opt->draw.resolve(scenario.render, request.figure.widthPx, request.figure.heightPx,
+                        request.figure);
+      return runTeam(std::move(scenario), request);
+    }
     checkExportPaths(
         opt->out, exports,
         {{"the --video file", opt->video}, {"the scenario file being run", opt->scenario}},

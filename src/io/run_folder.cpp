@@ -21,8 +21,19 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr std::array<std::string_view, 5> kRecordNames{"summary.json", "track.csv", "plans.json",
-                                                       "scenario.json", "figure.png"};
+constexpr std::array<std::string_view, 6> kRecordNames{
+    "summary.json", "track.csv", "plans.json", "scenario.json", "figure.png", "allocations.json"};
+
+// PREFIX ID SUFFIX with ID a team's UAV id (letters, digits, - and _), as track-UAV-2.csv.
+bool isUavFile(std::string_view name, std::string_view prefix, std::string_view suffix) {
+  if (name.size() <= prefix.size() + suffix.size() || !name.starts_with(prefix) ||
+      !name.ends_with(suffix))
+    return false;
+  const std::string_view id =
+      name.substr(prefix.size(), name.size() - prefix.size() - suffix.size());
+  return std::all_of(id.begin(), id.end(),
+                     [](unsigned char c) { return std::isalnum(c) || c == '-' || c == '_'; });
+}
 
 bool isDigits(std::string_view s) {
   return !s.empty() &&
@@ -41,7 +52,8 @@ bool isNumbered(std::string_view name, std::string_view prefix, std::string_view
 bool isOutputFileName(std::string_view name, bool inFrames) {
   if (inFrames) return isNumbered(name, "frame-", ".png");
   return std::find(kRecordNames.begin(), kRecordNames.end(), name) != kRecordNames.end() ||
-         isNumbered(name, "leg-", ".png");
+         isNumbered(name, "leg-", ".png") || isUavFile(name, "track-", ".csv") ||
+         isUavFile(name, "plans-", ".json");
 }
 
 // io::writeFileAtomically's hidden temporary of an output: .NAME.uavsim-PID.tmp.

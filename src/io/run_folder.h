@@ -11,8 +11,9 @@ inline constexpr const char* kRunLockName = ".uavsim.lock";
 
 /// Whether `relative` (a path inside a run folder, relative to it) names a file `uavsim run`
 /// writes: summary.json, track.csv, plans.json, scenario.json, figure.png, leg-N.png,
-/// frames/frame-N.png, or the hidden temporary `.NAME.uavsim-PID.tmp` of one of those that a
-/// killed process can leave. The lock file is not one of them.
+/// frames/frame-N.png, a team's allocations.json, track-ID.csv and plans-ID.json, or the hidden
+/// temporary `.NAME.uavsim-PID.tmp` of one of those that a killed process can leave. The lock file
+/// is not one of them.
 bool isRunOutputName(const std::string& relative);
 
 /// The files of `dir` that `uavsim run` writes (relative paths, sorted): when there are any, the

@@ -49,8 +49,15 @@ inline constexpr float lethalVoronoiEdgeWidthPx = 0.9f;
 inline constexpr Color initialTrack = Color::hex(0x00A000);    ///< first plan, green
 inline constexpr Color replannedTrack = Color::hex(0xE00000);  ///< after a replan, red
 inline constexpr Color flownTrack = Color::hex(0x1A1A1A);      ///< where the UAV has been
-inline constexpr float plannedWidthPx = 1.3f;                  ///< planned paths: thin
-inline constexpr float flownWidthPx = 2.6f;                    ///< flown path: thick
+/// A team's UAVs, one colour each (docs/teams.md): Okabe and Ito's colour-blind-safe set, in
+/// the order that keeps the first ones apart from the red kill zones and orange SAM ranges;
+/// past eight they repeat. A UAV's initial tracks are solid, its replanned ones dashed.
+inline constexpr Color teamUav[8] = {
+    Color::hex(0x0072B2), Color::hex(0x009E73), Color::hex(0xCC79A7), Color::hex(0xD55E00),
+    Color::hex(0x56B4E9), Color::hex(0x000000), Color::hex(0xE69F00), Color::hex(0x8C7A00)};
+inline constexpr Color teamNeutral = Color::hex(0x505050);  ///< the legend's line styles
+inline constexpr float plannedWidthPx = 1.3f;               ///< planned paths: thin
+inline constexpr float flownWidthPx = 2.6f;                 ///< flown path: thick
 
 // Targets and UAV.
 inline constexpr Color targetFill = Color::hex(0xE00000);  ///< red diamond

@@ -1,0 +1,23 @@
+#pragma once
+/// `uavsim run` on a team's scenario (docs/teams.md): flies it with team::TeamWorld and writes
+/// the team's record and figure.
+#include <string>
+
+#include "figure/mission_scene.h"
+#include "scenario/scenario.h"
+
+namespace uav::cli {
+
+struct TeamRunRequest {
+  std::string scenarioPath;
+  std::string scenarioText;  ///< the bytes run, written to scenario.json
+  std::string out;           ///< the run folder, locked and taken over by the caller
+  bool quiet = false;
+  bool figures = true;
+  figure::FigureOptions figure;  ///< layers and size (--hide, --show, --width, --height)
+};
+
+/// Runs it to the end (or to a signal) and writes the outputs; returns the exit status.
+int runTeam(sim::Scenario scenario, const TeamRunRequest& request);
+
+}  // namespace uav::cli

@@ -1,0 +1,791 @@
+#include "team/team_world.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <stdexcept>
+
+#include "planner/leg_costs.h"
+#include "team/arrival.h"
+#include "team/deconflict.h"
+#include "team/holding.h"
+#include "team/slot_allocation.h"
+
+namespace uav::team {
+namespace {
+
+using sim::ReplanReason;
+using sim::ThreatEvent;
+
+struct Fnv {
+  uint64_t h = 1469598103934665603ull;
+  void bytes(const void* p, size_t n) {
+    const auto* c = static_cast<const unsigned char*>(p);
+    for (size_t i = 0; i < n; ++i) h = (h ^ c[i]) * 1099511628211ull;
+  }
+  void num(double v) { bytes(&v, sizeof v); }
+  void num(int64_t v) { bytes(&v, sizeof v); }
+};
+
+double pathLength(const planner::Polyline& path) {
+  double length = 0.0;
+  for (size_t i = 1; i < path.size(); ++i) length += (path[i] - path[i - 1]).norm();
+  return length;
+}
+
+/// The part of `path` from arc length `from` on.
+planner::Polyline remainingPath(const planner::Polyline& path, double from) {
+  planner::Polyline out;
+  double arc = 0.0;
+  for (size_t i = 1; i < path.size(); ++i) {
+    const double len = (path[i] - path[i - 1]).norm();
+    if (out.empty() && arc + len >= from) {
+      const double t = len > 0.0 ? (from - arc) / len : 0.0;
+      out.push_back(path[i - 1] + std::clamp(t, 0.0, 1.0) * (path[i] - path[i - 1]));
+    }
+    if (!out.empty()) out.push_back(path[i]);
+    arc += len;
+  }
+  if (out.empty() && !path.empty()) out.push_back(path.back());
+  return out;
+}
+
+std::string format(const char* fmt, double a) {
+  char buf[160];
+  std::snprintf(buf, sizeof buf, fmt, a);
+  return buf;
+}
+
+}  // namespace
+
+std::string_view toString(UavStatus s) {
+  switch (s) {
+    case UavStatus::Flying:
+      return "flying";
+    case UavStatus::Lost:
+      return "lost";
+    case UavStatus::Destroyed:
+      return "destroyed";
+    case UavStatus::Stuck:
+      return "unreachable_with_turn_limit";
+  }
+  return "unknown";
+}
+
+std::string_view toString(TeamOutcome o) {
+  switch (o) {
+    case TeamOutcome::Running:
+      return "running";
+    case TeamOutcome::AllTargetsHit:
+      return "all_targets_hit";
+    case TeamOutcome::TargetsUnreachable:
+      return "targets_unreachable";
+    case TeamOutcome::TeamLost:
+      return "team_lost";
+    case TeamOutcome::TimeLimit:
+      return "time_limit";
+  }
+  return "unknown";
+}
+
+TeamWorld::TeamWorld(sim::Scenario scenario) : scenario_(std::move(scenario)) {
+  if (scenario_.uavs.empty()) throw std::invalid_argument("a team needs at least one UAV");
+  dt_ = scenario_.sim.dt;
+  specs_ = scenario_.targets;
+  for (const sim::TargetSpec& t : specs_) {
+    TeamTarget target;
+    target.position = t.position;
+    targets_.push_back(target);
+  }
+  planner_ = std::make_unique<planner::Planner>(scenario_.threats, scenario_.planner);
+  for (const sim::UavSpec& spec : scenario_.uavs) {
+    TeamUav u;
+    u.spec = spec;
+    u.flight.position = spec.start;
+    u.flight.heading = spec.headingRad;
+    u.limits.maxTurnPerKm = spec.maxTurnRad;
+    u.limits.bounds = scenario_.threats.battlefield;
+    u.limits.arriveRadius = spec.hitRadius;
+    u.speed = spec.speed;
+    for (const sim::TargetSpec& t : specs_) u.known.push_back(t.position);
+    u.unseen.assign(specs_.size(), 0);
+    u.fineTrack.push_back({0.0, spec.start});
+    uavs_.push_back(std::move(u));
+  }
+  pendingAllocation_ = "start";
+  recording_.stateHashes.push_back(stateHash());
+}
+
+void TeamWorld::requestAllocation(std::string cause) {
+  if (!pendingAllocation_) {
+    pendingAllocation_ = std::move(cause);
+  } else if (pendingAllocation_->find(cause) == std::string::npos) {
+    *pendingAllocation_ += "; " + cause;
+  }
+}
+
+void TeamWorld::step() {
+  if (done()) return;
+  applyEvents();
+  moveTargets();
+  sense();
+  bool changed = false;
+  if (pendingAllocation_) {
+    reallocate();
+    changed = true;
+  }
+  for (size_t u = 0; u < uavs_.size(); ++u) changed = planIfNeeded(u) || changed;
+  if (changed) synchroniseAttacks();
+  if (!separated_ && !recording_.allocations.empty()) {
+    separateByTiming();
+    separated_ = true;
+  }
+  for (size_t u = 0; u < uavs_.size(); ++u) fly(u, dt_);
+  time_ += dt_;
+  for (size_t u = 0; u < uavs_.size(); ++u) detectAttacks(u);
+  record();
+  ++steps_;
+  checkEnd();
+}
+
+TeamOutcome TeamWorld::run() {
+  const size_t maxSteps = static_cast<size_t>(scenario_.sim.timeLimit / dt_) + 2;
+  while (!done() && steps_ <= maxSteps) step();
+  if (!done()) finish(TeamOutcome::TimeLimit, "step bound reached");
+  return outcome_;
+}
+
+void TeamWorld::applyEvents() {
+  const std::vector<ThreatEvent>& events = scenario_.events;
+  std::vector<planner::ThreatChange> changes;
+  while (nextEvent_ < events.size() && events[nextEvent_].atTime <= time_ + 1e-9) {
+    const ThreatEvent& e = events[nextEvent_++];
+    planner::ThreatChange c;
+    switch (e.kind) {
+      case ThreatEvent::Kind::AddRadar:
+        recording_.events.push_back({time_, "radar " + e.radar.id + " appears"});
+        c.kind = planner::ThreatChange::Kind::AddRadar;
+        c.radar = e.radar;
+        changes.push_back(std::move(c));
+        break;
+      case ThreatEvent::Kind::AddSam:
+        recording_.events.push_back({time_, "SAM site " + e.sam.id + " appears"});
+        c.kind = planner::ThreatChange::Kind::AddSam;
+        c.sam = e.sam;
+        changes.push_back(std::move(c));
+        break;
+      case ThreatEvent::Kind::Remove:
+        recording_.events.push_back({time_, "threat " + e.threatId + " is removed"});
+        c.kind = planner::ThreatChange::Kind::Remove;
+        c.id = e.threatId;
+        changes.push_back(std::move(c));
+        break;
+      case ThreatEvent::Kind::SetWeight:
+        recording_.events.push_back({time_, "k changes to " + std::to_string(e.k)});
+        planner_->setWeight(e.k);
+        requestAllocation("k changed");
+        for (TeamUav& u : uavs_) u.pendingReplan = ReplanReason::WeightChanged;
+        break;
+      case ThreatEvent::Kind::UavLost:
+        for (size_t u = 0; u < uavs_.size(); ++u) {
+          if (uavs_[u].spec.id == e.uavId && flying(u))
+            loseUav(u, UavStatus::Lost, "UAV " + e.uavId + " is lost (uav_lost event)");
+        }
+        break;
+      case ThreatEvent::Kind::AddTarget: {
+        recording_.events.push_back({time_, "target " + e.target.id + " appears"});
+        specs_.push_back(e.target);
+        TeamTarget t;
+        t.position = e.target.position;
+        targets_.push_back(t);
+        for (TeamUav& u : uavs_) {
+          u.known.push_back(t.position);
+          u.unseen.push_back(0);
+        }
+        requestAllocation(e.target.id + " appeared");
+        break;
+      }
+    }
+  }
+  if (changes.empty()) return;
+  planner_->apply(changes);
+  unreachable_.clear();  // the field changed: every leg may be flown again
+  destroyUavsInKillZones();
+  requestAllocation("threats changed");
+  for (TeamUav& u : uavs_) u.pendingReplan = ReplanReason::ThreatChanged;
+}
+
+void TeamWorld::loseUav(size_t u, UavStatus how, const std::string& why) {
+  TeamUav& uav = uavs_[u];
+  uav.status = how;
+  uav.statusReason = why;
+  uav.route.clear();
+  uav.recording.events.push_back({time_, why});
+  uav.recording.outcomeReason = why;
+  recording_.events.push_back({time_, why});
+  requestAllocation("UAV " + uav.spec.id + " " + std::string(toString(how)));
+}
+
+void TeamWorld::destroyUavsInKillZones() {
+  const planner::ThreatField& field = planner_->field();
+  const double tol = field.battlefield.tolerance();
+  for (size_t u = 0; u < uavs_.size(); ++u) {
+    if (!flying(u)) continue;
+    const Vec2 p = uavs_[u].flight.position;
+    for (const planner::Radar& r : field.radars) {
+      const double d = (p - r.position).norm();
+      if (planner::killMargin(d, r.killRadius) >= -tol) continue;
+      sim::DestructionRecord rec{time_, r.id, p, d, r.killRadius};
+      uavs_[u].recording.destroyed = rec;
+      char what[320];
+      std::snprintf(what, sizeof what,
+                    "UAV %s was destroyed at t = %.0f s: radar %s appeared with it inside its "
+                    "kill zone (%.3f km from it, kill radius %.3f km)",
+                    uavs_[u].spec.id.c_str(), time_, r.id.c_str(), d, r.killRadius);
+      loseUav(u, UavStatus::Destroyed, what);
+      break;
+    }
+  }
+}
+
+void TeamWorld::moveTargets() {
+  for (size_t i = 0; i < targets_.size(); ++i) {
+    TeamTarget& t = targets_[i];
+    const std::vector<sim::TargetMove>& moves = specs_[i].moves;
+    while (!t.hit && t.nextMove < moves.size() && moves[t.nextMove].atTime <= time_ + 1e-9) {
+      const sim::TargetMove& m = moves[t.nextMove++];
+      const Vec2 to = m.to ? *m.to
+                           : Vec2(t.position + m.distance * Vec2(std::cos(m.directionRad),
+                                                                 std::sin(m.directionRad)));
+      recording_.moves.push_back({static_cast<int>(i), time_, t.position, to, false, 0.0});
+      t.position = to;
+      for (TeamUav& u : uavs_) u.unseen[i] = 1;
+    }
+  }
+}
+
+void TeamWorld::sense() {
+  const bool shared = scenario_.team.sensing == sim::TeamSensing::Shared;
+  for (size_t i = 0; i < targets_.size(); ++i) {
+    const TeamTarget& t = targets_[i];
+    bool seen = false;
+    for (size_t u = 0; u < uavs_.size(); ++u) {
+      TeamUav& uav = uavs_[u];
+      if (!flying(u) || !uav.unseen[i]) continue;
+      const double d = std::min((t.position - uav.flight.position).norm(),
+                                (uav.known[i] - uav.flight.position).norm());
+      if (d > uav.spec.sensingRange) continue;
+      seen = true;
+      if (shared) break;
+      uav.unseen[i] = 0;
+      uav.known[i] = t.position;
+      if (!uav.route.empty() && uav.route.front() == static_cast<int>(i) && !uav.pendingReplan)
+        uav.pendingReplan = ReplanReason::TargetMoved;
+    }
+    if (!seen) continue;
+    if (shared) {
+      for (size_t u = 0; u < uavs_.size(); ++u) {
+        TeamUav& uav = uavs_[u];
+        uav.unseen[i] = 0;
+        uav.known[i] = t.position;
+        if (flying(u) && !uav.route.empty() && uav.route.front() == static_cast<int>(i) &&
+            !uav.pendingReplan)
+          uav.pendingReplan = ReplanReason::TargetMoved;
+      }
+    }
+    for (sim::TargetMoveRecord& m : recording_.moves) {
+      if (m.target == static_cast<int>(i) && !m.seen) {
+        m.seen = true;
+        m.seenTime = time_;
+      }
+    }
+    if (!t.hit) requestAllocation(specs_[i].id + " moved");
+  }
+}
+
+void TeamWorld::reallocate() {
+  const auto t0 = std::chrono::steady_clock::now();
+  AllocationRecord rec;
+  rec.time = time_;
+  rec.cause = *pendingAllocation_;
+  pendingAllocation_.reset();
+
+  // The attacks still wanted: a target needing r UAVs, of which a have arrived, is r - a slots.
+  std::vector<int> slotTarget;
+  std::vector<int> open;  // targets with a slot, in index order
+  for (size_t i = 0; i < targets_.size(); ++i) {
+    const TeamTarget& t = targets_[i];
+    if (!t.present || t.hit) continue;
+    const int need = specs_[i].requiredUavs - static_cast<int>(t.attackedBy.size());
+    if (need <= 0) continue;
+    open.push_back(static_cast<int>(i));
+    for (int k = 0; k < need; ++k) slotTarget.push_back(static_cast<int>(i));
+  }
+  for (size_t u = 0; u < uavs_.size(); ++u)
+    if (flying(u)) rec.uavs.push_back(static_cast<int>(u));
+  rec.targets = slotTarget;
+
+  const bool makespan = scenario_.team.objective == sim::TeamObjective::Makespan;
+  LegCosts costs(rec.uavs.size(), slotTarget.size());
+  for (size_t a = 0; a < rec.uavs.size(); ++a) {
+    const TeamUav& uav = uavs_[rec.uavs[a]];
+    // Each UAV's picture: under shared sensing every UAV knows the same.
+    std::vector<Vec2> points{uav.flight.position};
+    for (int t : open) points.push_back(uav.known[t]);
+    const auto est = planner::legEstimates(*planner_, points);
+    auto openIndex = [&](int target) {
+      return static_cast<size_t>(std::find(open.begin(), open.end(), target) - open.begin()) + 1;
+    };
+    auto legCost = [&](size_t from, size_t to) {
+      const planner::LegEstimate& e = est[from][to];
+      return makespan ? e.lengthKm / uav.spec.speed : e.cost;
+    };
+    for (size_t s = 0; s < slotTarget.size(); ++s) {
+      const int t = slotTarget[s];
+      const bool refused = std::find(unreachable_.begin(), unreachable_.end(),
+                                     std::make_pair(rec.uavs[a], t)) != unreachable_.end() ||
+                           std::find(targets_[t].attackedBy.begin(), targets_[t].attackedBy.end(),
+                                     rec.uavs[a]) != targets_[t].attackedBy.end();
+      costs.setLeg(a, LegCosts::kStart, s, refused ? INFINITY : legCost(0, openIndex(t)));
+      for (size_t f = 0; f < slotTarget.size(); ++f) {
+        const bool same = slotTarget[f] == t;
+        costs.setLeg(a, f, s,
+                     refused || same ? INFINITY : legCost(openIndex(slotTarget[f]), openIndex(t)));
+      }
+    }
+  }
+  rec.costs.assign(rec.uavs.size(), {});
+  for (size_t a = 0; a < rec.uavs.size(); ++a) {
+    for (size_t from = 0; from <= slotTarget.size(); ++from) {
+      std::vector<double> row;
+      for (size_t to = 0; to < slotTarget.size(); ++to)
+        row.push_back(costs.leg(a, from == 0 ? LegCosts::kStart : from - 1, to));
+      rec.costs[a].push_back(std::move(row));
+    }
+  }
+
+  const AllocationMethod method =
+      scenario_.team.allocation == sim::TeamAllocationMethod::Exact  ? AllocationMethod::Exact
+      : scenario_.team.allocation == sim::TeamAllocationMethod::Fast ? AllocationMethod::Fast
+                                                                     : AllocationMethod::Auto;
+  const SlotAllocation result = allocateSlots(
+      costs, slotTarget, makespan ? Objective::Makespan : Objective::TotalCost, method);
+  rec.method = result.method;
+  rec.value = result.allocation.value;
+  for (size_t s : result.allocation.unassigned) {
+    const int t = slotTarget[s];
+    if (std::find(rec.unassigned.begin(), rec.unassigned.end(), t) == rec.unassigned.end())
+      rec.unassigned.push_back(t);
+  }
+  for (size_t a = 0; a < rec.uavs.size(); ++a) {
+    std::vector<int> route;
+    for (size_t s : result.allocation.routes[a]) route.push_back(slotTarget[s]);
+    rec.routes.push_back(route);
+    TeamUav& uav = uavs_[rec.uavs[a]];
+    const int oldFront = uav.route.empty() ? -1 : uav.route.front();
+    uav.route = route;
+    if (route.empty()) {
+      uav.activePlanId = -1;
+      uav.holdingCircles = 0;
+      uav.legStarted = false;
+    } else if (route.front() != oldFront) {
+      uav.legStarted = false;
+      uav.holdingCircles = 0;
+      uav.speed = uav.spec.speed;
+      uav.pendingReplan = oldFront < 0 && uav.recording.replans.empty() ? ReplanReason::Initial
+                                                                        : ReplanReason::Reallocated;
+    }
+  }
+  rec.allocationMs =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  recording_.allocations.push_back(std::move(rec));
+}
+
+bool TeamWorld::planIfNeeded(size_t u) {
+  TeamUav& uav = uavs_[u];
+  if (!flying(u) || uav.route.empty() || !uav.pendingReplan) return false;
+  const ReplanReason reason = *uav.pendingReplan;
+  uav.pendingReplan.reset();
+  replan(u, reason);
+  return true;
+}
+
+void TeamWorld::replan(size_t u, ReplanReason reason) {
+  TeamUav& uav = uavs_[u];
+  const int target = uav.route.front();
+  sim::Replan r;
+  r.id = static_cast<int>(uav.recording.replans.size());
+  r.time = time_;
+  r.reason = reason;
+  r.target = target;
+  r.from = uav.flight.position;
+  r.goal = uav.known[target];
+  r.initialOfLeg = !uav.legStarted;
+  r.plan = planner_->plan({r.from, r.goal, uav.flight.heading, /*yardstick=*/true});
+  r.planningMs = r.plan.planningMs;
+  const bool found = r.plan.found();
+  const std::string why = r.plan.reason;
+  uav.recording.replans.push_back(std::move(r));
+  if (!found) {
+    // This UAV cannot reach it now: the team decides again without that leg.
+    unreachable_.emplace_back(static_cast<int>(u), target);
+    uav.recording.events.push_back(
+        {time_, "no safe path from UAV " + uav.spec.id + " to " + specs_[target].id + ": " + why});
+    uav.route.clear();
+    requestAllocation(specs_[target].id + " unreachable for " + uav.spec.id);
+    return;
+  }
+  const sim::Replan& ok = uav.recording.replans.back();
+  uav.legStarted = true;
+  uav.activePlanId = ok.id;
+  uav.follower = sim::PathFollower(ok.plan.path);
+  uav.holdingCircles = 0;
+  if (std::isnan(uav.flight.heading) && ok.plan.path.size() >= 2) {
+    const Vec2 d = ok.plan.path[1] - ok.plan.path[0];
+    uav.flight.heading = std::atan2(d.y(), d.x());
+  }
+}
+
+void TeamWorld::synchroniseAttacks() {
+  for (size_t t = 0; t < targets_.size(); ++t) {
+    const TeamTarget& target = targets_[t];
+    if (!target.present || target.hit || specs_[t].requiredUavs < 2) continue;
+    // The UAVs whose current leg ends at it (later legs are timed when they become current).
+    std::vector<size_t> team;
+    std::vector<Approach> approaches;
+    bool ready = true;
+    for (size_t u = 0; u < uavs_.size(); ++u) {
+      const TeamUav& uav = uavs_[u];
+      if (!flying(u) ||
+          std::find(uav.route.begin(), uav.route.end(), static_cast<int>(t)) == uav.route.end())
+        continue;
+      if (uav.route.front() != static_cast<int>(t) || uav.activePlanId < 0) {
+        ready = false;
+        continue;
+      }
+      team.push_back(u);
+      const double left = pathLength(uav.follower.path()) - uav.follower.progress();
+      approaches.push_back({std::max(0.0, left) + uav.holdingLeftKm, uav.spec.minSpeed,
+                            uav.spec.maxSpeed, uav.limits.turnRadius()});
+    }
+    // Until every UAV it needs is on its way, the ones that are fly at their top speed: the
+    // last to come sets the time, and the early ones wait for it where it is cheapest.
+    const int need = specs_[t].requiredUavs - static_cast<int>(target.attackedBy.size());
+    if (!ready || static_cast<int>(team.size()) < need || !target.attackedBy.empty()) {
+      for (size_t u : team) uavs_[u].speed = uavs_[u].spec.maxSpeed;
+      continue;
+    }
+    const Synchronised sync = synchroniseArrivals(approaches, specs_[t].windowS);
+    if (!sync.found) {
+      recording_.events.push_back(
+          {time_, "the attack on " + specs_[t].id + " cannot be timed: " + sync.reason});
+      continue;
+    }
+    for (size_t i = 0; i < team.size(); ++i) {
+      TeamUav& uav = uavs_[team[i]];
+      uav.speed = sync.uavs[i].speed;
+      uav.holdingCircles = sync.uavs[i].holdingCircles;
+      uav.holdingAtKm = -1.0;
+      if (uav.holdingCircles > 0) {
+        const planner::Polyline rest = remainingPath(uav.follower.path(), uav.follower.progress());
+        if (auto place = cheapestHoldingPlace(*planner_, rest, uav.limits.turnRadius())) {
+          uav.holdingAtKm = uav.follower.progress() + place->alongKm;
+          uav.holdingSide = place->side;
+        } else {
+          uav.recording.events.push_back({time_, "no safe place for UAV " + uav.spec.id +
+                                                     "'s holding circles before " + specs_[t].id +
+                                                     ": it slows down only"});
+          uav.holdingCircles = 0;
+        }
+      }
+    }
+  }
+}
+
+void TeamWorld::separateByTiming() {
+  // Once, when the UAVs have their first plans: the later UAVs in the team's order wait
+  // (holding circles where they are) until their way keeps clear of the earlier ones'.
+  const double minSep = scenario_.team.minSeparationKm;
+  if (minSep <= 0.0) return;
+  std::vector<size_t> who;
+  std::vector<PlannedFlight> flights;
+  for (size_t u = 0; u < uavs_.size(); ++u) {
+    const TeamUav& uav = uavs_[u];
+    if (!flying(u) || uav.activePlanId < 0) continue;
+    if (uav.holdingCircles > 0) continue;  // timed for a simultaneous attack
+    who.push_back(u);
+    flights.push_back({uav.follower.path(), uav.speed, 0.0});
+  }
+  if (flights.size() < 2) return;
+  const TimingResolution timing = deconflictByTiming(flights, minSep);
+  for (size_t i = 0; i < who.size(); ++i) {
+    TeamUav& uav = uavs_[who[i]];
+    if (timing.delaysS[i] <= 0.0) continue;
+    const double circle = 2.0 * std::numbers::pi * uav.limits.turnRadius();
+    uav.holdingCircles = static_cast<int>(std::ceil(timing.delaysS[i] * uav.speed / circle));
+    uav.holdingAtKm = -1.0;
+    uav.recording.events.push_back({time_, "UAV " + uav.spec.id + " waits " +
+                                               format("%.0f s", timing.delaysS[i]) +
+                                               " (holding circles) to keep its separation"});
+  }
+  for (size_t i : timing.unresolved) {
+    recording_.events.push_back(
+        {time_, "UAV " + uavs_[who[i]].spec.id +
+                    ": no wait keeps its predicted track clear of the UAVs before it"});
+  }
+}
+
+int TeamWorld::roomierSide(const TeamUav& uav) const {
+  const double r = uav.limits.turnRadius();
+  const Vec2 p = uav.flight.position;
+  const double h = uav.flight.heading;
+  const planner::Rect& b = scenario_.threats.battlefield;
+  int best = 1;
+  double bestRoom = -INFINITY;
+  for (int side : {1, -1}) {
+    const Vec2 c = p + side * r * Vec2(-std::sin(h), std::cos(h));
+    const double border =
+        std::min({c.x() - b.min.x(), b.max.x() - c.x(), c.y() - b.min.y(), b.max.y() - c.y()}) - r;
+    const double room = std::min(border, planner_->threatIndex().radarMargin(c, c) - r);
+    if (room > bestRoom) {
+      bestRoom = room;
+      best = side;
+    }
+  }
+  return best;
+}
+
+void TeamWorld::flyCircle(TeamUav& uav, double distance) {
+  // At the turn limit: each sub-step an arc of the holding circle, flown exactly (its chord).
+  const double kappa = uav.limits.maxTurnPerKm * uav.holdingSide;
+  const double tol = planner_->field().battlefield.tolerance();
+  while (distance > 1e-12) {
+    const double ds = std::min(uav.limits.subStep, distance);
+    const double turn = kappa * ds;
+    const double chord =
+        std::abs(turn) > 1e-12 ? 2.0 * std::sin(std::abs(turn) / 2.0) / std::abs(kappa) : ds;
+    const Vec2 a = uav.flight.position;
+    const double h = uav.flight.heading + turn / 2.0;
+    const Vec2 b = a + chord * Vec2(std::cos(h), std::sin(h));
+    const double margin = planner_->threatIndex().radarMargin(a, b);
+    uav.flight.position = b;
+    uav.flight.heading = planner::wrapAngle(uav.flight.heading + turn);
+    uav.distanceFlown += ds;
+    uav.flownCost += planner_->costModel().segment(a, b);
+    uav.minRadarMargin = std::min(uav.minRadarMargin, margin);
+    uav.maxTurnPerKm = std::max(uav.maxTurnPerKm, std::abs(turn) / ds);
+    distance -= ds;
+    if (uav.holdingLeftKm > 0.0) uav.holdingLeftKm = std::max(0.0, uav.holdingLeftKm - ds);
+    uav.fineTrack.push_back({uav.fineTrack.back().timeS + ds / uav.speed, b});
+    if (margin < -tol) {
+      const size_t u = static_cast<size_t>(&uav - uavs_.data());
+      loseUav(u, UavStatus::Destroyed,
+              "UAV " + uav.spec.id +
+                  " flew into a kill zone while circling at t = " + format("%.0f s", time_));
+      return;
+    }
+  }
+}
+
+void TeamWorld::fly(size_t u, double dt) {
+  TeamUav& uav = uavs_[u];
+  if (!flying(u)) return;
+  uav.fineTrack.push_back({time_, uav.flight.position});  // a wait, if the last sample is older
+  if (uav.fineTrack.size() >= 2 &&
+      uav.fineTrack[uav.fineTrack.size() - 2].timeS >= uav.fineTrack.back().timeS)
+    uav.fineTrack.pop_back();
+  double distance = uav.speed * dt;
+  if (std::isnan(uav.flight.heading)) uav.flight.heading = 0.0;
+  // Idle (no target for it now): circle at the turn limit, on the side with more room.
+  if (uav.route.empty() || uav.activePlanId < 0) {
+    if (uav.idleSide == 0) uav.idleSide = roomierSide(uav);
+    uav.holdingSide = uav.idleSide;
+    uav.holdingLeftKm = 0.0;
+    flyCircle(uav, distance);
+    return;
+  }
+  uav.idleSide = 0;
+  const double circle = 2.0 * std::numbers::pi * uav.limits.turnRadius();
+  while (distance > 1e-12 && flying(u)) {
+    if (uav.holdingLeftKm <= 0.0 && uav.holdingCircles > 0 &&
+        (uav.holdingAtKm < 0.0 || uav.follower.progress() >= uav.holdingAtKm - 1e-9)) {
+      --uav.holdingCircles;
+      uav.holdingLeftKm = circle;
+    }
+    if (uav.holdingLeftKm > 0.0) {
+      const double piece = std::min(distance, uav.holdingLeftKm);
+      flyCircle(uav, piece);
+      distance -= piece;
+      continue;
+    }
+    // Along the plan, up to the holding place if there is one ahead.
+    double piece = distance;
+    if (uav.holdingCircles > 0 && uav.holdingAtKm > uav.follower.progress())
+      piece =
+          std::min(piece, std::max(uav.limits.subStep, uav.holdingAtKm - uav.follower.progress()));
+    const planner::CostModel model = planner_->costModel();
+    const double pieceLen = planner_->costPieceLength();
+    const planner::ThreatIndex& index = planner_->threatIndex();
+    const double tol = planner_->field().battlefield.tolerance();
+    bool destroyed = false;
+    const double flown = uav.follower.fly(
+        uav.flight, piece, uav.limits, index,
+        [&](const sim::FlightState& a, const sim::FlightState& b, double turn, double ds) {
+          const double margin = index.radarMargin(a.position, b.position);
+          uav.distanceFlown += ds;
+          planner::CostParts c = model.segment(a.position, b.position);
+          c.sam *= ds / pieceLen;
+          uav.flownCost += c;
+          uav.minRadarMargin = std::min(uav.minRadarMargin, margin);
+          if (ds > 1e-9) uav.maxTurnPerKm = std::max(uav.maxTurnPerKm, std::abs(turn) / ds);
+          uav.fineTrack.push_back({uav.fineTrack.back().timeS + ds / uav.speed, b.position});
+          if (margin < -tol && index.radarMargin(b.position, b.position) < -tol) {
+            destroyed = true;
+            return false;
+          }
+          return true;
+        });
+    distance -= piece;
+    if (destroyed) {
+      loseUav(u, UavStatus::Destroyed,
+              "UAV " + uav.spec.id +
+                  " flew into a kill zone too close ahead to turn away from at "
+                  "t = " +
+                  format("%.0f s", time_));
+      return;
+    }
+    if (uav.follower.trouble() != sim::FlightTrouble::None) {
+      loseUav(u, UavStatus::Stuck,
+              "UAV " + uav.spec.id + " could not follow its path to " +
+                  specs_[uav.route.front()].id + " within its turn limit");
+      return;
+    }
+    if (uav.follower.finished() || flown <= 1e-12) {
+      // At the end of its path short of the target (it moved unseen): circle until it knows.
+      if (uav.idleSide == 0) uav.idleSide = roomierSide(uav);
+      uav.holdingSide = uav.idleSide;
+      flyCircle(uav, distance);
+      return;
+    }
+  }
+}
+
+void TeamWorld::detectAttacks(size_t u) {
+  TeamUav& uav = uavs_[u];
+  if (!flying(u) || uav.route.empty()) return;
+  const int ti = uav.route.front();
+  TeamTarget& t = targets_[ti];
+  if ((t.position - uav.flight.position).norm() > uav.spec.hitRadius) return;
+  t.attackedBy.push_back(static_cast<int>(u));
+  t.attackTimes.push_back(time_);
+  uav.recording.hits.push_back({ti, time_, uav.flight.position});
+  uav.route.erase(uav.route.begin());
+  uav.legStarted = false;
+  uav.activePlanId = uav.route.empty() ? -1 : uav.activePlanId;
+  uav.holdingCircles = 0;
+  uav.holdingLeftKm = 0.0;
+  uav.speed = uav.spec.speed;
+  if (!uav.route.empty()) uav.pendingReplan = ReplanReason::TargetHit;
+  if (static_cast<int>(t.attackedBy.size()) < specs_[ti].requiredUavs) return;
+  t.hit = true;
+  t.hitTime = time_;
+  AttackRecord a;
+  a.target = ti;
+  a.uavs = t.attackedBy;
+  a.arrivalsS = t.attackTimes;
+  a.spreadS = t.attackTimes.back() - t.attackTimes.front();
+  a.withinWindow = a.spreadS <= specs_[ti].windowS + 1e-9;
+  a.timeS = time_;
+  recording_.attacks.push_back(a);
+  for (TeamUav& other : uavs_) {  // a UAV still on its way to it turns to its next target
+    auto it = std::find(other.route.begin(), other.route.end(), ti);
+    if (it == other.route.end()) continue;
+    const bool front = it == other.route.begin();
+    other.route.erase(it);
+    if (front) {
+      other.legStarted = false;
+      other.holdingCircles = 0;
+      if (other.route.empty())
+        other.activePlanId = -1;
+      else
+        other.pendingReplan = ReplanReason::TargetHit;
+    }
+  }
+  requestAllocation(specs_[ti].id + " hit");
+}
+
+void TeamWorld::record() {
+  for (size_t u = 0; u < uavs_.size(); ++u) {
+    TeamUav& uav = uavs_[u];
+    if (!flying(u)) {
+      if (uav.lastSampleWritten) continue;  // out of the air: its last sample stands
+      uav.lastSampleWritten = true;
+    }
+    const int target = uav.route.empty() ? -1 : uav.route.front();
+    uav.recording.track.push_back(
+        {time_, uav.flight.position, uav.flight.heading, target, uav.activePlanId});
+  }
+  recording_.stateHashes.push_back(stateHash());
+}
+
+void TeamWorld::checkEnd() {
+  bool eventsLeft = nextEvent_ < scenario_.events.size();
+  bool anyFlying = false, anyWork = false, allHit = true;
+  for (size_t u = 0; u < uavs_.size(); ++u) {
+    if (!flying(u)) continue;
+    anyFlying = true;
+    anyWork = anyWork || !uavs_[u].route.empty();
+  }
+  for (const TeamTarget& t : targets_) allHit = allHit && t.hit;
+  bool targetsToCome = false;
+  for (size_t e = nextEvent_; e < scenario_.events.size(); ++e)
+    targetsToCome = targetsToCome || scenario_.events[e].kind == ThreatEvent::Kind::AddTarget;
+  if (allHit && !targetsToCome) {
+    finish(TeamOutcome::AllTargetsHit, "all targets hit");
+  } else if (!anyFlying) {
+    finish(TeamOutcome::TeamLost, "no UAV of the team is left");
+  } else if (!anyWork && !pendingAllocation_ && !eventsLeft) {
+    std::string left;
+    for (size_t i = 0; i < targets_.size(); ++i)
+      if (!targets_[i].hit) left += (left.empty() ? "" : ", ") + specs_[i].id;
+    finish(TeamOutcome::TargetsUnreachable, "no UAV left can reach " + left);
+  } else if (time_ >= scenario_.sim.timeLimit - 1e-9) {
+    finish(TeamOutcome::TimeLimit,
+           "the time limit of " + std::to_string(scenario_.sim.timeLimit) + " s was reached");
+  }
+}
+
+void TeamWorld::finish(TeamOutcome o, std::string reason) {
+  outcome_ = o;
+  recording_.outcomeReason = std::move(reason);
+}
+
+SeparationReport TeamWorld::separation() const {
+  std::vector<TimedTrack> tracks;
+  for (const TeamUav& u : uavs_) tracks.push_back(u.fineTrack);
+  return checkSeparation(tracks, scenario_.team.minSeparationKm);
+}
+
+uint64_t TeamWorld::stateHash() const {
+  Fnv f;
+  f.num(time_);
+  for (const TeamUav& u : uavs_) {
+    f.num(u.flight.position.x());
+    f.num(u.flight.position.y());
+    f.num(u.flight.heading);
+    f.num(static_cast<int64_t>(u.status));
+    f.num(static_cast<int64_t>(u.activePlanId));
+    f.num(static_cast<int64_t>(u.route.empty() ? -1 : u.route.front()));
+  }
+  f.num(static_cast<int64_t>(outcome_));
+  for (const TeamTarget& t : targets_) {
+    f.num(t.position.x());
+    f.num(t.position.y());
+    f.num(static_cast<int64_t>(t.hit));
+  }
+  return f.h;
+}
+
+}  // namespace uav::team

@@ -1,0 +1,176 @@
+#pragma once
+/// A team's time-stepped world (docs/teams.md): several UAVs against the scenario's targets on
+/// one shared roadmap. Every step each UAV senses, replans and flies as the paper's one does
+/// (sim::World); beside that the team re-decides who attacks what whenever a target moves, is
+/// hit or appears, a UAV is lost and the threats change, times the UAVs a target needs at once
+/// to arrive within its window, and keeps its UAVs apart by timing. Everything is recorded.
+#include <array>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "planner/planner.h"
+#include "scenario/scenario.h"
+#include "sim/flight.h"
+#include "sim/recording.h"
+#include "team/allocation.h"
+#include "team/separation.h"
+
+namespace uav::team {
+
+using planner::Vec2;
+
+/// What became of one UAV.
+enum class UavStatus {
+  Flying,     ///< in the air (attacking, or waiting for work)
+  Lost,       ///< a uav_lost event took it
+  Destroyed,  ///< inside a kill zone: a radar popped up over it, or too close ahead
+  Stuck,      ///< its turn limit kept it from its path; out of the mission where it stopped
+};
+std::string_view toString(UavStatus s);
+
+/// One re-decision of the team's allocation, with what caused it and what it decided on.
+struct AllocationRecord {
+  double time = 0.0;         ///< s
+  std::string cause;         ///< "start", "T2 moved", "T1 hit", "UAV-2 lost", "T7 appeared", ...
+  std::string method;        ///< "exact" or "fast"
+  std::vector<int> uavs;     ///< the UAVs allocated (index into the team)
+  std::vector<int> targets;  ///< the attacks allocated (target index, per slot)
+  /// costs[u][from][to]: UAV uavs[u]'s cost from its position (from = 0) or slot from - 1 to
+  /// slot `to`; infinite where it cannot be flown (JSON null).
+  std::vector<std::vector<std::vector<double>>> costs;
+  std::vector<std::vector<int>> routes;  ///< per allocated UAV: target indices in order
+  std::vector<int> unassigned;           ///< targets no UAV can reach now
+  double value = 0.0;                    ///< the objective of the routes
+  double allocationMs = 0.0;             ///< costs and allocation, wall time (not deterministic)
+};
+
+/// A target's attack by the UAVs it needs, as it happened.
+struct AttackRecord {
+  int target = 0;
+  std::vector<int> uavs;          ///< in the order they arrived
+  std::vector<double> arrivalsS;  ///< their arrival times
+  double spreadS = 0.0;           ///< last arrival minus first
+  bool withinWindow = true;       ///< spread <= the target's window_s
+  double timeS = 0.0;             ///< when it was hit (the last arrival)
+};
+
+/// A team's target as the world knows it now.
+struct TeamTarget {
+  Vec2 position{0.0, 0.0};  ///< km, where it truly is
+  bool present = true;      ///< false until its add_target event
+  size_t nextMove = 0;
+  bool hit = false;
+  double hitTime = 0.0;
+  std::vector<int> attackedBy;  ///< UAVs that arrived, in order
+  std::vector<double> attackTimes;
+};
+
+/// One UAV of the team in flight.
+struct TeamUav {
+  sim::UavSpec spec;
+  sim::FlightState flight;
+  sim::FlightLimits limits;
+  sim::PathFollower follower;
+  UavStatus status = UavStatus::Flying;
+  std::string statusReason;
+  std::vector<int> route;    ///< its targets in attack order; the front is being attacked
+  std::vector<Vec2> known;   ///< where it believes each target is
+  std::vector<char> unseen;  ///< per target: moved, and it has not seen it
+  int activePlanId = -1;     ///< into recording.replans
+  bool legStarted = false;   ///< the current leg has its initial plan
+  std::optional<sim::ReplanReason> pendingReplan;
+  double speed = 0.25;        ///< km/s flown now, within its range
+  int holdingCircles = 0;     ///< still to fly on this leg (simultaneous attack, separation)
+  double holdingAtKm = -1.0;  ///< progress along the path where they start; < 0: at once
+  int holdingSide = 1;
+  int idleSide = 0;            ///< the side it circles on with nothing to fly (0: not circling)
+  double holdingLeftKm = 0.0;  ///< of the circle being flown
+  sim::Recording recording;    ///< its own track, plans, hits and events
+  TimedTrack fineTrack;        ///< every sub-step, for the separation check
+  double distanceFlown = 0.0;
+  planner::CostParts flownCost;
+  double minRadarMargin = INFINITY;
+  double maxTurnPerKm = 0.0;
+  bool lastSampleWritten = false;  ///< out of the air: its last track sample is recorded
+};
+
+/// How the team's run ended.
+enum class TeamOutcome { Running, AllTargetsHit, TargetsUnreachable, TeamLost, TimeLimit };
+std::string_view toString(TeamOutcome o);
+
+struct TeamRecording {
+  std::vector<AllocationRecord> allocations;
+  std::vector<AttackRecord> attacks;
+  std::vector<sim::TargetMoveRecord> moves;
+  std::vector<sim::EventRecord> events;  ///< the team's: threat events, losses, conflicts
+  std::vector<uint64_t> stateHashes;
+  std::string outcomeReason;
+};
+
+class TeamWorld {
+ public:
+  /// Throws std::invalid_argument for a scenario with no UAV.
+  explicit TeamWorld(sim::Scenario scenario);
+
+  void step();
+  TeamOutcome run();
+
+  bool done() const { return outcome_ != TeamOutcome::Running; }
+  TeamOutcome outcome() const { return outcome_; }
+  double time() const { return time_; }
+  size_t steps() const { return steps_; }
+  const sim::Scenario& scenario() const { return scenario_; }
+  const std::vector<TeamUav>& uavs() const { return uavs_; }
+  const std::vector<TeamTarget>& targets() const { return targets_; }
+  /// The scenario's targets, then the added ones as they appear (index = target index).
+  const std::vector<sim::TargetSpec>& targetSpecs() const { return specs_; }
+  const planner::Planner& planner() const { return *planner_; }
+  const TeamRecording& recording() const { return recording_; }
+  /// The separation of the flown tracks so far (every sub-step), against min_separation_km.
+  SeparationReport separation() const;
+  uint64_t stateHash() const;
+
+ private:
+  void applyEvents();
+  void loseUav(size_t u, UavStatus how, const std::string& why);
+  void destroyUavsInKillZones();
+  void moveTargets();
+  void sense();
+  void reallocate();
+  void synchroniseAttacks();
+  void separateByTiming();
+  /// Replans UAV u when it has a reason to; true when it did.
+  bool planIfNeeded(size_t u);
+  void replan(size_t u, sim::ReplanReason reason);
+  void fly(size_t u, double dt);
+  /// Flies `distance` km on its holding circle (uav.holdingSide) at the turn limit.
+  void flyCircle(TeamUav& uav, double distance);
+  /// The side (+1 left, -1 right) whose turn circle keeps farther from borders and kill zones.
+  int roomierSide(const TeamUav& uav) const;
+  void detectAttacks(size_t u);
+  void record();
+  void checkEnd();
+  void finish(TeamOutcome o, std::string reason);
+  void requestAllocation(std::string cause);
+  bool flying(size_t u) const { return uavs_[u].status == UavStatus::Flying; }
+
+  sim::Scenario scenario_;
+  std::unique_ptr<planner::Planner> planner_;
+  std::vector<TeamUav> uavs_;
+  std::vector<TeamTarget> targets_;
+  std::vector<sim::TargetSpec> specs_;
+  /// (uav, target) legs the planner found no path for, left out until the threats change.
+  std::vector<std::pair<int, int>> unreachable_;
+  std::optional<std::string> pendingAllocation_;
+  size_t nextEvent_ = 0;
+  bool separated_ = false;  ///< the first plans were timed apart (separateByTiming)
+  double time_ = 0.0;
+  double dt_ = 4.0;
+  size_t steps_ = 0;
+  TeamOutcome outcome_ = TeamOutcome::Running;
+  TeamRecording recording_;
+};
+
+}  // namespace uav::team
