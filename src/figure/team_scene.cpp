@@ -113,7 +113,13 @@ render::Scene teamScene(const team::TeamWorld& w, const FigureOptions& o) {
         text += (k ? ", " : "") + w.uavs()[t.attackedBy[k]].spec.id;
       text += ")";
     }
-    scene.labels.push_back(targetLabel(t.position, text));
+    render::Label label = targetLabel(t.position, text);
+    if (t.position.x() > b.min.x() + 0.8 * (b.max.x() - b.min.x())) {
+      // Near the right edge the text (longer with the UAVs' names) goes to the left.
+      label.hAlign = render::HAlign::Right;
+      label.offsetXPx = -label.offsetXPx;
+    }
+    scene.labels.push_back(label);
     if (t.hit) {
       addMarker(scene, t.position, MarkerShape::Star, pal::hitMarkSizePx, pal::hitMarkFill,
                 pal::hitMarkStroke);
@@ -138,7 +144,7 @@ render::Scene teamScene(const team::TeamWorld& w, const FigureOptions& o) {
       m.stroke = pal::uavStroke;
       m.headingRad = uav.flight.heading;
       scene.markers.push_back(m);
-    } else {
+    } else if (uav.status != team::UavStatus::Done) {  // done: it left the field
       addMarker(scene, uav.flight.position, MarkerShape::X, pal::destroyedSizePx, c,
                 pal::destroyedStroke);
       render::Label l =

@@ -12,14 +12,16 @@ namespace uav::sim {
 
 using planner::Vec2;
 
-/// Why a plan was made. Reallocated: a team gave the UAV another target (team::TeamWorld).
+/// Why a plan was made. Reallocated: a team gave the UAV another target; PathEnded: a team's
+/// UAV reached its path's end short of its target (team::TeamWorld).
 enum class ReplanReason {
   Initial,
   TargetMoved,
   TargetHit,
   WeightChanged,
   ThreatChanged,
-  Reallocated
+  Reallocated,
+  PathEnded
 };
 std::string_view toString(ReplanReason r);
 

@@ -69,6 +69,8 @@ std::string_view toString(ReplanReason r) {
       return "threat_changed";
     case ReplanReason::Reallocated:
       return "reallocated";
+    case ReplanReason::PathEnded:
+      return "path_ended";
   }
   return "unknown";
 }

@@ -98,7 +98,10 @@ Synchronised synchroniseArrivals(const std::vector<Approach>& approaches, double
     ArrivalTiming timing;
     timing.holdingCircles = static_cast<int>(k);
     timing.arrivalS = arrival;
-    timing.speed = arrival > 0.0 ? flown / arrival : a.maxSpeed;
+    // No way left (already there): nothing to slow down over, it keeps its top speed.
+    timing.speed = arrival > 0.0 && flown > 0.0
+                       ? std::clamp(flown / arrival, a.minSpeed, a.maxSpeed)
+                       : a.maxSpeed;
     out.uavs.push_back(timing);
     firstArrival = std::min(firstArrival, arrival);
   }

@@ -94,7 +94,7 @@ TeamMeasures measure(const TeamWorld& w) {
   const double k = w.planner().params().k;
   for (const TeamUav& u : w.uavs()) {
     m.totalCost += u.flownCost.weighted(k);
-    if (u.status != UavStatus::Flying) ++m.uavsLost;
+    if (u.status != UavStatus::Flying && u.status != UavStatus::Done) ++m.uavsLost;
   }
   const SeparationReport sep = w.separation();
   m.minSeparationKm = sep.minimumKm;

@@ -52,6 +52,16 @@ planner::Polyline remainingPath(const planner::Polyline& path, double from) {
   return out;
 }
 
+/// The point at arc length `arc` along `path` (its end beyond it).
+Vec2 pointAlong(const planner::Polyline& path, double arc) {
+  for (size_t i = 1; i < path.size(); ++i) {
+    const double len = (path[i] - path[i - 1]).norm();
+    if (arc <= len) return path[i - 1] + (len > 0.0 ? arc / len : 0.0) * (path[i] - path[i - 1]);
+    arc -= len;
+  }
+  return path.empty() ? Vec2::Zero() : path.back();
+}
+
 std::string format(const char* fmt, double a) {
   char buf[160];
   std::snprintf(buf, sizeof buf, fmt, a);
@@ -70,6 +80,8 @@ std::string_view toString(UavStatus s) {
       return "destroyed";
     case UavStatus::Stuck:
       return "unreachable_with_turn_limit";
+    case UavStatus::Done:
+      return "done";
   }
   return "unknown";
 }
@@ -137,11 +149,14 @@ void TeamWorld::step() {
     changed = true;
   }
   for (size_t u = 0; u < uavs_.size(); ++u) changed = planIfNeeded(u) || changed;
-  if (changed) synchroniseAttacks();
+  // Every step: the flown ways drift from the planned ones (turns, steps), and the speeds are
+  // set again for what is left of them.
+  synchroniseAttacks(changed);
   if (!separated_ && !recording_.allocations.empty()) {
     separateByTiming();
     separated_ = true;
   }
+  keepApart();
   for (size_t u = 0; u < uavs_.size(); ++u) fly(u, dt_);
   time_ += dt_;
   for (size_t u = 0; u < uavs_.size(); ++u) detectAttacks(u);
@@ -382,11 +397,23 @@ void TeamWorld::reallocate() {
   for (size_t a = 0; a < rec.uavs.size(); ++a) {
     std::vector<int> route;
     for (size_t s : result.allocation.routes[a]) route.push_back(slotTarget[s]);
+    // Targets that need several UAVs are attacked in one order by every UAV (their index):
+    // a UAV waiting at one for a partner that waits at another for it would wait for ever.
+    std::vector<size_t> places;
+    std::vector<int> shared;
+    for (size_t k = 0; k < route.size(); ++k) {
+      if (specs_[route[k]].requiredUavs < 2) continue;
+      places.push_back(k);
+      shared.push_back(route[k]);
+    }
+    std::sort(shared.begin(), shared.end());
+    for (size_t k = 0; k < places.size(); ++k) route[places[k]] = shared[k];
     rec.routes.push_back(route);
     TeamUav& uav = uavs_[rec.uavs[a]];
     const int oldFront = uav.route.empty() ? -1 : uav.route.front();
     uav.route = route;
-    if (route.empty()) {
+    if (route.empty() && leaveIfNothingLeft(uav)) {
+    } else if (route.empty()) {
       uav.activePlanId = -1;
       uav.holdingCircles = 0;
       uav.legStarted = false;
@@ -448,45 +475,78 @@ void TeamWorld::replan(size_t u, ReplanReason reason) {
   }
 }
 
-void TeamWorld::synchroniseAttacks() {
+double TeamWorld::wayLeft(const TeamUav& uav, int target) const {
+  double left = std::max(0.0, pathLength(uav.follower.path()) - uav.follower.progress());
+  if (uav.activePlanId < 0) left = 0.0;
+  left += uav.holdingLeftKm;
+  // Beyond the current leg: straight between the targets it attacks first (a lower bound).
+  Vec2 at = uav.activePlanId < 0 ? uav.flight.position : uav.known[uav.route.front()];
+  for (size_t k = 1; k < uav.route.size() && uav.route[k - 1] != target; ++k) {
+    left += (uav.known[uav.route[k]] - at).norm();
+    at = uav.known[uav.route[k]];
+  }
+  return left;
+}
+
+void TeamWorld::synchroniseAttacks(bool report) {
   for (size_t t = 0; t < targets_.size(); ++t) {
     const TeamTarget& target = targets_[t];
     if (!target.present || target.hit || specs_[t].requiredUavs < 2) continue;
-    // The UAVs whose current leg ends at it (later legs are timed when they become current).
+    // Every UAV that will attack it: those whose current leg ends there are timed, the others
+    // (with targets to attack first, at their own speed) come into the common time with the
+    // least way they can have left.
     std::vector<size_t> team;
     std::vector<Approach> approaches;
-    bool ready = true;
+    std::vector<char> timed;
     for (size_t u = 0; u < uavs_.size(); ++u) {
       const TeamUav& uav = uavs_[u];
       if (!flying(u) ||
           std::find(uav.route.begin(), uav.route.end(), static_cast<int>(t)) == uav.route.end())
         continue;
-      if (uav.route.front() != static_cast<int>(t) || uav.activePlanId < 0) {
-        ready = false;
-        continue;
-      }
+      const bool current = uav.route.front() == static_cast<int>(t) && uav.activePlanId >= 0;
       team.push_back(u);
-      const double left = pathLength(uav.follower.path()) - uav.follower.progress();
-      approaches.push_back({std::max(0.0, left) + uav.holdingLeftKm, uav.spec.minSpeed,
-                            uav.spec.maxSpeed, uav.limits.turnRadius()});
+      timed.push_back(current);
+      approaches.push_back({wayLeft(uav, static_cast<int>(t)),
+                            current ? uav.spec.minSpeed : uav.speed,
+                            current ? uav.spec.maxSpeed : uav.speed, uav.limits.turnRadius()});
     }
     // Until every UAV it needs is on its way, the ones that are fly at their top speed: the
     // last to come sets the time, and the early ones wait for it where it is cheapest.
     const int need = specs_[t].requiredUavs - static_cast<int>(target.attackedBy.size());
-    if (!ready || static_cast<int>(team.size()) < need || !target.attackedBy.empty()) {
-      for (size_t u : team) uavs_[u].speed = uavs_[u].spec.maxSpeed;
+    if (static_cast<int>(team.size()) < need || !target.attackedBy.empty()) {
+      for (size_t i = 0; i < team.size(); ++i)
+        if (timed[i]) uavs_[team[i]].speed = uavs_[team[i]].spec.maxSpeed;
       continue;
     }
-    const Synchronised sync = synchroniseArrivals(approaches, specs_[t].windowS);
+    // Arrivals staggered by the separation, within the window where it allows: UAV i times
+    // its arrival as if its way were i separations longer, so it comes that much ahead of
+    // the common time (their ways often end on one approach; staggered, they keep apart).
+    const double sep = scenario_.team.minSeparationKm;
+    double slowest = INFINITY;
+    for (const Approach& a : approaches) slowest = std::min(slowest, a.minSpeed);
+    const double stagger = sep / slowest;
+    const double spread = stagger * static_cast<double>(approaches.size() - 1);
+    double window = specs_[t].windowS;
+    if (spread <= window) {
+      for (size_t i = 0; i < approaches.size(); ++i)
+        approaches[i].lengthKm += static_cast<double>(i) * sep;
+      window -= spread;
+    }
+    const Synchronised sync = synchroniseArrivals(approaches, window);
     if (!sync.found) {
-      recording_.events.push_back(
-          {time_, "the attack on " + specs_[t].id + " cannot be timed: " + sync.reason});
+      if (report)
+        recording_.events.push_back(
+            {time_, "the attack on " + specs_[t].id + " cannot be timed: " + sync.reason});
       continue;
     }
     for (size_t i = 0; i < team.size(); ++i) {
+      if (!timed[i]) continue;
       TeamUav& uav = uavs_[team[i]];
+      // A place chosen earlier and still ahead is kept: the circles are flown where planned.
+      const bool placed = uav.holdingCircles > 0 && uav.holdingAtKm >= uav.follower.progress();
       uav.speed = sync.uavs[i].speed;
       uav.holdingCircles = sync.uavs[i].holdingCircles;
+      if (placed && uav.holdingCircles > 0) continue;
       uav.holdingAtKm = -1.0;
       if (uav.holdingCircles > 0) {
         const planner::Polyline rest = remainingPath(uav.follower.path(), uav.follower.progress());
@@ -557,6 +617,68 @@ int TeamWorld::roomierSide(const TeamUav& uav) const {
   return best;
 }
 
+std::vector<Vec2> TeamWorld::predictedPositions(const TeamUav& uav, double delayS) const {
+  // Where it will be every kPredictStepS up to kPredictHorizonS: circling (its circle's
+  // centre, within one turn radius of where it is) for its wait, then along what is left of
+  // its plan at its speed.
+  std::vector<Vec2> out;
+  const bool moving = !uav.route.empty() && uav.activePlanId >= 0;
+  double wait = delayS + uav.holdingLeftKm / uav.speed;
+  if (uav.holdingCircles > 0 && uav.holdingAtKm < 0.0)
+    wait += uav.holdingCircles * 2.0 * std::numbers::pi * uav.limits.turnRadius() / uav.speed;
+  for (double t = 0.0; t <= kPredictHorizonS; t += kPredictStepS) {
+    if (!moving || t < wait) {
+      out.push_back(uav.flight.position);
+    } else {
+      out.push_back(
+          pointAlong(uav.follower.path(), uav.follower.progress() + (t - wait) * uav.speed));
+    }
+  }
+  return out;
+}
+
+void TeamWorld::keepApart() {
+  // Separation by timing, step by step: where two UAVs' predicted ways come closer than the
+  // separation (with room for a holding circle), one of them flies a holding circle now, the
+  // later one in the team's order if that keeps them apart, else the earlier one; a UAV timed
+  // for a simultaneous attack is not held. Where neither wait does, the conflict is recorded.
+  const double minSep = scenario_.team.minSeparationKm;
+  if (minSep <= 0.0) return;
+  std::vector<std::vector<Vec2>> ways(uavs_.size());
+  for (size_t u = 0; u < uavs_.size(); ++u)
+    if (flying(u)) ways[u] = predictedPositions(uavs_[u], 0.0);
+  auto closest = [](const std::vector<Vec2>& a, const std::vector<Vec2>& b) {
+    double d = INFINITY;
+    for (size_t k = 0; k < a.size() && k < b.size(); ++k) d = std::min(d, (a[k] - b[k]).norm());
+    return d;
+  };
+  for (size_t i = 0; i < uavs_.size(); ++i) {
+    for (size_t j = i + 1; j < uavs_.size(); ++j) {
+      if (!flying(i) || !flying(j)) continue;
+      const double room =
+          minSep + 2.0 * std::max(uavs_[i].limits.turnRadius(), uavs_[j].limits.turnRadius());
+      if (closest(ways[i], ways[j]) >= room) continue;
+      bool resolved = false;
+      for (size_t held : {j, i}) {
+        TeamUav& h = uavs_[held];
+        const bool timed = !h.route.empty() && specs_[h.route.front()].requiredUavs > 1;
+        if (timed || h.route.empty() || h.holdingLeftKm > 0.0) continue;
+        const double circleS = 2.0 * std::numbers::pi * h.limits.turnRadius() / h.speed;
+        const std::vector<Vec2> waited = predictedPositions(h, circleS);
+        const std::vector<Vec2>& other = ways[held == i ? j : i];
+        if (closest(waited, other) >= room) {
+          h.holdingCircles = std::max(h.holdingCircles, 0) + 1;
+          h.holdingAtKm = -1.0;
+          ways[held] = waited;
+          resolved = true;
+          break;
+        }
+      }
+      (void)resolved;
+    }
+  }
+}
+
 void TeamWorld::flyCircle(TeamUav& uav, double distance) {
   // At the turn limit: each sub-step an arc of the holding circle, flown exactly (its chord).
   const double kappa = uav.limits.maxTurnPerKm * uav.holdingSide;
@@ -577,7 +699,9 @@ void TeamWorld::flyCircle(TeamUav& uav, double distance) {
     uav.minRadarMargin = std::min(uav.minRadarMargin, margin);
     uav.maxTurnPerKm = std::max(uav.maxTurnPerKm, std::abs(turn) / ds);
     distance -= ds;
-    if (uav.holdingLeftKm > 0.0) uav.holdingLeftKm = std::max(0.0, uav.holdingLeftKm - ds);
+    // What is left of the circle; a rounding residue counts as none, so that it ends.
+    if (uav.holdingLeftKm > 0.0)
+      uav.holdingLeftKm = uav.holdingLeftKm - ds > 1e-9 ? uav.holdingLeftKm - ds : 0.0;
     uav.fineTrack.push_back({uav.fineTrack.back().timeS + ds / uav.speed, b});
     if (margin < -tol) {
       const size_t u = static_cast<size_t>(&uav - uavs_.data());
@@ -617,6 +741,7 @@ void TeamWorld::fly(size_t u, double dt) {
     if (uav.holdingLeftKm > 0.0) {
       const double piece = std::min(distance, uav.holdingLeftKm);
       flyCircle(uav, piece);
+      if (piece <= 1e-12) uav.holdingLeftKm = 0.0;  // too little to fly: the circle is done
       distance -= piece;
       continue;
     }
@@ -663,7 +788,11 @@ void TeamWorld::fly(size_t u, double dt) {
       return;
     }
     if (uav.follower.finished() || flown <= 1e-12) {
-      // At the end of its path short of the target (it moved unseen): circle until it knows.
+      // At its path's end short of the target (it moved unseen, or circles took it off its
+      // way): a new path from here at the next step; circle meanwhile.
+      if (!uav.pendingReplan &&
+          (uav.known[uav.route.front()] - uav.flight.position).norm() > uav.spec.hitRadius)
+        uav.pendingReplan = ReplanReason::PathEnded;
       if (uav.idleSide == 0) uav.idleSide = roomierSide(uav);
       uav.holdingSide = uav.idleSide;
       flyCircle(uav, distance);
@@ -678,6 +807,15 @@ void TeamWorld::detectAttacks(size_t u) {
   const int ti = uav.route.front();
   TeamTarget& t = targets_[ti];
   if ((t.position - uav.flight.position).norm() > uav.spec.hitRadius) return;
+  if (specs_[ti].requiredUavs > 1 && t.attackedBy.empty() && !partnersWithinWindow(u, ti)) {
+    // The first to come strikes only when the others can follow within the window: until
+    // then it circles where it is (within its hit radius).
+    if (uav.holdingLeftKm <= 0.0 && uav.holdingCircles == 0) {
+      uav.holdingCircles = 1;
+      uav.holdingAtKm = -1.0;
+    }
+    return;
+  }
   t.attackedBy.push_back(static_cast<int>(u));
   t.attackTimes.push_back(time_);
   uav.recording.hits.push_back({ti, time_, uav.flight.position});
@@ -687,7 +825,11 @@ void TeamWorld::detectAttacks(size_t u) {
   uav.holdingCircles = 0;
   uav.holdingLeftKm = 0.0;
   uav.speed = uav.spec.speed;
-  if (!uav.route.empty()) uav.pendingReplan = ReplanReason::TargetHit;
+  if (!uav.route.empty()) {
+    uav.pendingReplan = ReplanReason::TargetHit;
+  } else {
+    leaveIfNothingLeft(uav);
+  }
   if (static_cast<int>(t.attackedBy.size()) < specs_[ti].requiredUavs) return;
   t.hit = true;
   t.hitTime = time_;
@@ -716,6 +858,24 @@ void TeamWorld::detectAttacks(size_t u) {
   requestAllocation(specs_[ti].id + " hit");
 }
 
+bool TeamWorld::partnersWithinWindow(size_t u, int target) const {
+  const int need = specs_[target].requiredUavs - 1;
+  int partners = 0;
+  double latest = 0.0;
+  for (size_t o = 0; o < uavs_.size(); ++o) {
+    const TeamUav& other = uavs_[o];
+    if (o == u || !flying(o) ||
+        std::find(other.route.begin(), other.route.end(), target) == other.route.end())
+      continue;
+    ++partners;
+    const bool current = other.route.front() == target;
+    latest = std::max(latest, wayLeft(other, target) /
+                                  (current ? other.spec.maxSpeed : std::max(other.speed, 1e-9)));
+  }
+  // No partner on its way (none can reach it): waiting would not bring one.
+  return partners < need || latest <= specs_[target].windowS;
+}
+
 void TeamWorld::record() {
   for (size_t u = 0; u < uavs_.size(); ++u) {
     TeamUav& uav = uavs_[u];
@@ -739,10 +899,7 @@ void TeamWorld::checkEnd() {
     anyWork = anyWork || !uavs_[u].route.empty();
   }
   for (const TeamTarget& t : targets_) allHit = allHit && t.hit;
-  bool targetsToCome = false;
-  for (size_t e = nextEvent_; e < scenario_.events.size(); ++e)
-    targetsToCome = targetsToCome || scenario_.events[e].kind == ThreatEvent::Kind::AddTarget;
-  if (allHit && !targetsToCome) {
+  if (allHit && !targetsToCome()) {
     finish(TeamOutcome::AllTargetsHit, "all targets hit");
   } else if (!anyFlying) {
     finish(TeamOutcome::TeamLost, "no UAV of the team is left");
@@ -755,6 +912,24 @@ void TeamWorld::checkEnd() {
     finish(TeamOutcome::TimeLimit,
            "the time limit of " + std::to_string(scenario_.sim.timeLimit) + " s was reached");
   }
+}
+
+bool TeamWorld::leaveIfNothingLeft(TeamUav& uav) {
+  // Nothing left for it: every target of the last allocation given to a UAV, none to come.
+  if (!recording_.allocations.empty() && !recording_.allocations.back().unassigned.empty())
+    return false;
+  if (targetsToCome()) return false;
+  uav.status = UavStatus::Done;
+  uav.statusReason = "nothing left to attack: it left the field at t = " + format("%.0f s", time_);
+  uav.recording.events.push_back({time_, uav.statusReason});
+  uav.activePlanId = -1;
+  return true;
+}
+
+bool TeamWorld::targetsToCome() const {
+  for (size_t e = nextEvent_; e < scenario_.events.size(); ++e)
+    if (scenario_.events[e].kind == ThreatEvent::Kind::AddTarget) return true;
+  return false;
 }
 
 void TeamWorld::finish(TeamOutcome o, std::string reason) {

@@ -27,6 +27,7 @@ enum class UavStatus {
   Lost,       ///< a uav_lost event took it
   Destroyed,  ///< inside a kill zone: a radar popped up over it, or too close ahead
   Stuck,      ///< its turn limit kept it from its path; out of the mission where it stopped
+  Done,       ///< nothing left for it to attack, nor to come: it left the field
 };
 std::string_view toString(UavStatus s);
 
@@ -139,8 +140,19 @@ class TeamWorld {
   void moveTargets();
   void sense();
   void reallocate();
-  void synchroniseAttacks();
+  /// Times the UAVs of each target that needs several for what is left of their ways; `report`
+  /// records an attack that cannot be timed (once, when something changed).
+  void synchroniseAttacks(bool report);
   void separateByTiming();
+  /// Holds a UAV for a circle where two predicted ways would come too close (every step).
+  void keepApart();
+  /// Its predicted positions over the next kPredictHorizonS, waiting `delayS` first.
+  std::vector<Vec2> predictedPositions(const TeamUav& uav, double delayS) const;
+  static constexpr double kPredictHorizonS = 120.0;
+  static constexpr double kPredictStepS = 2.0;
+  /// The way UAV `uav` has left to `target` of its route, km: what is left of its plan and
+  /// holding circle, then straight between the targets before it (a lower bound).
+  double wayLeft(const TeamUav& uav, int target) const;
   /// Replans UAV u when it has a reason to; true when it did.
   bool planIfNeeded(size_t u);
   void replan(size_t u, sim::ReplanReason reason);
@@ -150,9 +162,17 @@ class TeamWorld {
   /// The side (+1 left, -1 right) whose turn circle keeps farther from borders and kill zones.
   int roomierSide(const TeamUav& uav) const;
   void detectAttacks(size_t u);
+  /// True when the UAVs that are to join UAV u's attack on `target` can reach it within its
+  /// window from now (or when none is on its way).
+  bool partnersWithinWindow(size_t u, int target) const;
   void record();
   void checkEnd();
   void finish(TeamOutcome o, std::string reason);
+  /// With its route done: leaves the field (UavStatus::Done, its track ends) when no target is
+  /// left without a UAV and none is to come; true when it left.
+  bool leaveIfNothingLeft(TeamUav& uav);
+  /// True while an add_target event is still to come.
+  bool targetsToCome() const;
   void requestAllocation(std::string cause);
   bool flying(size_t u) const { return uavs_[u].status == UavStatus::Flying; }
 

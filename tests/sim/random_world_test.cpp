@@ -8,23 +8,14 @@
 #include <random>
 
 #include "sanitized.h"
+#include "seeded_draw.h"
 #include "sim/summary.h"
 #include "sim/world.h"
 
 namespace uav::sim {
 namespace {
 
-class Draw {
- public:
-  explicit Draw(uint64_t seed) : rng_(seed) {}
-  double uniform(double lo, double hi) {
-    return lo + (hi - lo) * (static_cast<double>(rng_() >> 11) / 9007199254740992.0);
-  }
-  int below(int n) { return static_cast<int>(rng_() % static_cast<uint64_t>(n)); }
-
- private:
-  std::mt19937_64 rng_;
-};
+using uav::seeded::Draw;
 
 // A random but valid scenario: targets and the start outside every kill zone.
 Scenario randomScenario(uint64_t seed) {
