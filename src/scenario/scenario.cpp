@@ -879,6 +879,21 @@ void checkTeam(Draft& draft, Problems& problems) {
       problems.add(u.path + ".id", inQuotes(u.uav.id) + " is already the id of " + it->second +
                                        ", expected unique UAV ids");
   }
+  // Starts closer than the separation would be a conflict before anything flies.
+  const double minSep = draft.scenario.team.minSeparationKm;
+  for (size_t i = 0; draft.scenario.isTeam && i < draft.uavs.size(); ++i) {
+    for (size_t j = 0; j < i; ++j) {
+      const UavDraft &a = draft.uavs[j], &b = draft.uavs[i];
+      const double d = (a.uav.start - b.uav.start).norm();
+      if (a.startOk && b.startOk && d < minSep) {
+        problems.add(b.path + ".start_km", json::formatNumber(d) + " km from the start of UAV " +
+                                               inQuotes(a.uav.id) +
+                                               ", closer than team.min_separation_km (" +
+                                               json::formatNumber(minSep) + " km)");
+        break;
+      }
+    }
+  }
   const size_t team = draft.uavs.size();
   auto checkRequired = [&](const TargetDraft& t) {
     if (t.target.requiredUavs > 1) draft.scenario.isTeam = true;

@@ -40,6 +40,20 @@ void check(const Approach& a) {
 
 }  // namespace
 
+std::optional<ArrivalTiming> timingFor(const Approach& a, double commonS, double windowS) {
+  const auto [first, last] = circlesFor(a, commonS - windowS, commonS);
+  if (first > last) return std::nullopt;
+  const double flown = a.lengthKm + first * circleKm(a);
+  const double arrival = std::min(commonS, flown / a.minSpeed);  // as late as allowed, <= T
+  ArrivalTiming timing;
+  timing.holdingCircles = static_cast<int>(first);
+  timing.arrivalS = arrival;
+  // No way left (already there): nothing to slow down over, it keeps its top speed.
+  timing.speed = arrival > 0.0 && flown > 0.0 ? std::clamp(flown / arrival, a.minSpeed, a.maxSpeed)
+                                              : a.maxSpeed;
+  return timing;
+}
+
 Synchronised synchroniseArrivals(const std::vector<Approach>& approaches, double windowS,
                                  double horizonS) {
   if (!(windowS >= 0.0)) throw std::invalid_argument("synchroniseArrivals: negative window");
@@ -92,18 +106,10 @@ Synchronised synchroniseArrivals(const std::vector<Approach>& approaches, double
   out.commonS = t;
   double firstArrival = t;
   for (const Approach& a : approaches) {
-    const double k = circlesFor(a, t - windowS, t).first;
-    const double flown = a.lengthKm + k * circleKm(a);
-    const double arrival = std::min(t, flown / a.minSpeed);  // as late as allowed, <= t
-    ArrivalTiming timing;
-    timing.holdingCircles = static_cast<int>(k);
-    timing.arrivalS = arrival;
-    // No way left (already there): nothing to slow down over, it keeps its top speed.
-    timing.speed = arrival > 0.0 && flown > 0.0
-                       ? std::clamp(flown / arrival, a.minSpeed, a.maxSpeed)
-                       : a.maxSpeed;
-    out.uavs.push_back(timing);
-    firstArrival = std::min(firstArrival, arrival);
+    // t was found feasible for every UAV; rounding aside, each has a timing for it.
+    const std::optional<ArrivalTiming> timing = timingFor(a, t, windowS);
+    out.uavs.push_back(timing ? *timing : ArrivalTiming{a.maxSpeed, 0, a.lengthKm / a.maxSpeed});
+    firstArrival = std::min(firstArrival, out.uavs.back().arrivalS);
   }
   out.spreadS = t - firstArrival;
   return out;

@@ -4,6 +4,7 @@
 /// its lowest speed is too fast, flies whole holding circles at its turn radius first. Pure:
 /// path lengths in, speeds and holding circles out.
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -39,5 +40,12 @@ struct Synchronised {
 /// length that is negative or not finite, or a negative window.
 Synchronised synchroniseArrivals(const std::vector<Approach>& approaches, double windowS,
                                  double horizonS = 1.0e6);
+
+/// How one UAV arrives within [commonS - windowS, commonS] from now: the fewest holding
+/// circles, then as late as its speed range allows; nullopt when it cannot. A common time
+/// once found is kept this way while every UAV can still make it (team::TeamWorld): found
+/// afresh each step, the earliest time of UAVs of fixed speeds can jump between far apart
+/// solutions with the rounding of their ways.
+std::optional<ArrivalTiming> timingFor(const Approach& approach, double commonS, double windowS);
 
 }  // namespace uav::team

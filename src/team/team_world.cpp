@@ -110,6 +110,9 @@ TeamWorld::TeamWorld(sim::Scenario scenario) : scenario_(std::move(scenario)) {
     TeamTarget target;
     target.position = t.position;
     targets_.push_back(target);
+    committedS_.push_back(NAN);
+    timingBreaks_.push_back(0);
+    timedCount_.push_back(0);
   }
   planner_ = std::make_unique<planner::Planner>(scenario_.threats, scenario_.planner);
   for (const sim::UavSpec& spec : scenario_.uavs) {
@@ -215,6 +218,9 @@ void TeamWorld::applyEvents() {
         TeamTarget t;
         t.position = e.target.position;
         targets_.push_back(t);
+        committedS_.push_back(NAN);
+        timingBreaks_.push_back(0);
+        timedCount_.push_back(0);
         for (TeamUav& u : uavs_) {
           u.known.push_back(t.position);
           u.unseen.push_back(0);
@@ -408,6 +414,9 @@ void TeamWorld::reallocate() {
     }
     std::sort(shared.begin(), shared.end());
     for (size_t k = 0; k < places.size(); ++k) route[places[k]] = shared[k];
+    // A target some of its UAVs have struck already is finished first: its window runs.
+    std::stable_partition(route.begin(), route.end(),
+                          [&](int t) { return !targets_[t].attackedBy.empty(); });
     rec.routes.push_back(route);
     TeamUav& uav = uavs_[rec.uavs[a]];
     const int oldFront = uav.route.empty() ? -1 : uav.route.front();
@@ -476,11 +485,15 @@ void TeamWorld::replan(size_t u, ReplanReason reason) {
 }
 
 double TeamWorld::wayLeft(const TeamUav& uav, int target) const {
-  double left = std::max(0.0, pathLength(uav.follower.path()) - uav.follower.progress());
-  if (uav.activePlanId < 0) left = 0.0;
+  // The plan flown is that of the current leg unless a hit or a new allocation made it stale
+  // (a new one comes at the next step): then straight from where it is.
+  const bool planned = uav.activePlanId >= 0 && !uav.pendingReplan &&
+                       uav.recording.replans[uav.activePlanId].target == uav.route.front();
+  double left = planned ? std::max(0.0, pathLength(uav.follower.path()) - uav.follower.progress())
+                        : (uav.known[uav.route.front()] - uav.flight.position).norm();
   left += uav.holdingLeftKm;
   // Beyond the current leg: straight between the targets it attacks first (a lower bound).
-  Vec2 at = uav.activePlanId < 0 ? uav.flight.position : uav.known[uav.route.front()];
+  Vec2 at = uav.known[uav.route.front()];
   for (size_t k = 1; k < uav.route.size() && uav.route[k - 1] != target; ++k) {
     left += (uav.known[uav.route[k]] - at).norm();
     at = uav.known[uav.route[k]];
@@ -518,7 +531,7 @@ void TeamWorld::synchroniseAttacks(bool report) {
         if (timed[i]) uavs_[team[i]].speed = uavs_[team[i]].spec.maxSpeed;
       continue;
     }
-    // Arrivals staggered by the separation, within the window where it allows: UAV i times
+    // Arrivals staggered by the separation, within half the window where it allows: UAV i times
     // its arrival as if its way were i separations longer, so it comes that much ahead of
     // the common time (their ways often end on one approach; staggered, they keep apart).
     const double sep = scenario_.team.minSeparationKm;
@@ -532,7 +545,38 @@ void TeamWorld::synchroniseAttacks(bool report) {
         approaches[i].lengthKm += static_cast<double>(i) * sep;
       window -= spread;
     }
-    const Synchronised sync = synchroniseArrivals(approaches, window);
+    // The common time found before is kept while every UAV can still make it.
+    Synchronised sync;
+    // (Timed afresh when the UAVs on their last leg to it change: a partner that comes onto it
+    // has a longer way than the least one it was timed with.)
+    int timedCount = 0;
+    for (char c : timed) timedCount += c;
+    if (timedCount != timedCount_[t]) committedS_[t] = NAN;
+    timedCount_[t] = timedCount;
+    const double kept = committedS_[t] - time_;
+    if (kept > 0.0) {
+      sync.found = true;
+      sync.commonS = kept;
+      for (size_t i = 0; i < approaches.size() && sync.found; ++i) {
+        const auto timing = timingFor(approaches[i], kept, timed[i] ? window : kept);
+        sync.found = timing.has_value();
+        if (timing) sync.uavs.push_back(*timing);
+      }
+    }
+    if (!sync.found && kept > 0.0) ++timingBreaks_[t];
+    if (timingBreaks_[t] > kMaxTimingBreaks) {
+      // The flown ways keep drifting from the timed ones (UAVs of one speed, whose circles
+      // are the only correction): they fly at their top speed, and the first to come waits
+      // at the target for the others (detectAttacks).
+      for (size_t i = 0; i < team.size(); ++i) {
+        if (!timed[i]) continue;
+        uavs_[team[i]].speed = uavs_[team[i]].spec.maxSpeed;
+        uavs_[team[i]].holdingCircles = 0;
+      }
+      continue;
+    }
+    if (!sync.found) sync = synchroniseArrivals(approaches, window);
+    committedS_[t] = sync.found ? time_ + sync.commonS : NAN;
     if (!sync.found) {
       if (report)
         recording_.events.push_back(

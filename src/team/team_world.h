@@ -184,6 +184,13 @@ class TeamWorld {
   /// (uav, target) legs the planner found no path for, left out until the threats change.
   std::vector<std::pair<int, int>> unreachable_;
   std::optional<std::string> pendingAllocation_;
+  /// Per target needing several UAVs: the common time of their attack, s (NaN: none yet).
+  std::vector<double> committedS_;
+  /// How often a target's common time could not be kept; past kMaxTimingBreaks it is not
+  /// timed any more.
+  std::vector<int> timingBreaks_;
+  std::vector<int> timedCount_;  ///< per target: how many of its UAVs were on their last leg
+  static constexpr int kMaxTimingBreaks = 10;
   size_t nextEvent_ = 0;
   bool separated_ = false;  ///< the first plans were timed apart (separateByTiming)
   double time_ = 0.0;

@@ -163,6 +163,10 @@ TEST(TeamScenario, UavProblemsNameTheUav) {
   doc["uavs"][1]["speed_range_km_s"] = {0.4, 0.2};
   EXPECT_PROBLEM(doc.dump(), "uavs[1].speed_range_km_s", "0 < min <= max");
   doc = nlohmann::json::parse(kTeam);
+  doc["uavs"][1]["start_km"] = {0.5, 0};
+  EXPECT_PROBLEM(doc.dump(), "uavs[1].start_km", "0.5 km from the start of UAV \"A\"",
+                 "min_separation_km (1 km)");
+  doc = nlohmann::json::parse(kTeam);
   doc["uavs"][0]["speed_range_km_s"] = {0.2, 0.3};
   doc["uavs"][0]["bogus"] = 1;
   EXPECT_PROBLEM(doc.dump(), "uavs[0]", "bogus");

@@ -34,12 +34,20 @@ inline sim::Scenario randomTeamMission(uint64_t seed) {
     }
     return Vec2{1.0, 1.0};
   };
+  sc.team.minSeparationKm = d.uniform(0.5, 3.0);
   const int uavs = 2 + d.below(5);
   double tightest = INFINITY;
   for (int i = 0; i < uavs; ++i) {
     sim::UavSpec u;
     u.id = "U" + std::to_string(i);
     u.start = freePoint();
+    for (int tries = 0; tries < 100; ++tries) {  // apart, as the loader wants
+      bool apart = true;
+      for (const sim::UavSpec& o : sc.uavs)
+        apart = apart && (o.start - u.start).norm() >= sc.team.minSeparationKm;
+      if (apart) break;
+      u.start = freePoint();
+    }
     u.headingRad = d.uniform(-std::numbers::pi, std::numbers::pi);
     u.speed = d.uniform(0.15, 0.4);
     u.minSpeed = d.below(2) ? u.speed : u.speed * d.uniform(0.6, 1.0);
@@ -53,7 +61,6 @@ inline sim::Scenario randomTeamMission(uint64_t seed) {
   sc.planner.apf.maxTurn = tightest * sc.planner.apf.step;
   sc.planner.k = d.uniform(0, 1);
   sc.team.objective = d.below(2) ? sim::TeamObjective::Makespan : sim::TeamObjective::TotalCost;
-  sc.team.minSeparationKm = d.uniform(0.5, 3.0);
   sc.team.sensing = d.below(2) ? sim::TeamSensing::Shared : sim::TeamSensing::Private;
   auto randomTarget = [&](const std::string& id, double from) {
     sim::TargetSpec t;
