@@ -17,6 +17,7 @@
 #include "team/allocation.h"
 #include "team/seeded_costs.h"
 #include "team/team_costs.h"
+#include "team/team_world.h"
 
 namespace {
 
@@ -142,8 +143,68 @@ void BM_PaperExactAgainstEnumeration(benchmark::State& state) {
 
 }  // namespace
 
+/// The re-allocation target: on the paper's field, a team of 8 UAVs and 20 targets at
+/// seeded free points; at the third step a target moves (seen at once) or a UAV is lost. The
+/// time is that step's: the new allocation (costs and method) and every replan it causes, with
+/// the step's flight. Counter: the replans of that step.
+void BM_TeamReallocation(benchmark::State& state) {
+  const bool loss = state.range(0) == 1;
+  uav::sim::Scenario sc =
+      uav::sim::loadScenario(std::string(UAVSIM_SOURCE_DIR) + "/scenarios/paper-fig4.json");
+  std::mt19937 rng(2027);
+  const uav::planner::Rect& field = sc.threats.battlefield;
+  auto freePoint = [&] {
+    for (;;) {
+      const uav::planner::Vec2 p(
+          field.min.x() + (field.max.x() - field.min.x()) * (rng() / 4294967296.0),
+          field.min.y() + (field.max.y() - field.min.y()) * (rng() / 4294967296.0));
+      if (sc.threats.radarMargin(p) > 5.0) return p;
+    }
+  };
+  sc.isTeam = true;
+  sc.team.objective = uav::sim::TeamObjective::Makespan;
+  sc.uavs.clear();
+  for (int u = 0; u < 8; ++u) {
+    uav::sim::UavSpec spec = sc.uav;
+    spec.id = "U" + std::to_string(u);
+    spec.start = freePoint();
+    sc.uavs.push_back(spec);
+  }
+  sc.targets.clear();
+  for (int t = 0; t < 20; ++t) sc.targets.push_back({"T" + std::to_string(t), freePoint(), {}});
+  const double at = 2 * sc.sim.dt;
+  if (loss) {
+    uav::sim::ThreatEvent e;
+    e.kind = uav::sim::ThreatEvent::Kind::UavLost;
+    e.atTime = at;
+    e.uavId = "U0";
+    sc.events = {e};
+  } else {
+    sc.targets[0].moves.push_back({at, freePoint(), 0.0, 0.0});
+  }
+  size_t replans = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    uav::team::TeamWorld w(sc);
+    w.step();
+    w.step();
+    size_t before = 0;
+    for (const auto& u : w.uavs()) before += u.recording.replans.size();
+    state.ResumeTiming();
+    w.step();
+    state.PauseTiming();
+    size_t after = 0;
+    for (const auto& u : w.uavs()) after += u.recording.replans.size();
+    replans = after - before;
+    if (w.recording().allocations.size() != 2) state.SkipWithError("no re-allocation at step 3");
+    state.ResumeTiming();
+  }
+  state.counters["replans"] = static_cast<double>(replans);
+}
+
 BENCHMARK(BM_Exact)->Apply(exactSizes)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Fast)->Apply(fastSizes)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PaperLegCosts)->Arg(12)->Arg(70)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PaperExactAgainstEnumeration)->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TeamReallocation)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();

@@ -6,11 +6,13 @@
 #include "cli/option_checks.h"
 #include "cli/render_options.h"
 #include "figure/mission_scene.h"
+#include "figure/team_scene.h"
 #include "io/atomic_file.h"
 #include "render/figure_renderer.h"
 #include "render/png_writer.h"
 #include "scenario/scenario.h"
 #include "sim/world.h"
+#include "team/team_world.h"
 
 namespace uav::cli {
 
@@ -37,20 +39,30 @@ Runner addRenderCommand(CLI::App& app) {
     figure::FigureOptions fig;
     sim::Scenario scenario = sim::loadScenario(opt->scenario);
     applyMethod(opt->method, scenario);
-    sim::World world(std::move(scenario));
-    opt->draw.resolve(world.scenario().render, width, height, fig);
-    while (!world.done() && world.time() < opt->at - 1e-9) world.step();
+    opt->draw.resolve(scenario.render, width, height, fig);
     render::FigureRenderer renderer(width, height);
     // Encoded here and written whole: an output that cannot be written (a full disk) is an
     // io::OutputError naming it, exit 2 (main.cpp).
-    const std::vector<unsigned char> png =
-        render::encodePng(renderer.render(figure::missionScene(world, fig)));
+    std::vector<unsigned char> png;
+    std::string name = scenario.name;
+    double time = 0.0;
+    if (scenario.isTeam) {
+      team::TeamWorld world(std::move(scenario));
+      while (!world.done() && world.time() < opt->at - 1e-9) world.step();
+      png = render::encodePng(renderer.render(figure::teamScene(world, fig)));
+      time = world.time();
+    } else {
+      sim::World world(std::move(scenario));
+      while (!world.done() && world.time() < opt->at - 1e-9) world.step();
+      png = render::encodePng(renderer.render(figure::missionScene(world, fig)));
+      time = world.time();
+    }
     if (png.empty()) {
       std::cerr << opt->out << ": PNG encoding failed\n";
       return int(kFailed);
     }
     io::writeFileAtomically(opt->out, png.data(), png.size());
-    std::cout << opt->out << ": " << world.scenario().name << " at t = " << world.time() << " s\n";
+    std::cout << opt->out << ": " << name << " at t = " << time << " s\n";
     return int(kOk);
   };
 }

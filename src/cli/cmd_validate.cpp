@@ -30,9 +30,13 @@ Runner addValidateCommand(CLI::App& app) {
     for (const std::string& file : *files) {
       try {
         const sim::Scenario sc = sim::loadScenario(file);
-        std::cout << file << ": ok (" << sc.threats.radars.size() << " radars, "
-                  << sc.threats.sams.size() << " SAM sites, " << sc.targets.size() << " targets, "
-                  << sc.events.size() << " events)\n";
+        std::cout << file << ": ok ("
+                  << (sc.isTeam ? "a team of " + std::to_string(sc.uavs.size()) +
+                                      (sc.uavs.size() == 1 ? " UAV, " : " UAVs, ")
+                                : std::string())
+                  << sc.threats.radars.size() << " radars, " << sc.threats.sams.size()
+                  << " SAM sites, " << sc.targets.size() << " targets, " << sc.events.size()
+                  << " events)\n";
       } catch (const io::InputError& e) {
         printProblems(e.problems(), std::cerr);
         status = kBadInput;

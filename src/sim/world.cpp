@@ -97,9 +97,10 @@ std::string_view toString(Outcome o) {
 
 World::World(Scenario scenario) : scenario_(std::move(scenario)) {
   if (scenario_.isTeam)
-    throw std::invalid_argument(scenario_.sourcePath +
-                                ": a team's scenario (uavs, team, required_uavs, uav_lost or "
-                                "add_target): team::TeamWorld flies it, not sim::World");
+    throw std::invalid_argument(
+        scenario_.sourcePath +
+        " is a team's scenario (uavs, team, required_uavs, uav_lost or add_target): only "
+        "`uavsim run` and `uavsim render` fly a team so far (team::TeamWorld; docs/teams.md)");
   dt_ = scenario_.sim.dt;
   limits_.maxTurnPerKm = scenario_.uav.maxTurnRad;
   limits_.bounds = scenario_.threats.battlefield;
