@@ -123,31 +123,12 @@ Runner addRunCommand(CLI::App& app) {
       throw io::InputError({opt->scenario + ": geo: missing: --export needs the scenario's "
                                             "geo origin, \"geo\": {\"origin_deg\": [LAT, LON]} "
                                             "(docs/scenario-format.md)"});
-    if (scenario.isTeam) {
-      // A team's run (docs/teams.md): its record and figure; frames, video and export follow.
-      for (const auto& [given, what] :
-           {std::pair{opt->frames, "--frames"}, std::pair{!opt->video.empty(), "--video"},
-            std::pair{!exports.empty(), "--export"}}) {
-        if (given)
-          throw CLI::ValidationError(what, std::string("not yet for a team's scenario (") +
-                                               opt->scenario + " has uavs or team keys)");
-      }
-      io::ensureDirectory(opt->out);
-      const io::RunFolderLock lock(opt->out);
-      takeOverRunFolder(opt->out, opt->force);
-      TeamRunRequest request{opt->scenario, scenarioText,    opt->out,
-                             opt->quiet,    !opt->noFigures, {}};
-      opt->draw.resolve(scenario.render, request.figure.widthPx, request.figure.heightPx,
-                        request.figure);
-      return runTeam(std::move(scenario), request);
-    }
     checkExportPaths(
         opt->out, exports,
         {{"the --video file", opt->video}, {"the scenario file being run", opt->scenario}},
         "--export");
-    sim::World world(std::move(scenario));
     figure::RunRenderOptions ro;
-    opt->draw.resolve(world.scenario().render, ro.width, ro.height, ro.figure);
+    opt->draw.resolve(scenario.render, ro.width, ro.height, ro.figure);
     if (!opt->video.empty()) {
       const std::string ext = opt->video.size() > 4 ? opt->video.substr(opt->video.size() - 4) : "";
       if (ext != ".mp4" && ext != ".gif") {
@@ -163,6 +144,17 @@ Runner addRunCommand(CLI::App& app) {
     ro.fps = opt->fps;
     const bool drawing = ro.frames || !ro.video.empty();
     ro.progress = drawing && (opt->progress || (!opt->quiet && isatty(STDERR_FILENO)));
+    if (scenario.isTeam) {
+      // A team's run (docs/teams.md): its record, figure, frames and video; export follows.
+      if (!exports.empty())
+        throw CLI::ValidationError("--export", "not yet for a team's scenario (" + opt->scenario +
+                                                   " has uavs or team keys)");
+      io::ensureDirectory(opt->out);
+      const io::RunFolderLock lock(opt->out);
+      takeOverRunFolder(opt->out, opt->force);
+      return runTeam(std::move(scenario), {opt->scenario, scenarioText, opt->out, opt->quiet, ro});
+    }
+    sim::World world(std::move(scenario));
 
     // One process writes into a folder, and it holds one run (docs/run-output.md).
     io::ensureDirectory(opt->out);

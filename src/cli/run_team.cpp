@@ -1,6 +1,7 @@
 #include "cli/run_team.h"
 
 #include <iostream>
+#include <memory>
 
 #include "cli/commands.h"
 #include "cli/interrupt.h"
@@ -16,20 +17,39 @@ namespace uav::cli {
 
 int runTeam(sim::Scenario scenario, const TeamRunRequest& request) {
   team::TeamWorld world(std::move(scenario));
+  const figure::RunRenderOptions& ro = request.render;
+  const bool drawing = ro.frames || !ro.video.empty();
+  std::unique_ptr<figure::RunRenderer> frames;
+  figure::RunRenderOptions frameOptions = ro;
+  frameOptions.figures = false;  // the team's figure is drawn below
+  auto source = [&world] {
+    return figure::FrameSource{
+        world.time(), world.steps(), world.scenario().name,
+        [&world](const figure::FigureOptions& o) { return figure::teamScene(world, o); }};
+  };
+  if (drawing) {
+    frames = std::make_unique<figure::RunRenderer>(
+        request.out, frameOptions, world.scenario().sim.timeLimit, world.scenario().sim.dt);
+    frames->afterStep(source());
+  }
   const InterruptGuard interrupts;
   while (!world.done()) {
     if (interrupts.received()) break;
     world.step();
+    if (frames) frames->afterStep(source());
   }
   io::writeFileAtomically(request.out + "/scenario.json", request.scenarioText);
   team::writeTeamRunOutputs(
       world, request.out,
       {{"scenario_fingerprint", geo::scenarioFingerprint(request.scenarioText)}});
-  if (request.figures) {
+  const size_t frameCount = frames ? frames->finishFrames(source()) : 0;
+  if (ro.figures) {
     // A still like the paper's figures: no HUD.
-    figure::FigureOptions still = request.figure;
+    figure::FigureOptions still = ro.figure;
     still.hud = false;
-    render::FigureRenderer renderer(still.widthPx, still.heightPx);
+    still.widthPx = ro.width;
+    still.heightPx = ro.height;
+    render::FigureRenderer renderer(ro.width, ro.height);
     render::writePng(request.out + "/figure.png", renderer.render(figure::teamScene(world, still)));
   }
   if (!request.quiet) {
@@ -41,7 +61,10 @@ int runTeam(sim::Scenario scenario, const TeamRunRequest& request) {
               << request.out
               << "/summary.json, allocations.json, scenario.json, track-ID.csv and plans-ID.json "
                  "per UAV"
-              << (request.figures ? ", figure.png" : "") << "\n";
+              << (ro.figures ? ", figure.png" : "");
+    if (ro.frames) std::cout << ", " << frameCount << " frames";
+    if (!ro.video.empty()) std::cout << ", " << ro.video << " (" << frameCount << " frames)";
+    std::cout << "\n";
   }
   if (const int signal = interrupts.received()) {
     std::cerr << "uavsim: " << InterruptGuard::name(signal) << ": stopped at t = " << world.time()

@@ -3,7 +3,7 @@
 /// the team's record and figure.
 #include <string>
 
-#include "figure/mission_scene.h"
+#include "figure/run_renderer.h"
 #include "scenario/scenario.h"
 
 namespace uav::cli {
@@ -13,8 +13,7 @@ struct TeamRunRequest {
   std::string scenarioText;  ///< the bytes run, written to scenario.json
   std::string out;           ///< the run folder, locked and taken over by the caller
   bool quiet = false;
-  bool figures = true;
-  figure::FigureOptions figure;  ///< layers and size (--hide, --show, --width, --height)
+  figure::RunRenderOptions render;  ///< figure, frames, video, layers and size
 };
 
 /// Runs it to the end (or to a signal) and writes the outputs; returns the exit status.

@@ -1,6 +1,7 @@
 #pragma once
 /// The headless outputs of a run: figure.png, leg-N.png, frames and video, drawn while the
 /// world is stepped. Frames are encoded on worker threads while the next is drawn.
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -25,6 +26,15 @@ struct RunRenderOptions {
   bool progress = false;  ///< a progress line on stderr
 };
 
+/// What a frame shows: the world's time, step count and name, and how to draw it (a lone UAV's
+/// world or a team's).
+struct FrameSource {
+  double time = 0.0;
+  size_t steps = 0;
+  std::string name;
+  std::function<render::Scene(const FigureOptions&)> scene;
+};
+
 /// Watches a world being stepped and renders what the options ask for into an output folder.
 class RunRenderer {
  public:
@@ -35,6 +45,11 @@ class RunRenderer {
 
   /// Call after every World::step (and once before the first, for the frame at t = 0).
   void afterStep(const sim::World& world);
+  /// The same for any world (a team's): frames and video only.
+  void afterStep(const FrameSource& source);
+  /// The last frame and the video closed, for any world; returns the number of frames. The
+  /// figures are the caller's. Throws as finish().
+  size_t finishFrames(const FrameSource& source);
   /// Writes the figures, the last frame, closes the video; returns the number of frames.
   /// Throws std::runtime_error when a PNG or the video could not be written.
   size_t finish(const sim::World& world);
@@ -42,9 +57,11 @@ class RunRenderer {
   size_t framesRendered() const { return frames_; }
 
  private:
-  bool wantFrame(const sim::World& world) const;
-  void frame(const sim::World& world);
-  void progressLine(const sim::World& world, bool last);
+  bool wantFrame(const FrameSource& source) const;
+  void frame(const FrameSource& source);
+  void progressLine(const FrameSource& source, bool last);
+  /// Waits for the PNGs and closes the video.
+  void closeOutputs(const FrameSource& source);
 
   std::string outDir_;
   RunRenderOptions options_;

@@ -175,7 +175,8 @@ render::Scene teamScene(const team::TeamWorld& w, const FigureOptions& o) {
       std::string what = uav.status != team::UavStatus::Flying ? std::string(toString(uav.status))
                          : uav.route.empty()                   ? std::string("idle")
                                              : "to " + w.targetSpecs()[uav.route.front()].id;
-      what += ", " + std::to_string(uav.recording.hits.size()) + " hits";
+      const size_t hits = uav.recording.hits.size();
+      what += ", " + std::to_string(hits) + (hits == 1 ? " hit" : " hits");
       row(uav.spec.id, what);
     }
     if (w.done()) row("outcome", std::string(toString(w.outcome())));
