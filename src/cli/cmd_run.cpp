@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <iostream>
 
 #include "cli/commands.h"
@@ -123,10 +124,11 @@ Runner addRunCommand(CLI::App& app) {
       throw io::InputError({opt->scenario + ": geo: missing: --export needs the scenario's "
                                             "geo origin, \"geo\": {\"origin_deg\": [LAT, LON]} "
                                             "(docs/scenario-format.md)"});
-    checkExportPaths(
-        opt->out, exports,
-        {{"the --video file", opt->video}, {"the scenario file being run", opt->scenario}},
-        "--export");
+    if (!scenario.isTeam)
+      checkExportPaths(
+          opt->out, exports,
+          {{"the --video file", opt->video}, {"the scenario file being run", opt->scenario}},
+          "--export");
     figure::RunRenderOptions ro;
     opt->draw.resolve(scenario.render, ro.width, ro.height, ro.figure);
     if (!opt->video.empty()) {
@@ -146,13 +148,26 @@ Runner addRunCommand(CLI::App& app) {
     ro.progress = drawing && (opt->progress || (!opt->quiet && isatty(STDERR_FILENO)));
     if (scenario.isTeam) {
       // A team's run (docs/teams.md): its record, figure, frames and video; export follows.
-      if (!exports.empty())
-        throw CLI::ValidationError("--export", "not yet for a team's scenario (" + opt->scenario +
-                                                   " has uavs or team keys)");
+      // A team exports one QGroundControl .plan per UAV: qgc-plan=DIR writes DIR/ID.plan.
+      std::vector<std::string> planDirs;
+      for (const ExportRequest& e : exports) {
+        std::error_code ec;
+        if (e.format != "qgc-plan")
+          throw CLI::ValidationError("--export", e.format + ": not yet for a team's scenario (" +
+                                                     opt->scenario +
+                                                     " has uavs or team keys); qgc-plan=DIR "
+                                                     "writes a .plan per UAV into DIR");
+        if (std::filesystem::is_regular_file(e.out, ec))
+          throw CLI::ValidationError("--export", "qgc-plan=" + e.out +
+                                                     ": a team's plans go into a folder (one "
+                                                     ".plan per UAV), and that is a file");
+        planDirs.push_back(e.out);
+      }
       io::ensureDirectory(opt->out);
       const io::RunFolderLock lock(opt->out);
       takeOverRunFolder(opt->out, opt->force);
-      return runTeam(std::move(scenario), {opt->scenario, scenarioText, opt->out, opt->quiet, ro});
+      return runTeam(std::move(scenario), {opt->scenario, scenarioText, opt->out, opt->quiet, ro,
+                                           planDirs, opt->exportOptions});
     }
     sim::World world(std::move(scenario));
 

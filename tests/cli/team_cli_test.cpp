@@ -77,6 +77,54 @@ TEST(TeamCli, RenderDrawsATeamsFrameAndValidateNamesTheTeam) {
   fs::remove_all(out);
 }
 
+TEST(TeamCli, EachUavGetsAQGroundControlPlanWithTheKeysItRequires) {
+  const fs::path out = scratch("plans"), plans = scratch("plans-dir");
+  const auto r = uavsim("run scenarios/team-popup-loss.json --out " + out.string() +
+                        " --no-figures --export qgc-plan=" + plans.string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  const nlohmann::json scenario = readJson("scenarios/team-popup-loss.json");
+  const nlohmann::json summary = readJson(out / "summary.json");
+  for (const auto& uav : scenario["uavs"]) {
+    const std::string id = uav["id"];
+    const fs::path file = plans / (id + ".plan");
+    ASSERT_TRUE(fs::exists(file)) << id;
+    EXPECT_NE(r.out.find(file.string() + ": qgc-plan of " + id), std::string::npos) << r.out;
+    const nlohmann::json plan = readJson(file);
+    EXPECT_EQ(plan["fileType"], "Plan");
+    EXPECT_EQ(plan["version"], 1);
+    EXPECT_EQ(plan["mission"]["version"], 2);
+    for (const char* key : {"cruiseSpeed", "firmwareType", "hoverSpeed", "items",
+                            "plannedHomePosition", "vehicleType"})
+      EXPECT_TRUE(plan["mission"].contains(key)) << id << " " << key;
+    EXPECT_TRUE(plan["geoFence"].contains("version"));
+    EXPECT_TRUE(plan["rallyPoints"].contains("version"));
+    EXPECT_DOUBLE_EQ(plan["mission"]["cruiseSpeed"].get<double>(),
+                     uav["speed_km_s"].get<double>() * 1000.0);
+    const auto& items = plan["mission"]["items"];
+    ASSERT_GE(items.size(), 2u) << id;
+    for (size_t i = 0; i < items.size(); ++i) {
+      EXPECT_EQ(items[i]["command"], 16);
+      EXPECT_EQ(items[i]["type"], "SimpleItem");
+      EXPECT_EQ(items[i]["doJumpId"], int(i + 1));
+      EXPECT_EQ(items[i]["params"].size(), 7u);
+    }
+    // Home is the UAV's own start: the first waypoint, different for every UAV.
+    EXPECT_EQ(items[0]["params"][4], plan["mission"]["plannedHomePosition"][0]);
+    EXPECT_EQ(items[0]["params"][5], plan["mission"]["plannedHomePosition"][1]);
+  }
+  EXPECT_NE(readJson(plans / "UAV-1.plan")["mission"]["plannedHomePosition"],
+            readJson(plans / "UAV-2.plan")["mission"]["plannedHomePosition"]);
+  // A file where the folder should be is refused before anything runs.
+  const fs::path file = plans / "UAV-1.plan";
+  const auto bad = uavsim("run scenarios/team-popup-loss.json --out " + out.string() +
+                          "-2 --export qgc-plan=" + file.string());
+  EXPECT_EQ(bad.status, 2) << bad.out;
+  EXPECT_NE(bad.out.find("a folder"), std::string::npos) << bad.out;
+  EXPECT_FALSE(fs::exists(out.string() + "-2"));
+  fs::remove_all(out);
+  fs::remove_all(plans);
+}
+
 TEST(TeamCli, WhatIsNotBuiltForTeamsYetIsRefusedClearly) {
   const fs::path out = scratch("refused");
   const auto r = uavsim("run scenarios/team-popup-loss.json --out " + out.string() +
