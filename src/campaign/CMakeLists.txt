@@ -9,4 +9,4 @@ add_library(uavsim_campaign STATIC
   scenario_family.cpp
 )
 target_include_directories(uavsim_campaign PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(uavsim_campaign PUBLIC uavsim_sim nlohmann_json::nlohmann_json PRIVATE uavsim_figure uavsim_io uavsim_options)
+target_link_libraries(uavsim_campaign PUBLIC uavsim_sim nlohmann_json::nlohmann_json PRIVATE uavsim_figure uavsim_team uavsim_io uavsim_options)

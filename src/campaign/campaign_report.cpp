@@ -127,6 +127,17 @@ ResultsTable gatherResults(const std::string& dir, ReportTotals& totals) {
                         "replans", "planning_ms", "sim_time_s"})
     table.header.push_back(c);
 
+  // A team's runs (their summary has a "team" section) add the team's columns; a campaign of
+  // one-UAV runs keeps its columns as they were.
+  const std::vector<std::string> teamColumns = {"uavs",
+                                                "uavs_lost",
+                                                "makespan_s",
+                                                "team_total_J",
+                                                "min_separation_km",
+                                                "arrival_spread_s",
+                                                "attacks_outside_window"};
+  std::vector<std::vector<std::string>> teamCells;
+  bool anyTeam = false;
   totals.campaign = cell(record.value("name", json(nullptr)));
   totals.runs = record["runs"].get<size_t>();
   for (size_t i = 0; i < totals.runs; ++i) {
@@ -166,8 +177,54 @@ ResultsTable gatherResults(const std::string& dir, ReportTotals& totals) {
           std::to_string(replans), cell(json(planningMs)), cell(at(s, {"sim_time_s"}))})
       row.push_back(v);
     table.rows.push_back(std::move(row));
+    std::vector<std::string> team;
+    const bool isTeam = s.contains("team") && s["team"].is_object();
+    anyTeam = anyTeam || isTeam;
+    for (const char* key : {"uavs", "uavs_lost", "makespan_s", "total_cost", "min_separation_km",
+                            "arrival_spread_s", "attacks_outside_window"})
+      team.push_back(isTeam ? cell(at(s, {"team", key})) : "");
+    teamCells.push_back(std::move(team));
+  }
+  if (anyTeam) {
+    for (const std::string& c : teamColumns) table.header.push_back(c);
+    for (size_t r = 0; r < table.rows.size(); ++r)
+      for (const std::string& v : teamCells[r]) table.rows[r].push_back(v);
   }
   return table;
+}
+
+/// The team's table of report.md: by team size, the share of runs that hit every target and
+/// the means of the team's measures over them, the least separation and the largest arrival
+/// spread over all runs.
+void teamPanel(std::ostringstream& md, const ResultsTable& table,
+               std::map<std::string, size_t>& col) {
+  struct Size {
+    size_t runs = 0, successes = 0;
+    double makespan = 0.0, cost = 0.0, minSeparation = INFINITY, spread = 0.0;
+  };
+  std::map<int, Size> sizes;
+  for (const auto& row : table.rows) {
+    if (row[col["uavs"]].empty()) continue;
+    Size& s = sizes[std::atoi(row[col["uavs"]].c_str())];
+    ++s.runs;
+    if (!row[col["min_separation_km"]].empty())
+      s.minSeparation = std::min(s.minSeparation, std::atof(row[col["min_separation_km"]].c_str()));
+    s.spread = std::max(s.spread, std::atof(row[col["arrival_spread_s"]].c_str()));
+    if (row[col["success"]] != "1") continue;
+    ++s.successes;
+    s.makespan += std::atof(row[col["makespan_s"]].c_str());
+    s.cost += std::atof(row[col["team_total_J"]].c_str());
+  }
+  md << "\n## By team size\n\n| UAVs | runs | success | mean makespan s | mean team J | least "
+        "separation km | largest arrival spread s |\n|---:|---:|---:|---:|---:|---:|---:|\n";
+  for (const auto& [uavs, s] : sizes) {
+    const double n = double(std::max<size_t>(1, s.successes));
+    md << "| " << uavs << " | " << s.runs << " | "
+       << fixed(100.0 * double(s.successes) / double(s.runs), 1) << " % | "
+       << fixed(s.successes ? s.makespan / n : NAN, 0) << " | "
+       << fixed(s.successes ? s.cost / n : NAN, 1) << " | " << fixed(s.minSeparation, 2) << " | "
+       << fixed(s.spread, 1) << " |\n";
+  }
 }
 
 std::string reportMarkdown(const std::string& name, const ResultsTable& table,
@@ -216,9 +273,16 @@ std::string reportMarkdown(const std::string& name, const ResultsTable& table,
     }
   };
   grouped({"method"}, "By method");
+  if (col.count("uavs")) teamPanel(md, table, col);
   for (const std::string& h : table.header) {
     if (h.rfind("param:", 0) != 0) continue;
     if (h == "param:planner.method") continue;  // the table by method is that one
+    // A parameter whose values are arrays or objects (a team's "uavs") is no table's label:
+    // the team's table is by team size.
+    const size_t c = col[h];
+    if (!table.rows.empty() && !table.rows[0][c].empty() &&
+        (table.rows[0][c][0] == '[' || table.rows[0][c][0] == '{'))
+      continue;
     grouped({h, "method"}, "By " + h.substr(6) + " and method");
   }
   return md.str();

@@ -18,10 +18,15 @@
 
 #include "campaign/progress_line.h"
 #include "figure/run_renderer.h"
+#include "figure/team_scene.h"
 #include "io/atomic_file.h"
 #include "io/read_file.h"
+#include "render/figure_renderer.h"
+#include "render/png_writer.h"
 #include "sim/summary.h"
 #include "sim/world.h"
+#include "team/team_report.h"
+#include "team/team_world.h"
 
 namespace uav::campaign {
 
@@ -76,10 +81,50 @@ json campaignBlock(const CampaignPlan& plan, const RunSpec& run, const sim::Scen
 
 enum class RunResult { Succeeded, MissionFailed, Interrupted };
 
+/// A team's run of a campaign (docs/teams.md): the team's summary (its `team` section feeds
+/// the report's team columns), the team's figure and per-UAV files when kept.
+RunResult runTeamOne(sim::Scenario scenario, const json& block, const KeptOutputs& keep,
+                     const std::string& dir, bool drawFigure,
+                     const std::function<int()>& interrupted) {
+  team::TeamWorld world(std::move(scenario));
+  while (!world.done()) {
+    if (interrupted()) return RunResult::Interrupted;
+    world.step();
+  }
+  const bool success = world.outcome() == team::TeamOutcome::AllTargetsHit;
+  io::ensureDirectory(dir);
+  if (drawFigure || (!success && keep.figuresOfFailures)) {
+    figure::FigureOptions still;
+    still.hud = false;
+    still.widthPx = world.scenario().render.width;
+    still.heightPx = world.scenario().render.height;
+    still.title = world.scenario().render.title;
+    render::FigureRenderer renderer(still.widthPx, still.heightPx);
+    render::writePng(dir + "/figure.png", renderer.render(figure::teamScene(world, still)));
+  }
+  for (size_t u = 0; u < world.uavs().size(); ++u) {
+    const std::string& id = world.uavs()[u].spec.id;
+    if (keep.track)
+      io::writeFileAtomically(dir + "/track-" + id + ".csv", team::uavTrackCsv(world, u));
+    if (keep.plans)
+      io::writeFileAtomically(dir + "/plans-" + id + ".json",
+                              team::uavPlansJson(world, u).dump() + "\n");
+  }
+  json summary = team::teamSummaryJson(world);
+  summary["campaign"] = block;
+  io::writeFileAtomically(dir + "/summary.json", summary.dump(2) + "\n");
+  return success ? RunResult::Succeeded : RunResult::MissionFailed;
+}
+
 RunResult runOne(const CampaignPlan& plan, const RunSpec& run, const CampaignOptions& options,
                  const std::function<int()>& interrupted) {
   sim::Scenario scenario = plan.scenario(run);
   const json block = campaignBlock(plan, run, scenario);
+  if (scenario.isTeam) {
+    const KeptOutputs& keep = plan.spec().keep;
+    return runTeamOne(std::move(scenario), block, keep, runDirectory(options, run),
+                      run.index < size_t(keep.figuresFirst), interrupted);
+  }
   sim::World world(std::move(scenario));
   while (!world.done()) {
     if (interrupted()) return RunResult::Interrupted;

@@ -235,3 +235,44 @@ TEST(CampaignCli, ReportWritesTheTableTheSummaryAndTheFigure) {
 }
 
 }  // namespace
+
+namespace {
+
+// A campaign over team size: team runs are flown by the team's world, results.csv gains the
+// team's columns, report.md a table by team size.
+TEST(CampaignCli, ACampaignOverTeamSizeReportsTheTeamsMeasures) {
+  const fs::path dir = scratch("team");
+  const nlohmann::json scenario =
+      nlohmann::json::parse(slurp(fs::current_path() / "scenarios/team-crossing-routes.json"));
+  nlohmann::json sizes = nlohmann::json::array();
+  for (size_t n = 2; n <= 4; n += 2) {
+    nlohmann::json uavs = nlohmann::json::array();
+    for (size_t u = 0; u < n; ++u) uavs.push_back(scenario["uavs"][u]);
+    sizes.push_back(uavs);
+  }
+  const nlohmann::json campaign{
+      {"name", "team"},
+      {"scenarios", {(fs::current_path() / "scenarios/team-crossing-routes.json").string()}},
+      {"vary", {{{"key", "uavs"}, {"values", sizes}}}}};
+  std::ofstream(dir / "team.json") << campaign.dump(2);
+  const CommandResult run =
+      uavsim("campaign " + (dir / "team.json").string() + " --out " + (dir / "out").string());
+  ASSERT_EQ(run.status, 0) << run.out;
+  const CommandResult report = uavsim("report " + (dir / "out").string());
+  ASSERT_EQ(report.status, 0) << report.out;
+  const std::string csv = slurp(dir / "out" / "results.csv");
+  for (const char* column :
+       {"uavs", "makespan_s", "team_total_J", "min_separation_km", "arrival_spread_s"})
+    EXPECT_NE(csv.substr(0, csv.find('\n')).find(column), std::string::npos) << column;
+  const std::string md = slurp(dir / "out" / "report.md");
+  EXPECT_NE(md.find("## By team size"), std::string::npos) << md;
+  EXPECT_NE(md.find("| 2 | 1 | 100.0 % |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| 4 | 1 | 100.0 % |"), std::string::npos) << md;
+  // The team's runs keep no figure unless asked; their summaries are the team's.
+  const nlohmann::json first = nlohmann::json::parse(slurp(dir / "out/runs/000000/summary.json"));
+  EXPECT_EQ(first["team"]["uavs"], 2);
+  EXPECT_EQ(first["campaign"]["run"], "000000");
+  fs::remove_all(dir);
+}
+
+}  // namespace
