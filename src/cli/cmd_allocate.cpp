@@ -50,7 +50,7 @@ Runner addAllocateCommand(CLI::App& app) {
   addPathOption(*cmd, "scenario", opt->scenario, "Scenario JSON file")->required();
   cmd->add_option("--uav", opt->uavs,
                   "Another UAV of the team, X,Y or X,Y,SPEED (km, km, km/s; the speed defaults "
-                  "to the scenario's UAV's); the scenario's UAV is the first");
+                  "to the scenario's UAV's); the scenario's UAV (a team's UAVs) come first");
   cmd->add_option("--objective", opt->objective,
                   "total_cost (the sum of J, default) or makespan (the time of the last hit)")
       ->check(CLI::IsMember({"total_cost", "makespan"}));
@@ -62,9 +62,16 @@ Runner addAllocateCommand(CLI::App& app) {
 
   return [opt]() {
     const sim::Scenario sc = sim::loadScenario(opt->scenario);
-    std::vector<team::TeamMember> members{{sc.uav.start, sc.uav.speed}};
+    // The scenario's UAVs (a team's by their ids), then one per --uav.
+    std::vector<team::TeamMember> members;
+    std::vector<std::string> names;
+    for (const sim::UavSpec& u : sc.uavs) {
+      members.push_back({u.start, u.speed});
+      names.push_back(sc.isTeam ? u.id : "U" + std::to_string(names.size() + 1));
+    }
     for (const std::string& u : opt->uavs) {
       members.push_back(parseUav(u, sc.uav.speed));
+      names.push_back("U" + std::to_string(names.size() + 1));
       if (!sc.threats.battlefield.contains(members.back().start))
         refuseOption("--uav", "a start inside the battlefield", u);
     }
@@ -91,7 +98,7 @@ Runner addAllocateCommand(CLI::App& app) {
       for (size_t u = 0; u < members.size(); ++u) {
         nlohmann::json targets = nlohmann::json::array();
         for (size_t t : a.routes[u]) targets.push_back(sc.targets[t].id);
-        uavs.push_back({{"id", "U" + std::to_string(u + 1)},
+        uavs.push_back({{"id", names[u]},
                         {"start_km", sim::pointJson(members[u].start)},
                         {"speed_km_s", members[u].speedKmPerS},
                         {"targets", targets},
@@ -113,8 +120,9 @@ Runner addAllocateCommand(CLI::App& app) {
         std::string list;
         for (size_t t : a.routes[u]) list += (list.empty() ? "" : ", ") + sc.targets[t].id;
         if (list.empty()) list = reachesNone(u) ? "none (it can reach no target)" : "none";
-        std::printf("  U%zu from (%.1f, %.1f) km at %.3f km/s: %s\n", u + 1, members[u].start.x(),
-                    members[u].start.y(), members[u].speedKmPerS, list.c_str());
+        std::printf("  %s from (%.1f, %.1f) km at %.3f km/s: %s\n", names[u].c_str(),
+                    members[u].start.x(), members[u].start.y(), members[u].speedKmPerS,
+                    list.c_str());
       }
       if (!a.unassigned.empty()) {
         std::string list;
