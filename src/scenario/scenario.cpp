@@ -768,10 +768,7 @@ void checkPositions(const Draft& draft, Problems& problems) {
     checkInside(draft, problems, t.path + ".position_km", "", t.target.position);
     Vec2 p = t.target.position;
     for (size_t i = 0; i < t.validMovePrefix; ++i) {
-      const TargetMove& move = t.target.moves[i];
-      p = move.to ? *move.to
-                  : Vec2(p + move.distance *
-                                 Vec2(std::cos(move.directionRad), std::sin(move.directionRad)));
+      p = t.target.moves[i].destination(p);
       checkInside(draft, problems, t.movePaths[i], "destination ", p);
     }
   };

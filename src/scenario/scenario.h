@@ -1,5 +1,6 @@
 #pragma once
 /// A scenario: everything a run needs, loaded from JSON (docs/scenario-format.md) and validated.
+#include <cmath>
 #include <numbers>
 #include <optional>
 #include <stdexcept>
@@ -36,6 +37,11 @@ struct TargetMove {
   std::optional<Vec2> to;     ///< km; set, or direction + distance
   double directionRad = 0.0;  ///< heading of the move, rad (x axis = 0, ccw)
   double distance = 0.0;      ///< km
+
+  /// Where the move takes a target that is at `from`.
+  Vec2 destination(const Vec2& from) const {
+    return to ? *to : Vec2(from + distance * Vec2(std::cos(directionRad), std::sin(directionRad)));
+  }
 };
 
 struct TargetSpec {

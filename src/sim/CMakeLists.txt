@@ -5,6 +5,7 @@ add_library(uavsim_sim STATIC
   json_stream.cpp
   flight.cpp
   summary.cpp
+  threat_events.cpp
   world.cpp
 )
 target_include_directories(uavsim_sim PUBLIC ${PROJECT_SOURCE_DIR}/src)

@@ -33,11 +33,11 @@ json targetsJson(const World& w) {
 }
 
 /// Which planner call a replan was: the fields summary.json and plans.json share.
-void addReplanIdentity(const World& w, const Replan& r, json& j) {
+void addReplanIdentity(const std::vector<TargetSpec>& targets, const Replan& r, json& j) {
   j["id"] = r.id;
   j["time_s"] = r.time;
   j["reason"] = std::string(toString(r.reason));
-  j["target"] = w.scenario().targets[r.target].id;
+  j["target"] = targets[r.target].id;
   j["kind"] = r.initialOfLeg ? "initial" : "replanned";
 }
 
@@ -50,7 +50,7 @@ json replansJson(const World& w) {
            {"from_km", pointJson(r.from)},
            {"goal_km", pointJson(r.goal)},
            {"planning_ms", r.planningMs}};
-    addReplanIdentity(w, r, j);
+    addReplanIdentity(w.scenario().targets, r, j);
     if (r.plan.found()) {
       j["cost"] = costJson(r.plan.cost, r.plan.k);
       if (r.plan.costFine) j["cost_fine"] = costJson(*r.plan.costFine, r.plan.k);
@@ -65,14 +65,13 @@ json replansJson(const World& w) {
   return out;
 }
 
-/// One entry of plans.json's plans[]: the plan with its path, and which call it was.
-json replanPlanJson(const World& w, const Replan& r) {
+}  // namespace
+
+json replanPlanJson(const Replan& r, const std::vector<TargetSpec>& targets) {
   json j = planJson(r.plan, true);
-  addReplanIdentity(w, r, j);
+  addReplanIdentity(targets, r, j);
   return j;
 }
-
-}  // namespace
 
 json summaryJson(const World& w) {
   const Recording& rec = w.recording();
@@ -132,10 +131,15 @@ json summaryJson(const World& w) {
 }
 
 std::string trackCsv(const World& w) {
+  return trackCsv(w.recording().track, w.scenario().targets);
+}
+
+std::string trackCsv(const std::vector<TrackSample>& track,
+                     const std::vector<TargetSpec>& targets) {
   std::string out = "time_s,x_km,y_km,heading_deg,target,plan_id\n";
   char line[160];
-  for (const TrackSample& s : w.recording().track) {
-    const std::string target = s.target >= 0 ? w.scenario().targets[s.target].id : "";
+  for (const TrackSample& s : track) {
+    const std::string target = s.target >= 0 ? targets[s.target].id : "";
     std::snprintf(line, sizeof line, "%.3f,%.6f,%.6f,%.4f,%s,%d\n", s.time, s.position.x(),
                   s.position.y(), s.heading * kRadToDeg, target.c_str(), s.planId);
     out += line;
@@ -145,7 +149,8 @@ std::string trackCsv(const World& w) {
 
 json plansJson(const World& w, bool withFinalRoadmap) {
   json plans = json::array();
-  for (const Replan& r : w.recording().replans) plans.push_back(replanPlanJson(w, r));
+  for (const Replan& r : w.recording().replans)
+    plans.push_back(replanPlanJson(r, w.scenario().targets));
   json out{{"scenario", w.scenario().name}, {"plans", plans}};
   if (withFinalRoadmap) out["final_roadmap"] = roadmapJson(w.planner());
   return out;
@@ -161,7 +166,7 @@ void writePlansJson(const World& w, const std::string& path, bool withFinalRoadm
   }
   out.key("plans");
   out.beginArray();
-  for (const Replan& r : w.recording().replans) out.value(replanPlanJson(w, r));
+  for (const Replan& r : w.recording().replans) out.value(replanPlanJson(r, w.scenario().targets));
   out.end();
   out.key("scenario");
   out.value(w.scenario().name);

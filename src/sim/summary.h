@@ -14,6 +14,12 @@ nlohmann::json summaryJson(const World& world);
 
 /// track.csv: one row per step: time_s, x_km, y_km, heading_deg, target, plan_id.
 std::string trackCsv(const World& world);
+/// The same of any UAV's track (a team's), its targets named from `targets`.
+std::string trackCsv(const std::vector<TrackSample>& track, const std::vector<TargetSpec>& targets);
+
+/// One entry of plans.json's plans[]: the plan with its path, and which call it was (id,
+/// time_s, reason, target named from `targets`, kind).
+nlohmann::json replanPlanJson(const Replan& replan, const std::vector<TargetSpec>& targets);
 
 /// plans.json: every planner call with its whole plan (parts, costs, path in km) and, when
 /// withFinalRoadmap, the Voronoi roadmap in force at the end, for analysis and plotting outside

@@ -8,6 +8,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "sim/threat_events.h"
+
 namespace uav::sim {
 namespace {
 
@@ -15,42 +17,6 @@ using Clock = std::chrono::steady_clock;
 
 double msBetween(Clock::time_point a, Clock::time_point b) {
   return std::chrono::duration<double, std::milli>(b - a).count();
-}
-
-/// FNV-1a over the raw bits of values: equal states hash equal on every run of this binary.
-struct Fnv {
-  uint64_t h = 1469598103934665603ull;
-  void bytes(const void* p, size_t n) {
-    const auto* c = static_cast<const unsigned char*>(p);
-    for (size_t i = 0; i < n; ++i) h = (h ^ c[i]) * 1099511628211ull;
-  }
-  void num(double v) { bytes(&v, sizeof v); }
-  void num(int64_t v) { bytes(&v, sizeof v); }
-};
-
-std::string describe(const ThreatEvent& e) {
-  std::ostringstream o;
-  switch (e.kind) {
-    case ThreatEvent::Kind::AddRadar:
-      o << "radar " << e.radar.id << " appears";
-      break;
-    case ThreatEvent::Kind::AddSam:
-      o << "SAM site " << e.sam.id << " appears";
-      break;
-    case ThreatEvent::Kind::Remove:
-      o << "threat " << e.threatId << " is removed";
-      break;
-    case ThreatEvent::Kind::SetWeight:
-      o << "k changes to " << e.k;
-      break;
-    case ThreatEvent::Kind::UavLost:
-      o << "UAV " << e.uavId << " is lost";
-      break;
-    case ThreatEvent::Kind::AddTarget:
-      o << "target " << e.target.id << " appears";
-      break;
-  }
-  return o.str();
 }
 
 }  // namespace
@@ -194,32 +160,13 @@ void World::applyEvents() {
   while (nextEvent_ < events.size() && events[nextEvent_].atTime <= time_ + 1e-9) {
     const ThreatEvent& e = events[nextEvent_++];
     recording_.events.push_back({time_, describe(e)});
-    planner::ThreatChange c;
-    switch (e.kind) {
-      case ThreatEvent::Kind::AddRadar:
-        radarAppeared_[e.radar.id] = time_;
-        c.kind = planner::ThreatChange::Kind::AddRadar;
-        c.radar = e.radar;
-        changes.push_back(std::move(c));
-        break;
-      case ThreatEvent::Kind::AddSam:
-        c.kind = planner::ThreatChange::Kind::AddSam;
-        c.sam = e.sam;
-        changes.push_back(std::move(c));
-        break;
-      case ThreatEvent::Kind::Remove:
-        c.kind = planner::ThreatChange::Kind::Remove;
-        c.id = e.threatId;
-        changes.push_back(std::move(c));
-        break;
-      case ThreatEvent::Kind::SetWeight:
-        planner_->setWeight(e.k);
-        if (!pendingReplan_) pendingReplan_ = ReplanReason::WeightChanged;
-        break;
-      case ThreatEvent::Kind::UavLost:  // a team's events: the constructor refuses a team
-      case ThreatEvent::Kind::AddTarget:
-        break;
+    if (e.kind == ThreatEvent::Kind::AddRadar) radarAppeared_[e.radar.id] = time_;
+    if (e.kind == ThreatEvent::Kind::SetWeight) {
+      planner_->setWeight(e.k);
+      if (!pendingReplan_) pendingReplan_ = ReplanReason::WeightChanged;
     }
+    // (uav_lost and add_target are a team's: the constructor refuses a team.)
+    if (auto c = threatChangeOf(e)) changes.push_back(std::move(*c));
   }
   if (!changes.empty()) {
     // All of a step's changes at once: a small field is rebuilt once, a large one changed in
@@ -241,20 +188,7 @@ void World::interrupt(const std::string& why) {
 }
 
 const planner::Radar* World::killZoneAroundUav() const {
-  // Strictly inside, beyond rounding: a UAV on a kill circle plans away from it, as a start on
-  // a circle does (plan.h, endsInKillZone).
-  const planner::ThreatField& field = planner_->field();
-  const double tol = field.battlefield.tolerance();
-  const planner::Radar* by = nullptr;
-  double worst = -tol;
-  for (const planner::Radar& r : field.radars) {
-    const double margin = planner::killMargin((uav_.position - r.position).norm(), r.killRadius);
-    if (margin < worst) {
-      worst = margin;
-      by = &r;
-    }
-  }
-  return by;
+  return deepestKillZone(planner_->field(), uav_.position);
 }
 
 bool World::checkDestroyed() {
@@ -286,9 +220,7 @@ void World::moveTargets() {
     const std::vector<TargetMove>& moves = scenario_.targets[i].moves;
     while (!t.hit && t.nextMove < moves.size() && moves[t.nextMove].atTime <= time_ + 1e-9) {
       const TargetMove& m = moves[t.nextMove++];
-      const Vec2 to = m.to ? *m.to
-                           : Vec2(t.position + m.distance * Vec2(std::cos(m.directionRad),
-                                                                 std::sin(m.directionRad)));
+      const Vec2 to = m.destination(t.position);
       recording_.moves.push_back({static_cast<int>(i), time_, t.position, to, false, 0.0});
       t.position = to;
       t.unseenMove = true;
@@ -518,7 +450,7 @@ void World::finish(Outcome o, std::string reason) {
 }
 
 uint64_t World::stateHash() const {
-  Fnv f;
+  StateHash f;
   f.num(time_);
   f.num(uav_.position.x());
   f.num(uav_.position.y());

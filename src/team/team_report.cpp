@@ -1,11 +1,11 @@
 #include "team/team_report.h"
 
 #include <algorithm>
-#include <cstdio>
 #include <numbers>
 
 #include "io/atomic_file.h"
 #include "sim/json_report.h"
+#include "sim/summary.h"
 
 namespace uav::team {
 
@@ -96,9 +96,9 @@ TeamMeasures measure(const TeamWorld& w) {
     m.totalCost += u.flownCost.weighted(k);
     if (u.status != UavStatus::Flying && u.status != UavStatus::Done) ++m.uavsLost;
   }
-  const SeparationReport sep = w.separation();
-  m.minSeparationKm = sep.minimumKm;
-  m.separationConflicts = static_cast<int>(sep.conflicts.size());
+  m.separation = w.separation();
+  m.minSeparationKm = m.separation.minimumKm;
+  m.separationConflicts = static_cast<int>(m.separation.conflicts.size());
   for (const AttackRecord& a : w.recording().attacks) {
     if (a.uavs.size() < 2) continue;
     m.arrivalSpreadS = std::max(m.arrivalSpreadS, a.spreadS);
@@ -110,9 +110,8 @@ TeamMeasures measure(const TeamWorld& w) {
 json teamSummaryJson(const TeamWorld& w) {
   const TeamRecording& rec = w.recording();
   const TeamMeasures m = measure(w);
-  const SeparationReport sep = w.separation();
   json conflicts = json::array();
-  for (const SeparationConflict& c : sep.conflicts)
+  for (const SeparationConflict& c : m.separation.conflicts)
     conflicts.push_back({{"uavs", {w.uavs()[c.a].spec.id, w.uavs()[c.b].spec.id}},
                          {"from_s", c.fromS},
                          {"to_s", c.toS},
@@ -219,28 +218,13 @@ json allocationsJson(const TeamWorld& w) {
 }
 
 std::string uavTrackCsv(const TeamWorld& w, size_t u) {
-  std::string out = "time_s,x_km,y_km,heading_deg,target,plan_id\n";
-  char line[160];
-  for (const sim::TrackSample& s : w.uavs()[u].recording.track) {
-    const std::string target = s.target >= 0 ? w.targetSpecs()[s.target].id : "";
-    std::snprintf(line, sizeof line, "%.3f,%.6f,%.6f,%.4f,%s,%d\n", s.time, s.position.x(),
-                  s.position.y(), s.heading * kRadToDeg, target.c_str(), s.planId);
-    out += line;
-  }
-  return out;
+  return sim::trackCsv(w.uavs()[u].recording.track, w.targetSpecs());
 }
 
 json uavPlansJson(const TeamWorld& w, size_t u) {
   json plans = json::array();
-  for (const sim::Replan& r : w.uavs()[u].recording.replans) {
-    json j = sim::planJson(r.plan, true);
-    j["id"] = r.id;
-    j["time_s"] = r.time;
-    j["reason"] = std::string(toString(r.reason));
-    j["target"] = w.targetSpecs()[r.target].id;
-    j["kind"] = r.initialOfLeg ? "initial" : "replanned";
-    plans.push_back(std::move(j));
-  }
+  for (const sim::Replan& r : w.uavs()[u].recording.replans)
+    plans.push_back(sim::replanPlanJson(r, w.targetSpecs()));
   return {{"scenario", w.scenario().name}, {"uav", w.uavs()[u].spec.id}, {"plans", plans}};
 }
 

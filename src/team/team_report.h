@@ -20,6 +20,7 @@ struct TeamMeasures {
   double arrivalSpreadS = 0.0;   ///< the largest spread of a simultaneous attack
   int attacksOutsideWindow = 0;  ///< simultaneous attacks whose spread exceeded their window
   int uavsLost = 0;              ///< lost, destroyed or stuck
+  SeparationReport separation;   ///< of the flown tracks (TeamWorld::separation)
 };
 TeamMeasures measure(const TeamWorld& world);
 

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "planner/leg_costs.h"
+#include "sim/threat_events.h"
 #include "team/arrival.h"
 #include "team/deconflict.h"
 #include "team/holding.h"
@@ -18,22 +19,6 @@ namespace {
 
 using sim::ReplanReason;
 using sim::ThreatEvent;
-
-struct Fnv {
-  uint64_t h = 1469598103934665603ull;
-  void bytes(const void* p, size_t n) {
-    const auto* c = static_cast<const unsigned char*>(p);
-    for (size_t i = 0; i < n; ++i) h = (h ^ c[i]) * 1099511628211ull;
-  }
-  void num(double v) { bytes(&v, sizeof v); }
-  void num(int64_t v) { bytes(&v, sizeof v); }
-};
-
-double pathLength(const planner::Polyline& path) {
-  double length = 0.0;
-  for (size_t i = 1; i < path.size(); ++i) length += (path[i] - path[i - 1]).norm();
-  return length;
-}
 
 /// The part of `path` from arc length `from` on.
 planner::Polyline remainingPath(const planner::Polyline& path, double from) {
@@ -110,9 +95,6 @@ TeamWorld::TeamWorld(sim::Scenario scenario) : scenario_(std::move(scenario)) {
     TeamTarget target;
     target.position = t.position;
     targets_.push_back(target);
-    committedS_.push_back(NAN);
-    timingBreaks_.push_back(0);
-    timedCount_.push_back(0);
   }
   planner_ = std::make_unique<planner::Planner>(scenario_.threats, scenario_.planner);
   for (const sim::UavSpec& spec : scenario_.uavs) {
@@ -129,6 +111,8 @@ TeamWorld::TeamWorld(sim::Scenario scenario) : scenario_(std::move(scenario)) {
     u.fineTrack.push_back({0.0, spec.start});
     uavs_.push_back(std::move(u));
   }
+  for (size_t e = 0; e < scenario_.events.size(); ++e)
+    if (scenario_.events[e].kind == ThreatEvent::Kind::AddTarget) eventsBeforeLastTarget_ = e + 1;
   pendingAllocation_ = "start";
   recording_.stateHashes.push_back(stateHash());
 }
@@ -180,54 +164,27 @@ void TeamWorld::applyEvents() {
   std::vector<planner::ThreatChange> changes;
   while (nextEvent_ < events.size() && events[nextEvent_].atTime <= time_ + 1e-9) {
     const ThreatEvent& e = events[nextEvent_++];
-    planner::ThreatChange c;
-    switch (e.kind) {
-      case ThreatEvent::Kind::AddRadar:
-        recording_.events.push_back({time_, "radar " + e.radar.id + " appears"});
-        c.kind = planner::ThreatChange::Kind::AddRadar;
-        c.radar = e.radar;
-        changes.push_back(std::move(c));
-        break;
-      case ThreatEvent::Kind::AddSam:
-        recording_.events.push_back({time_, "SAM site " + e.sam.id + " appears"});
-        c.kind = planner::ThreatChange::Kind::AddSam;
-        c.sam = e.sam;
-        changes.push_back(std::move(c));
-        break;
-      case ThreatEvent::Kind::Remove:
-        recording_.events.push_back({time_, "threat " + e.threatId + " is removed"});
-        c.kind = planner::ThreatChange::Kind::Remove;
-        c.id = e.threatId;
-        changes.push_back(std::move(c));
-        break;
-      case ThreatEvent::Kind::SetWeight:
-        recording_.events.push_back({time_, "k changes to " + std::to_string(e.k)});
-        planner_->setWeight(e.k);
-        requestAllocation("k changed");
-        for (TeamUav& u : uavs_) u.pendingReplan = ReplanReason::WeightChanged;
-        break;
-      case ThreatEvent::Kind::UavLost:
-        for (size_t u = 0; u < uavs_.size(); ++u) {
-          if (uavs_[u].spec.id == e.uavId && flying(u))
-            loseUav(u, UavStatus::Lost, "UAV " + e.uavId + " is lost (uav_lost event)");
-        }
-        break;
-      case ThreatEvent::Kind::AddTarget: {
-        recording_.events.push_back({time_, "target " + e.target.id + " appears"});
-        specs_.push_back(e.target);
-        TeamTarget t;
-        t.position = e.target.position;
-        targets_.push_back(t);
-        committedS_.push_back(NAN);
-        timingBreaks_.push_back(0);
-        timedCount_.push_back(0);
-        for (TeamUav& u : uavs_) {
-          u.known.push_back(t.position);
-          u.unseen.push_back(0);
-        }
-        requestAllocation(e.target.id + " appeared");
-        break;
+    if (auto c = sim::threatChangeOf(e)) changes.push_back(std::move(*c));
+    if (e.kind != ThreatEvent::Kind::UavLost) recording_.events.push_back({time_, describe(e)});
+    if (e.kind == ThreatEvent::Kind::SetWeight) {
+      planner_->setWeight(e.k);
+      requestAllocation("k changed");
+      for (TeamUav& u : uavs_) u.pendingReplan = ReplanReason::WeightChanged;
+    } else if (e.kind == ThreatEvent::Kind::UavLost) {
+      for (size_t u = 0; u < uavs_.size(); ++u) {
+        if (uavs_[u].spec.id == e.uavId && flying(u))
+          loseUav(u, UavStatus::Lost, "UAV " + e.uavId + " is lost (uav_lost event)");
       }
+    } else if (e.kind == ThreatEvent::Kind::AddTarget) {
+      specs_.push_back(e.target);
+      TeamTarget t;
+      t.position = e.target.position;
+      targets_.push_back(t);
+      for (TeamUav& u : uavs_) {
+        u.known.push_back(t.position);
+        u.unseen.push_back(0);
+      }
+      requestAllocation(e.target.id + " appeared");
     }
   }
   if (changes.empty()) return;
@@ -250,24 +207,19 @@ void TeamWorld::loseUav(size_t u, UavStatus how, const std::string& why) {
 }
 
 void TeamWorld::destroyUavsInKillZones() {
-  const planner::ThreatField& field = planner_->field();
-  const double tol = field.battlefield.tolerance();
   for (size_t u = 0; u < uavs_.size(); ++u) {
     if (!flying(u)) continue;
     const Vec2 p = uavs_[u].flight.position;
-    for (const planner::Radar& r : field.radars) {
-      const double d = (p - r.position).norm();
-      if (planner::killMargin(d, r.killRadius) >= -tol) continue;
-      sim::DestructionRecord rec{time_, r.id, p, d, r.killRadius};
-      uavs_[u].recording.destroyed = rec;
-      char what[320];
-      std::snprintf(what, sizeof what,
-                    "UAV %s was destroyed at t = %.0f s: radar %s appeared with it inside its "
-                    "kill zone (%.3f km from it, kill radius %.3f km)",
-                    uavs_[u].spec.id.c_str(), time_, r.id.c_str(), d, r.killRadius);
-      loseUav(u, UavStatus::Destroyed, what);
-      break;
-    }
+    const planner::Radar* r = sim::deepestKillZone(planner_->field(), p);
+    if (r == nullptr) continue;
+    const double d = (p - r->position).norm();
+    uavs_[u].recording.destroyed = sim::DestructionRecord{time_, r->id, p, d, r->killRadius};
+    char what[320];
+    std::snprintf(what, sizeof what,
+                  "UAV %s was destroyed at t = %.0f s: radar %s appeared with it inside its "
+                  "kill zone (%.3f km from it, kill radius %.3f km)",
+                  uavs_[u].spec.id.c_str(), time_, r->id.c_str(), d, r->killRadius);
+    loseUav(u, UavStatus::Destroyed, what);
   }
 }
 
@@ -277,9 +229,7 @@ void TeamWorld::moveTargets() {
     const std::vector<sim::TargetMove>& moves = specs_[i].moves;
     while (!t.hit && t.nextMove < moves.size() && moves[t.nextMove].atTime <= time_ + 1e-9) {
       const sim::TargetMove& m = moves[t.nextMove++];
-      const Vec2 to = m.to ? *m.to
-                           : Vec2(t.position + m.distance * Vec2(std::cos(m.directionRad),
-                                                                 std::sin(m.directionRad)));
+      const Vec2 to = m.destination(t.position);
       recording_.moves.push_back({static_cast<int>(i), time_, t.position, to, false, 0.0});
       t.position = to;
       for (TeamUav& u : uavs_) u.unseen[i] = 1;
@@ -489,8 +439,10 @@ double TeamWorld::wayLeft(const TeamUav& uav, int target) const {
   // (a new one comes at the next step): then straight from where it is.
   const bool planned = uav.activePlanId >= 0 && !uav.pendingReplan &&
                        uav.recording.replans[uav.activePlanId].target == uav.route.front();
-  double left = planned ? std::max(0.0, pathLength(uav.follower.path()) - uav.follower.progress())
-                        : (uav.known[uav.route.front()] - uav.flight.position).norm();
+  double left =
+      planned
+          ? std::max(0.0, planner::polylineLength(uav.follower.path()) - uav.follower.progress())
+          : (uav.known[uav.route.front()] - uav.flight.position).norm();
   left += uav.holdingLeftKm;
   // Beyond the current leg: straight between the targets it attacks first (a lower bound).
   Vec2 at = uav.known[uav.route.front()];
@@ -551,9 +503,10 @@ void TeamWorld::synchroniseAttacks(bool report) {
     // has a longer way than the least one it was timed with.)
     int timedCount = 0;
     for (char c : timed) timedCount += c;
-    if (timedCount != timedCount_[t]) committedS_[t] = NAN;
-    timedCount_[t] = timedCount;
-    const double kept = committedS_[t] - time_;
+    TeamTarget& timing = targets_[t];
+    if (timedCount != timing.timedUavs) timing.commonTimeS = NAN;
+    timing.timedUavs = timedCount;
+    const double kept = timing.commonTimeS - time_;
     if (kept > 0.0) {
       sync.found = true;
       sync.commonS = kept;
@@ -563,8 +516,8 @@ void TeamWorld::synchroniseAttacks(bool report) {
         if (timing) sync.uavs.push_back(*timing);
       }
     }
-    if (!sync.found && kept > 0.0) ++timingBreaks_[t];
-    if (timingBreaks_[t] > kMaxTimingBreaks) {
+    if (!sync.found && kept > 0.0) ++timing.timingBreaks;
+    if (timing.timingBreaks > kMaxTimingBreaks) {
       // The flown ways keep drifting from the timed ones (UAVs of one speed, whose circles
       // are the only correction): they fly at their top speed, and the first to come waits
       // at the target for the others (detectAttacks).
@@ -576,7 +529,7 @@ void TeamWorld::synchroniseAttacks(bool report) {
       continue;
     }
     if (!sync.found) sync = synchroniseArrivals(approaches, window);
-    committedS_[t] = sync.found ? time_ + sync.commonS : NAN;
+    timing.commonTimeS = sync.found ? time_ + sync.commonS : NAN;
     if (!sync.found) {
       if (report)
         recording_.events.push_back(
@@ -702,7 +655,6 @@ void TeamWorld::keepApart() {
       const double room =
           minSep + 2.0 * std::max(uavs_[i].limits.turnRadius(), uavs_[j].limits.turnRadius());
       if (closest(ways[i], ways[j]) >= room) continue;
-      bool resolved = false;
       for (size_t held : {j, i}) {
         TeamUav& h = uavs_[held];
         const bool timed = !h.route.empty() && specs_[h.route.front()].requiredUavs > 1;
@@ -714,11 +666,9 @@ void TeamWorld::keepApart() {
           h.holdingCircles = std::max(h.holdingCircles, 0) + 1;
           h.holdingAtKm = -1.0;
           ways[held] = waited;
-          resolved = true;
           break;
         }
       }
-      (void)resolved;
     }
   }
 }
@@ -760,10 +710,8 @@ void TeamWorld::flyCircle(TeamUav& uav, double distance) {
 void TeamWorld::fly(size_t u, double dt) {
   TeamUav& uav = uavs_[u];
   if (!flying(u)) return;
-  uav.fineTrack.push_back({time_, uav.flight.position});  // a wait, if the last sample is older
-  if (uav.fineTrack.size() >= 2 &&
-      uav.fineTrack[uav.fineTrack.size() - 2].timeS >= uav.fineTrack.back().timeS)
-    uav.fineTrack.pop_back();
+  // Where it was since its last sample (a step it did not fly, when that is older).
+  if (uav.fineTrack.back().timeS < time_) uav.fineTrack.push_back({time_, uav.flight.position});
   double distance = uav.speed * dt;
   if (std::isnan(uav.flight.heading)) uav.flight.heading = 0.0;
   // Idle (no target for it now): circle at the turn limit, on the side with more room.
@@ -971,9 +919,7 @@ bool TeamWorld::leaveIfNothingLeft(TeamUav& uav) {
 }
 
 bool TeamWorld::targetsToCome() const {
-  for (size_t e = nextEvent_; e < scenario_.events.size(); ++e)
-    if (scenario_.events[e].kind == ThreatEvent::Kind::AddTarget) return true;
-  return false;
+  return nextEvent_ < eventsBeforeLastTarget_;
 }
 
 void TeamWorld::finish(TeamOutcome o, std::string reason) {
@@ -988,7 +934,7 @@ SeparationReport TeamWorld::separation() const {
 }
 
 uint64_t TeamWorld::stateHash() const {
-  Fnv f;
+  sim::StateHash f;
   f.num(time_);
   for (const TeamUav& u : uavs_) {
     f.num(u.flight.position.x());

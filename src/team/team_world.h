@@ -66,6 +66,10 @@ struct TeamTarget {
   double hitTime = 0.0;
   std::vector<int> attackedBy;  ///< UAVs that arrived, in order
   std::vector<double> attackTimes;
+  // Its simultaneous attack's timing (team::TeamWorld::synchroniseAttacks):
+  double commonTimeS = NAN;  ///< the common time kept, s (NaN: none yet)
+  int timingBreaks = 0;      ///< how often it could not be kept; past a bound, not timed
+  int timedUavs = 0;         ///< its UAVs on their last leg to it when it was timed
 };
 
 /// One UAV of the team in flight.
@@ -184,13 +188,10 @@ class TeamWorld {
   /// (uav, target) legs the planner found no path for, left out until the threats change.
   std::vector<std::pair<int, int>> unreachable_;
   std::optional<std::string> pendingAllocation_;
-  /// Per target needing several UAVs: the common time of their attack, s (NaN: none yet).
-  std::vector<double> committedS_;
-  /// How often a target's common time could not be kept; past kMaxTimingBreaks it is not
-  /// timed any more.
-  std::vector<int> timingBreaks_;
-  std::vector<int> timedCount_;  ///< per target: how many of its UAVs were on their last leg
+  /// Past this many breaks of its common time, a target's attack is not timed any more.
   static constexpr int kMaxTimingBreaks = 10;
+  /// Events up to this index hold an add_target (targetsToCome), 0 when none does.
+  size_t eventsBeforeLastTarget_ = 0;
   size_t nextEvent_ = 0;
   bool separated_ = false;  ///< the first plans were timed apart (separateByTiming)
   double time_ = 0.0;
