@@ -8,6 +8,7 @@
 #include "figure/heat_layer.h"
 #include "figure/overlay_placement.h"
 #include "render/palette.h"
+#include "sim/formatted.h"
 
 namespace uav::figure {
 namespace {
@@ -19,12 +20,6 @@ using render::LineStyle;
 using render::MarkerShape;
 using render::PointKm;
 using sim::Vec2;
-
-std::string format(const char* fmt, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, fmt, v);
-  return buf;
-}
 
 /// Fills one Scene from the world, layer by layer, remembering what it drew for the legend.
 class SceneBuilder {
@@ -173,7 +168,7 @@ class SceneBuilder {
     auto row = [&](std::string k, std::string v) {
       scene_.hud.rows.push_back({std::move(k), std::move(v)});
     };
-    row("time", format("%.0f s", w_.time()));
+    row("time", sim::formatted("%.0f s", w_.time()));
     const int cur = w_.currentTarget();
     int hits = 0;
     for (const sim::TargetState& t : w_.targets()) hits += t.hit ? 1 : 0;
@@ -182,17 +177,17 @@ class SceneBuilder {
     // The method is named for the others only: the paper's figures stay as they were.
     if (w_.scenario().planner.method != planner::Method::Paper)
       row("method", std::string(planner::toString(w_.scenario().planner.method)));
-    row("k", format("%.2f", w_.k()));
+    row("k", sim::formatted("%.2f", w_.k()));
     int replanned = 0;
     for (const sim::Replan& r : w_.recording().replans)
       replanned += (!r.initialOfLeg && r.plan.found()) ? 1 : 0;
     row("replans", std::to_string(replanned));
     if (const sim::Replan* p = w_.activePlan()) {
       row("last plan", "#" + std::to_string(p->id) + " " + std::string(sim::toString(p->reason)));
-      if (o_.hudTimings) row("planning", format("%.2f ms", p->planningMs));
+      if (o_.hudTimings) row("planning", sim::formatted("%.2f ms", p->planningMs));
     }
-    row("fuel", format("%.0f km", w_.distanceFlown()));
-    row("threat", format("%.1f", w_.flownCost().radar + w_.flownCost().sam));
+    row("fuel", sim::formatted("%.0f km", w_.distanceFlown()));
+    row("threat", sim::formatted("%.1f", w_.flownCost().radar + w_.flownCost().sam));
     if (w_.done()) row("outcome", std::string(sim::toString(w_.outcome())));
   }
 
@@ -294,7 +289,7 @@ render::Scene missionScene(const sim::World& world, const FigureOptions& options
   b.startPoint(world.scenario().uav.start);
   b.uav();
   b.destruction();
-  b.title("mission, t = " + format("%.0f s", world.time()));
+  b.title("mission, t = " + sim::formatted("%.0f s", world.time()));
   b.hud();
   return b.take();
 }

@@ -6,6 +6,7 @@
 #include "figure/field_layers.h"
 #include "figure/overlay_placement.h"
 #include "render/palette.h"
+#include "sim/formatted.h"
 
 namespace uav::figure {
 namespace {
@@ -15,12 +16,6 @@ using render::Color;
 using render::LegendEntry;
 using render::LineStyle;
 using render::MarkerShape;
-
-std::string format(const char* fmt, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, fmt, v);
-  return buf;
-}
 
 render::Polyline line(Color c, float width, LineStyle style) {
   render::Polyline l;
@@ -159,14 +154,14 @@ render::Scene teamScene(const team::TeamWorld& w, const FigureOptions& o) {
   if (!o.hidden.count(Layer::Title))
     scene.title = o.title.empty()
                       ? w.scenario().name + ": team of " + std::to_string(w.uavs().size()) +
-                            ", t = " + format("%.0f s", w.time())
+                            ", t = " + sim::formatted("%.0f s", w.time())
                       : o.title;
   scene.hud.show = o.hud;
   if (o.hud) {
     auto row = [&](std::string k, std::string v) {
       scene.hud.rows.push_back({std::move(k), std::move(v)});
     };
-    row("time", format("%.0f s", w.time()));
+    row("time", sim::formatted("%.0f s", w.time()));
     int hits = 0;
     for (const team::TeamTarget& t : w.targets()) hits += t.hit ? 1 : 0;
     row("hits", std::to_string(hits) + " of " + std::to_string(w.targets().size()));

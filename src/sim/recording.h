@@ -21,7 +21,8 @@ enum class ReplanReason {
   WeightChanged,
   ThreatChanged,
   Reallocated,
-  PathEnded
+  PathEnded,
+  Separation  ///< a team's UAV stepped aside of its plan to keep apart from another
 };
 std::string_view toString(ReplanReason r);
 

@@ -37,6 +37,8 @@ std::string_view toString(ReplanReason r) {
       return "reallocated";
     case ReplanReason::PathEnded:
       return "path_ended";
+    case ReplanReason::Separation:
+      return "separation";
   }
   return "unknown";
 }

@@ -32,9 +32,9 @@ Polyline circleAt(const Vec2& p, double h, double r, int side, Vec2& centre) {
 
 }  // namespace
 
-std::optional<HoldingPlace> cheapestHoldingPlace(const planner::Planner& planner,
-                                                 const Polyline& path, double radiusKm,
-                                                 double stepKm) {
+std::optional<HoldingPlace> cheapestHoldingPlace(
+    const planner::Planner& planner, const Polyline& path, double radiusKm, double stepKm,
+    const std::function<bool(const planner::Vec2& centre)>& acceptable) {
   std::optional<HoldingPlace> best;
   if (path.size() < 2 || !(radiusKm > 0.0) || !(stepKm > 0.0)) return best;
   // The places: every stepKm of arc length from the path's start, and its end.
@@ -62,6 +62,7 @@ std::optional<HoldingPlace> cheapestHoldingPlace(const planner::Planner& planner
       place.alongKm = at.along;
       place.side = side;
       place.circle = circleAt(at.point, at.heading, radiusKm, side, place.centre);
+      if (acceptable && !acceptable(place.centre)) continue;
       if (!planner::flyable(planner.field().battlefield, planner.threatIndex(), place.circle))
         continue;
       place.cost = planner::fineCost(planner.costModel(), place.circle, planner.costPieceLength())

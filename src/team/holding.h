@@ -2,6 +2,7 @@
 /// Where an early UAV flies its holding circles (arrival.h): at the place of its path where a
 /// circle of its turn radius, tangent to the path on either side, costs least by the paper's
 /// rule and keeps outside every kill zone and inside the battlefield.
+#include <functional>
 #include <optional>
 
 #include "planner/geometry.h"
@@ -21,9 +22,11 @@ struct HoldingPlace {
 };
 
 /// The cheapest place for one holding circle of `radiusKm` along `path`, tried every
-/// `stepKm` (and at the path's end), or nullopt when no place is safe.
-std::optional<HoldingPlace> cheapestHoldingPlace(const planner::Planner& planner,
-                                                 const planner::Polyline& path, double radiusKm,
-                                                 double stepKm = 10.0);
+/// `stepKm` (and at the path's end), or nullopt when no place is safe. With `acceptable`, only
+/// circles whose centre it accepts (the team's: clear of the other UAVs' ways).
+std::optional<HoldingPlace> cheapestHoldingPlace(
+    const planner::Planner& planner, const planner::Polyline& path, double radiusKm,
+    double stepKm = 10.0,
+    const std::function<bool(const planner::Vec2& centre)>& acceptable = nullptr);
 
 }  // namespace uav::team

@@ -7,11 +7,15 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "planner/fine_cost.h"
 #include "planner/leg_costs.h"
+#include "sim/formatted.h"
 #include "sim/threat_events.h"
 #include "team/arrival.h"
 #include "team/deconflict.h"
 #include "team/holding.h"
+#include "team/lateral.h"
+#include "team/path_along.h"
 #include "team/slot_allocation.h"
 
 namespace uav::team {
@@ -20,37 +24,11 @@ namespace {
 using sim::ReplanReason;
 using sim::ThreatEvent;
 
-/// The part of `path` from arc length `from` on.
-planner::Polyline remainingPath(const planner::Polyline& path, double from) {
-  planner::Polyline out;
-  double arc = 0.0;
-  for (size_t i = 1; i < path.size(); ++i) {
-    const double len = (path[i] - path[i - 1]).norm();
-    if (out.empty() && arc + len >= from) {
-      const double t = len > 0.0 ? (from - arc) / len : 0.0;
-      out.push_back(path[i - 1] + std::clamp(t, 0.0, 1.0) * (path[i] - path[i - 1]));
-    }
-    if (!out.empty()) out.push_back(path[i]);
-    arc += len;
-  }
-  if (out.empty() && !path.empty()) out.push_back(path.back());
-  return out;
-}
-
-/// The point at arc length `arc` along `path` (its end beyond it).
-Vec2 pointAlong(const planner::Polyline& path, double arc) {
-  for (size_t i = 1; i < path.size(); ++i) {
-    const double len = (path[i] - path[i - 1]).norm();
-    if (arc <= len) return path[i - 1] + (len > 0.0 ? arc / len : 0.0) * (path[i] - path[i - 1]);
-    arc -= len;
-  }
-  return path.empty() ? Vec2::Zero() : path.back();
-}
-
-std::string format(const char* fmt, double a) {
-  char buf[160];
-  std::snprintf(buf, sizeof buf, fmt, a);
-  return buf;
+/// The least distance of two predicted ways, sample by sample (the same times).
+double closestOf(const std::vector<Vec2>& a, const std::vector<Vec2>& b) {
+  double d = INFINITY;
+  for (size_t k = 0; k < a.size() && k < b.size(); ++k) d = std::min(d, (a[k] - b[k]).norm());
+  return d;
 }
 
 }  // namespace
@@ -427,6 +405,7 @@ void TeamWorld::replan(size_t u, ReplanReason reason) {
   uav.legStarted = true;
   uav.activePlanId = ok.id;
   uav.follower = sim::PathFollower(ok.plan.path);
+  uav.movingAside = false;
   uav.holdingCircles = 0;
   if (std::isnan(uav.flight.heading) && ok.plan.path.size() >= 2) {
     const Vec2 d = ok.plan.path[1] - ok.plan.path[0];
@@ -483,19 +462,23 @@ void TeamWorld::synchroniseAttacks(bool report) {
         if (timed[i]) uavs_[team[i]].speed = uavs_[team[i]].spec.maxSpeed;
       continue;
     }
-    // Arrivals staggered by the separation, within half the window where it allows: UAV i times
-    // its arrival as if its way were i separations longer, so it comes that much ahead of
-    // the common time (their ways often end on one approach; staggered, they keep apart).
+    // Arrivals staggered: UAV i times its arrival as if its way were i steps longer, so that it
+    // comes that much ahead of the common time (their ways often end on one approach; staggered,
+    // they keep apart). A step is twice the separation, for the drift of the flown ways from the
+    // timed ones, where three quarters of the window hold it; else what they hold, down to one
+    // separation; else the window is too short to stagger.
     const double sep = scenario_.team.minSeparationKm;
     double slowest = INFINITY;
     for (const Approach& a : approaches) slowest = std::min(slowest, a.minSpeed);
-    const double stagger = sep / slowest;
-    const double spread = stagger * static_cast<double>(approaches.size() - 1);
     double window = specs_[t].windowS;
-    if (spread <= window) {
+    const double gaps = static_cast<double>(approaches.size() - 1);
+    if (gaps > 0.0) {
+      const double fits = 0.75 * window * slowest / gaps;
+      double step = std::min(2.0 * sep, fits);
+      if (step < sep) step = sep * gaps / slowest <= window ? sep : 0.0;
       for (size_t i = 0; i < approaches.size(); ++i)
-        approaches[i].lengthKm += static_cast<double>(i) * sep;
-      window -= spread;
+        approaches[i].lengthKm += static_cast<double>(i) * step;
+      window -= step * gaps / slowest;
     }
     // The common time found before is kept while every UAV can still make it.
     Synchronised sync;
@@ -547,7 +530,12 @@ void TeamWorld::synchroniseAttacks(bool report) {
       uav.holdingAtKm = -1.0;
       if (uav.holdingCircles > 0) {
         const planner::Polyline rest = remainingPath(uav.follower.path(), uav.follower.progress());
-        if (auto place = cheapestHoldingPlace(*planner_, rest, uav.limits.turnRadius())) {
+        // Where the others' ways keep clear of its circle, if the path has such a place.
+        const double r = uav.limits.turnRadius();
+        auto clear = [&](const Vec2& centre) { return clearOfOtherWays(team[i], centre, r); };
+        auto place = cheapestHoldingPlace(*planner_, rest, r, 10.0, clear);
+        if (!place) place = cheapestHoldingPlace(*planner_, rest, r);
+        if (place) {
           uav.holdingAtKm = uav.follower.progress() + place->alongKm;
           uav.holdingSide = place->side;
         } else {
@@ -555,118 +543,6 @@ void TeamWorld::synchroniseAttacks(bool report) {
                                                      "'s holding circles before " + specs_[t].id +
                                                      ": it slows down only"});
           uav.holdingCircles = 0;
-        }
-      }
-    }
-  }
-}
-
-void TeamWorld::separateByTiming() {
-  // Once, when the UAVs have their first plans: the later UAVs in the team's order wait
-  // (holding circles where they are) until their way keeps clear of the earlier ones'.
-  const double minSep = scenario_.team.minSeparationKm;
-  if (minSep <= 0.0) return;
-  std::vector<size_t> who;
-  std::vector<PlannedFlight> flights;
-  for (size_t u = 0; u < uavs_.size(); ++u) {
-    const TeamUav& uav = uavs_[u];
-    if (!flying(u) || uav.activePlanId < 0) continue;
-    if (uav.holdingCircles > 0) continue;  // timed for a simultaneous attack
-    who.push_back(u);
-    flights.push_back({uav.follower.path(), uav.speed, 0.0});
-  }
-  if (flights.size() < 2) return;
-  const TimingResolution timing = deconflictByTiming(flights, minSep);
-  for (size_t i = 0; i < who.size(); ++i) {
-    TeamUav& uav = uavs_[who[i]];
-    if (timing.delaysS[i] <= 0.0) continue;
-    const double circle = 2.0 * std::numbers::pi * uav.limits.turnRadius();
-    uav.holdingCircles = static_cast<int>(std::ceil(timing.delaysS[i] * uav.speed / circle));
-    uav.holdingAtKm = -1.0;
-    uav.recording.events.push_back({time_, "UAV " + uav.spec.id + " waits " +
-                                               format("%.0f s", timing.delaysS[i]) +
-                                               " (holding circles) to keep its separation"});
-  }
-  for (size_t i : timing.unresolved) {
-    recording_.events.push_back(
-        {time_, "UAV " + uavs_[who[i]].spec.id +
-                    ": no wait keeps its predicted track clear of the UAVs before it"});
-  }
-}
-
-int TeamWorld::roomierSide(const TeamUav& uav) const {
-  const double r = uav.limits.turnRadius();
-  const Vec2 p = uav.flight.position;
-  const double h = uav.flight.heading;
-  const planner::Rect& b = scenario_.threats.battlefield;
-  int best = 1;
-  double bestRoom = -INFINITY;
-  for (int side : {1, -1}) {
-    const Vec2 c = p + side * r * Vec2(-std::sin(h), std::cos(h));
-    const double border =
-        std::min({c.x() - b.min.x(), b.max.x() - c.x(), c.y() - b.min.y(), b.max.y() - c.y()}) - r;
-    const double room = std::min(border, planner_->threatIndex().radarMargin(c, c) - r);
-    if (room > bestRoom) {
-      bestRoom = room;
-      best = side;
-    }
-  }
-  return best;
-}
-
-std::vector<Vec2> TeamWorld::predictedPositions(const TeamUav& uav, double delayS) const {
-  // Where it will be every kPredictStepS up to kPredictHorizonS: circling (its circle's
-  // centre, within one turn radius of where it is) for its wait, then along what is left of
-  // its plan at its speed.
-  std::vector<Vec2> out;
-  const bool moving = !uav.route.empty() && uav.activePlanId >= 0;
-  double wait = delayS + uav.holdingLeftKm / uav.speed;
-  if (uav.holdingCircles > 0 && uav.holdingAtKm < 0.0)
-    wait += uav.holdingCircles * 2.0 * std::numbers::pi * uav.limits.turnRadius() / uav.speed;
-  for (double t = 0.0; t <= kPredictHorizonS; t += kPredictStepS) {
-    if (!moving || t < wait) {
-      out.push_back(uav.flight.position);
-    } else {
-      out.push_back(
-          pointAlong(uav.follower.path(), uav.follower.progress() + (t - wait) * uav.speed));
-    }
-  }
-  return out;
-}
-
-void TeamWorld::keepApart() {
-  // Separation by timing, step by step: where two UAVs' predicted ways come closer than the
-  // separation (with room for a holding circle), one of them flies a holding circle now, the
-  // later one in the team's order if that keeps them apart, else the earlier one; a UAV timed
-  // for a simultaneous attack is not held. Where neither wait does, the conflict is recorded.
-  const double minSep = scenario_.team.minSeparationKm;
-  if (minSep <= 0.0) return;
-  std::vector<std::vector<Vec2>> ways(uavs_.size());
-  for (size_t u = 0; u < uavs_.size(); ++u)
-    if (flying(u)) ways[u] = predictedPositions(uavs_[u], 0.0);
-  auto closest = [](const std::vector<Vec2>& a, const std::vector<Vec2>& b) {
-    double d = INFINITY;
-    for (size_t k = 0; k < a.size() && k < b.size(); ++k) d = std::min(d, (a[k] - b[k]).norm());
-    return d;
-  };
-  for (size_t i = 0; i < uavs_.size(); ++i) {
-    for (size_t j = i + 1; j < uavs_.size(); ++j) {
-      if (!flying(i) || !flying(j)) continue;
-      const double room =
-          minSep + 2.0 * std::max(uavs_[i].limits.turnRadius(), uavs_[j].limits.turnRadius());
-      if (closest(ways[i], ways[j]) >= room) continue;
-      for (size_t held : {j, i}) {
-        TeamUav& h = uavs_[held];
-        const bool timed = !h.route.empty() && specs_[h.route.front()].requiredUavs > 1;
-        if (timed || h.route.empty() || h.holdingLeftKm > 0.0) continue;
-        const double circleS = 2.0 * std::numbers::pi * h.limits.turnRadius() / h.speed;
-        const std::vector<Vec2> waited = predictedPositions(h, circleS);
-        const std::vector<Vec2>& other = ways[held == i ? j : i];
-        if (closest(waited, other) >= room) {
-          h.holdingCircles = std::max(h.holdingCircles, 0) + 1;
-          h.holdingAtKm = -1.0;
-          ways[held] = waited;
-          break;
         }
       }
     }
@@ -700,11 +576,42 @@ void TeamWorld::flyCircle(TeamUav& uav, double distance) {
     if (margin < -tol) {
       const size_t u = static_cast<size_t>(&uav - uavs_.data());
       loseUav(u, UavStatus::Destroyed,
-              "UAV " + uav.spec.id +
-                  " flew into a kill zone while circling at t = " + format("%.0f s", time_));
+              "UAV " + uav.spec.id + " flew into a kill zone while circling at t = " +
+                  sim::formatted("%.0f s", time_));
       return;
     }
   }
+}
+
+double TeamWorld::flyAlong(size_t u, double distance) {
+  TeamUav& uav = uavs_[u];
+  const planner::CostModel model = planner_->costModel();
+  const double pieceLen = planner_->costPieceLength();
+  const planner::ThreatIndex& index = planner_->threatIndex();
+  const double tol = planner_->field().battlefield.tolerance();
+  bool destroyed = false;
+  const double flown = uav.follower.fly(
+      uav.flight, distance, uav.limits, index,
+      [&](const sim::FlightState& a, const sim::FlightState& b, double turn, double ds) {
+        const double margin = index.radarMargin(a.position, b.position);
+        uav.distanceFlown += ds;
+        planner::CostParts c = model.segment(a.position, b.position);
+        c.sam *= ds / pieceLen;
+        uav.flownCost += c;
+        uav.minRadarMargin = std::min(uav.minRadarMargin, margin);
+        if (ds > 1e-9) uav.maxTurnPerKm = std::max(uav.maxTurnPerKm, std::abs(turn) / ds);
+        uav.fineTrack.push_back({uav.fineTrack.back().timeS + ds / uav.speed, b.position});
+        if (margin < -tol && index.radarMargin(b.position, b.position) < -tol) {
+          destroyed = true;
+          return false;
+        }
+        return true;
+      });
+  if (destroyed)
+    loseUav(u, UavStatus::Destroyed,
+            "UAV " + uav.spec.id + " flew into a kill zone too close ahead to turn away from at " +
+                "t = " + sim::formatted("%.0f s", time_));
+  return flown;
 }
 
 void TeamWorld::fly(size_t u, double dt) {
@@ -716,6 +623,18 @@ void TeamWorld::fly(size_t u, double dt) {
   if (std::isnan(uav.flight.heading)) uav.flight.heading = 0.0;
   // Idle (no target for it now): circle at the turn limit, on the side with more room.
   if (uav.route.empty() || uav.activePlanId < 0) {
+    if (uav.movingAside && uav.route.empty()) {
+      // To its place aside first (team_world_separation.cpp), then circling there.
+      const double flown = flyAlong(u, distance);
+      if (!flying(u)) return;
+      distance -= flown;
+      if (uav.follower.finished() || uav.follower.trouble() != sim::FlightTrouble::None ||
+          flown <= 1e-12) {
+        uav.movingAside = false;
+        uav.idleSide = 0;
+      }
+      if (distance <= 1e-12) return;
+    }
     if (uav.idleSide == 0) uav.idleSide = roomierSide(uav);
     uav.holdingSide = uav.idleSide;
     uav.holdingLeftKm = 0.0;
@@ -742,37 +661,9 @@ void TeamWorld::fly(size_t u, double dt) {
     if (uav.holdingCircles > 0 && uav.holdingAtKm > uav.follower.progress())
       piece =
           std::min(piece, std::max(uav.limits.subStep, uav.holdingAtKm - uav.follower.progress()));
-    const planner::CostModel model = planner_->costModel();
-    const double pieceLen = planner_->costPieceLength();
-    const planner::ThreatIndex& index = planner_->threatIndex();
-    const double tol = planner_->field().battlefield.tolerance();
-    bool destroyed = false;
-    const double flown = uav.follower.fly(
-        uav.flight, piece, uav.limits, index,
-        [&](const sim::FlightState& a, const sim::FlightState& b, double turn, double ds) {
-          const double margin = index.radarMargin(a.position, b.position);
-          uav.distanceFlown += ds;
-          planner::CostParts c = model.segment(a.position, b.position);
-          c.sam *= ds / pieceLen;
-          uav.flownCost += c;
-          uav.minRadarMargin = std::min(uav.minRadarMargin, margin);
-          if (ds > 1e-9) uav.maxTurnPerKm = std::max(uav.maxTurnPerKm, std::abs(turn) / ds);
-          uav.fineTrack.push_back({uav.fineTrack.back().timeS + ds / uav.speed, b.position});
-          if (margin < -tol && index.radarMargin(b.position, b.position) < -tol) {
-            destroyed = true;
-            return false;
-          }
-          return true;
-        });
+    const double flown = flyAlong(u, piece);
     distance -= piece;
-    if (destroyed) {
-      loseUav(u, UavStatus::Destroyed,
-              "UAV " + uav.spec.id +
-                  " flew into a kill zone too close ahead to turn away from at "
-                  "t = " +
-                  format("%.0f s", time_));
-      return;
-    }
+    if (!flying(u)) return;  // destroyed
     if (uav.follower.trouble() != sim::FlightTrouble::None) {
       loseUav(u, UavStatus::Stuck,
               "UAV " + uav.spec.id + " could not follow its path to " +
@@ -912,7 +803,8 @@ bool TeamWorld::leaveIfNothingLeft(TeamUav& uav) {
     return false;
   if (targetsToCome()) return false;
   uav.status = UavStatus::Done;
-  uav.statusReason = "nothing left to attack: it left the field at t = " + format("%.0f s", time_);
+  uav.statusReason =
+      "nothing left to attack: it left the field at t = " + sim::formatted("%.0f s", time_);
   uav.recording.events.push_back({time_, uav.statusReason});
   uav.activePlanId = -1;
   return true;
@@ -925,6 +817,295 @@ bool TeamWorld::targetsToCome() const {
 void TeamWorld::finish(TeamOutcome o, std::string reason) {
   outcome_ = o;
   recording_.outcomeReason = std::move(reason);
+}
+
+// The team's separation (docs/teams.md, "Separation"): by timing first (holding circles), then
+// by a change of way (a UAV with nothing to attack moves aside; one on its way steps aside of its
+// plan), every step over the ways predicted two minutes ahead. What nothing resolves is recorded;
+// the flown tracks are checked afterwards (TeamWorld::separation), never assumed.
+
+void TeamWorld::separateByTiming() {
+  // Once, when the UAVs have their first plans: the later UAVs in the team's order wait
+  // (holding circles where they are) until their way keeps clear of the earlier ones'.
+  const double minSep = scenario_.team.minSeparationKm;
+  if (minSep <= 0.0) return;
+  std::vector<size_t> who;
+  std::vector<PlannedFlight> flights;
+  for (size_t u = 0; u < uavs_.size(); ++u) {
+    const TeamUav& uav = uavs_[u];
+    if (!flying(u) || uav.activePlanId < 0) continue;
+    if (uav.holdingCircles > 0) continue;  // timed for a simultaneous attack
+    who.push_back(u);
+    flights.push_back({uav.follower.path(), uav.speed, 0.0});
+  }
+  if (flights.size() < 2) return;
+  const TimingResolution timing = deconflictByTiming(flights, minSep);
+  for (size_t i = 0; i < who.size(); ++i) {
+    TeamUav& uav = uavs_[who[i]];
+    if (timing.delaysS[i] <= 0.0) continue;
+    const double circle = 2.0 * std::numbers::pi * uav.limits.turnRadius();
+    uav.holdingCircles = static_cast<int>(std::ceil(timing.delaysS[i] * uav.speed / circle));
+    uav.holdingAtKm = -1.0;
+    uav.recording.events.push_back({time_, "UAV " + uav.spec.id + " waits " +
+                                               sim::formatted("%.0f s", timing.delaysS[i]) +
+                                               " (holding circles) to keep its separation"});
+  }
+  for (size_t i : timing.unresolved) {
+    recording_.events.push_back(
+        {time_, "UAV " + uavs_[who[i]].spec.id +
+                    ": no wait keeps its predicted track clear of the UAVs before it"});
+  }
+}
+
+int TeamWorld::roomierSide(const TeamUav& uav) const {
+  const double r = uav.limits.turnRadius();
+  const Vec2 p = uav.flight.position;
+  const double h = uav.flight.heading;
+  const planner::Rect& b = scenario_.threats.battlefield;
+  int best = 1;
+  double bestRoom = -INFINITY;
+  for (int side : {1, -1}) {
+    const Vec2 c = p + side * r * Vec2(-std::sin(h), std::cos(h));
+    const double border =
+        std::min({c.x() - b.min.x(), b.max.x() - c.x(), c.y() - b.min.y(), b.max.y() - c.y()}) - r;
+    const double room = std::min(border, planner_->threatIndex().radarMargin(c, c) - r);
+    if (room > bestRoom) {
+      bestRoom = room;
+      best = side;
+    }
+  }
+  return best;
+}
+
+std::vector<Vec2> TeamWorld::predictedPositions(const TeamUav& uav, double delayS,
+                                                const planner::Polyline* path) const {
+  // Where it will be every kPredictStepS up to kPredictHorizonS: circling (its circle's
+  // centre, within one turn radius of where it is) for its wait, then along what is left of
+  // its plan (or its way aside, or the path given) at its speed, circling again where its
+  // holding circles ahead are placed.
+  std::vector<Vec2> out;
+  const bool onPlan = !uav.route.empty() && uav.activePlanId >= 0;
+  const bool aside = uav.route.empty() && uav.movingAside;
+  const bool moving = onPlan || aside || path != nullptr;
+  const planner::Polyline& way = path != nullptr ? *path : uav.follower.path();
+  const double from = path != nullptr ? 0.0 : uav.follower.progress();
+  const double circlesS =
+      uav.holdingCircles * 2.0 * std::numbers::pi * uav.limits.turnRadius() / uav.speed;
+  double wait = delayS + uav.holdingLeftKm / uav.speed;
+  double holdAheadKm = -1.0;  // where along the way the circles ahead start
+  if (uav.holdingCircles > 0 && uav.holdingAtKm < 0.0) wait += circlesS;
+  if (uav.holdingCircles > 0 && uav.holdingAtKm >= from && path == nullptr)
+    holdAheadKm = uav.holdingAtKm - from;
+  for (double t = 0.0; t <= kPredictHorizonS; t += kPredictStepS) {
+    if (!moving || t < wait) {
+      out.push_back(uav.flight.position);
+      continue;
+    }
+    double along = (t - wait) * uav.speed;
+    if (holdAheadKm >= 0.0 && along > holdAheadKm)
+      along = std::max(holdAheadKm, along - circlesS * uav.speed);
+    out.push_back(pointAlong(way, from + along));
+  }
+  return out;
+}
+
+void TeamWorld::keepApart() {
+  // Where two UAVs' predicted ways come closer than the separation (with room for a holding
+  // circle): a UAV with nothing to attack moves aside; else one of them flies a holding circle
+  // now, the later one in the team's order if that keeps them apart, else the earlier one (a
+  // UAV timed for a simultaneous attack is not held); else one steps aside of its plan, one not
+  // timed first. Where none of it does, the conflict is recorded.
+  const double minSep = scenario_.team.minSeparationKm;
+  if (minSep <= 0.0) return;
+  const size_t n = uavs_.size();
+  if (conflictReportedS_.size() != n * n) conflictReportedS_.assign(n * n, -INFINITY);
+  std::vector<std::vector<Vec2>> ways(n);
+  for (size_t u = 0; u < n; ++u)
+    if (flying(u)) ways[u] = predictedPositions(uavs_[u], 0.0);
+  auto timed = [&](size_t u) {
+    const TeamUav& h = uavs_[u];
+    return !h.route.empty() && specs_[h.route.front()].requiredUavs > 1;
+  };
+  for (size_t i = 0; i < n; ++i) {
+    for (size_t j = i + 1; j < n; ++j) {
+      if (!flying(i) || !flying(j)) continue;
+      const double room =
+          minSep + 2.0 * std::max(uavs_[i].limits.turnRadius(), uavs_[j].limits.turnRadius());
+      if (closestOf(ways[i], ways[j]) >= room) continue;
+      bool resolved = false;
+      for (size_t idle : {j, i}) {
+        if (resolved || !uavs_[idle].route.empty() || !moveAside(idle, ways, room)) continue;
+        ways[idle] = predictedPositions(uavs_[idle], 0.0);
+        resolved = closestOf(ways[i], ways[j]) >= room;
+      }
+      for (size_t held : {j, i}) {
+        if (resolved) break;
+        TeamUav& h = uavs_[held];
+        if (timed(held) || h.route.empty() || h.holdingLeftKm > 0.0) continue;
+        const double circleS = 2.0 * std::numbers::pi * h.limits.turnRadius() / h.speed;
+        const std::vector<Vec2> waited = predictedPositions(h, circleS);
+        if (closestOf(waited, ways[held == i ? j : i]) >= room) {
+          h.holdingCircles = std::max(h.holdingCircles, 0) + 1;
+          h.holdingAtKm = -1.0;
+          ways[held] = waited;
+          resolved = true;
+        }
+      }
+      // A UAV timed for a simultaneous attack keeps its approach: it steps aside only where it
+      // is back on its way well before the target (its timing is set again every step).
+      const bool jFirst = !timed(j) || timed(i);
+      for (size_t stepper : {jFirst ? j : i, jFirst ? i : j}) {
+        if (resolved || !sidestep(stepper, ways, room, timed(stepper))) continue;
+        ways[stepper] = predictedPositions(uavs_[stepper], 0.0);
+        resolved = closestOf(ways[i], ways[j]) >= room;
+      }
+      double& reported = conflictReportedS_[i * n + j];
+      if (!resolved && time_ - reported >= kConflictReportEveryS) {
+        reported = time_;
+        recording_.events.push_back(
+            {time_, "UAVs " + uavs_[i].spec.id + " and " + uavs_[j].spec.id +
+                        " are predicted within " +
+                        sim::formatted("%.1f km", closestOf(ways[i], ways[j])) +
+                        " of each other in the next 120 s: no wait, place aside or step aside "
+                        "keeps them apart"});
+      }
+    }
+  }
+}
+
+bool TeamWorld::clearOfOtherWays(size_t u, const Vec2& centre, double radiusKm) const {
+  const double minSep = scenario_.team.minSeparationKm;
+  if (minSep <= 0.0) return true;
+  for (size_t o = 0; o < uavs_.size(); ++o) {
+    if (o == u || !flying(o)) continue;
+    const double reach = minSep + radiusKm + 2.0 * uavs_[o].limits.turnRadius();
+    for (const Vec2& p : predictedPositions(uavs_[o], 0.0))
+      if ((p - centre).norm() < reach) return false;
+  }
+  return true;
+}
+
+bool TeamWorld::moveAside(size_t u, const std::vector<std::vector<Vec2>>& ways, double roomKm) {
+  // The nearest place, least turn first, whose straight way there and circle keep clear of the
+  // kill zones and the borders and whose predicted way keeps roomKm plus a turn radius from
+  // every other UAV's; else the place that keeps farthest, when that is better than staying.
+  TeamUav& uav = uavs_[u];
+  if (time_ - uav.lastSidestepS < kSidestepEveryS) return false;
+  const double r = uav.limits.turnRadius();
+  const planner::Rect& b = scenario_.threats.battlefield;
+  const planner::ThreatIndex& index = planner_->threatIndex();
+  auto clearOfOthers = [&](const std::vector<Vec2>& mine) {
+    double d = INFINITY;
+    for (size_t o = 0; o < uavs_.size(); ++o)
+      if (o != u && flying(o)) d = std::min(d, closestOf(mine, ways[o]));
+    return d;
+  };
+  const double reach = roomKm + 2.0 * r;
+  double best = clearOfOthers(ways[u]) + 1e-6;
+  std::optional<Vec2> place;
+  const Vec2 p = uav.flight.position;
+  for (const Vec2& c : asidePlaces(p, uav.flight.heading, {reach, 2.0 * reach, 4.0 * reach}, 16)) {
+    if (c.x() < b.min.x() + 2.0 * r || c.x() > b.max.x() - 2.0 * r || c.y() < b.min.y() + 2.0 * r ||
+        c.y() > b.max.y() - 2.0 * r)
+      continue;
+    if (index.radarMargin(c, c) < 2.0 * r || index.radarMargin(p, c) < r) continue;
+    const planner::Polyline way{p, c};
+    const double clear = clearOfOthers(predictedPositions(uav, 0.0, &way));
+    if (clear > best) {
+      best = clear;
+      place = c;
+      if (clear >= roomKm + r) break;
+    }
+  }
+  if (!place) return false;
+  uav.follower = sim::PathFollower(planner::Polyline{p, *place});
+  uav.movingAside = true;
+  uav.idleSide = 0;
+  uav.lastSidestepS = time_;
+  uav.recording.events.push_back({time_, "UAV " + uav.spec.id + " moves aside to (" +
+                                             sim::formatted("%.1f", place->x()) + ", " +
+                                             sim::formatted("%.1f", place->y()) +
+                                             ") km to keep clear of the others' ways"});
+  return true;
+}
+
+bool TeamWorld::sidestep(size_t u, const std::vector<std::vector<Vec2>>& ways, double roomKm,
+                         bool keepApproach) {
+  TeamUav& uav = uavs_[u];
+  if (uav.route.empty() || uav.activePlanId < 0 || uav.pendingReplan || uav.holdingLeftKm > 0.0 ||
+      uav.holdingCircles > 0 || time_ - uav.lastSidestepS < kSidestepEveryS)
+    return false;
+  // Its closest predicted approach to another UAV: where, and to whom.
+  size_t other = uavs_.size(), at = 0;
+  double closest = INFINITY;
+  for (size_t o = 0; o < uavs_.size(); ++o) {
+    if (o == u || !flying(o)) continue;
+    for (size_t k = 0; k < ways[u].size() && k < ways[o].size(); ++k) {
+      const double d = (ways[u][k] - ways[o][k]).norm();
+      if (d < closest) {
+        closest = d;
+        other = o;
+        at = k;
+      }
+    }
+  }
+  if (other == uavs_.size() || closest >= roomKm) return false;
+  const planner::Polyline& path = uav.follower.path();
+  const double atKm = std::min(uav.follower.progress() + at * kPredictStepS * uav.speed,
+                               planner::polylineLength(path));
+  const Vec2 d = directionAlong(path, atKm);
+  const int away = (ways[u][at] - ways[other][at]).dot(Vec2(-d.y(), d.x())) >= 0.0 ? 1 : -1;
+  const sim::Replan& active = uav.recording.replans[uav.activePlanId];
+  const double r = uav.limits.turnRadius();
+  const planner::CostModel model = planner_->costModel();
+  const double pieceLen = planner_->costPieceLength();
+  const double length = planner::polylineLength(path);
+  for (int side : {away, -away}) {
+    for (double offset : {roomKm, 2.0 * roomKm}) {
+      if (keepApproach && atKm + 2.0 * offset > length - uav.spec.hitRadius - roomKm) continue;
+      planner::Plan plan;
+      plan.method = active.plan.method;
+      plan.k = active.plan.k;
+      planner::PlanPart part;
+      part.kind = planner::PlanPart::Kind::Path;
+      part.points =
+          sidestepPath(path, uav.flight.position, uav.follower.progress(), atKm, side, offset);
+      part.cost = planner::fineCost(model, part.points, pieceLen);
+      plan.parts.push_back(std::move(part));
+      planner::finishPlan(planner_->field(), plan, &planner_->threatIndex());
+      // Clear of the kill zones by a turn radius (the turns aside are flown at the limit), or
+      // as clear as the plan it replaces.
+      if (!plan.found() || plan.minRadarMargin < std::min(r, active.plan.minRadarMargin)) continue;
+      const std::vector<Vec2> mine = predictedPositions(uav, 0.0, &plan.path);
+      bool clear = true;
+      for (size_t o = 0; o < uavs_.size() && clear; ++o) {
+        if (o == u || !flying(o)) continue;
+        const double before = closestOf(ways[u], ways[o]);
+        clear = closestOf(mine, ways[o]) >= (o == other ? roomKm : std::min(roomKm, before));
+      }
+      if (!clear) continue;
+      planner::addFineCost(model, pieceLen, plan);
+      sim::Replan step;
+      step.id = static_cast<int>(uav.recording.replans.size());
+      step.time = time_;
+      step.reason = sim::ReplanReason::Separation;
+      step.target = active.target;
+      step.initialOfLeg = false;
+      step.from = uav.flight.position;
+      step.goal = active.goal;
+      step.plan = std::move(plan);
+      uav.recording.replans.push_back(std::move(step));
+      const sim::Replan& made = uav.recording.replans.back();
+      uav.activePlanId = made.id;
+      uav.follower = sim::PathFollower(made.plan.path);
+      uav.lastSidestepS = time_;
+      uav.recording.events.push_back(
+          {time_, "UAV " + uav.spec.id + " steps " + sim::formatted("%.1f km", offset) +
+                      " aside of its plan to keep clear of UAV " + uavs_[other].spec.id});
+      return true;
+    }
+  }
+  return false;
 }
 
 SeparationReport TeamWorld::separation() const {

@@ -92,8 +92,12 @@ struct TeamUav {
   int holdingSide = 1;
   int idleSide = 0;            ///< the side it circles on with nothing to fly (0: not circling)
   double holdingLeftKm = 0.0;  ///< of the circle being flown
-  sim::Recording recording;    ///< its own track, plans, hits and events
-  TimedTrack fineTrack;        ///< every sub-step, for the separation check
+  /// With nothing to attack: flying the follower's path to a place aside, clear of the others'
+  /// ways (TeamWorld::moveAside), rather than circling where it is.
+  bool movingAside = false;
+  double lastSidestepS = -INFINITY;  ///< when it last stepped aside of its plan
+  sim::Recording recording;          ///< its own track, plans, hits and events
+  TimedTrack fineTrack;              ///< every sub-step, for the separation check
   double distanceFlown = 0.0;
   planner::CostParts flownCost;
   double minRadarMargin = INFINITY;
@@ -148,12 +152,33 @@ class TeamWorld {
   /// records an attack that cannot be timed (once, when something changed).
   void synchroniseAttacks(bool report);
   void separateByTiming();
-  /// Holds a UAV for a circle where two predicted ways would come too close (every step).
+  /// Every step, where two predicted ways would come too close: a UAV with nothing to attack
+  /// moves aside, else one of them holds for a circle, else one steps aside of its plan; what
+  /// none of it resolves is recorded.
   void keepApart();
-  /// Its predicted positions over the next kPredictHorizonS, waiting `delayS` first.
-  std::vector<Vec2> predictedPositions(const TeamUav& uav, double delayS) const;
+  /// Its predicted positions every kPredictStepS over the next kPredictHorizonS, waiting
+  /// `delayS` first; along `path` instead of what is left of its own, when given.
+  std::vector<Vec2> predictedPositions(const TeamUav& uav, double delayS,
+                                       const planner::Polyline* path = nullptr) const;
   static constexpr double kPredictHorizonS = 120.0;
   static constexpr double kPredictStepS = 2.0;
+  /// True when no other UAV's predicted way comes within the separation and `radiusKm` plus
+  /// its own turn circle of `centre` (a place for UAV u to circle at).
+  bool clearOfOtherWays(size_t u, const Vec2& centre, double radiusKm) const;
+  /// UAV u (nothing to attack) flies to the nearest place aside whose way keeps `roomKm` from
+  /// the others' predicted `ways`; true when it found one.
+  bool moveAside(size_t u, const std::vector<std::vector<Vec2>>& ways, double roomKm);
+  /// UAV u (on its way) changes its plan to pass the point of its closest approach to another
+  /// `roomKm` aside, when that is clear of the kill zones and of every other way (a replan of
+  /// reason `separation`); true when it did. With `keepApproach`, only where it is back on its
+  /// plan well before the plan's end.
+  bool sidestep(size_t u, const std::vector<std::vector<Vec2>>& ways, double roomKm,
+                bool keepApproach);
+  /// At most one sidestep per UAV in this time, s: a new one waits for the last to be flown.
+  static constexpr double kSidestepEveryS = 30.0;
+  /// Unresolved conflicts are recorded once per pair in this time, s.
+  static constexpr double kConflictReportEveryS = 60.0;
+  std::vector<double> conflictReportedS_;  ///< per pair (i * n + j), when last recorded
   /// The way UAV `uav` has left to `target` of its route, km: what is left of its plan and
   /// holding circle, then straight between the targets before it (a lower bound).
   double wayLeft(const TeamUav& uav, int target) const;
@@ -161,6 +186,10 @@ class TeamWorld {
   bool planIfNeeded(size_t u);
   void replan(size_t u, sim::ReplanReason reason);
   void fly(size_t u, double dt);
+  /// Flies up to `distance` km along its follower's path, recording every sub-step; returns
+  /// the distance flown. A UAV that flew into a kill zone is destroyed (out of the air); one
+  /// its turn limit stopped has the follower's trouble set.
+  double flyAlong(size_t u, double distance);
   /// Flies `distance` km on its holding circle (uav.holdingSide) at the turn limit.
   void flyCircle(TeamUav& uav, double distance);
   /// The side (+1 left, -1 right) whose turn circle keeps farther from borders and kill zones.

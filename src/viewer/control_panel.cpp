@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <string>
 
+#include "sim/formatted.h"
+
 namespace uav::viewer {
 namespace {
 
@@ -23,12 +25,6 @@ void statusRow(const char* key, const std::string& value, float column) {
   ImGui::TextDisabled("%s", key);
   ImGui::SameLine(column);
   ImGui::TextUnformatted(value.c_str());
-}
-
-std::string fmt(const char* format, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, format, v);
-  return buf;
 }
 
 void disabledWrapped(const std::string& text) {
@@ -92,19 +88,23 @@ void ControlPanel::draw(Viewer& viewer, const FrameStats& stats) {
   {  // (a jump below replaces the world: no reference to it outlives this block)
     const sim::World& w = viewer.world();
     // --- status ----------------------------------------------------------------------------
-    statusRow("time", fmt("%.0f s", w.time()) + fmt(" of %.0f s", viewer.scenario().sim.timeLimit),
+    statusRow("time",
+              sim::formatted("%.0f s", w.time()) +
+                  sim::formatted(" of %.0f s", viewer.scenario().sim.timeLimit),
               column);
     statusRow("outcome", std::string(sim::toString(w.outcome())), column);
     std::string replans = std::to_string(replanCount(w));
     if (const sim::Replan* p = w.activePlan()) {
       replans += ", last #" + std::to_string(p->id) + " " + std::string(sim::toString(p->reason));
       statusRow("replans", replans, column);
-      statusRow("planning", fmt("%.2f ms", p->planningMs), column);
+      statusRow("planning", sim::formatted("%.2f ms", p->planningMs), column);
     } else {
       statusRow("replans", replans, column);
     }
     if (stats.frameMs > 0.0) {
-      statusRow("frame", fmt("%.1f ms", stats.frameMs) + fmt(", render %.1f", stats.renderMs),
+      statusRow("frame",
+                sim::formatted("%.1f ms", stats.frameMs) +
+                    sim::formatted(", render %.1f", stats.renderMs),
                 column);
     }
   }

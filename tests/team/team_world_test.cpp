@@ -199,6 +199,44 @@ TEST(TeamWorld, CrossingRoutesKeepTheirSeparationByTiming) {
   EXPECT_LT(free.separation().minimumKm, 5.0);
 }
 
+/// A fast UAV whose way to the one target passes where a slow one with nothing to attack
+/// circles (the slow one waits for a target still to come, so it does not leave).
+sim::Scenario idleUavInTheWay(double minSeparationKm) {
+  const std::string json = R"({
+    "name": "idle-in-the-way", "battlefield": {"min_km": [0, 0], "max_km": [200, 200]},
+    "uavs": [
+      {"id": "FAST", "start_km": [20, 100], "heading_deg": 0, "speed_km_s": 0.4,
+       "max_turn_deg_per_km": 60, "hit_radius_km": 2},
+      {"id": "SLOW", "start_km": [100, 100], "heading_deg": 90, "speed_km_s": 0.1,
+       "max_turn_deg_per_km": 60, "hit_radius_km": 2}],
+    "team": {"objective": "makespan", "min_separation_km": )" +
+                           std::to_string(minSeparationKm) + R"(},
+    "threats": {"radars": [{"id": "R1", "position_km": [100, 20], "kill_radius_km": 5}]},
+    "targets": [{"id": "T1", "position_km": [180, 100]}],
+    "events": [{"at_s": 3000, "type": "add_target",
+                "target": {"id": "T2", "position_km": [100, 170]}}],
+    "sim": {"dt_s": 2, "time_limit_s": 20000}})";
+  return sim::parseScenario(json, "idle-in-the-way.json");
+}
+
+TEST(TeamWorld, AUavWithNothingToAttackMovesAsideOfAnothersWay) {
+  TeamWorld w(idleUavInTheWay(3.0));
+  EXPECT_EQ(w.run(), TeamOutcome::AllTargetsHit);
+  expectSafeAndWithinLimits(w);
+  // FAST takes T1 (the makespan's choice); SLOW, circling on FAST's way, moved aside of it.
+  EXPECT_EQ(uavNamed(w, "FAST").recording.hits.front().target, 0);
+  const auto& events = uavNamed(w, "SLOW").recording.events;
+  EXPECT_TRUE(std::any_of(events.begin(), events.end(), [](const sim::EventRecord& e) {
+    return e.description.find("moves aside") != std::string::npos;
+  }));
+  EXPECT_GE(w.separation().minimumKm, 3.0);
+  EXPECT_TRUE(w.separation().conflicts.empty());
+  // Without a separation wanted, SLOW stays where it circles and FAST flies by within 3 km.
+  TeamWorld free(idleUavInTheWay(0.0));
+  free.run();
+  EXPECT_LT(free.separation().minimumKm, 3.0);
+}
+
 TEST(TeamWorld, AOneUavFileWithATeamObjectIsATeamOfOne) {
   sim::Scenario sc = sim::loadScenario("scenarios/paper-fig4.json");
   EXPECT_FALSE(sc.isTeam);
