@@ -20,6 +20,7 @@ add_executable(uavsim
   option_checks.cpp
   render_options.cpp
   run_team.cpp
+  team_export.cpp
 )
 target_link_libraries(uavsim PRIVATE uavsim_geo uavsim_campaign uavsim_viewer uavsim_figure uavsim_sim uavsim_team uavsim_planner CLI11::CLI11 nlohmann_json::nlohmann_json uavsim_version uavsim_options)
 uavsim_sanitizer_defaults(uavsim)

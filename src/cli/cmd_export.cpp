@@ -1,12 +1,14 @@
-// `uavsim export RUNDIR --format geojson|kml|qgc-plan --out FILE`: a run for GIS and autopilot
-// tools (docs/export.md); `uavsim import-threats FILE.geojson --origin LAT,LON`: a GIS layer of
-// points into a scenario's "threats".
+// `uavsim export RUNDIR --format geojson|kml|qgc-plan --out FILE`: a run (a lone UAV's or a
+// team's) for GIS and autopilot tools (docs/export.md); `uavsim import-threats FILE.geojson
+// --origin LAT,LON`: a GIS layer of points into a scenario's "threats".
 #include <cstdio>
 #include <iostream>
 
 #include "cli/commands.h"
 #include "cli/export_options.h"
 #include "cli/option_checks.h"
+#include "cli/team_export.h"
+#include "geo/team_record.h"
 #include "geo/threat_import.h"
 #include "io/atomic_file.h"
 
@@ -26,10 +28,20 @@ Runner addExportCommand(CLI::App& app) {
   cmd->add_option("--format", opt->request.format, "geojson, kml or qgc-plan")
       ->required()
       ->check(CLI::IsMember(exportFormats()));
-  addPathOption(*cmd, "--out", opt->request.out, "Output file")->required();
+  addPathOption(*cmd, "--out", opt->request.out,
+                "Output file (a team's qgc-plan: a folder, one ID.plan per UAV)")
+      ->required();
   opt->options.add(*cmd);
   return [opt]() {
+    // A team's run folder exports every UAV; its qgc-plan is a folder of a .plan per UAV.
+    const bool team = geo::isTeamRunFolder(opt->runDir);
+    opt->request.folder = team && opt->request.format == "qgc-plan";
     checkExportPaths(opt->runDir, {opt->request}, {}, "--out");
+    if (team) {
+      for (const std::string& line : exportTeamRun(opt->runDir, opt->request, opt->options))
+        std::cout << line << "\n";
+      return int(kOk);
+    }
     std::cout << exportRun(opt->runDir, opt->request, opt->options) << "\n";
     return int(kOk);
   };

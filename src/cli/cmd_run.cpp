@@ -106,7 +106,8 @@ Runner addRunCommand(CLI::App& app) {
   addMethodOption(*cmd, opt->method);
   cmd->add_option("--export", opt->exports,
                   "FORMAT=FILE (geojson, kml, qgc-plan), repeatable: export the run when it ends "
-                  "(the scenario needs geo; docs/export.md)");
+                  "(the scenario needs geo; a team's qgc-plan=DIR writes DIR/ID.plan per UAV; "
+                  "docs/export.md)");
   opt->exportOptions.add(*cmd);
   cmd->add_flag("--force", opt->force,
                 "Run into a --out folder that holds another run's files, removing them first "
@@ -124,11 +125,13 @@ Runner addRunCommand(CLI::App& app) {
       throw io::InputError({opt->scenario + ": geo: missing: --export needs the scenario's "
                                             "geo origin, \"geo\": {\"origin_deg\": [LAT, LON]} "
                                             "(docs/scenario-format.md)"});
-    if (!scenario.isTeam)
-      checkExportPaths(
-          opt->out, exports,
-          {{"the --video file", opt->video}, {"the scenario file being run", opt->scenario}},
-          "--export");
+    // A team exports one QGroundControl .plan per UAV: its qgc-plan=DIR writes DIR/ID.plan.
+    if (scenario.isTeam)
+      for (ExportRequest& e : exports) e.folder = e.format == "qgc-plan";
+    checkExportPaths(
+        opt->out, exports,
+        {{"the --video file", opt->video}, {"the scenario file being run", opt->scenario}},
+        "--export");
     figure::RunRenderOptions ro;
     opt->draw.resolve(scenario.render, ro.width, ro.height, ro.figure);
     if (!opt->video.empty()) {
@@ -147,27 +150,12 @@ Runner addRunCommand(CLI::App& app) {
     const bool drawing = ro.frames || !ro.video.empty();
     ro.progress = drawing && (opt->progress || (!opt->quiet && isatty(STDERR_FILENO)));
     if (scenario.isTeam) {
-      // A team's run (docs/teams.md): its record, figure, frames and video; export follows.
-      // A team exports one QGroundControl .plan per UAV: qgc-plan=DIR writes DIR/ID.plan.
-      std::vector<std::string> planDirs;
-      for (const ExportRequest& e : exports) {
-        std::error_code ec;
-        if (e.format != "qgc-plan")
-          throw CLI::ValidationError("--export", e.format + ": not yet for a team's scenario (" +
-                                                     opt->scenario +
-                                                     " has uavs or team keys); qgc-plan=DIR "
-                                                     "writes a .plan per UAV into DIR");
-        if (std::filesystem::is_regular_file(e.out, ec))
-          throw CLI::ValidationError("--export", "qgc-plan=" + e.out +
-                                                     ": a team's plans go into a folder (one "
-                                                     ".plan per UAV), and that is a file");
-        planDirs.push_back(e.out);
-      }
+      // A team's run (docs/teams.md): its record, figure, frames and video; exports follow.
       io::ensureDirectory(opt->out);
       const io::RunFolderLock lock(opt->out);
       takeOverRunFolder(opt->out, opt->force);
       return runTeam(std::move(scenario), {opt->scenario, scenarioText, opt->out, opt->quiet, ro,
-                                           planDirs, opt->exportOptions});
+                                           exports, opt->exportOptions});
     }
     sim::World world(std::move(scenario));
 

@@ -61,8 +61,14 @@ void checkExportPaths(const std::string& runDir, const std::vector<ExportRequest
     const std::string named = option == "--export" ? "\"" + r.format + "=" + r.out + "\"" : r.out;
     const fs::path file = resolved(r.out);
     std::error_code ec;
-    if (file == dir || fs::is_directory(file, ec))
+    if (r.folder) {
+      if (fs::is_regular_file(file, ec))
+        throw CLI::ValidationError(option, named +
+                                               ": a team's plans go into a folder (one .plan per "
+                                               "UAV), and that is a file");
+    } else if (file == dir || fs::is_directory(file, ec)) {
       throw CLI::ValidationError(option, named + " is a folder, expected a file");
+    }
     const std::string record = recordFileAt(dir, file);
     if (!record.empty())
       throw CLI::ValidationError(option, named + " would replace the run's " + record + " in " +
@@ -82,13 +88,17 @@ void checkExportPaths(const std::string& runDir, const std::vector<ExportRequest
   }
 }
 
-std::string exportRun(const std::string& runDir, const ExportRequest& request,
-                      const ExportOptions& options) {
-  const geo::RunRecord run = geo::loadRunRecord(runDir);
-  if (!run.scenario.geo)
+void requireGeoOrigin(const sim::Scenario& scenario, const std::string& runDir) {
+  if (!scenario.geo)
     throw io::InputError({runDir + "/scenario.json: geo: missing: the scenario has no geo "
                                    "origin, so its km have no place on the Earth; add \"geo\": "
                                    "{\"origin_deg\": [LAT, LON]} (docs/scenario-format.md)"});
+}
+
+std::string exportRun(const std::string& runDir, const ExportRequest& request,
+                      const ExportOptions& options) {
+  const geo::RunRecord run = geo::loadRunRecord(runDir);
+  requireGeoOrigin(run.scenario, runDir);
   const geo::GeoReference reference(*run.scenario.geo);
   std::string text, what;
   if (request.format == "geojson") {

@@ -5,56 +5,16 @@
 
 #include "cli/commands.h"
 #include "cli/interrupt.h"
+#include "cli/team_export.h"
 #include "figure/team_scene.h"
-#include "geo/export.h"
-#include "geo/geo_reference.h"
 #include "geo/run_record.h"
 #include "io/atomic_file.h"
-#include "io/json/json_reader.h"
 #include "render/figure_renderer.h"
 #include "render/png_writer.h"
 #include "team/team_report.h"
 #include "team/team_world.h"
 
 namespace uav::cli {
-namespace {
-
-/// One UAV of the team as the one-UAV exporters read a run: its scenario (that UAV as `uav`),
-/// its plans and its flown track.
-geo::RunRecord uavRecord(const team::TeamWorld& world, size_t u, const std::string& dir) {
-  geo::RunRecord r;
-  r.dir = dir;
-  r.scenario = world.scenario();
-  r.scenario.uav = world.uavs()[u].spec;
-  r.plans = team::uavPlansJson(world, u);
-  for (const sim::TrackSample& s : world.uavs()[u].recording.track)
-    r.track.push_back({s.time, s.position});
-  return r;
-}
-
-/// DIR/ID.plan for every UAV; a line for people per UAV.
-std::vector<std::string> exportPlans(const team::TeamWorld& world, const std::string& runDir,
-                                     const std::string& dir, const ExportOptions& options) {
-  const geo::GeoReference reference(*world.scenario().geo);
-  geo::QgcOptions qgc = options.qgc;
-  qgc.plannedTrack = options.track == "planned";
-  io::ensureDirectory(dir);
-  std::vector<std::string> lines;
-  for (size_t u = 0; u < world.uavs().size(); ++u) {
-    if (world.uavs()[u].recording.replans.empty()) continue;  // it never set off: no mission
-    size_t waypoints = 0;
-    const std::string path = dir + "/" + world.uavs()[u].spec.id + ".plan";
-    io::writeFileAtomically(
-        path, geo::exportQgcPlan(uavRecord(world, u, runDir), reference, qgc, waypoints));
-    lines.push_back(path + ": qgc-plan of " + world.uavs()[u].spec.id + " (" +
-                    std::to_string(waypoints) + " waypoints within " +
-                    io::json::formatNumber(qgc.toleranceM) + " m of the " + options.track +
-                    " track)");
-  }
-  return lines;
-}
-
-}  // namespace
 
 int runTeam(sim::Scenario scenario, const TeamRunRequest& request) {
   team::TeamWorld world(std::move(scenario));
@@ -84,9 +44,11 @@ int runTeam(sim::Scenario scenario, const TeamRunRequest& request) {
       world, request.out,
       {{"scenario_fingerprint", geo::scenarioFingerprint(request.scenarioText)}});
   const size_t frameCount = frames ? frames->finishFrames(source()) : 0;
+  // Exported from the record as written, as a lone UAV's run is: `uavsim export` of the folder
+  // later writes the same bytes.
   std::vector<std::string> exported;
-  for (const std::string& dir : request.planDirs)
-    for (const std::string& line : exportPlans(world, request.out, dir, request.exportOptions))
+  for (const ExportRequest& e : request.exports)
+    for (const std::string& line : exportTeamRun(request.out, e, request.exportOptions))
       exported.push_back(line);
   if (ro.figures) {
     // A still like the paper's figures: no HUD.

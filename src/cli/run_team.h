@@ -1,6 +1,6 @@
 #pragma once
 /// `uavsim run` on a team's scenario (docs/teams.md): flies it with team::TeamWorld and writes
-/// the team's record and figure.
+/// the team's record and figure, then the exports asked for (team_export.h).
 #include <string>
 #include <vector>
 
@@ -15,9 +15,9 @@ struct TeamRunRequest {
   std::string scenarioText;  ///< the bytes run, written to scenario.json
   std::string out;           ///< the run folder, locked and taken over by the caller
   bool quiet = false;
-  figure::RunRenderOptions render;    ///< figure, frames, video, layers and size
-  std::vector<std::string> planDirs;  ///< --export qgc-plan=DIR: DIR/ID.plan per UAV
-  ExportOptions exportOptions;        ///< the .plan's altitude, tolerance, track
+  figure::RunRenderOptions render;     ///< figure, frames, video, layers and size
+  std::vector<ExportRequest> exports;  ///< --export, checked: qgc-plan's out is a folder
+  ExportOptions exportOptions;         ///< the .plan's altitude, tolerance, track
 };
 
 /// Runs it to the end (or to a signal) and writes the outputs; returns the exit status.

@@ -10,8 +10,10 @@ add_library(uavsim_geo STATIC
   kml_time.cpp
   printed_degrees.cpp
   record_fields.cpp
+  record_files.cpp
   run_features.cpp
   run_record.cpp
+  team_record.cpp
   thin.cpp
   threat_import.cpp
   threat_lifetimes.cpp

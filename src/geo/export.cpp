@@ -28,14 +28,10 @@ ordered_json geometryOf(const Feature& f) {
   return nullptr;
 }
 
-}  // namespace
-
-std::string exportGeoJson(const RunRecord& run, const GeoReference& geo) {
+std::string featureCollection(const std::string& name, const std::vector<Feature>& features) {
   // One feature a line: a diff or grep shows which feature changed.
-  std::string out =
-      "{\"type\": \"FeatureCollection\", \"name\": " + ordered_json(run.scenario.name).dump() +
-      ", \"features\": [\n";
-  const std::vector<Feature> features = runFeatures(run, geo);
+  std::string out = "{\"type\": \"FeatureCollection\", \"name\": " + ordered_json(name).dump() +
+                    ", \"features\": [\n";
   for (size_t i = 0; i < features.size(); ++i) {
     const Feature& f = features[i];
     ordered_json j{{"type", "Feature"}};
@@ -45,6 +41,23 @@ std::string exportGeoJson(const RunRecord& run, const GeoReference& geo) {
     out += jsonText(j) + (i + 1 < features.size() ? ",\n" : "\n");
   }
   return out + "]}\n";
+}
+
+}  // namespace
+
+std::string exportGeoJson(const RunRecord& run, const GeoReference& geo) {
+  return featureCollection(run.scenario.name, runFeatures(run, geo));
+}
+
+std::string exportGeoJson(const TeamRecord& team, const GeoReference& geo) {
+  // One collection, the UAVs' features first: GIS tools take one layer per file, and `uav`
+  // tells the UAVs apart within it.
+  TeamFeatures parts = teamFeatures(team, geo);
+  std::vector<Feature> features;
+  for (TeamFeatures::Uav& u : parts.uavs)
+    for (Feature& f : u.features) features.push_back(std::move(f));
+  for (Feature& f : parts.field) features.push_back(std::move(f));
+  return featureCollection(team.scenario.name, features);
 }
 
 std::string exportQgcPlan(const RunRecord& run, const GeoReference& geo, const QgcOptions& o,

@@ -6,6 +6,7 @@
 
 #include "geo/geo_reference.h"
 #include "geo/run_record.h"
+#include "geo/team_record.h"
 
 namespace uav::geo {
 
@@ -20,6 +21,16 @@ std::string exportGeoJson(const RunRecord& run, const GeoReference& geo);
 /// threats' lifetimes as TimeSpans and the moves and hits as TimeStamps, styled like the
 /// figures (green initial, red replanned plans, the flown track, translucent red kill zones).
 std::string exportKml(const RunRecord& run, const GeoReference& geo);
+
+/// A team's run as one GeoJSON FeatureCollection: each UAV's flown track, plans and hits, as a
+/// lone UAV's, with the UAV's id as the property `uav` (and its `status` on its flown track);
+/// then the threats, targets and their moves once.
+std::string exportGeoJson(const TeamRecord& team, const GeoReference& geo);
+
+/// A team's run as one KML Document: a Folder per UAV, named by its id, holding its flown
+/// track, plans and hits (typed as the GeoJSON's, `uav` among them); then the threats, targets
+/// and their moves once, outside the folders.
+std::string exportKml(const TeamRecord& team, const GeoReference& geo);
 
 struct QgcOptions {
   double altitudeM = 100.0;   ///< of every waypoint, above the home position

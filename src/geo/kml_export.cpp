@@ -117,13 +117,12 @@ std::string geometryOf(const Feature& f) {
   return "";
 }
 
-}  // namespace
-
-std::string exportKml(const RunRecord& run, const GeoReference& geo) {
-  std::ostringstream k;
+/// The Document's start: its name, the styles, and a Schema per kind (KML wants them before the
+/// features that use them).
+void writeHead(std::ostringstream& k, const std::string& name, Crew crew) {
   k << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<kml "
        "xmlns=\"http://www.opengis.net/kml/2.2\">\n"
-    << "<Document>\n<name>" << xmlEscape(run.scenario.name)
+    << "<Document>\n<name>" << xmlEscape(name)
     << "</name>\n"
     // Colours are aabbggrr, as the figures': flown dark, initial green, replanned red.
     << "<Style "
@@ -138,21 +137,49 @@ std::string exportKml(const RunRecord& run, const GeoReference& geo) {
     << "<Style "
        "id=\"range\"><LineStyle><color>ff9c3b7a</color></LineStyle><PolyStyle><color>209c3b7a</"
        "color></PolyStyle></Style>\n";
-  // The schemas come first: KML wants them before the features that use them.
   for (const std::string& kind : featureKinds()) {
     k << "<Schema name=\"" << kind << "\" id=\"" << kind << "\">";
-    for (const Field& f : fieldsOf(kind))
+    for (const Field& f : fieldsOf(kind, crew))
       k << "<SimpleField name=\"" << f.name << "\" type=\"" << kmlType(f.type) << "\"/>";
     k << "</Schema>\n";
   }
-  for (const Feature& f : runFeatures(run, geo)) {
-    const std::string style = styleOf(f);
-    // The order KML 2.2 requires: name, time, style, data, geometry.
-    k << "<Placemark><name>" << xmlEscape(nameOf(f)) << "</name>" << timeOf(f)
-      << (style.empty() ? "" : "<styleUrl>#" + style + "</styleUrl>") << dataOf(f) << geometryOf(f)
-      << "</Placemark>\n";
-  }
+}
+
+void writePlacemark(std::ostringstream& k, const Feature& f) {
+  const std::string style = styleOf(f);
+  // The order KML 2.2 requires: name, time, style, data, geometry.
+  k << "<Placemark><name>" << xmlEscape(nameOf(f)) << "</name>" << timeOf(f)
+    << (style.empty() ? "" : "<styleUrl>#" + style + "</styleUrl>") << dataOf(f) << geometryOf(f)
+    << "</Placemark>\n";
+}
+
+void writeTail(std::ostringstream& k) {
   k << "</Document>\n</kml>\n";
+}
+
+}  // namespace
+
+std::string exportKml(const RunRecord& run, const GeoReference& geo) {
+  std::ostringstream k;
+  writeHead(k, run.scenario.name, Crew::Lone);
+  for (const Feature& f : runFeatures(run, geo)) writePlacemark(k, f);
+  writeTail(k);
+  return k.str();
+}
+
+std::string exportKml(const TeamRecord& team, const GeoReference& geo) {
+  std::ostringstream k;
+  writeHead(k, team.scenario.name, Crew::Team);
+  const TeamFeatures parts = teamFeatures(team, geo);
+  // A Folder per UAV: Google Earth shows and hides a UAV's lines together, GDAL's LIBKML reads
+  // each as a layer of its own.
+  for (const TeamFeatures::Uav& u : parts.uavs) {
+    k << "<Folder><name>" << xmlEscape(u.id) << "</name>\n";
+    for (const Feature& f : u.features) writePlacemark(k, f);
+    k << "</Folder>\n";
+  }
+  for (const Feature& f : parts.field) writePlacemark(k, f);
+  writeTail(k);
   return k.str();
 }
 

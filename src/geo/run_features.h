@@ -2,7 +2,8 @@
 /// What every export of a run draws, in one order, on the ground: the flown track and the plans
 /// (mapped from the battlefield's km), each threat's lifetime as a point with its kill zone or
 /// engagement range as a geodesic circle, the targets, their moves and the hits
-/// (docs/export.md). The GeoJSON and KML writers only print these.
+/// (docs/export.md); for a team's run, each UAV's track, plans and hits, then the field once.
+/// The GeoJSON and KML writers only print these.
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -10,6 +11,7 @@
 
 #include "geo/geo_reference.h"
 #include "geo/run_record.h"
+#include "geo/team_record.h"
 
 namespace uav::geo {
 
@@ -22,10 +24,15 @@ struct Field {
   FieldType type;
 };
 
+/// Whose run an export draws: a lone UAV's, or a team's, whose UAV features (flown_track,
+/// plan, hit) carry the UAV's id as `uav` after `kind` (and its flown_track the UAV's `status`
+/// after that); the field's features (threats, targets, moves) are alike in both.
+enum class Crew { Lone, Team };
+
 /// The kinds of feature an export holds, in the order they come.
 const std::vector<std::string>& featureKinds();
 /// The properties of a kind, in order ("kind" first); empty for an unknown kind.
-const std::vector<Field>& fieldsOf(const std::string& kind);
+const std::vector<Field>& fieldsOf(const std::string& kind, Crew crew = Crew::Lone);
 
 struct Feature {
   std::string kind;
@@ -55,5 +62,18 @@ std::vector<planner::Vec2> firstPlanPath(const RunRecord& run);
 /// Every feature of the run: the flown track, the plans, each threat lifetime's point followed by
 /// its circle, the targets, their moves, the hits.
 std::vector<Feature> runFeatures(const RunRecord& run, const GeoReference& geo);
+
+/// A team's features: each UAV's, in the scenario's order, drawn as a lone UAV's are (its flown
+/// track, its plans, its hits; each tagged with the UAV), then the field's (each threat
+/// lifetime's point followed by its circle, the targets, their moves), once.
+struct TeamFeatures {
+  struct Uav {
+    std::string id;
+    std::vector<Feature> features;
+  };
+  std::vector<Uav> uavs;
+  std::vector<Feature> field;
+};
+TeamFeatures teamFeatures(const TeamRecord& team, const GeoReference& geo);
 
 }  // namespace uav::geo

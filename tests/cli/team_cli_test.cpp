@@ -1,5 +1,5 @@
 // `uavsim run`, `render` and `validate` on a team's scenario: the team's files, frames and a
-// video, the figure, a clear refusal of what is not built for teams yet.
+// video, the figure, a .plan per UAV (GeoJSON and KML of a team: tests/geo/team_export_test.cpp).
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -123,17 +123,6 @@ TEST(TeamCli, EachUavGetsAQGroundControlPlanWithTheKeysItRequires) {
   EXPECT_FALSE(fs::exists(out.string() + "-2"));
   fs::remove_all(out);
   fs::remove_all(plans);
-}
-
-TEST(TeamCli, WhatIsNotBuiltForTeamsYetIsRefusedClearly) {
-  const fs::path out = scratch("refused");
-  const auto r = uavsim("run scenarios/team-popup-loss.json --out " + out.string() +
-                        " --export geojson=" + (out / "x.geojson").string());
-  EXPECT_EQ(r.status, 2) << r.out;
-  EXPECT_NE(r.out.find("--export"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("not yet for a team"), std::string::npos) << r.out;
-  EXPECT_FALSE(fs::exists(out / "summary.json"));
-  fs::remove_all(out);
 }
 
 }  // namespace
