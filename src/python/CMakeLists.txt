@@ -9,7 +9,10 @@ pybind11_add_module(uavsim_python MODULE NO_EXTRAS
   json_convert.cpp
   module.cpp
   plan_binding.cpp
+  py_world.cpp
   scenario_binding.cpp
+  team_views.cpp
+  track_array.cpp
   world_binding.cpp
   world_guard.cpp
 )
@@ -17,8 +20,8 @@ set_target_properties(uavsim_python PROPERTIES OUTPUT_NAME uavsim
                       LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
 target_include_directories(uavsim_python PRIVATE ${PROJECT_SOURCE_DIR}/src)
 # uavsim_version: uavsim.__version__ is the project's VERSION (the top CMakeLists.txt).
-target_link_libraries(uavsim_python PRIVATE uavsim_geo uavsim_figure uavsim_sim uavsim_planner
-                      uavsim_version uavsim_options Threads::Threads)
+target_link_libraries(uavsim_python PRIVATE uavsim_geo uavsim_figure uavsim_team uavsim_sim
+                      uavsim_planner uavsim_version uavsim_options Threads::Threads)
 # The type stub beside the module, for editors and type checkers.
 configure_file(uavsim.pyi ${CMAKE_BINARY_DIR}/python/uavsim.pyi COPYONLY)
 

@@ -1,5 +1,6 @@
 #include "python/scenario_binding.h"
 
+#include <cmath>
 #include <numbers>
 
 #include "io/json/json_reader.h"
@@ -69,6 +70,25 @@ py::list targetList(const sim::Scenario& s) {
   return out;
 }
 
+/// The UAVs as a team's file spells its "uavs" (a one-UAV file's "uav" too, with the id "UAV"
+/// its runs give it, and no speed range, a team's key); optional keys only where given.
+py::list uavList(const sim::Scenario& s) {
+  py::list out;
+  for (const sim::UavSpec& u : s.uavs) {
+    py::dict d;
+    d["id"] = u.id;
+    d["start_km"] = point(u.start);
+    if (std::isfinite(u.headingRad)) d["heading_deg"] = u.headingRad * kRadToDeg;
+    d["speed_km_s"] = u.speed;
+    if (s.isTeam) d["speed_range_km_s"] = py::make_tuple(u.minSpeed, u.maxSpeed);
+    d["max_turn_deg_per_km"] = u.maxTurnRad * kRadToDeg;
+    d["hit_radius_km"] = u.hitRadius;
+    if (std::isfinite(u.sensingRange)) d["sensing_range_km"] = u.sensingRange;
+    out.append(d);
+  }
+  return out;
+}
+
 sim::Scenario parseOnItsOwnThread(std::string text) {
   // Parsing and validating 100,000 threats takes a while: on a thread of its own (Ctrl-C).
   return runInterruptibly<sim::Scenario>(
@@ -122,7 +142,15 @@ void bindScenario(py::module_& m) {
       .def_readonly("description", &sim::Scenario::description)
       .def_property_readonly(
           "start_km", [](const sim::Scenario& s) { return point(s.uav.start); },
-          "(x, y) of the UAV at the start, km")
+          "(x, y) of the UAV at the start, km (a team's: its first UAV's)")
+      .def_readonly("is_team", &sim::Scenario::isTeam,
+                    "True when a team flies it (\"uavs\", or a team's keys: docs/teams.md)")
+      .def_property_readonly("uavs", &uavList,
+                             "[{'id', 'start_km': (x, y), 'heading_deg' (when given), "
+                             "'speed_km_s', 'speed_range_km_s' (a team's), "
+                             "'max_turn_deg_per_km', 'hit_radius_km', 'sensing_range_km' (when "
+                             "given)}, ...]: a team's UAVs, or the one UAV (id 'UAV'); a new list "
+                             "of dicts each time")
       .def_property_readonly("k", [](const sim::Scenario& s) { return s.planner.k; })
       .def_property_readonly(
           "method",

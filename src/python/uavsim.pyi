@@ -35,6 +35,11 @@ class Scenario:
     @property
     def geo_origin_deg(self) -> tuple[float, float] | None: ...
     @property
+    def is_team(self) -> bool: ...
+    @property
+    def uavs(self) -> list[dict[str, Any]]:
+        """[{'id', 'start_km', 'speed_km_s', 'max_turn_deg_per_km', 'hit_radius_km', ...}, ...]"""
+    @property
     def radars(self) -> list[dict[str, Any]]:
         """[{'id', 'position_km', 'kill_radius_km', 'gain_km4'}, ...]"""
     @property
@@ -59,15 +64,18 @@ def methods() -> list[dict[str, str]]:
     """[{'name', 'description', 'settings_key'}, ...] in registry order."""
 
 class World:
-    """One call at a time: another thread's call raises RuntimeError 'World is busy in another
-    thread'."""
+    """A lone UAV's mission, or a team's when the scenario is one (is_team). A member of the
+    other kind (uav, replans; uavs, allocations, separation) raises AttributeError. One call at
+    a time: another thread's call raises RuntimeError 'World is busy in another thread'."""
 
     def __init__(self, scenario: Scenario) -> None: ...
     def step(self) -> None: ...
     def run(self) -> str:
         """Raises KeyboardInterrupt on Ctrl-C, the steps done kept."""
     def request_weight(self, k: SupportsFloat) -> None:
-        """Raises TypeError, ValueError (k NaN or outside [0, 1])."""
+        """Raises TypeError, ValueError (k NaN or outside [0, 1]), NotImplementedError (a team)."""
+    @property
+    def is_team(self) -> bool: ...
     @property
     def time(self) -> float: ...
     @property
@@ -82,9 +90,20 @@ class World:
     def targets(self) -> list[dict[str, Any]]: ...
     @property
     def replans(self) -> list[dict[str, Any]]: ...
+    @property
+    def uavs(self) -> list[dict[str, Any]]:
+        """A team's: [{'id', 'status', 'status_reason', 'position_km', 'heading_deg',
+        'speed_km_s', 'route', 'distance_flown_km'}, ...]"""
+    @property
+    def allocations(self) -> list[dict[str, Any]]:
+        """A team's: allocations.json's list."""
+    @property
+    def separation(self) -> dict[str, Any]:
+        """A team's: {'min_km', 'at_s', 'uavs', 'wanted_km', 'conflicts'}."""
     def summary(self) -> dict[str, Any]: ...
-    def track(self) -> np.ndarray:
-        """Structured: time_s, x_km, y_km, heading_deg (f8), target (str), plan_id (i4)."""
+    def track(self, uav: str | None = None) -> np.ndarray:
+        """Structured: time_s, x_km, y_km, heading_deg (f8), target (str), plan_id (i4). A
+        team's World needs uav, a UAV's id. Raises TypeError, ValueError."""
     def render(
         self,
         width: SupportsIndex = 1024,

@@ -137,3 +137,24 @@ def test_a_signal_handler_that_calls_the_running_world_gets_a_clear_error():
     assert out["error"] == ("World is busy: World.time was called while World.run() is still running on this "
                             "same thread (from a signal handler?); call it after that returns"), out
     assert out["steps"] > 0 and out["result"] == "all_targets_hit"
+
+
+def test_ctrl_c_stops_a_team_worlds_run_and_the_team_goes_on():
+    out = child('''
+        scenario = uavsim.load_scenario("scenarios/team-paper-three-uavs.json")
+        reference = uavsim.World(scenario)
+        started = time.monotonic()
+        reference.run()
+        whole_run_s = time.monotonic() - started  # about a second: the signal a third into it
+        world = uavsim.World(scenario)
+        latency = stop_latency(world.run, after_s=whole_run_s / 3)
+        steps, outcome = world.steps, world.outcome
+        result = world.run()
+        print(json.dumps({"latency": latency, "steps": steps, "outcome": outcome, "result": result,
+                          "total": reference.steps,
+                          "same": masked(world.summary()) == masked(reference.summary())}))
+    ''')
+    assert out["latency"] is not None and out["latency"] < 1.0, out
+    assert out["outcome"] == "running" and 0 < out["steps"] < out["total"], out
+    assert out["result"] == "all_targets_hit"
+    assert out["same"], "the interrupted and continued team run differs from an uninterrupted one"

@@ -5,6 +5,7 @@ from two threads at once, and frames drawn at once in two threads are the frames
 UAVSIM_THREAD_ROUNDS repeats each test (ctest's Python.ThreadsHundredRounds: 100, also under
 the sanitizers): the old race corrupted one run in three.
 """
+import json
 import os
 import threading
 
@@ -137,3 +138,60 @@ def test_two_worlds_drawn_at_once_in_two_threads_give_the_frames_drawn_alone(sho
         assert len(frames[i]) == 3
         for f in frames[i]:
             assert np.array_equal(f, frames_alone[i])
+
+
+# --- a team's World: the same guard -------------------------------------------------------------
+
+@pytest.fixture(scope="module")
+def short_team():
+    """scenarios/team-paper-three-uavs.json cut to its first 600 s (150 steps of three UAVs)."""
+    with open("scenarios/team-paper-three-uavs.json") as f:
+        d = json.load(f)
+    d["sim"]["time_limit_s"] = 600
+    return uavsim.Scenario.from_dict(d)
+
+
+@pytest.fixture(scope="module")
+def team_reference(short_team):
+    world = uavsim.World(short_team)
+    world.run()
+    return masked(world.summary())
+
+
+@pytest.mark.parametrize("round", ROUNDS)
+def test_a_team_world_run_and_stepped_from_two_threads_is_refused_not_corrupted(short_team, team_reference, round):
+    for attempt in range(20):  # as for one UAV: an attempt that met no run proves nothing
+        world = uavsim.World(short_team)
+        results, busy = run_while_this_thread_calls(world)
+        assert all(b.startswith("World is busy in another thread (World.") for b in busy), busy
+        assert results == ["time_limit"]
+        assert masked(world.summary()) == team_reference
+        if any("(World.run() is running there), so World." in b for b in busy):
+            break
+    else:
+        pytest.fail("in 20 attempts, no call of this thread met world.run() running")
+
+
+@pytest.mark.parametrize("round", ROUNDS)
+def test_two_team_worlds_stepped_in_two_threads_fly_as_alone(short_team, team_reference, round):
+    worlds = [uavsim.World(short_team), uavsim.World(short_team)]
+    errors = []
+
+    def fly(world):
+        try:
+            while not world.done:
+                world.step()
+                world.uavs, world.separation  # reads of its own World are never refused
+            world.track("UAV-2")
+        except Exception as e:  # noqa: BLE001 - any error fails the test below
+            errors.append(repr(e))
+
+    threads = [threading.Thread(target=fly, args=(w,)) for w in worlds]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert not errors
+    for world in worlds:
+        assert world.steps == team_reference["steps"] == 150
+        assert masked(world.summary()) == team_reference
