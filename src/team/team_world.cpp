@@ -24,6 +24,29 @@ namespace {
 using sim::ReplanReason;
 using sim::ThreatEvent;
 
+/// The length of the end of `path` inside the circle of `radius` about `centre`: from where the
+/// path last enters it to its end (0 when the end is outside).
+double lengthInside(const planner::Polyline& path, const Vec2& centre, double radius) {
+  double inside = 0.0;
+  for (size_t i = path.size(); i-- > 1;) {
+    const Vec2 a = path[i - 1], b = path[i];
+    if ((b - centre).norm() > radius) break;
+    const double len = (b - a).norm();
+    if ((a - centre).norm() <= radius) {
+      inside += len;
+      continue;
+    }
+    // Enters on this segment: |a + t (b - a) - centre| = radius, the larger root in [0, 1].
+    const Vec2 d = b - a, f = a - centre;
+    const double qa = d.squaredNorm(), qb = 2.0 * f.dot(d), qc = f.squaredNorm() - radius * radius;
+    const double disc = std::max(0.0, qb * qb - 4.0 * qa * qc);
+    const double t = qa > 0.0 ? std::clamp((-qb - std::sqrt(disc)) / (2.0 * qa), 0.0, 1.0) : 1.0;
+    inside += (1.0 - t) * len;
+    break;
+  }
+  return inside;
+}
+
 /// The least distance of two predicted ways, sample by sample (the same times).
 double closestOf(const std::vector<Vec2>& a, const std::vector<Vec2>& b) {
   double d = INFINITY;
@@ -385,7 +408,7 @@ void TeamWorld::replan(size_t u, ReplanReason reason) {
   r.reason = reason;
   r.target = target;
   r.from = uav.flight.position;
-  r.goal = uav.known[target];
+  r.goal = aimPoint(u, target);
   r.initialOfLeg = !uav.legStarted;
   r.plan = planner_->plan({r.from, r.goal, uav.flight.heading, /*yardstick=*/true});
   r.planningMs = r.plan.planningMs;
@@ -413,6 +436,39 @@ void TeamWorld::replan(size_t u, ReplanReason reason) {
   }
 }
 
+Vec2 TeamWorld::aimPoint(size_t u, int target) const {
+  const Vec2 at = uavs_[u].known[target];
+  if (specs_[target].requiredUavs < 2 || scenario_.team.minSeparationKm <= 0.0) return at;
+  // The UAVs to strike it, by their side of the mean way in: spread across it from one side of
+  // the hit circle to the other, so that ways ending on one approach part before the strikes.
+  std::vector<size_t> team;
+  Vec2 in = Vec2::Zero();
+  for (size_t o = 0; o < uavs_.size(); ++o) {
+    const TeamUav& other = uavs_[o];
+    if (!flying(o) ||
+        std::find(other.route.begin(), other.route.end(), target) == other.route.end())
+      continue;
+    team.push_back(o);
+    const Vec2 from = other.flight.position - at;
+    if (from.norm() > 1e-9) in += from.normalized();
+  }
+  if (team.size() < 2 || in.norm() < 1e-9) return at;
+  const Vec2 d = in.normalized();
+  const Vec2 n(-d.y(), d.x());
+  std::stable_sort(team.begin(), team.end(), [&](size_t a, size_t b) {
+    return (uavs_[a].flight.position - at).dot(n) < (uavs_[b].flight.position - at).dot(n);
+  });
+  const size_t rank = static_cast<size_t>(std::find(team.begin(), team.end(), u) - team.begin());
+  if (rank == team.size()) return at;
+  const double across =
+      2.0 * static_cast<double>(rank) / static_cast<double>(team.size() - 1) - 1.0;
+  const Vec2 aim = at + across * kAimAcross * uavs_[u].spec.hitRadius * n;
+  const planner::Rect& b = scenario_.threats.battlefield;
+  const bool inside =
+      aim.x() >= b.min.x() && aim.x() <= b.max.x() && aim.y() >= b.min.y() && aim.y() <= b.max.y();
+  return inside && planner_->threatIndex().radarMargin(aim, aim) > 0.0 ? aim : at;
+}
+
 double TeamWorld::wayLeft(const TeamUav& uav, int target) const {
   // The plan flown is that of the current leg unless a hit or a new allocation made it stale
   // (a new one comes at the next step): then straight from where it is.
@@ -422,6 +478,15 @@ double TeamWorld::wayLeft(const TeamUav& uav, int target) const {
       planned
           ? std::max(0.0, planner::polylineLength(uav.follower.path()) - uav.follower.progress())
           : (uav.known[uav.route.front()] - uav.flight.position).norm();
+  if (planned) {
+    // A plan that ends at an aim point beside the target (aimPoint) strikes where it enters
+    // the hit circle, as one that ends at the target does one hit radius before its end: the
+    // difference is counted, so that both are timed to their strikes.
+    const Vec2 target = uav.known[uav.route.front()];
+    const planner::Polyline& path = uav.follower.path();
+    if (!path.empty() && (path.back() - target).norm() > 1e-9)
+      left += uav.spec.hitRadius - lengthInside(path, target, uav.spec.hitRadius);
+  }
   left += uav.holdingLeftKm;
   // Beyond the current leg: straight between the targets it attacks first (a lower bound).
   Vec2 at = uav.known[uav.route.front()];
@@ -944,7 +1009,10 @@ void TeamWorld::keepApart() {
         if (timed(held) || h.route.empty() || h.holdingLeftKm > 0.0) continue;
         const double circleS = 2.0 * std::numbers::pi * h.limits.turnRadius() / h.speed;
         const std::vector<Vec2> waited = predictedPositions(h, circleS);
-        if (closestOf(waited, ways[held == i ? j : i]) >= room) {
+        const std::vector<Vec2>& other = ways[held == i ? j : i];
+        const double now = (ways[i].front() - ways[j].front()).norm();
+        const double after = closestOf(waited, other);
+        if (after >= room || (now < room && after >= now && after > closestOf(ways[held], other))) {
           h.holdingCircles = std::max(h.holdingCircles, 0) + 1;
           h.holdingAtKm = -1.0;
           ways[held] = waited;
@@ -1077,11 +1145,19 @@ bool TeamWorld::sidestep(size_t u, const std::vector<std::vector<Vec2>>& ways, d
       // as clear as the plan it replaces.
       if (!plan.found() || plan.minRadarMargin < std::min(r, active.plan.minRadarMargin)) continue;
       const std::vector<Vec2> mine = predictedPositions(uav, 0.0, &plan.path);
+      // Clear of the other by the room, or, when they are closer than that already, never
+      // closer than now and farther than before at their closest; no worse for the rest.
       bool clear = true;
       for (size_t o = 0; o < uavs_.size() && clear; ++o) {
         if (o == u || !flying(o)) continue;
         const double before = closestOf(ways[u], ways[o]);
-        clear = closestOf(mine, ways[o]) >= (o == other ? roomKm : std::min(roomKm, before));
+        const double after = closestOf(mine, ways[o]);
+        if (o == other) {
+          const double now = (ways[u].front() - ways[o].front()).norm();
+          clear = after >= std::min(roomKm, now) && after > before;
+        } else {
+          clear = after >= std::min(roomKm, before);
+        }
       }
       if (!clear) continue;
       planner::addFineCost(model, pieceLen, plan);

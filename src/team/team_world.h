@@ -182,6 +182,11 @@ class TeamWorld {
   /// The way UAV `uav` has left to `target` of its route, km: what is left of its plan and
   /// holding circle, then straight between the targets before it (a lower bound).
   double wayLeft(const TeamUav& uav, int target) const;
+  /// Where UAV u's plan to `target` ends: the target, or, for a target several UAVs strike,
+  /// a point inside its hit circle spread across the way in from the others' (kAimAcross of
+  /// the hit radius to either side), so that they part before they strike.
+  Vec2 aimPoint(size_t u, int target) const;
+  static constexpr double kAimAcross = 0.7;
   /// Replans UAV u when it has a reason to; true when it did.
   bool planIfNeeded(size_t u);
   void replan(size_t u, sim::ReplanReason reason);

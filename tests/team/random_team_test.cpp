@@ -142,8 +142,8 @@ TEST(RandomTeamMissions, EndSafelyWithinTheirLimitsAndDeterministically) {
   if (!kSanitizedBuild && missions == 1000) {
     EXPECT_GT(t.stepsAside, 0);  // the change of way is used where timing did not do
     EXPECT_GT(t.movesAside, 0);
-    EXPECT_LE(t.windowMisses, 7);
-    EXPECT_LE(t.separationMisses, 170);
+    EXPECT_LE(t.windowMisses, 8);
+    EXPECT_LE(t.separationMisses, 86);
   }
 }
 
