@@ -208,8 +208,12 @@ void prepareOutput(const CampaignPlan& plan, const CampaignOptions& options) {
                           ": has a runs/ folder but no campaign.json, so uavsim "
                           "did not make it; use a new --out folder");
   }
-  io::ensureDirectory(options.outDir + "/runs");
+  // The record first, then runs/: shards of one campaign start side by side (Slurm's array
+  // tasks), and one that looks while another prepares must find the record with the runs/
+  // folder, never the folder alone (which it would refuse as not made by uavsim).
+  io::ensureDirectory(options.outDir);
   io::writeFileAtomically(recordPath, plan.record().dump(2) + "\n");
+  io::ensureDirectory(options.outDir + "/runs");
 }
 
 CampaignTotals totalsOf(const SharedState& s, size_t runs) {
