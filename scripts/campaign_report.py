@@ -14,6 +14,19 @@ Panels, one row per varied parameter (each `param:` column, in the CSV's order) 
 Error bars are 95 % intervals: Wilson's for rates, +-1.96 standard errors for means.
 Every number comes from the CSV; means are plain means over the runs of a group.
 
+A campaign with team runs (a `uavs` column with values, docs/teams.md) draws, in the place of
+the `param:uavs` row (whose values are whole teams), a section "by team size" against the
+number of UAVs: success rate; makespan (s, or h when it exceeds 2 h) and team_total_J of the
+successful runs; min_separation_km of all runs, with the separation wanted as a dashed line
+when the CSV has it (a min_separation_wanted_km column, else a varied
+param:team.min_separation_km). One series per varied team.allocation / team.objective (and per
+method when there are several), markers at the mean and bars from the least to the largest
+value (Wilson's 95 % interval for the rate). The other cost panels then show team_total_J when
+no successful run has a cost_fine_J; the k trade-off and planning time, which a team's summary
+does not record, are drawn from the one-UAV runs only, and left out when there are none. The
+script then prints a second line naming the team panels and how many points each has. A
+campaign without team runs draws as it did before these panels existed, byte for byte.
+
 Needs matplotlib: Debian's /usr/bin/python3 with python3-matplotlib. A python3 of its own on
 the PATH (pyenv, venv) without matplotlib hands over to /usr/bin/python3 when that has it.
 The PNG is deterministic: the same CSV gives the same bytes (Agg, no timestamp or version in
@@ -39,6 +52,11 @@ REQUIRED = ["run", "scenario", "method", "k", "threats", "success", "length_km",
 NUMERIC = ["repetition", "k", "threats", "radars", "sams", "targets", "success", "hits",
            "length_km", "cost_fine_J", "threat_cost", "min_radar_margin_km", "replans",
            "planning_ms", "sim_time_s"]
+# A team's columns (results.csv has them when the campaign has team runs).
+TEAM_NUMERIC = ["uavs", "uavs_lost", "makespan_s", "team_total_J", "min_separation_km",
+                "arrival_spread_s", "attacks_outside_window", "min_separation_wanted_km"]
+# The varied team keys whose values make one series each in the team panels.
+TEAM_SERIES_KEYS = ["team.allocation", "team.objective"]
 METHOD_ORDER = ["paper", "refined", "grid", "rrtstar"]
 # Okabe-Ito: tell apart in colour-blind vision and in greyscale print (with the markers).
 PALETTE = ["#0072B2", "#D55E00", "#009E73", "#CC79A7", "#E69F00", "#56B4E9", "#F0E442",
@@ -103,7 +121,7 @@ def read_results(path):
             raise DataError("missing required column%s: %s" % (
                 "s" if len(missing) > 1 else "", ", ".join(missing)))
         params = [h for h in header if h.startswith("param:")]
-        numeric = [c for c in NUMERIC if c in seen]
+        numeric = [c for c in NUMERIC + TEAM_NUMERIC if c in seen]
         rows = []
         try:
             for cells in reader:
@@ -125,6 +143,10 @@ def read_results(path):
                         line, cells[header.index("success")].strip()))
                 if not row["method"]:
                     raise DataError("line %d, column 'method' is empty" % line)
+                uavs = row.get("uavs")
+                if uavs is not None and (uavs < 1 or not float(uavs).is_integer()):
+                    raise DataError("line %d, column 'uavs': '%s' is not a whole number >= 1"
+                                    % (line, cells[header.index("uavs")].strip()))
                 rows.append(row)
         except (csv.Error, UnicodeDecodeError) as e:
             raise DataError("line %d: %s" % (reader.line_num, e))
@@ -272,7 +294,8 @@ def panel_title(ax, letter, text):
     ax.set_title("(%s) %s" % (letter, text), loc="left", fontsize=10.5, fontweight="bold")
 
 
-def draw_param_row(ax_rate, ax_cost, param, rows, methods, colour, marker, letters):
+def draw_param_row(ax_rate, ax_cost, param, rows, methods, colour, marker, letters,
+                   cost_key="cost_fine_J", cost_label="mean J_fine of flown track"):
     from matplotlib.ticker import PercentFormatter
     groups = defaultdict(list)           # (method, level) -> rows
     for r, v in zip(rows, param.values):
@@ -283,7 +306,7 @@ def draw_param_row(ax_rate, ax_cost, param, rows, methods, colour, marker, lette
         return wilson(sum(1 for r in g if r["success"] == 1.0), len(g))
 
     def cost_of(g):
-        xs = [r["cost_fine_J"] for r in g if r["success"] == 1.0 and r["cost_fine_J"] is not None]
+        xs = [r[cost_key] for r in g if r["success"] == 1.0 and r[cost_key] is not None]
         return mean_ci(xs) if xs else None
 
     panel_title(ax_rate, letters[0], "success rate vs %s" % param.key)
@@ -294,7 +317,7 @@ def draw_param_row(ax_rate, ax_cost, param, rows, methods, colour, marker, lette
     ax_rate.set_ylabel("runs hitting all targets")
     ax_rate.yaxis.set_major_formatter(PercentFormatter(1.0, decimals=0))
     ax_rate.set_ylim(0, 1.08)
-    ax_cost.set_ylabel("mean J_fine of flown track")
+    ax_cost.set_ylabel(cost_label)
 
     if param.is_method or not param.numeric:
         # Bars: one group per level, one bar per method (one bar per level if it is the method).
@@ -527,6 +550,199 @@ def draw_planning(ax, rows, methods, colour, marker, letter):
     return ax.legend(fontsize=8, frameon=False, loc="best", title=title, title_fontsize=7.5)
 
 
+# ---------------------------------------------------------------------------------------------
+# Team runs
+# ---------------------------------------------------------------------------------------------
+class Team:
+    """The team runs of a campaign (a `uavs` value), each in its series: the values of the
+    varied team keys (TEAM_SERIES_KEYS), and the method when the team runs have several."""
+
+    def __init__(self, rows, param_columns, methods):
+        self.rows = [r for r in rows if r.get("uavs") is not None]
+        self.sizes = sorted(set(int(r["uavs"]) for r in self.rows))
+        keys = ["param:" + k for k in TEAM_SERIES_KEYS]
+        keys = [c for c in keys if c in param_columns and any(r[c] for r in self.rows)]
+        by_method = len(set(r["method"] for r in self.rows)) > 1
+        names = (["method"] if by_method else []) + [c[len("param:"):] for c in keys]
+        self.title = ", ".join(names)
+        # Each team row's series; the series in the methods' order, then each key's values in
+        # the order of their first appearance (the campaign's order).
+        firsts = {}
+        for r in self.rows:
+            for c in keys:
+                firsts.setdefault((c, r[c]), len(firsts))
+        parts = [([r["method"]] if by_method else []) + [r[c] for c in keys] for r in self.rows]
+        rank = {}
+        for r, p in zip(self.rows, parts):
+            rank.setdefault(tuple(p), ((methods.index(r["method"]),) if by_method else ())
+                            + tuple(firsts[(c, r[c])] for c in keys))
+        self.series = [", ".join(v or "-" for v in p) or "all team runs" for p in parts]
+        self.labels = [", ".join(v or "-" for v in p) or "all team runs"
+                       for p in sorted(rank, key=rank.get)]
+        # The separation wanted: a column of its own, else a varied team.min_separation_km.
+        self.wanted = []
+        for column in ("min_separation_wanted_km", "param:team.min_separation_km"):
+            values = []
+            for r in self.rows:
+                v = r.get(column)
+                if isinstance(v, str):
+                    try:
+                        v = to_number(v)
+                    except ValueError:
+                        v = None
+                if v is not None and v > 0:         # 0: no separation kept
+                    values.append(v)
+            if values:
+                self.wanted = sorted(set(values))
+                break
+
+    def groups(self, label, size):
+        return [r for r, s in zip(self.rows, self.series) if s == label and int(r["uavs"]) == size]
+
+
+def team_series_points(ax, team, colour, marker, pick, successful_only):
+    """One errorbar series per team series: the mean of pick(row) at each team size, bars
+    from the least to the largest value. Returns the number of points drawn."""
+    step = min([b - a for a, b in zip(team.sizes, team.sizes[1:])] or [1])
+    ns = len(team.labels)
+    points = 0
+    for si, label in enumerate(team.labels):
+        off = (si - (ns - 1) / 2) * 0.09 * step
+        xs, ys, lo, hi = [], [], [], []
+        for n in team.sizes:
+            vals = [pick(r) for r in team.groups(label, n)
+                    if (r["success"] == 1.0 or not successful_only) and pick(r) is not None]
+            if not vals:
+                continue
+            m = statistics.fmean(vals)
+            xs.append(n + off)
+            ys.append(m)
+            lo.append(m - min(vals))
+            hi.append(max(vals) - m)
+        if not xs:
+            continue
+        ax.errorbar(xs, ys, yerr=[lo, hi], color=colour[label], marker=marker[label],
+                    markersize=4.5, linewidth=1.4, capsize=2.5, elinewidth=0.8, label=label)
+        points += len(xs)
+    return points
+
+
+def team_size_axis(ax, team):
+    style_axes(ax)
+    ax.set_xlabel("UAVs in the team")
+    set_level_ticks(ax, [float(n) for n in team.sizes])
+    lo, hi = team.sizes[0], team.sizes[-1]
+    pad = 0.5 if hi > lo else 1.0
+    ax.set_xlim(lo - pad, hi + pad)
+
+
+def draw_team(ax_key, axes, team, colour, marker, letters):
+    """The section by team size: a key of the series, then success rate, makespan, team J and
+    least separation against the number of UAVs. Returns ([(letter, title, points)], the
+    legends that need room)."""
+    from matplotlib.lines import Line2D
+    from matplotlib.ticker import PercentFormatter
+    from matplotlib.transforms import blended_transform_factory
+    ax_key.axis("off")
+    handles = [Line2D([], [], color=colour[s], marker=marker[s], markersize=5, linewidth=1.6)
+               for s in team.labels]
+    title = "by team size (%s-%s): " % (letters[0], letters[3])
+    title += ("one series per %s; " % team.title) if team.title else ""
+    title += ("markers: means over the runs; bars: least to largest value (in (%s): "
+              "Wilson's 95 %% interval)" % letters[0])
+    ax_key.legend(handles, team.labels, loc="center", ncol=min(len(team.labels), 6),
+                  frameon=False, fontsize=9.5, title=title, title_fontsize=9,
+                  handlelength=2.2, columnspacing=2.0)
+    ax_rate, ax_span, ax_cost, ax_sep = axes
+    panels, legends = [], []
+
+    # Success rate, Wilson's interval.
+    text = "success rate vs team size"
+    panel_title(ax_rate, letters[0], text)
+    team_size_axis(ax_rate, team)
+    ax_rate.set_ylabel("runs hitting all targets")
+    ax_rate.yaxis.set_major_formatter(PercentFormatter(1.0, decimals=0))
+    ax_rate.set_ylim(0, 1.08)
+    step = min([b - a for a, b in zip(team.sizes, team.sizes[1:])] or [1])
+    ns = len(team.labels)
+    points = 0
+    for si, label in enumerate(team.labels):
+        off = (si - (ns - 1) / 2) * 0.09 * step
+        xs, ps, errs = [], [], [[], []]
+        for n in team.sizes:
+            g = team.groups(label, n)
+            if not g:
+                continue
+            p, lo, hi = wilson(sum(1 for r in g if r["success"] == 1.0), len(g))
+            xs.append(n + off)
+            ps.append(p)
+            errs[0].append(p - lo)
+            errs[1].append(hi - p)
+        if xs:
+            ax_rate.errorbar(xs, ps, yerr=errs, color=colour[label], marker=marker[label],
+                             markersize=4.5, linewidth=1.4, capsize=2.5, elinewidth=0.8)
+            points += len(xs)
+    panels.append((letters[0], text, points))
+
+    # Makespan of the successful runs, in hours when long.
+    spans = [r["makespan_s"] for r in team.rows if r.get("makespan_s") is not None]
+    hours = bool(spans) and max(spans) > 7200
+    text = "makespan vs team size (successful runs)"
+    panel_title(ax_span, letters[1], text)
+    team_size_axis(ax_span, team)
+    ax_span.set_ylabel("makespan, last target hit (%s)" % ("h" if hours else "s"))
+    points = team_series_points(
+        ax_span, team, colour, marker,
+        lambda r: None if r.get("makespan_s") is None else
+        (r["makespan_s"] / 3600.0 if hours else r["makespan_s"]), True)
+    if not points:
+        ax_span.text(0.5, 0.5, "no successful run", transform=ax_span.transAxes, ha="center",
+                     va="center", color="#888888")
+    panels.append((letters[1], text, points))
+
+    # Team total J of the successful runs.
+    text = "team cost vs team size (successful runs)"
+    panel_title(ax_cost, letters[2], text)
+    team_size_axis(ax_cost, team)
+    ax_cost.set_ylabel("team total J (sum over the UAVs)")
+    points = team_series_points(ax_cost, team, colour, marker,
+                                lambda r: r.get("team_total_J"), True)
+    if not points:
+        ax_cost.text(0.5, 0.5, "no successful run", transform=ax_cost.transAxes, ha="center",
+                     va="center", color="#888888")
+    panels.append((letters[2], text, points))
+
+    # Least separation of every run, against the separation wanted when known.
+    text = "least separation vs team size (all runs)"
+    panel_title(ax_sep, letters[3], text)
+    team_size_axis(ax_sep, team)
+    seps = [r["min_separation_km"] for r in team.rows if r.get("min_separation_km") is not None]
+    ylabel = "least distance between two UAVs (km)"
+    values = [v for v in seps + team.wanted]
+    if values and min(values) > 0 and max(values) / min(values) > 30:
+        ax_sep.set_yscale("log")
+        ylabel = "least distance between two UAVs (km, log)"
+    ax_sep.set_ylabel(ylabel)
+    points = team_series_points(ax_sep, team, colour, marker,
+                                lambda r: r.get("min_separation_km"), False)
+    for w in team.wanted:
+        ax_sep.axhline(w, color="#555555", linestyle="--", linewidth=1.0,
+                       label="separation wanted: %g km" % w)
+    on_x = blended_transform_factory(ax_sep.transData, ax_sep.transAxes)
+    for n in team.sizes:
+        if not any(r.get("min_separation_km") is not None for r in team.rows
+                   if int(r["uavs"]) == n):
+            ax_sep.text(n, 0.5, "no pair" if n == 1 else "not measured", transform=on_x,
+                        ha="center", va="center", fontsize=7.5, color="#888888")
+    if team.wanted:
+        lines = [ln for ln in ax_sep.get_lines() if ln.get_label().startswith("separation")]
+        legends.append((ax_sep, ax_sep.legend(handles=lines, fontsize=8, frameon=False,
+                                              loc="best")))
+    panels.append((letters[3], text, points))
+    return panels, legends
+
+
+
 def make_room(ax, legend):
     """Raise the top of the y axis so that the legend has a band of its own above the data."""
     box, frame = legend.get_window_extent(), ax.get_window_extent()
@@ -541,7 +757,8 @@ def make_room(ax, legend):
     ax.set_ylim(y0, top)
 
 
-def draw(rows, params, methods, out_path):
+def draw(rows, params, methods, out_path, team=None):
+    """Draws report.png; returns the team panels drawn as (letter, title, points)."""
     import matplotlib
     matplotlib.use("Agg")
     matplotlib.rcdefaults()      # not the user's matplotlibrc: same CSV, same PNG
@@ -559,37 +776,111 @@ def draw(rows, params, methods, out_path):
     })
     colour = {m: PALETTE[i % len(PALETTE)] for i, m in enumerate(methods)}
     marker = {m: MARKERS[i % len(MARKERS)] for i, m in enumerate(methods)}
-    nrows = len(params) + 1
-    fig = plt.figure(figsize=(11, 3.5 * nrows + 1.0), constrained_layout=True, dpi=150)
-    grid = fig.add_gridspec(nrows + 1, 2, height_ratios=[0.1] + [1.0] * nrows)
+    from matplotlib.lines import Line2D
+    letters = "abcdefghijklmnopqrstuvwxyz"
+    team_panels = []
+    if team is None:
+        nrows = len(params) + 1
+        fig = plt.figure(figsize=(11, 3.5 * nrows + 1.0), constrained_layout=True, dpi=150)
+        grid = fig.add_gridspec(nrows + 1, 2, height_ratios=[0.1] + [1.0] * nrows)
+    else:
+        # The team section takes the place of the uavs parameter's row (its values are whole
+        # teams), else comes after the parameters' rows; the last row only for one-UAV runs.
+        shown = [p for p in params if p.key != "uavs"]
+        at = next((i for i, p in enumerate(params) if p.key == "uavs"), len(params))
+        sections = [("param", p) for p in shown]
+        sections.insert(sum(1 for p in params[:at] if p.key != "uavs"), ("team", None))
+        solo = [r for r in rows if r.get("uavs") is None]
+        if solo:
+            sections.append(("last", None))
+        ratios = [0.1]
+        for kind, _ in sections:
+            ratios += [0.1, 1.0, 1.0] if kind == "team" else [1.0]
+        panel_rows = sum(2 if kind == "team" else 1 for kind, _ in sections)
+        fig = plt.figure(figsize=(11, 3.5 * panel_rows + 1.35), constrained_layout=True,
+                         dpi=150)
+        grid = fig.add_gridspec(len(ratios), 2, height_ratios=ratios)
     # One legend of the methods' colours and markers for every panel, under the title.
     key = fig.add_subplot(grid[0, :])
     key.axis("off")
-    from matplotlib.lines import Line2D
     key.legend([Line2D([], [], color=colour[m], marker=marker[m], markersize=5, linewidth=1.6)
                 for m in methods], methods, loc="center", ncol=min(len(methods), 8),
                frameon=False, fontsize=9.5, title="planning method", title_fontsize=9,
                handlelength=2.2, columnspacing=2.0)
-    axes = [[fig.add_subplot(grid[i + 1, j]) for j in range(2)] for i in range(nrows)]
-    letters = "abcdefghijklmnopqrstuvwxyz"
-    li = 0
-    for i, p in enumerate(params):
-        draw_param_row(axes[i][0], axes[i][1], p, rows, methods, colour, marker,
-                       letters[li:li + 2])
-        li += 2
-    trade_legend, curves = draw_tradeoff(axes[-1][0], rows, methods, colour, marker,
-                                         letters[li])
-    legends = [(axes[-1][0], trade_legend),
-               (axes[-1][1], draw_planning(axes[-1][1], rows, methods, colour, marker,
-                                           letters[li + 1]))]
+    if team is None:
+        axes = [[fig.add_subplot(grid[i + 1, j]) for j in range(2)] for i in range(nrows)]
+        li = 0
+        for i, p in enumerate(params):
+            draw_param_row(axes[i][0], axes[i][1], p, rows, methods, colour, marker,
+                           letters[li:li + 2])
+            li += 2
+        trade_ax = axes[-1][0]
+        trade_legend, curves = draw_tradeoff(axes[-1][0], rows, methods, colour, marker,
+                                             letters[li])
+        legends = [(axes[-1][0], trade_legend),
+                   (axes[-1][1], draw_planning(axes[-1][1], rows, methods, colour, marker,
+                                               letters[li + 1]))]
+    else:
+        def cost_of(p):
+            """A team's summary has no flown track of its own: the cost of a parameter's
+            runs is the team's total J when none of its successful runs has a J_fine."""
+            if any(r["success"] == 1.0 and r["cost_fine_J"] is not None and v is not None
+                   for r, v in zip(rows, p.values)):
+                return "cost_fine_J", "mean J_fine of flown track"
+            return "team_total_J", "mean team total J"
+        # The team's series in colours and markers after the methods', so that neither is
+        # taken for the other.
+        offset = len(methods)
+        t_colour = {s: PALETTE[(offset + i) % len(PALETTE)] for i, s in enumerate(team.labels)}
+        t_marker = {s: MARKERS[(offset + i) % len(MARKERS)] for i, s in enumerate(team.labels)}
+        gi, li = 1, 0
+        legends, curves, trade_ax, trade_legend = [], [], None, None
+        for kind, p in sections:
+            if kind == "param":
+                a, b = fig.add_subplot(grid[gi, 0]), fig.add_subplot(grid[gi, 1])
+                gi += 1
+                draw_param_row(a, b, p, rows, methods, colour, marker, letters[li:li + 2],
+                               *cost_of(p))
+                li += 2
+            elif kind == "team":
+                t_key = fig.add_subplot(grid[gi, :])
+                t_axes = [fig.add_subplot(grid[gi + 1 + i // 2, i % 2]) for i in range(4)]
+                gi += 3
+                team_panels, t_legends = draw_team(t_key, t_axes, team, t_colour, t_marker,
+                                                   letters[li:li + 4])
+                legends += t_legends
+                li += 4
+            else:
+                a, b = fig.add_subplot(grid[gi, 0]), fig.add_subplot(grid[gi, 1])
+                gi += 1
+                trade_ax = a
+                trade_legend, curves = draw_tradeoff(a, solo, methods, colour, marker,
+                                                     letters[li])
+                legends += [(a, trade_legend),
+                            (b, draw_planning(b, solo, methods, colour, marker,
+                                              letters[li + 1]))]
+                li += 2
 
     n_ok = sum(1 for r in rows if r["success"] == 1.0)
     scenarios = len(set(r["scenario"] for r in rows))
-    fig.suptitle("Campaign report: %d runs (%d successful), %d method%s, %d scenario%s" % (
+    title = "Campaign report: %d runs (%d successful), %d method%s, %d scenario%s" % (
         len(rows), n_ok, len(methods), "" if len(methods) == 1 else "s", scenarios,
-        "" if scenarios == 1 else "s"), fontsize=12.5, fontweight="bold")
+        "" if scenarios == 1 else "s")
+    if team is not None:
+        lo, hi = team.sizes[0], team.sizes[-1]
+        title += ", teams of %s UAV%s" % (
+            "%d" % lo if lo == hi else "%d to %d" % (lo, hi), "" if hi == 1 else "s")
+    fig.suptitle(title, fontsize=12.5, fontweight="bold")
     note = ("Success: all targets hit. Costs and the trade-off use successful runs only. "
             "Error bars: 95 % intervals (Wilson for rates, \u00b11.96 s.e. for means).")
+    if team is not None:
+        note = ("Success: all targets hit. Costs and makespans use successful runs only; "
+                "separations all runs. Error bars: 95 % intervals (Wilson for rates, "
+                "\u00b11.96 s.e. for means),\nbut in the panels by team size: least to "
+                "largest value over the runs (Wilson's interval for the success rate).")
+        if not solo:
+            note += (" No k trade-off or planning time: a team's summary records neither "
+                     "(docs/teams.md).")
     if not params:
         note = "No varied parameter (no param: column). " + note
     fig.supxlabel(note, fontsize=7.5, color="#555555")
@@ -602,7 +893,7 @@ def draw(rows, params, methods, out_path):
             make_room(ax, legend)
     if curves:
         fig.canvas.draw()        # the new limits, then the labels around the points
-        label_k(axes[-1][0], curves, trade_legend, colour)
+        label_k(trade_ax, curves, trade_legend, colour)
 
     folder = os.path.dirname(os.path.abspath(out_path))
     fd, tmp = tempfile.mkstemp(prefix=".report-", suffix=".png.tmp", dir=folder)
@@ -621,6 +912,7 @@ def draw(rows, params, methods, out_path):
         raise
     finally:
         plt.close(fig)
+    return team_panels
 
 
 def ensure_matplotlib():
@@ -655,13 +947,21 @@ def main(argv):
     ensure_matplotlib()
     methods = ordered_methods(rows)
     params = [Param(c, rows, methods) for c in param_columns]
+    team = (Team(rows, param_columns, methods) if any(r.get("uavs") is not None for r in rows)
+            else None)
     try:
-        draw(rows, params, methods, out_path)
+        team_panels = draw(rows, params, methods, out_path, team)
     except OSError as e:
         print("%s: error: %s: cannot write the figure: %s" % (PROG, out_path, e),
               file=sys.stderr)
         return 1
     print("wrote %s (%d runs, %d methods)" % (out_path, len(rows), len(methods)))
+    if team is not None:
+        lo, hi = team.sizes[0], team.sizes[-1]
+        print("team panels by team size (%d team runs, %s UAV%s, %d series): %s" % (
+            len(team.rows), "%d" % lo if lo == hi else "%d to %d" % (lo, hi),
+            "" if hi == 1 else "s", len(team.labels),
+            "; ".join("(%s) %s: %d points" % p for p in team_panels)))
     return 0
 
 

@@ -134,6 +134,7 @@ ResultsTable gatherResults(const std::string& dir, ReportTotals& totals) {
                                                 "makespan_s",
                                                 "team_total_J",
                                                 "min_separation_km",
+                                                "min_separation_wanted_km",
                                                 "arrival_spread_s",
                                                 "attacks_outside_window"};
   std::vector<std::vector<std::string>> teamCells;
@@ -180,8 +181,9 @@ ResultsTable gatherResults(const std::string& dir, ReportTotals& totals) {
     std::vector<std::string> team;
     const bool isTeam = s.contains("team") && s["team"].is_object();
     anyTeam = anyTeam || isTeam;
-    for (const char* key : {"uavs", "uavs_lost", "makespan_s", "total_cost", "min_separation_km",
-                            "arrival_spread_s", "attacks_outside_window"})
+    for (const char* key :
+         {"uavs", "uavs_lost", "makespan_s", "total_cost", "min_separation_km",
+          "min_separation_wanted_km", "arrival_spread_s", "attacks_outside_window"})
       team.push_back(isTeam ? cell(at(s, {"team", key})) : "");
     teamCells.push_back(std::move(team));
   }

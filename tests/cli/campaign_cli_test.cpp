@@ -4,6 +4,7 @@
 #include <sys/stat.h>
 
 #include <chrono>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -13,6 +14,7 @@
 #include <thread>
 
 #include "cli/run_command.h"
+#include "render/golden.h"
 #include "render/png_reader.h"
 
 namespace {
@@ -272,6 +274,92 @@ TEST(CampaignCli, ACampaignOverTeamSizeReportsTheTeamsMeasures) {
   const nlohmann::json first = nlohmann::json::parse(slurp(dir / "out/runs/000000/summary.json"));
   EXPECT_EQ(first["team"]["uavs"], 2);
   EXPECT_EQ(first["campaign"]["run"], "000000");
+  fs::remove_all(dir);
+}
+
+}  // namespace
+
+namespace {
+
+/// Pixels of `png` of exactly the colour #rrggbb.
+size_t pixelsOf(const uav::render::Image& png, std::uint32_t rgb) {
+  size_t n = 0;
+  for (size_t i = 0; i + 2 < png.rgb.size(); i += 3)
+    n += png.rgb[i] == (rgb >> 16 & 0xff) && png.rgb[i + 1] == (rgb >> 8 & 0xff) &&
+         png.rgb[i + 2] == (rgb & 0xff);
+  return n;
+}
+
+// The figure of a campaign over team size and allocation has the section by team size
+// (scripts/campaign_report.py): success rate, makespan, team J and least separation against the
+// number of UAVs, one series per allocation method, in the colours after the method's (blue):
+// vermillion (#D55E00) and bluish green (#009E73). Without the team's columns the same runs
+// draw neither colour.
+TEST(CampaignCli, ATeamSizeCampaignsFigureHasThePanelsByTeamSize) {
+  const fs::path dir = scratch("team-figure");
+  const fs::path scenarioFile = fs::current_path() / "scenarios/team-crossing-routes.json";
+  const nlohmann::json scenario = nlohmann::json::parse(slurp(scenarioFile));
+  nlohmann::json sizes = nlohmann::json::array();
+  for (size_t n = 2; n <= 4; n += 2) {
+    nlohmann::json uavs = nlohmann::json::array();
+    for (size_t u = 0; u < n; ++u) uavs.push_back(scenario["uavs"][u]);
+    sizes.push_back(uavs);
+  }
+  const nlohmann::json campaign{{"name", "team-figure"},
+                                {"scenarios", {scenarioFile.string()}},
+                                {"vary",
+                                 {{{"key", "uavs"}, {"values", sizes}},
+                                  {{"key", "team.allocation"}, {"values", {"exact", "fast"}}}}}};
+  std::ofstream(dir / "team.json") << campaign.dump(2);
+  const CommandResult run = uavsim("campaign " + (dir / "team.json").string() + " --out " +
+                                   (dir / "out").string() + " --quiet");
+  ASSERT_EQ(run.status, 0) << run.out;
+  const CommandResult report = uavsim("report " + (dir / "out").string());
+  ASSERT_EQ(report.status, 0) << report.out;
+  EXPECT_NE(report.out.find("team panels by team size (4 team runs, 2 to 4 UAVs, 2 series): "
+                            "(a) success rate vs team size: 4 points; (b) makespan vs team size "
+                            "(successful runs): 4 points; (c) team cost vs team size (successful "
+                            "runs): 4 points; (d) least separation vs team size (all runs): 4 "
+                            "points"),
+            std::string::npos)
+      << report.out;
+  const uav::render::Image png = uav::render::readPng((dir / "out/report.png").string());
+  EXPECT_GT(pixelsOf(png, 0xD55E00), 500u) << "the first allocation's series is not drawn";
+  EXPECT_GT(pixelsOf(png, 0x009E73), 500u) << "the second allocation's series is not drawn";
+
+  // The same rows without the team's columns (the last eight, numbers without commas).
+  std::istringstream in(slurp(dir / "out/results.csv"));
+  std::string stripped;
+  for (std::string line; std::getline(in, line);) {
+    for (int i = 0; i < 8; ++i) line.erase(line.rfind(','));
+    stripped += line + "\n";
+  }
+  std::ofstream(dir / "no-team.csv") << stripped;
+  const CommandResult plain =
+      runCommand("python3 scripts/campaign_report.py " + (dir / "no-team.csv").string() + " " +
+                 (dir / "no-team.png").string());
+  ASSERT_EQ(plain.status, 0) << plain.out;
+  EXPECT_EQ(plain.out.find("team panels"), std::string::npos) << plain.out;
+  const uav::render::Image none = uav::render::readPng((dir / "no-team.png").string());
+  EXPECT_EQ(pixelsOf(none, 0xD55E00), 0u);
+  EXPECT_EQ(pixelsOf(none, 0x009E73), 0u);
+  fs::remove_all(dir);
+}
+
+// A one-UAV campaign's figure is the one drawn before the team's panels existed, pixel for
+// pixel: tests/golden/report/one-uav-method-k.png was drawn by that script from
+// tests/campaign/data/report-one-uav-results.csv (16 runs: 2 generated scenarios x 2 methods x
+// 4 values of k), and the script draws the same PNG for the same CSV.
+TEST(CampaignCli, AOneUavCampaignsFigureIsUnchangedByTheTeamPanels) {
+  const fs::path dir = scratch("one-uav-figure");
+  const CommandResult r = runCommand(
+      "python3 scripts/campaign_report.py tests/campaign/data/report-one-uav-results.csv " +
+      (dir / "report.png").string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("(16 runs, 2 methods)"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("team panels"), std::string::npos) << r.out;
+  uav::testing::expectMatchesGolden(uav::render::readPng((dir / "report.png").string()),
+                                    "report/one-uav-method-k.png", {0, 0.0, 0.0});
   fs::remove_all(dir);
 }
 
