@@ -1,5 +1,7 @@
-// `uavsim view SCENARIO`: the mission figure in an X11 window, played live, with a control panel.
+// `uavsim view SCENARIO`: the mission figure in an X11 window, played live, with a control panel
+// (a team's scenario: the team's figure, a row per UAV, follow one, show one).
 #include <iostream>
+#include <optional>
 
 #include "cli/commands.h"
 #include "cli/method_option.h"
@@ -10,6 +12,25 @@
 #include "viewer/x11_window.h"
 
 namespace uav::cli {
+namespace {
+
+/// The index of the team's UAV named `id` (--follow, --only-uav); refused as an OptionError for
+/// a lone UAV's scenario or an id the team does not have.
+std::optional<size_t> uavIndex(const std::string& option, const std::string& id,
+                               const sim::Scenario& scenario) {
+  if (id.empty()) return std::nullopt;
+  std::string ids;
+  for (size_t u = 0; scenario.isTeam && u < scenario.uavs.size(); ++u) {
+    if (scenario.uavs[u].id == id) return u;
+    ids += (u ? ", " : "") + scenario.uavs[u].id;
+  }
+  refuseOption(option,
+               scenario.isTeam ? "the id of one of the team's UAVs (" + ids + ")"
+                               : "used with a team's scenario (this one flies one UAV)",
+               id);
+}
+
+}  // namespace
 
 Runner addViewCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand("view",
@@ -28,6 +49,9 @@ Runner addViewCommand(CLI::App& app) {
     std::string saveDir = ".";
     double maxFps = 60.0;
     std::string method;
+    std::string follow;
+    std::string onlyUav;
+    double zoom = viewer::kDefaultFollowZoom;
   };
   auto opt = std::make_shared<Options>();
   addPathOption(*cmd, "scenario", opt->scenario, "Scenario JSON file")->required();
@@ -55,6 +79,13 @@ Runner addViewCommand(CLI::App& app) {
   addNumberOption(*cmd, "--max-fps", opt->maxFps,
                   NumberRule::from(1, 1000, "a rate in frames per second"),
                   "Upper bound of frames per second (default 60)");
+  cmd->add_option("--follow", opt->follow,
+                  "A team's scenario: keep the view centred on this UAV (its id)");
+  cmd->add_option("--only-uav", opt->onlyUav,
+                  "A team's scenario: draw this UAV only (its id), the others left out");
+  addNumberOption(*cmd, "--zoom", opt->zoom,
+                  NumberRule::from(viewer::kMinFollowZoom, viewer::kMaxFollowZoom, "a zoom factor"),
+                  "How far --follow zooms in (default 2: half the battlefield's width)");
 
   return [opt]() {
     viewer::ViewerLaunch launch;
@@ -64,6 +95,9 @@ Runner addViewCommand(CLI::App& app) {
     launch.viewer.speed = opt->speed;
     launch.viewer.playing = !opt->paused;
     launch.viewer.saveDir = opt->saveDir;
+    launch.viewer.follow = uavIndex("--follow", opt->follow, launch.scenario);
+    launch.viewer.onlyUav = uavIndex("--only-uav", opt->onlyUav, launch.scenario);
+    launch.viewer.followZoom = opt->zoom;
     launch.playTo = opt->playTo;
     launch.frames = opt->frames;
     launch.screenshot = opt->screenshot;

@@ -66,10 +66,13 @@ Color teamUavColor(size_t index) {
   return pal::teamUav[index % std::size(pal::teamUav)];
 }
 
-render::Scene teamScene(const team::TeamWorld& w, const FigureOptions& o) {
+render::Scene teamScene(const team::TeamWorld& w, const FigureOptions& o,
+                        const TeamSceneOptions& team) {
   render::Scene scene;
   const planner::Rect& b = w.planner().field().battlefield;
-  scene.view = {b.min.x(), b.min.y(), b.max.x(), b.max.y()};
+  scene.view =
+      team.view ? *team.view : render::ViewRect{b.min.x(), b.min.y(), b.max.x(), b.max.y()};
+  const auto shown = [&](size_t u) { return !team.onlyUav || *team.onlyUav == u; };
   scene.axes.show = !o.hidden.count(Layer::Axes);
   const DensityStyle style =
       densityStyle(screenDensity(w.planner(), scene.view, o.widthPx, o.heightPx));
@@ -79,7 +82,7 @@ render::Scene teamScene(const team::TeamWorld& w, const FigureOptions& o) {
 
   bool drewReplanned = false;
   for (size_t u = 0; u < w.uavs().size(); ++u)
-    drawUav(w.uavs()[u], teamUavColor(u), o, scene, drewReplanned);
+    if (shown(u)) drawUav(w.uavs()[u], teamUavColor(u), o, scene, drewReplanned);
 
   // Targets, their moves, and who hit them.
   const bool targets = !o.hidden.count(Layer::Targets);
@@ -109,7 +112,7 @@ render::Scene teamScene(const team::TeamWorld& w, const FigureOptions& o) {
       text += ")";
     }
     render::Label label = targetLabel(t.position, text);
-    if (t.position.x() > b.min.x() + 0.8 * (b.max.x() - b.min.x())) {
+    if (t.position.x() > scene.view.xMinKm + 0.8 * (scene.view.xMaxKm - scene.view.xMinKm)) {
       // Near the right edge the text (longer with the UAVs' names) goes to the left.
       label.hAlign = render::HAlign::Right;
       label.offsetXPx = -label.offsetXPx;
@@ -125,6 +128,7 @@ render::Scene teamScene(const team::TeamWorld& w, const FigureOptions& o) {
   // Each UAV's start, where it is (or was lost), in its colour.
   bool drewLost = false;
   for (size_t u = 0; u < w.uavs().size(); ++u) {
+    if (!shown(u)) continue;
     const team::TeamUav& uav = w.uavs()[u];
     const Color c = teamUavColor(u);
     if (targets) addMarker(scene, uav.spec.start, MarkerShape::Square, pal::startSizePx, c, c);
@@ -151,11 +155,15 @@ render::Scene teamScene(const team::TeamWorld& w, const FigureOptions& o) {
     }
   }
 
-  if (!o.hidden.count(Layer::Title))
+  if (!o.hidden.count(Layer::Title)) {
+    const std::string who = team.onlyUav && *team.onlyUav < w.uavs().size()
+                                ? w.uavs()[*team.onlyUav].spec.id + " of a team of "
+                                : std::string("team of ");
     scene.title = o.title.empty()
-                      ? w.scenario().name + ": team of " + std::to_string(w.uavs().size()) +
+                      ? w.scenario().name + ": " + who + std::to_string(w.uavs().size()) +
                             ", t = " + sim::formatted("%.0f s", w.time())
                       : o.title;
+  }
   scene.hud.show = o.hud;
   if (o.hud) {
     auto row = [&](std::string k, std::string v) {
@@ -166,7 +174,9 @@ render::Scene teamScene(const team::TeamWorld& w, const FigureOptions& o) {
     for (const team::TeamTarget& t : w.targets()) hits += t.hit ? 1 : 0;
     row("hits", std::to_string(hits) + " of " + std::to_string(w.targets().size()));
     row("allocations", std::to_string(w.recording().allocations.size()));
-    for (const team::TeamUav& uav : w.uavs()) {
+    for (size_t u = 0; u < w.uavs().size(); ++u) {
+      if (!shown(u)) continue;
+      const team::TeamUav& uav = w.uavs()[u];
       std::string what = uav.status != team::UavStatus::Flying ? std::string(toString(uav.status))
                          : uav.route.empty()                   ? std::string("idle")
                                              : "to " + w.targetSpecs()[uav.route.front()].id;
@@ -181,9 +191,10 @@ render::Scene teamScene(const team::TeamWorld& w, const FigureOptions& o) {
     std::vector<LegendEntry>& e = scene.legend.entries;
     addFieldLegend(field, e);
     for (size_t u = 0; u < w.uavs().size(); ++u)
-      e.push_back({w.uavs()[u].spec.id, std::nullopt,
-                   render::LegendLine{teamUavColor(u), pal::flownWidthPx, LineStyle::Solid},
-                   std::nullopt});
+      if (shown(u))
+        e.push_back({w.uavs()[u].spec.id, std::nullopt,
+                     render::LegendLine{teamUavColor(u), pal::flownWidthPx, LineStyle::Solid},
+                     std::nullopt});
     e.push_back({"Initial track", std::nullopt,
                  render::LegendLine{pal::teamNeutral, pal::flownWidthPx, LineStyle::Solid},
                  std::nullopt});

@@ -68,7 +68,8 @@ World::World(Scenario scenario) : scenario_(std::move(scenario)) {
     throw std::invalid_argument(
         scenario_.sourcePath +
         " is a team's scenario (uavs, team, required_uavs, uav_lost or add_target): only "
-        "`uavsim run` and `uavsim render` fly a team so far (team::TeamWorld; docs/teams.md)");
+        "`uavsim run`, `render` and `view` (and Python's uavsim.World) fly a team so far "
+        "(team::TeamWorld; docs/teams.md)");
   dt_ = scenario_.sim.dt;
   limits_.maxTurnPerKm = scenario_.uav.maxTurnRad;
   limits_.bounds = scenario_.threats.battlefield;

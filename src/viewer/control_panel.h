@@ -1,5 +1,6 @@
 #pragma once
-/// The viewer's Dear ImGui control panel: status, playback, time, k, layers, HUD, save PNG.
+/// The viewer's Dear ImGui control panel: status, playback, time, k, a team's UAVs (follow one,
+/// show one), layers, HUD, save PNG.
 /// Issues ImGui calls only; it runs inside FigureRenderer::render(scene, input, drawUi), where
 /// the renderer's ImGui context is current, and draws over the figure.
 #include <string>
@@ -16,6 +17,14 @@ struct PanelRect {
   float width = 0.0f;
   float height = 0.0f;
   bool visible = false;  ///< false before the first frame it was drawn in, or when hidden
+};
+
+/// Where one of a team's UAVs is in the panel's table in the last frame, px from the image's
+/// top-left: its row (its id in its colour to its last check box) and its two check boxes.
+struct UavRowRect {
+  PanelRect row;
+  PanelRect follow;  ///< "follow": keep the view centred on it
+  PanelRect only;    ///< "only": draw it alone
 };
 
 /// Measured cost of the viewer's frames, for the status lines (live, not deterministic).
@@ -41,12 +50,16 @@ class ControlPanel {
 
   /// The panel's rectangle in the last frame (title bar only when collapsed).
   const PanelRect& rect() const { return rect_; }
+  /// A team's UAVs as the last frame showed them, in the team's order (empty for a lone UAV,
+  /// or with the panel or its "UAVs" section collapsed).
+  const std::vector<UavRowRect>& uavRows() const { return uavRows_; }
   /// A text field has the keyboard: key shortcuts should not fire.
   bool wantsTextInput() const { return wantsTextInput_; }
 
  private:
   bool collapsed_ = true;  ///< as of the last frame (the window is narrower when collapsed)
   PanelRect rect_;
+  std::vector<UavRowRect> uavRows_;
   bool wantsTextInput_ = false;
   std::vector<Command> commands_;
   float scrubTime_ = 0.0f;   ///< s, the time slider's value while it is dragged

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <stdexcept>
 
 #include "io/errors.h"
 #include "render/png_writer.h"
@@ -44,16 +45,51 @@ std::vector<Command> shortcutsFor(const render::UiInput& input) {
 }
 
 Viewer::Viewer(sim::Scenario scenario, ViewerOptions options)
-    : scenario_(std::move(scenario)),
-      options_(std::move(options)),
-      world_(std::make_unique<sim::World>(scenario_)),
-      playing_(options_.playing) {
+    : scenario_(std::move(scenario)), options_(std::move(options)), playing_(options_.playing) {
+  startWorld();
   setSpeed(options_.speed);
+  setFollow(options_.follow);
+  setOnlyUav(options_.onlyUav);
+  setFollowZoom(options_.followZoom);
+}
+
+void Viewer::startWorld() {
+  if (scenario_.isTeam) {
+    team_ = std::make_unique<team::TeamWorld>(scenario_);
+  } else {
+    world_ = std::make_unique<sim::World>(scenario_);
+  }
+}
+
+void Viewer::stepWorld() {
+  if (team_) {
+    team_->step();
+  } else {
+    world_->step();
+  }
+}
+
+double Viewer::time() const {
+  return team_ ? team_->time() : world_->time();
+}
+
+bool Viewer::done() const {
+  return team_ ? team_->done() : world_->done();
+}
+
+const sim::World& Viewer::world() const {
+  if (!world_) throw std::logic_error("Viewer::world(): a team's scenario (use teamWorld())");
+  return *world_;
+}
+
+const team::TeamWorld& Viewer::teamWorld() const {
+  if (!team_) throw std::logic_error("Viewer::teamWorld(): a lone UAV's scenario (use world())");
+  return *team_;
 }
 
 int Viewer::tick(double realSeconds) {
   if (!playing_) return 0;
-  if (world_->done()) {
+  if (done()) {
     pause();
     return 0;
   }
@@ -61,17 +97,17 @@ int Viewer::tick(double realSeconds) {
   owedSeconds_ += speed_ * std::clamp(realSeconds, 0.0, kMaxTickSeconds);
   int steps = 0;
   // A tiny slack so that, e.g., 25 ticks of 0.04 s at 100 s/s are exactly 25 steps of 4 s.
-  while (!world_->done() && owedSeconds_ >= dt - 1e-9) {
-    world_->step();
+  while (!done() && owedSeconds_ >= dt - 1e-9) {
+    stepWorld();
     owedSeconds_ -= dt;
     ++steps;
   }
-  if (world_->done()) pause();
+  if (done()) pause();
   return steps;
 }
 
 void Viewer::play() {
-  if (world_->done()) restart();  // like a media player at the end: play from the start
+  if (done()) restart();  // like a media player at the end: play from the start
   playing_ = true;
 }
 
@@ -94,23 +130,53 @@ void Viewer::setSpeed(double s) {
 
 void Viewer::stepOnce() {
   pause();
-  world_->step();
+  stepWorld();
 }
 
 void Viewer::restart() {
-  world_ = std::make_unique<sim::World>(scenario_);
+  startWorld();
   owedSeconds_ = 0.0;
 }
 
 double Viewer::jumpTo(double t) {
   restart();
-  while (!world_->done() && world_->time() < t - 1e-9) world_->step();
-  return world_->time();
+  while (!done() && time() < t - 1e-9) stepWorld();
+  return time();
 }
 
 void Viewer::setWeight(double k) {
-  if (world_->done()) return;
+  if (team_ || world_->done()) return;
   world_->requestWeight(k);
+}
+
+void Viewer::setFollow(std::optional<size_t> index) {
+  if (index && (!team_ || *index >= team_->uavs().size())) return;
+  follow_ = index;
+}
+
+void Viewer::setFollowZoom(double zoom) {
+  followZoom_ =
+      std::clamp(std::isfinite(zoom) ? zoom : kDefaultFollowZoom, kMinFollowZoom, kMaxFollowZoom);
+}
+
+void Viewer::setOnlyUav(std::optional<size_t> index) {
+  if (index && (!team_ || *index >= team_->uavs().size())) return;
+  onlyUav_ = index;
+}
+
+figure::TeamSceneOptions Viewer::teamSceneOptions() const {
+  figure::TeamSceneOptions o;
+  o.onlyUav = onlyUav_;
+  if (team_ && follow_) {
+    // The battlefield's shape at 1 / zoom of its size, centred on the UAV: the plot area keeps
+    // its place and size, and the UAV stays at its centre.
+    const planner::Rect& b = team_->planner().field().battlefield;
+    const planner::Vec2 c = team_->uavs()[*follow_].flight.position;
+    const double hw = 0.5 * (b.max.x() - b.min.x()) / followZoom_;
+    const double hh = 0.5 * (b.max.y() - b.min.y()) / followZoom_;
+    o.view = render::ViewRect{c.x() - hw, c.y() - hh, c.x() + hw, c.y() + hh};
+  }
+  return o;
 }
 
 void Viewer::setLayerShown(figure::Layer layer, bool shown) {
@@ -135,12 +201,13 @@ void Viewer::setFigureSize(int widthPx, int heightPx) {
 }
 
 render::Scene Viewer::scene() const {
+  if (team_) return figure::teamScene(*team_, options_.figure, teamSceneOptions());
   return figure::missionScene(*world_, options_.figure);
 }
 
 std::string Viewer::pngName() const {
-  char time[32];
-  std::snprintf(time, sizeof time, "%06.0f", world_->time());
+  char stamp[32];
+  std::snprintf(stamp, sizeof stamp, "%06.0f", time());
   std::string name = scenario_.name.empty() ? std::string("uavsim") : scenario_.name;
   // A scenario name is free text: keep it a plain file name.
   for (char& c : name) {
@@ -148,7 +215,7 @@ std::string Viewer::pngName() const {
                        c == '-' || c == '_' || c == '.';
     if (!plain) c = '_';
   }
-  return name + "-t" + time + ".png";
+  return name + "-t" + stamp + ".png";
 }
 
 std::optional<std::string> Viewer::savePng(render::FigureRenderer& renderer) {

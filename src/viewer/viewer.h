@@ -1,8 +1,9 @@
 #pragma once
-/// The interactive viewer's state machine: a live sim::World stepped in real time, what the
-/// figure shows, and the operator's commands (play/pause, speed, step, restart, jump to a time,
-/// k, layers, HUD, save PNG). No window system and no GL here: a window feeds it real time and
-/// commands, a renderer draws scene().
+/// The interactive viewer's state machine: a live world stepped in real time (a sim::World, or a
+/// team::TeamWorld for a team's scenario), what the figure shows, and the operator's commands
+/// (play/pause, speed, step, restart, jump to a time, k, layers, HUD, save PNG; for a team,
+/// follow one UAV and show one UAV). No window system and no GL here: a window feeds it real
+/// time and commands, a renderer draws scene().
 #include <memory>
 #include <optional>
 #include <string>
@@ -10,11 +11,13 @@
 
 #include "figure/layers.h"
 #include "figure/mission_scene.h"
+#include "figure/team_scene.h"
 #include "render/figure_renderer.h"
 #include "render/scene.h"
 #include "render/ui_input.h"
 #include "scenario/scenario.h"
 #include "sim/world.h"
+#include "team/team_world.h"
 
 namespace uav::viewer {
 
@@ -26,12 +29,21 @@ inline constexpr double kDefaultSpeed = 1000.0;
 /// Real time one tick may advance at most, s: after a stall (a slow frame, a jump) the world
 /// does not race to catch up.
 inline constexpr double kMaxTickSeconds = 0.25;
+/// How far "follow" zooms in: the view is the battlefield's shape, 1 / zoom of its size.
+inline constexpr double kMinFollowZoom = 1.0;
+inline constexpr double kMaxFollowZoom = 8.0;
+inline constexpr double kDefaultFollowZoom = 2.0;
 
 struct ViewerOptions {
   double speed = kDefaultSpeed;  ///< simulated s per real s, clamped to [kMinSpeed, kMaxSpeed]
   bool playing = true;           ///< start playing (false: paused)
   figure::FigureOptions figure;  ///< layers, HUD, title, image size of the figure
   std::string saveDir = ".";     ///< where savePng() writes
+  /// A team's scenario: the UAV (index into the team) to follow, to show alone, and the zoom
+  /// while following (Viewer::setFollow, setOnlyUav, setFollowZoom).
+  std::optional<size_t> follow;
+  std::optional<size_t> onlyUav;
+  double followZoom = kDefaultFollowZoom;
 };
 
 /// What the operator can ask for by key (see shortcutsFor()).
@@ -44,8 +56,15 @@ std::vector<Command> shortcutsFor(const render::UiInput& input);
 
 class Viewer {
  public:
-  /// Starts a world from `scenario` at t = 0. Throws what sim::World throws.
+  /// Starts a world from `scenario` at t = 0: a team::TeamWorld for a team's scenario
+  /// (scenario.isTeam), else a sim::World. Throws what they throw.
   Viewer(sim::Scenario scenario, ViewerOptions options = {});
+
+  /// A team's scenario: teamWorld() is live, world() is not.
+  bool isTeam() const { return team_ != nullptr; }
+  /// The world's time, s, and whether its run has ended (either kind of world).
+  double time() const;
+  bool done() const;
 
   // --- time -----------------------------------------------------------------------------
   /// Advances real time by `realSeconds` (s; clamped to [0, kMaxTickSeconds]): when playing,
@@ -73,7 +92,8 @@ class Viewer {
 
   // --- planning ------------------------------------------------------------------------
   /// The operator's k (combat intention, [0, 1]): World::requestWeight, so the UAV replans at
-  /// the next step with reason weight_changed. Ignored once the run has ended.
+  /// the next step with reason weight_changed. Ignored once the run has ended, and for a team
+  /// (its world takes no k changes).
   void setWeight(double k);
 
   // --- what is shown -------------------------------------------------------------------
@@ -84,9 +104,25 @@ class Viewer {
   /// Size of the figure in px (the renderer's): the legend's corner depends on it.
   void setFigureSize(int widthPx, int heightPx);
   const figure::FigureOptions& figureOptions() const { return options_.figure; }
-  /// The mission figure of the world now: figure::missionScene(world(), figureOptions()),
-  /// the same Scene `uavsim render` draws.
+  /// The mission figure of the world now: figure::missionScene(world(), figureOptions()), or
+  /// for a team figure::teamScene(teamWorld(), figureOptions(), teamSceneOptions()): the same
+  /// Scene `uavsim render` draws (for a team, when it follows none and shows all).
   render::Scene scene() const;
+
+  // --- a team's UAVs (ignored for a lone UAV's world) ------------------------------------------
+  /// Keeps the view centred on UAV `index` (into the team; its position now, or where it was
+  /// lost), at followZoom(); empty: the whole battlefield. An index past the team is ignored.
+  void setFollow(std::optional<size_t> index);
+  std::optional<size_t> follow() const { return follow_; }
+  /// How far the view zooms in while following, clamped to [kMinFollowZoom, kMaxFollowZoom].
+  void setFollowZoom(double zoom);
+  double followZoom() const { return followZoom_; }
+  /// Draws UAV `index` only (TeamSceneOptions::onlyUav); empty: every UAV. An index past the
+  /// team is ignored.
+  void setOnlyUav(std::optional<size_t> index);
+  std::optional<size_t> onlyUav() const { return onlyUav_; }
+  /// What teamScene() is given: follow() as a view about the UAV, onlyUav().
+  figure::TeamSceneOptions teamSceneOptions() const;
 
   /// Renders scene() headlessly with `renderer` (no panel: the pixels of `uavsim render`) and
   /// writes it to saveDir/NAME-tTTTTTT.png. Returns the path written; on failure returns
@@ -101,7 +137,10 @@ class Viewer {
   bool quitRequested() const { return quit_; }
   void requestQuit() { quit_ = true; }
 
-  const sim::World& world() const { return *world_; }
+  /// The lone UAV's world; throws std::logic_error for a team's (see teamWorld()).
+  const sim::World& world() const;
+  /// The team's world; throws std::logic_error for a lone UAV's (see world()).
+  const team::TeamWorld& teamWorld() const;
   const sim::Scenario& scenario() const { return scenario_; }
   /// The file name savePng() would write now (without the directory).
   std::string pngName() const;
@@ -109,7 +148,15 @@ class Viewer {
  private:
   sim::Scenario scenario_;
   ViewerOptions options_;
-  std::unique_ptr<sim::World> world_;
+  /// A new world from the scenario, of its kind.
+  void startWorld();
+  void stepWorld();
+
+  std::unique_ptr<sim::World> world_;      ///< a lone UAV's scenario
+  std::unique_ptr<team::TeamWorld> team_;  ///< a team's
+  std::optional<size_t> follow_;
+  std::optional<size_t> onlyUav_;
+  double followZoom_ = kDefaultFollowZoom;
   bool playing_ = true;
   double speed_ = kDefaultSpeed;
   double owedSeconds_ = 0.0;  ///< simulated time owed by real time but not stepped yet, s

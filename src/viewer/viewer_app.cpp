@@ -140,7 +140,7 @@ ViewerResult runViewer(const ViewerLaunch& launch) {
       std::this_thread::sleep_for(std::chrono::duration<double>(framePeriod - spent));
     }
   }
-  result.time = viewer.world().time();
+  result.time = viewer.time();
   return result;
 }
 

@@ -1,7 +1,8 @@
 # The interactive viewer. Label: viewer. viewer_test needs no display (state machine, panel
 # and renderer hook on OSMesa); viewer_x11_test starts its own Xvfb (Debian package xvfb) on a
 # free display for each test process and runs the real window and `uavsim view`.
-uavsim_test(viewer_test viewer viewer_test.cpp ui_hook_test.cpp input_queue_test.cpp)
+uavsim_test(viewer_test viewer viewer_test.cpp ui_hook_test.cpp input_queue_test.cpp
+            team_viewer_test.cpp)
 target_link_libraries(viewer_test PRIVATE uavsim_viewer)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(VIEWER_TEST_IMGUI REQUIRED IMPORTED_TARGET imgui)

@@ -8,6 +8,7 @@
 #include <cstring>
 
 #include "figure/mission_scene.h"
+#include "mouse_input.h"
 #include "render/figure_renderer.h"
 #include "render/image_compare.h"
 #include "render/synthetic_scene.h"
@@ -36,15 +37,7 @@ render::Scene sceneWithHud() {
   return s;
 }
 
-render::UiInput mouseAt(float x, float y, bool down = false) {
-  render::UiInput in;
-  in.mouseXPx = x;
-  in.mouseYPx = y;
-  in.mouseInside = true;
-  in.mouseDown[0] = down;
-  in.deltaSeconds = 1.0 / 60.0;
-  return in;
-}
+using testing::mouseAt;
 
 /// Pixels that differ between a and b lie inside r (grown by `slack` px); returns how many differ.
 size_t differingInside(const render::Image& a, const render::Image& b, const PanelRect& r,

@@ -354,5 +354,81 @@ TEST_F(ViewerX11, BadOptionsExitTwo) {
   EXPECT_EQ(uavsim("DISPLAY=" + display(), "view scenarios/missing.json --frames 1").status, 2);
 }
 
+// --- a team's scenario ----------------------------------------------------------------------
+
+size_t pixelsOfColour(const render::Image& image, std::uint32_t rgb) {
+  size_t n = 0;
+  for (int y = 0; y < image.height; ++y) {
+    for (int x = 0; x < image.width; ++x) {
+      const std::uint8_t* p = image.pixel(x, y);
+      n += (p[0] == ((rgb >> 16) & 0xFF) && p[1] == ((rgb >> 8) & 0xFF) && p[2] == (rgb & 0xFF));
+    }
+  }
+  return n;
+}
+
+TEST_F(ViewerX11, TeamScreenshotWithoutPanelEqualsTheHeadlessRender) {
+  const fs::path shot = tmp("view.png");
+  const Run r = uavsim("DISPLAY=" + display(),
+                       "view scenarios/team-paper-three-uavs.json --play-to 9000 --size 640x480 "
+                       "--no-panel --screenshot " +
+                           shot.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("team-paper-three-uavs at t = 9000 s, 640x480 px"), std::string::npos)
+      << r.out;
+  EXPECT_TRUE(png(shot) ==
+              headless("scenarios/team-paper-three-uavs.json --at 9000 --size 640x480"));
+}
+
+TEST_F(ViewerX11, TeamOpenPanelChangesOnlyItsRectangle) {
+  const fs::path shot = tmp("view.png");
+  const Run r = uavsim("DISPLAY=" + display(),
+                       "view scenarios/team-popup-loss.json --play-to 12000 --size 640x480 "
+                       "--open-panel --screenshot " +
+                           shot.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const PanelRect p = panelFrom(r.out);
+  ASSERT_TRUE(p.visible) << r.out;
+  EXPECT_NEAR(p.x + p.width, 640.0f, 10.0f);
+  EXPECT_LT(p.height, 480.0f);
+  expectPanelOnlyInside(png(shot),
+                        headless("scenarios/team-popup-loss.json --at 12000 --size 640x480"), p);
+}
+
+TEST_F(ViewerX11, TeamFollowAndOnlyUavOptions) {
+  const fs::path shot = tmp("view.png");
+  const std::string view =
+      "view scenarios/team-paper-three-uavs.json --play-to 9000 --size "
+      "640x480 --no-panel --screenshot " +
+      shot.string();
+  // --only-uav UAV-2: UAV-2's colour alone of the three (palette::teamUav).
+  Run r = uavsim("DISPLAY=" + display(), view + " --only-uav UAV-2");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const render::Image only = png(shot);
+  EXPECT_EQ(pixelsOfColour(only, 0x0072B2), 0u);
+  EXPECT_GT(pixelsOfColour(only, 0x009E73), 200u);
+  EXPECT_EQ(pixelsOfColour(only, 0xCC79A7), 0u);
+  const render::Image all =
+      headless("scenarios/team-paper-three-uavs.json --at 9000 --size 640x480");
+  EXPECT_GT(pixelsOfColour(all, 0x0072B2), 200u);
+  EXPECT_GT(pixelsOfColour(all, 0xCC79A7), 200u);
+  // --follow UAV-2: another view of the field than the battlefield's.
+  r = uavsim("DISPLAY=" + display(), view + " --follow UAV-2 --zoom 3");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_FALSE(png(shot) == all);
+
+  // An id the team does not have, a lone UAV's scenario, a zoom out of range: exit 2.
+  r = uavsim("DISPLAY=" + display(), view + " --follow UAV-9");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("--follow must be the id of one of the team's UAVs (UAV-1, UAV-2, UAV-3)"),
+            std::string::npos)
+      << r.err;
+  r = uavsim("DISPLAY=" + display(), "view scenarios/paper-fig4.json --only-uav UAV-1 --frames 1");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("--only-uav must be used with a team's scenario"), std::string::npos)
+      << r.err;
+  EXPECT_EQ(uavsim("DISPLAY=" + display(), view + " --follow UAV-1 --zoom 0.5").status, 2);
+}
+
 }  // namespace
 }  // namespace uav::viewer
