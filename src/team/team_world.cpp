@@ -48,9 +48,9 @@ double lengthInside(const planner::Polyline& path, const Vec2& centre, double ra
 }
 
 /// The least distance of two predicted ways, sample by sample (the same times).
-double closestOf(const std::vector<Vec2>& a, const std::vector<Vec2>& b) {
+double closestOf(const std::vector<Vec2>& a, const std::vector<Vec2>& b, size_t from = 0) {
   double d = INFINITY;
-  for (size_t k = 0; k < a.size() && k < b.size(); ++k) d = std::min(d, (a[k] - b[k]).norm());
+  for (size_t k = from; k < a.size() && k < b.size(); ++k) d = std::min(d, (a[k] - b[k]).norm());
   return d;
 }
 
@@ -1062,10 +1062,12 @@ bool TeamWorld::moveAside(size_t u, const std::vector<std::vector<Vec2>>& ways, 
   const double r = uav.limits.turnRadius();
   const planner::Rect& b = scenario_.threats.battlefield;
   const planner::ThreatIndex& index = planner_->threatIndex();
+  // From the next sample on: where it is now is the same for every place, and it may be too
+  // close already (two UAVs circling side by side).
   auto clearOfOthers = [&](const std::vector<Vec2>& mine) {
     double d = INFINITY;
     for (size_t o = 0; o < uavs_.size(); ++o)
-      if (o != u && flying(o)) d = std::min(d, closestOf(mine, ways[o]));
+      if (o != u && flying(o)) d = std::min(d, closestOf(mine, ways[o], 1));
     return d;
   };
   const double reach = roomKm + 2.0 * r;

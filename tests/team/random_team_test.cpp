@@ -143,7 +143,7 @@ TEST(RandomTeamMissions, EndSafelyWithinTheirLimitsAndDeterministically) {
     EXPECT_GT(t.stepsAside, 0);  // the change of way is used where timing did not do
     EXPECT_GT(t.movesAside, 0);
     EXPECT_LE(t.windowMisses, 8);
-    EXPECT_LE(t.separationMisses, 86);
+    EXPECT_LE(t.separationMisses, 83);
   }
 }
 
