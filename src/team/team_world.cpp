@@ -463,10 +463,9 @@ Vec2 TeamWorld::aimPoint(size_t u, int target) const {
   const double across =
       2.0 * static_cast<double>(rank) / static_cast<double>(team.size() - 1) - 1.0;
   const Vec2 aim = at + across * kAimAcross * uavs_[u].spec.hitRadius * n;
-  const planner::Rect& b = scenario_.threats.battlefield;
-  const bool inside =
-      aim.x() >= b.min.x() && aim.x() <= b.max.x() && aim.y() >= b.min.y() && aim.y() <= b.max.y();
-  return inside && planner_->threatIndex().radarMargin(aim, aim) > 0.0 ? aim : at;
+  const bool clear = scenario_.threats.battlefield.contains(aim) &&
+                     planner_->threatIndex().radarMargin(aim, aim) > 0.0;
+  return clear ? aim : at;
 }
 
 double TeamWorld::wayLeft(const TeamUav& uav, int target) const {
@@ -597,7 +596,8 @@ void TeamWorld::synchroniseAttacks(bool report) {
         const planner::Polyline rest = remainingPath(uav.follower.path(), uav.follower.progress());
         // Where the others' ways keep clear of its circle, if the path has such a place.
         const double r = uav.limits.turnRadius();
-        auto clear = [&](const Vec2& centre) { return clearOfOtherWays(team[i], centre, r); };
+        const std::vector<std::vector<Vec2>> ways = predictedWays();
+        auto clear = [&](const Vec2& centre) { return clearOfOtherWays(team[i], centre, r, ways); };
         auto place = cheapestHoldingPlace(*planner_, rest, r, 10.0, clear);
         if (!place) place = cheapestHoldingPlace(*planner_, rest, r);
         if (place) {
@@ -984,9 +984,7 @@ void TeamWorld::keepApart() {
   if (minSep <= 0.0) return;
   const size_t n = uavs_.size();
   if (conflictReportedS_.size() != n * n) conflictReportedS_.assign(n * n, -INFINITY);
-  std::vector<std::vector<Vec2>> ways(n);
-  for (size_t u = 0; u < n; ++u)
-    if (flying(u)) ways[u] = predictedPositions(uavs_[u], 0.0);
+  std::vector<std::vector<Vec2>> ways = predictedWays();
   auto timed = [&](size_t u) {
     const TeamUav& h = uavs_[u];
     return !h.route.empty() && specs_[h.route.front()].requiredUavs > 1;
@@ -1041,13 +1039,21 @@ void TeamWorld::keepApart() {
   }
 }
 
-bool TeamWorld::clearOfOtherWays(size_t u, const Vec2& centre, double radiusKm) const {
+std::vector<std::vector<Vec2>> TeamWorld::predictedWays() const {
+  std::vector<std::vector<Vec2>> ways(uavs_.size());
+  for (size_t u = 0; u < uavs_.size(); ++u)
+    if (flying(u)) ways[u] = predictedPositions(uavs_[u], 0.0);
+  return ways;
+}
+
+bool TeamWorld::clearOfOtherWays(size_t u, const Vec2& centre, double radiusKm,
+                                 const std::vector<std::vector<Vec2>>& ways) const {
   const double minSep = scenario_.team.minSeparationKm;
   if (minSep <= 0.0) return true;
   for (size_t o = 0; o < uavs_.size(); ++o) {
     if (o == u || !flying(o)) continue;
     const double reach = minSep + radiusKm + 2.0 * uavs_[o].limits.turnRadius();
-    for (const Vec2& p : predictedPositions(uavs_[o], 0.0))
+    for (const Vec2& p : ways[o])
       if ((p - centre).norm() < reach) return false;
   }
   return true;
@@ -1075,9 +1081,7 @@ bool TeamWorld::moveAside(size_t u, const std::vector<std::vector<Vec2>>& ways, 
   std::optional<Vec2> place;
   const Vec2 p = uav.flight.position;
   for (const Vec2& c : asidePlaces(p, uav.flight.heading, {reach, 2.0 * reach, 4.0 * reach}, 16)) {
-    if (c.x() < b.min.x() + 2.0 * r || c.x() > b.max.x() - 2.0 * r || c.y() < b.min.y() + 2.0 * r ||
-        c.y() > b.max.y() - 2.0 * r)
-      continue;
+    if (!b.contains(c, -2.0 * r)) continue;  // its circle 2 turn radii inside the borders
     if (index.radarMargin(c, c) < 2.0 * r || index.radarMargin(p, c) < r) continue;
     const planner::Polyline way{p, c};
     const double clear = clearOfOthers(predictedPositions(uav, 0.0, &way));

@@ -162,9 +162,13 @@ class TeamWorld {
                                        const planner::Polyline* path = nullptr) const;
   static constexpr double kPredictHorizonS = 120.0;
   static constexpr double kPredictStepS = 2.0;
-  /// True when no other UAV's predicted way comes within the separation and `radiusKm` plus
-  /// its own turn circle of `centre` (a place for UAV u to circle at).
-  bool clearOfOtherWays(size_t u, const Vec2& centre, double radiusKm) const;
+  /// Every flying UAV's predictedPositions now (empty for one out of the air).
+  std::vector<std::vector<Vec2>> predictedWays() const;
+  /// True when no other UAV's predicted way (of `ways`, predictedWays) comes within the
+  /// separation and `radiusKm` plus its own turn circle of `centre` (a place for UAV u to
+  /// circle at).
+  bool clearOfOtherWays(size_t u, const Vec2& centre, double radiusKm,
+                        const std::vector<std::vector<Vec2>>& ways) const;
   /// UAV u (nothing to attack) flies to the nearest place aside whose way keeps `roomKm` from
   /// the others' predicted `ways`; true when it found one.
   bool moveAside(size_t u, const std::vector<std::vector<Vec2>>& ways, double roomKm);
