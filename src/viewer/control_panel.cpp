@@ -37,13 +37,25 @@ void disabledWrapped(const std::string& text) {
   ImGui::PopStyleColor();
 }
 
+/// The rows both worlds have: the time against the limit, and the frame's cost once measured.
+void timeRow(const Viewer& viewer, double timeS, float column) {
+  statusRow("time",
+            sim::formatted("%.0f s", timeS) +
+                sim::formatted(" of %.0f s", viewer.scenario().sim.timeLimit),
+            column);
+}
+void frameRow(const FrameStats& stats, float column) {
+  if (stats.frameMs <= 0.0) return;
+  statusRow(
+      "frame",
+      sim::formatted("%.1f ms", stats.frameMs) + sim::formatted(", render %.1f", stats.renderMs),
+      column);
+}
+
 /// The status rows of a lone UAV's world.
 void loneStatus(const Viewer& viewer, const FrameStats& stats, float column) {
   const sim::World& w = viewer.world();
-  statusRow("time",
-            sim::formatted("%.0f s", w.time()) +
-                sim::formatted(" of %.0f s", viewer.scenario().sim.timeLimit),
-            column);
+  timeRow(viewer, w.time(), column);
   statusRow("outcome", std::string(sim::toString(w.outcome())), column);
   std::string replans = std::to_string(replanCount(w));
   if (const sim::Replan* p = w.activePlan()) {
@@ -53,21 +65,13 @@ void loneStatus(const Viewer& viewer, const FrameStats& stats, float column) {
   } else {
     statusRow("replans", replans, column);
   }
-  if (stats.frameMs > 0.0) {
-    statusRow(
-        "frame",
-        sim::formatted("%.1f ms", stats.frameMs) + sim::formatted(", render %.1f", stats.renderMs),
-        column);
-  }
+  frameRow(stats, column);
 }
 
 /// The status rows of a team's world.
 void teamStatus(const Viewer& viewer, const FrameStats& stats, float column) {
   const team::TeamWorld& w = viewer.teamWorld();
-  statusRow("time",
-            sim::formatted("%.0f s", w.time()) +
-                sim::formatted(" of %.0f s", viewer.scenario().sim.timeLimit),
-            column);
+  timeRow(viewer, w.time(), column);
   statusRow("outcome", std::string(team::toString(w.outcome())), column);
   int hits = 0;
   for (const team::TeamTarget& t : w.targets()) hits += t.hit ? 1 : 0;
@@ -81,12 +85,7 @@ void teamStatus(const Viewer& viewer, const FrameStats& stats, float column) {
                 std::to_string(w.recording().allocations.size()) + " allocations, " +
                 std::to_string(replans) + " replans",
             column);
-  if (stats.frameMs > 0.0) {
-    statusRow(
-        "frame",
-        sim::formatted("%.1f ms", stats.frameMs) + sim::formatted(", render %.1f", stats.renderMs),
-        column);
-  }
+  frameRow(stats, column);
 }
 
 /// One UAV's row of the team's table, as text.
