@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <future>
+#include <thread>
 
 #include "planner/corridor/corridor_graph.h"
 #include "planner/fine_cost.h"
@@ -16,12 +18,33 @@
 
 namespace uav::planner {
 Planner::Planner(ThreatField field, PlannerParams params)
-    : field_(std::move(field)), params_(params), index_(field_, params_.apf.rho0), sums_(field_) {
+    : field_(std::move(field)),
+      params_(params),
+      index_(field_, params_.apf.rho0),
+      sums_(ThreatField{}) {
   build();
 }
 
-void Planner::build() {
+void Planner::buildSumsAndDiagram() {
+  // The threat sums and the Voronoi diagram depend on the field alone. At scale, where each
+  // takes tens to hundreds of milliseconds, they are built side by side, one per core; the
+  // result is the same either way.
+#ifndef UAVSIM_SINGLE_THREADED
+  if (field_.threatCount() > ThreatSumOptions{}.exactUpTo &&
+      std::thread::hardware_concurrency() > 1) {
+    std::future<ThreatSums> sums =
+        std::async(std::launch::async, [this] { return ThreatSums(field_); });
+    voronoi_ = std::make_unique<VoronoiUpdater>(field_);  // should this throw, ~future waits
+    sums_ = sums.get();
+    return;
+  }
+#endif
+  sums_ = ThreatSums(field_);
   voronoi_ = std::make_unique<VoronoiUpdater>(field_);
+}
+
+void Planner::build() {
+  buildSumsAndDiagram();
   roadmap_ = &voronoi_->roadmap();
   const VoronoiRoadmap& map = voronoi_->roadmap();
   edgeCosts_.assign(map.edges.size(), CostParts{});
@@ -46,7 +69,6 @@ void Planner::build() {
 
 void Planner::rebuild() {
   index_ = ThreatIndex(field_, params_.apf.rho0);
-  sums_ = ThreatSums(field_);
   build();
 }
 

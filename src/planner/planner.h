@@ -145,8 +145,10 @@ class Planner {
   Plan plan(Method method, const PlanRequest& request) const;
 
  private:
-  /// Everything derived from field_ (the index and sums being built already).
+  /// Everything derived from field_ (the index being built already).
   void build();
+  /// sums_ and voronoi_ from field_ (side by side at scale).
+  void buildSumsAndDiagram();
   /// Rebuilds everything from field_.
   void rebuild();
   /// After a change in place: safe edges, piece length, hull-independent caches, the graph.

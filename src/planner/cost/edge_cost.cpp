@@ -1,5 +1,6 @@
 #include "planner/cost/edge_cost.h"
 
+#include <array>
 #include <cmath>
 
 namespace uav::planner {
@@ -30,11 +31,14 @@ CostParts segmentCost(const ThreatSums& sums, const ThreatIndex& index, const Ve
   const Vec2 ab = b - a;
   c.fuel = ab.norm();
   c.lethal = index.lethal(a, b);
+  std::array<Vec2, 3> q;
+  for (int i = 0; i < 3; ++i) q[i] = a + kSampleFractions[i] * ab;
+  std::array<double, 3> radar{}, sam{};
+  sums.samples(q, radar, sam);
   double radarSum = 0.0;
-  for (double f : kSampleFractions) {
-    const Vec2 q = a + f * ab;
-    radarSum += sums.radar(q);
-    c.sam += sums.sam(q);
+  for (int i = 0; i < 3; ++i) {
+    radarSum += radar[i];
+    c.sam += sam[i];
   }
   c.radar = c.fuel / 3.0 * radarSum;
   if (!std::isfinite(c.radar)) c.lethal = true;

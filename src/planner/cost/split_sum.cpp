@@ -11,6 +11,8 @@
 #include <mutex>
 #include <new>
 
+#include "planner/cost/kernel_table.h"
+
 namespace uav::planner {
 namespace {
 
@@ -97,6 +99,28 @@ FftwBuffer<T> fftwAlloc(size_t n) {
 double InverseFourthKernel::shortRange(double d2) const {
   const double u = d2 / (a * a);
   return std::exp(-u) * (1.0 + u) / (d2 * d2);
+}
+
+namespace {
+/// e^{-u}(1 + u), the radar kernel's short-range share, on u = d^2 / a^2 in [0, 45] (beyond,
+/// below 2e-18). 32 steps per unit: error at most (1/32)^4 / 384 * max|f^(4)| = 3 -> 7.5e-9.
+/// (Tables at namespace scope, not function statics: no guard to test in the hot loop. Built
+/// before main; no split sum is built during static initialisation.)
+const CubicTable kRadarDecay([](double u) { return std::exp(-u) * (1.0 + u); },
+                             [](double u) { return -u * std::exp(-u); }, 45.0, 32);
+/// erfc(x), the SAM kernel's short-range share, on x = r / b in [0, 6.5] (beyond, below 5e-20).
+/// 64 steps per unit: error at most (1/64)^4 / 384 * max|erfc^(4)| = 4.405 -> 6.9e-10.
+const CubicTable kSamDecay([](double x) { return std::erfc(x); },
+                           [](double x) { return -2.0 / kSqrtPi * std::exp(-x * x); }, 6.5, 64);
+}  // namespace
+
+double InverseFourthKernel::nearTerm(double d2) const {
+  return kRadarDecay(d2 / (a * a)) / (d2 * d2);
+}
+
+double InverseSlantKernel::nearTerm(double d2) const {
+  const double r = std::sqrt(d2 + height * height);
+  return kSamDecay(r / b) / r;
 }
 
 double InverseFourthKernel::longRange(double d2) const {
@@ -261,7 +285,7 @@ double SplitSum<Kernel>::nearSum(const Vec2& q) const {
     if (y0 > y1) continue;
     for (uint32_t j = binStart_[row + y0]; j < binStart_[row + y1 + 1]; ++j) {
       const double d2 = (binnedPoints_[j] - q).squaredNorm();
-      if (d2 < r2) sum += binnedWeights_[j] * kernel_.shortRange(d2);
+      if (d2 < r2) sum += binnedWeights_[j] * kernel_.nearTerm(d2);
     }
   }
   return sum;
@@ -287,6 +311,40 @@ bool SplitSum<Kernel>::farSum(const Vec2& q, double& out) const {
 }
 
 template <class Kernel>
+void SplitSum<Kernel>::nearSums(const std::array<Vec2, 3>& q, std::array<double, 3>& out) const {
+  // The union of the three windows nearSum would visit, in the same order (by bin column, then
+  // as the bins store them): each point within the cutoff of a query is added to that query's
+  // sum in the order nearSum adds it, so each sum is nearSum's to the last bit.
+  int cx0 = 1 << 30, cx1 = -(1 << 30), cy0 = 1 << 30, cy1 = -(1 << 30);
+  for (const Vec2& p : q) {
+    const int cx = floorClamped((p.x() - binOrigin_.x()) / binSize_, -(1 << 30), 1 << 30);
+    const int cy = floorClamped((p.y() - binOrigin_.y()) / binSize_, -(1 << 30), 1 << 30);
+    cx0 = std::min(cx0, cx);
+    cx1 = std::max(cx1, cx);
+    cy0 = std::min(cy0, cy);
+    cy1 = std::max(cy1, cy);
+  }
+  const double r2 = cutoff_ * cutoff_;
+  const int reach = ceilCount(cutoff_ / binSize_, 0, 1 << 30);
+  double s0 = 0.0, s1 = 0.0, s2 = 0.0;
+  const int y0 = std::max(cy0 - reach, 0), y1 = std::min(cy1 + reach, binsY_ - 1);
+  for (int ix = std::max(cx0 - reach, 0); y0 <= y1 && ix <= std::min(cx1 + reach, binsX_ - 1);
+       ++ix) {
+    const size_t row = static_cast<size_t>(ix) * binsY_;
+    for (uint32_t j = binStart_[row + y0]; j < binStart_[row + y1 + 1]; ++j) {
+      const Vec2 x = binnedPoints_[j];
+      const double w = binnedWeights_[j];
+      const double d0 = (x - q[0]).squaredNorm(), d1 = (x - q[1]).squaredNorm(),
+                   d2 = (x - q[2]).squaredNorm();
+      if (d0 < r2) s0 += w * kernel_.nearTerm(d0);
+      if (d1 < r2) s1 += w * kernel_.nearTerm(d1);
+      if (d2 < r2) s2 += w * kernel_.nearTerm(d2);
+    }
+  }
+  out = {s0, s1, s2};
+}
+
+template <class Kernel>
 double SplitSum<Kernel>::operator()(const Vec2& q) const {
   double far = 0.0;
   if (!farSum(q, far)) return exact(q);
@@ -296,6 +354,25 @@ double SplitSum<Kernel>::operator()(const Vec2& q) const {
   for (size_t j = 0; j < addedPoints_.size(); ++j)
     sum += addedWeights_[j] * kernel_.exact((addedPoints_[j] - q).squaredNorm());
   return sum;
+}
+
+template <class Kernel>
+void SplitSum<Kernel>::operator()(const std::array<Vec2, 3>& q, std::array<double, 3>& out) const {
+  std::array<double, 3> far{};
+  bool onGrid = true;
+  for (int i = 0; i < 3; ++i) onGrid = farSum(q[i], far[i]) && onGrid;
+  if (!onGrid) {  // rare (queries off the field): one by one, as operator() does them
+    for (int i = 0; i < 3; ++i) out[i] = (*this)(q[i]);
+    return;
+  }
+  nearSums(q, out);
+  for (int i = 0; i < 3; ++i) {
+    out[i] += far[i];
+    for (size_t j = 0; j < removedPoints_.size(); ++j)
+      out[i] -= removedWeights_[j] * kernel_.longRange((removedPoints_[j] - q[i]).squaredNorm());
+    for (size_t j = 0; j < addedPoints_.size(); ++j)
+      out[i] += addedWeights_[j] * kernel_.exact((addedPoints_[j] - q[i]).squaredNorm());
+  }
 }
 
 template <class Kernel>

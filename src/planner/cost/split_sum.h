@@ -11,6 +11,7 @@
 /// the kernel's decay) and the double interpolation of the long-range kernel, whose error falls
 /// like (h / a)^m with the grid spacing h and the kernel's smoothing length a.
 /// docs/planner.md ("Threat sums at scale") gives the derivation and the measured errors.
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <vector>
@@ -26,6 +27,9 @@ struct InverseFourthKernel {
   double a = 1.0;
   double exact(double d2) const { return 1.0 / (d2 * d2); }
   double shortRange(double d2) const;
+  /// shortRange from a table of e^{-u}(1 + u) (kernel_table.h): within 7.5e-9 of exact(d2),
+  /// relative; what the sums' hot loop adds per threat.
+  double nearTerm(double d2) const;
   double longRange(double d2) const;
   /// A distance beyond which shortRange(d^2) <= tail * exact(d^2) (its relative decay).
   double cutoff(double tail) const;
@@ -38,6 +42,8 @@ struct InverseSlantKernel {
   double height = 0.0;
   double exact(double d2) const { return 1.0 / std::sqrt(d2 + height * height); }
   double shortRange(double d2) const;
+  /// shortRange from a table of erfc: within 6.9e-10 of exact(d2), relative.
+  double nearTerm(double d2) const;
   double longRange(double d2) const;
   double cutoff(double tail) const;
 };
@@ -53,6 +59,7 @@ struct SteppedKernel {
     return height < 0.0 ? 1.0 / (d2 * d2) : 1.0 / std::sqrt(d2 + height * height);
   }
   double shortRange(double d2) const { return (1.0 - stepWeight(d2, r * r)) * exact(d2); }
+  double nearTerm(double d2) const { return shortRange(d2); }
   double longRange(double d2) const {
     const double w = stepWeight(d2, r * r);
     return w > 0.0 ? w * exact(d2) : 0.0;  // 0, not 0 * infinity, at d = 0
@@ -85,6 +92,9 @@ class SplitSum {
 
   /// sum_j w_j K(|q - x_j|^2). A query exactly on a point gives +infinity (for 1/d^4).
   double operator()(const Vec2& q) const;
+  /// The sums at three points at once (an edge's sample points), each equal to operator() at
+  /// its point bit for bit: the threats near all three are fetched once, not three times.
+  void operator()(const std::array<Vec2, 3>& q, std::array<double, 3>& out) const;
   /// The same, summed point by point (the reference the tests hold the grid to).
   double exact(const Vec2& q) const;
 
@@ -105,6 +115,8 @@ class SplitSum {
 
  private:
   double nearSum(const Vec2& q) const;
+  /// nearSum at each of three points, in one pass over the bins around them all.
+  void nearSums(const std::array<Vec2, 3>& q, std::array<double, 3>& out) const;
   bool farSum(const Vec2& q, double& out) const;  ///< false when q is off the grid
 
   Kernel kernel_;

@@ -119,6 +119,29 @@ double ThreatSums::sam(const Vec2& q) const {
   return sum;
 }
 
+void ThreatSums::samples(const std::array<Vec2, 3>& q, std::array<double, 3>& radar,
+                         std::array<double, 3>& sam) const {
+  if (exact_) {
+    for (int i = 0; i < 3; ++i) {
+      radar[i] = this->radar(q[i]);
+      sam[i] = this->sam(q[i]);
+    }
+    return;
+  }
+  radar = {0.0, 0.0, 0.0};
+  if (split_->radars) (*split_->radars)(q, radar);
+  sam = {0.0, 0.0, 0.0};
+  std::array<double, 3> group{};
+  for (const auto& g : split_->samGroups) {
+    g(q, group);
+    for (int i = 0; i < 3; ++i) sam[i] += group[i];
+  }
+  for (int i = 0; i < 3; ++i) {
+    for (const Radar& r : split_->looseRadars) radar[i] += radarTerm(r, q[i]);
+    for (const SamSite& s : split_->looseSams) sam[i] += samTerm(s, q[i]);
+  }
+}
+
 namespace {
 /// Erases the first element equal to x by `same`; false when there is none.
 template <class T, class Same>

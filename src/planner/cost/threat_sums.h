@@ -4,6 +4,7 @@
 /// stated relative error of the exact sums and in time that grows with the field like
 /// N log N, not like N per point (split_sum.h). Small fields are summed exactly, threat by
 /// threat, so that the paper's scenarios keep their recorded numbers to the last bit.
+#include <array>
 #include <memory>
 #include <vector>
 
@@ -40,6 +41,10 @@ class ThreatSums {
   double radar(const Vec2& q) const;
   /// sum over SAM sites of K dh / sqrt(d^2 + dh^2) at q.
   double sam(const Vec2& q) const;
+  /// radar() and sam() at the three sample points of a segment, each the same to the last bit,
+  /// in one pass over the threats near them (segmentCost's queries).
+  void samples(const std::array<Vec2, 3>& q, std::array<double, 3>& radar,
+               std::array<double, 3>& sam) const;
   /// True when the sums are the exact loops (small fields).
   bool exact() const { return exact_; }
 
