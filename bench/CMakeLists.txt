@@ -13,8 +13,8 @@ target_link_libraries(bench_compare PRIVATE uavsim_planner uavsim_sim benchmark:
 target_compile_definitions(bench_compare PRIVATE UAVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # Scale: 10 to 100,000 radars (docs/performance.md, "Scale").
-add_executable(bench_scale bench_scale.cpp)
-target_link_libraries(bench_scale PRIVATE uavsim_figure uavsim_render uavsim_sim uavsim_planner benchmark::benchmark uavsim_options)
+add_executable(bench_scale bench_scale.cpp delaunay_floor.cpp)
+target_link_libraries(bench_scale PRIVATE uavsim_figure uavsim_render uavsim_sim uavsim_planner benchmark::benchmark uavsim_options CGAL::CGAL)
 # scale_fixture.h: the density goldens' missions, whose frames are timed here.
 target_include_directories(bench_scale PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests/figure)
 # A scale field as a scenario file, for timing a whole run (scripts/bench-scale.sh).

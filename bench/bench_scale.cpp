@@ -5,11 +5,13 @@
 // Results and the command: docs/performance.md ("Scale").
 #include <benchmark/benchmark.h>
 
+#include <chrono>
 #include <cmath>
 #include <map>
 #include <memory>
 #include <string>
 
+#include "delaunay_floor.h"
 #include "figure/mission_scene.h"
 #include "planner/field_generators.h"
 #include "planner/planner.h"
@@ -62,18 +64,54 @@ const Planner& plannerWithCorridors(int radars, FieldLayout layout) {
   return p;
 }
 
+/// Runs `body` once per iteration and sets the counter x_triangulation: the mean wall time of
+/// an iteration over CGAL's Delaunay triangulation of the same field, timed in this run
+/// (delaunay_floor.h), the floor of any Voronoi method.
+template <class Body>
+void timedAgainstTheFloor(benchmark::State& state, const ThreatField& f, Body body) {
+  const auto t0 = std::chrono::steady_clock::now();
+  for (auto _ : state) body();
+  const double ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count() /
+      static_cast<double>(std::max<benchmark::IterationCount>(state.iterations(), 1));
+  state.counters["x_triangulation"] = ms / uav::bench::triangulationMs(f);
+}
+
 void BM_RoadmapWithEdgeCosts(benchmark::State& state) {
   const ThreatField& f = field(static_cast<int>(state.range(0)), layoutOf(state));
   PlannerParams params;
   params.k = 0.5;
   size_t edges = 0;
-  for (auto _ : state) {
+  timedAgainstTheFloor(state, f, [&] {
     Planner p(f, params);
     edges = p.roadmap().edges.size();
     benchmark::DoNotOptimize(p.roadmap().edges.size());
-  }
+  });
   state.counters["edges"] = static_cast<double>(edges);
   state.counters["threats"] = static_cast<double>(f.threatCount());
+}
+
+/// The floor itself: CGAL's Delaunay triangulation of the field's threats.
+void BM_DelaunayTriangulation(benchmark::State& state) {
+  const ThreatField& f = field(static_cast<int>(state.range(0)), layoutOf(state));
+  for (auto _ : state) benchmark::DoNotOptimize(uav::bench::triangulate(f));
+}
+
+/// A first plan with nothing built before, as `uavsim plan` makes it: the planner (roadmap,
+/// index, sums, every edge cost; for the refined method its corridor graph too) and one plan
+/// from (200, 200) to (3800, 3800).
+void BM_ColdPlan(benchmark::State& state, Method method) {
+  const ThreatField& f = field(static_cast<int>(state.range(0)), layoutOf(state));
+  PlannerParams params;
+  params.k = 0.5;
+  params.method = method;
+  uav::planner::Plan plan;
+  timedAgainstTheFloor(state, f, [&] {
+    Planner p(f, params);
+    plan = p.plan({{200.0, 200.0}, {3800.0, 3800.0}, NAN});
+    benchmark::DoNotOptimize(plan.path.size());
+  });
+  state.counters["found"] = plan.found() ? 1.0 : 0.0;
 }
 
 /// Where the UAV is once it has flown `share` of the plan's path.
@@ -175,6 +213,13 @@ void refinedFieldSizes(benchmark::internal::Benchmark* b) {
 }
 
 BENCHMARK(BM_RoadmapWithEdgeCosts)->Apply(fieldSizes)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_DelaunayTriangulation)->Apply(fieldSizes)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ColdPlan, paper, Method::Paper)
+    ->Apply(fieldSizes)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ColdPlan, refined, Method::Refined)
+    ->Apply(refinedFieldSizes)
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Plan, paper, Method::Paper)->Apply(fieldSizes)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Plan, refined, Method::Refined)
     ->Apply(refinedFieldSizes)

@@ -10,6 +10,7 @@
 
 #include "planner/corridor/corridor_routes.h"
 #include "planner/corridor/detour.h"
+#include "planner/parallel_for.h"
 #include "planner/plan.h"
 #include "planner/planner.h"
 
@@ -43,8 +44,8 @@ CorridorGraph::CorridorGraph(const ThreatField& field, double samPieceKm,
       clearance_(1e-6 * std::max(field.battlefield.diagonal(), 1e-3)),
       portalPoints_(std::max<size_t>(params.portalPoints, 1)) {
   addPortals();
-  nodeDensity_.reserve(nodes_.size());
-  for (const Vec2& n : nodes_) nodeDensity_.push_back(density_.at(n));
+  nodeDensity_.resize(nodes_.size());
+  parallelFor(nodes_.size(), 0, [&](size_t i) { nodeDensity_[i] = density_.at(nodes_[i]); });
   addArcs();
 }
 
@@ -193,21 +194,39 @@ double CorridorGraph::pieceFor(int32_t cell, const Polyline& path) const {
 }
 
 void CorridorGraph::addArcs() {
-  for (size_t c = 0; c < diagram_.cells.size(); ++c) {
+  // Each cell's arcs are found and costed on their own (on every core), then laid end to end
+  // in cell order: the same arcs, ids and costs as one loop over the cells would give.
+  struct CellArcs {
+    std::vector<Arc> arcs;  ///< `first` counts from the cell's own points
+    std::vector<Vec2> points;
+  };
+  std::vector<CellArcs> perCell(diagram_.cells.size());
+  parallelFor(perCell.size(), 0, [&](size_t c) {
     const std::vector<uint32_t>& ns = cellNodes_[c];
+    CellArcs& out = perCell[c];
     for (size_t i = 0; i < ns.size(); ++i) {
       for (size_t j = i + 1; j < ns.size(); ++j) {
         const uint32_t u = ns[i], v = ns[j];
         if (nodePortal_[u] == nodePortal_[v]) continue;
         for (Polyline& path : detours(nodes_[u], nodes_[v], static_cast<int32_t>(c))) {
-          Arc arc{u, v, static_cast<uint32_t>(points_.size()), static_cast<uint32_t>(path.size()),
+          Arc arc{u, v, static_cast<uint32_t>(out.points.size()),
+                  static_cast<uint32_t>(path.size()),
                   arcCost(path, pieceFor(static_cast<int32_t>(c), path), &nodeDensity_[u],
                           &nodeDensity_[v])};
-          points_.insert(points_.end(), path.begin(), path.end());
-          arcs_.push_back(arc);
+          out.points.insert(out.points.end(), path.begin(), path.end());
+          out.arcs.push_back(arc);
         }
       }
     }
+  });
+  for (CellArcs& cell : perCell) {
+    const uint32_t base = static_cast<uint32_t>(points_.size());
+    for (Arc& arc : cell.arcs) {
+      arc.first += base;
+      arcs_.push_back(arc);
+    }
+    points_.insert(points_.end(), cell.points.begin(), cell.points.end());
+    cell = CellArcs{};
   }
   // Adjacency in compressed form, each node's arcs by (other end, arc id): a fixed search order.
   std::vector<std::vector<std::pair<uint32_t, uint32_t>>> adj(nodes_.size());

@@ -156,15 +156,15 @@ void ThreatDensity::buildSplit(const Rect& box) {
     farByConvolution();
     return;
   }
-  for (int y = 0; y < gridNy_; ++y) {
+  parallelFor(static_cast<size_t>(gridNy_), 0, [&](size_t y) {  // each node on its own
     for (int x = 0; x < gridNx_; ++x) {
-      const Vec2 p = gridOrigin_ + gridStep_ * Vec2(x, y);
+      const Vec2 p = gridOrigin_ + gridStep_ * Vec2(x, static_cast<double>(y));
       DensityValue v;
       for (const Source& s : sources_) add<Derivatives::None, kFar>(s, p, v);
-      farRadar_[static_cast<size_t>(y) * gridNx_ + x] = v.radar;
-      farSam_[static_cast<size_t>(y) * gridNx_ + x] = v.sam;
+      farRadar_[y * gridNx_ + x] = v.radar;
+      farSam_[y * gridNx_ + x] = v.sam;
     }
-  }
+  });
 }
 
 void ThreatDensity::farByConvolution() {

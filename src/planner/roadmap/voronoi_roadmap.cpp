@@ -1,8 +1,6 @@
 // One of the two translation units of the planner's roadmap that include CGAL (with
 // voronoi_updater.cpp): its headers cost tens of seconds to compile, so everything else sees the
 // plain VoronoiRoadmap of the header.
-#include <map>
-
 #include "planner/roadmap/voronoi_dual.h"
 
 namespace uav::planner {
@@ -95,11 +93,19 @@ struct NodeMerger {
   std::vector<Vec2> points;
 
   std::vector<uint32_t> merge(std::vector<Vec2>& nodesOut) {
-    std::vector<uint32_t> order(points.size());
-    std::iota(order.begin(), order.end(), 0u);
-    std::sort(order.begin(), order.end(), [&](uint32_t i, uint32_t j) {
-      return std::tie(points[i].x(), points[i].y(), i) < std::tie(points[j].x(), points[j].y(), j);
+    // Sorted as (x, y, index) records, not as indices into `points`: the same order, without a
+    // cache miss per comparison (a third of the roadmap's time at 100,000 threats before).
+    struct Key {
+      double x, y;
+      uint32_t i;
+    };
+    std::vector<Key> keys(points.size());
+    for (uint32_t i = 0; i < points.size(); ++i) keys[i] = {points[i].x(), points[i].y(), i};
+    std::sort(keys.begin(), keys.end(), [](const Key& a, const Key& b) {
+      return std::tie(a.x, a.y, a.i) < std::tie(b.x, b.y, b.i);
     });
+    std::vector<uint32_t> order(points.size());
+    for (size_t k = 0; k < keys.size(); ++k) order[k] = keys[k].i;
     std::vector<uint32_t> nodeOf(points.size(), UINT32_MAX);
     for (size_t oi = 0; oi < order.size(); ++oi) {
       const uint32_t i = order[oi];
@@ -124,12 +130,20 @@ Delaunay triangulate(const ThreatField& field) {
   // (sorted by position, then index), and inserted all at once, which lets CGAL sort them along
   // a Hilbert curve (one by one in the field's order, each insertion would walk from the last:
   // O(N^1.5), 2.7 s at 125,000 threats).
-  std::vector<uint32_t> order(n);
-  std::iota(order.begin(), order.end(), 0u);
-  std::sort(order.begin(), order.end(), [&](uint32_t i, uint32_t j) {
-    const Vec2 a = field.threatPosition(i), b = field.threatPosition(j);
-    return std::tie(a.x(), a.y(), i) < std::tie(b.x(), b.y(), j);
+  struct Key {
+    double x, y;
+    uint32_t i;
+  };
+  std::vector<Key> keys(n);
+  for (uint32_t i = 0; i < n; ++i) {
+    const Vec2 p = field.threatPosition(i);
+    keys[i] = {p.x(), p.y(), i};
+  }
+  std::sort(keys.begin(), keys.end(), [](const Key& a, const Key& b) {
+    return std::tie(a.x, a.y, a.i) < std::tie(b.x, b.y, b.i);
   });
+  std::vector<uint32_t> order(n);
+  for (size_t k = 0; k < n; ++k) order[k] = keys[k].i;
   std::vector<std::pair<Kernel::Point_2, VertexInfo>> distinct;
   distinct.reserve(n);
   for (size_t k = 0; k < n; ++k) {
@@ -216,37 +230,32 @@ VoronoiRoadmap roadmapOf(const ThreatField& field, const Delaunay& dt,
   }
   const std::vector<uint32_t> nodeOf = merger.merge(map.nodes);
 
-  std::map<std::pair<uint32_t, uint32_t>, size_t> seen;
-  std::vector<RoadmapEdge> edges;
-  std::vector<RawEnds> ends;
-  for (size_t k = 0; k < raw.size(); ++k) {
-    uint32_t a = nodeOf[2 * k], b = nodeOf[2 * k + 1];
+  // One edge per pair of end nodes, the first raw edge of each pair (a second is a duplicate
+  // from cocircular generators), in the canonical order by (a, b): independent of CGAL's
+  // iteration order. Sorting the (a, b, raw index) triples gives both at once.
+  struct Candidate {
+    uint32_t a, b, k;
+  };
+  std::vector<Candidate> candidates;
+  candidates.reserve(raw.size());
+  for (uint32_t k = 0; k < raw.size(); ++k) {
+    const uint32_t a = nodeOf[2 * k], b = nodeOf[2 * k + 1];
     if (a == b) continue;  // zero-length: cocircular generators, or clipped to a corner point
-    RawEnds e{raw[k].p, raw[k].q};
-    if (a > b) {
-      std::swap(a, b);
-      std::swap(e[0], e[1]);
-    }
-    if (!seen.emplace(std::make_pair(a, b), edges.size()).second) continue;
-    edges.push_back({a, b, raw[k].genA, raw[k].genB});
-    if (rawEnds) ends.push_back(e);
+    candidates.push_back({std::min(a, b), std::max(a, b), k});
   }
-  // Canonical edge order, independent of CGAL's iteration order.
-  if (!rawEnds) {
-    std::sort(edges.begin(), edges.end(), [](const RoadmapEdge& x, const RoadmapEdge& y) {
-      return std::tie(x.a, x.b) < std::tie(y.a, y.b);
-    });
-    map.edges = std::move(edges);
-    return map;
-  }
-  std::vector<uint32_t> order(edges.size());
-  std::iota(order.begin(), order.end(), 0u);
-  std::sort(order.begin(), order.end(), [&](uint32_t x, uint32_t y) {
-    return std::tie(edges[x].a, edges[x].b) < std::tie(edges[y].a, edges[y].b);
+  std::sort(candidates.begin(), candidates.end(), [](const Candidate& x, const Candidate& y) {
+    return std::tie(x.a, x.b, x.k) < std::tie(y.a, y.b, y.k);
   });
-  for (uint32_t i : order) {
-    map.edges.push_back(edges[i]);
-    rawEnds->push_back(ends[i]);
+  map.edges.reserve(candidates.size());
+  for (size_t c = 0; c < candidates.size(); ++c) {
+    const Candidate& e = candidates[c];
+    if (c > 0 && candidates[c - 1].a == e.a && candidates[c - 1].b == e.b) continue;
+    map.edges.push_back({e.a, e.b, raw[e.k].genA, raw[e.k].genB});
+    if (rawEnds) {
+      const bool flipped = nodeOf[2 * e.k] > nodeOf[2 * e.k + 1];
+      rawEnds->push_back(flipped ? RawEnds{raw[e.k].q, raw[e.k].p}
+                                 : RawEnds{raw[e.k].p, raw[e.k].q});
+    }
   }
   return map;
 }
