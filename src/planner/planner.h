@@ -30,8 +30,9 @@ struct RefinedParams {
   double classSlack = 1.0;
   /// Portal points on every free stretch of a power-diagram edge, at most (at least 1).
   size_t portalPoints = 3;
-  /// Threads the candidates are refined on; 0 = the machine's cores. The plan is the same for
-  /// any number (each candidate is refined on its own).
+  /// Threads the candidates are refined on, and the corridor graph is built on; 0 = the
+  /// machine's cores. The plan is the same for any number (each candidate is refined on its
+  /// own; each cell's arcs are built on their own and laid out in cell order).
   size_t threads = 0;
 };
 

@@ -5,6 +5,7 @@
 #include <random>
 
 #include "free_space_grid.h"
+#include "planner/field_generators.h"
 #include "planner/planner.h"
 #include "random_field.h"
 
@@ -98,6 +99,37 @@ TEST(CorridorGraph, APassageAlongTheBorderIsACorridor) {
   const auto routes = planner.corridors().routes({100, 500}, {900, 500}, 0.5, 2);
   ASSERT_EQ(routes.size(), 2u) << "one way along the top border and one along the bottom";
   for (const CorridorRoute& r : routes) expectSafe(f, r.path, {100, 500}, {900, 500});
+}
+
+}  // namespace
+}  // namespace uav::planner
+
+namespace uav::planner {
+namespace {
+
+// The graph is built on every core, each cell's arcs on their own: one thread and two give the
+// same nodes, arcs and costs, so the same routes to the last bit.
+TEST(CorridorGraph, TheSameGraphOnOneThreadAndOnTwo) {
+  const ThreatField field = scaleField(21, 300);
+  RefinedParams one, two;
+  one.threads = 1;
+  two.threads = 2;
+  const CorridorGraph a(field, 80.0, one), b(field, 80.0, two);
+  ASSERT_EQ(a.nodes(), b.nodes());
+  ASSERT_EQ(a.arcCount(), b.arcCount());
+  for (size_t i = 0; i < a.arcCount(); i += 97) EXPECT_EQ(a.arcPath(i), b.arcPath(i)) << i;
+  for (double k : {0.0, 0.5, 1.0}) {
+    const auto ra = a.routes({200.0, 200.0}, {3800.0, 3700.0}, k, 3);
+    const auto rb = b.routes({200.0, 200.0}, {3800.0, 3700.0}, k, 3);
+    ASSERT_EQ(ra.size(), rb.size());
+    ASSERT_FALSE(ra.empty());
+    for (size_t r = 0; r < ra.size(); ++r) {
+      EXPECT_EQ(ra[r].path, rb[r].path);
+      EXPECT_EQ(ra[r].cost.radar, rb[r].cost.radar);
+      EXPECT_EQ(ra[r].cost.sam, rb[r].cost.sam);
+      EXPECT_EQ(ra[r].total, rb[r].total);
+    }
+  }
 }
 
 }  // namespace

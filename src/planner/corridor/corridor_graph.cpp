@@ -42,10 +42,11 @@ CorridorGraph::CorridorGraph(const ThreatField& field, double samPieceKm,
       density_(field, samPieceKm),
       homotopy_(classPoints(field)),
       clearance_(1e-6 * std::max(field.battlefield.diagonal(), 1e-3)),
-      portalPoints_(std::max<size_t>(params.portalPoints, 1)) {
+      portalPoints_(std::max<size_t>(params.portalPoints, 1)),
+      threads_(params.threads) {
   addPortals();
   nodeDensity_.resize(nodes_.size());
-  parallelFor(nodes_.size(), 0, [&](size_t i) { nodeDensity_[i] = density_.at(nodes_[i]); });
+  parallelFor(nodes_.size(), threads_, [&](size_t i) { nodeDensity_[i] = density_.at(nodes_[i]); });
   addArcs();
 }
 
@@ -201,7 +202,7 @@ void CorridorGraph::addArcs() {
     std::vector<Vec2> points;
   };
   std::vector<CellArcs> perCell(diagram_.cells.size());
-  parallelFor(perCell.size(), 0, [&](size_t c) {
+  parallelFor(perCell.size(), threads_, [&](size_t c) {
     const std::vector<uint32_t>& ns = cellNodes_[c];
     CellArcs& out = perCell[c];
     for (size_t i = 0; i < ns.size(); ++i) {

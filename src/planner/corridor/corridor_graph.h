@@ -101,6 +101,7 @@ class CorridorGraph {
   HomotopyChecker homotopy_;
   double clearance_ = 0.0;
   size_t portalPoints_ = 3;
+  size_t threads_ = 0;  ///< of the build (RefinedParams::threads): the same graph for any number
   std::vector<Vec2> nodes_;
   std::vector<DensityValue> nodeDensity_;
   std::vector<std::vector<uint32_t>> cellNodes_;  ///< node ids on each cell's sides
