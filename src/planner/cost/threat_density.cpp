@@ -21,9 +21,11 @@ constexpr double kStepEnd = 3.0;
 /// the far grid (built once per field) finer. 16 keeps the split within 0.2 % of the exact sum.
 constexpr double kNearThreats = 16.0;
 /// From this many threats the far grid is summed by FFT convolution (SplitSum with the stepped
-/// kernel), not node by node over every threat (O(nodes x threats): 12 s at 12,500 threats).
-/// Below, the direct sums, as they always were (the comparison's numbers stay bit for bit).
-constexpr size_t kFftFrom = 2000;
+/// kernel), not node by node over every threat (O(nodes x threats): 12 s at 12,500 threats,
+/// 60 ms of the 1,000-radar field's corridor graph). Below, the direct sums, as they always were
+/// (the comparison's fields up to 785 radars stay bit for bit; its 1,000-radar field's J_fine
+/// moves by at most 1.7e-9 relative, docs/performance.md).
+constexpr size_t kFftFrom = 1000;
 
 /// Everything below is a function of q = d^2, so that no square root is needed: for a radial
 /// G(q), grad G = 2 G'(q) delta and Hess G = 2 G'(q) I + 4 G''(q) delta delta^T.
@@ -127,7 +129,7 @@ void ThreatDensity::buildSplit(const Rect& box) {
   bucketOrigin_ = box.min;
   bucketNx_ = ceilCount(box.width() / split_, 0, 1 << 28) + 1;
   bucketNy_ = ceilCount(box.height() / split_, 0, 1 << 28) + 1;
-  buckets_.assign(static_cast<size_t>(bucketNx_) * bucketNy_, {});
+  std::vector<std::vector<uint32_t>> buckets(static_cast<size_t>(bucketNx_) * bucketNy_);
   const double reach = kStepEnd * split_;
   for (uint32_t i = 0; i < sources_.size(); ++i) {
     const Vec2 q = (sources_[i].position - bucketOrigin_) / split_;
@@ -141,10 +143,18 @@ void ThreatDensity::buildSplit(const Rect& box) {
         const Vec2 nearest =
             sources_[i].position.cwiseMax(lo).cwiseMin(lo + Vec2::Constant(split_));
         if ((nearest - sources_[i].position).norm() < reach)
-          buckets_[static_cast<size_t>(y) * bucketNx_ + x].push_back(i);
+          buckets[static_cast<size_t>(y) * bucketNx_ + x].push_back(i);
       }
     }
   }
+  // Each bucket's sources copied out in order, end to end: a query reads one contiguous run.
+  bucketStart_.assign(buckets.size() + 1, 0);
+  for (size_t b = 0; b < buckets.size(); ++b)
+    bucketStart_[b + 1] = bucketStart_[b] + static_cast<uint32_t>(buckets[b].size());
+  bucketSources_.clear();
+  bucketSources_.reserve(bucketStart_.back());
+  for (const std::vector<uint32_t>& bucket : buckets)
+    for (uint32_t i : bucket) bucketSources_.push_back(sources_[i]);
   // The far sums on nodes spaced R / 4, two nodes beyond the box on every side.
   gridStep_ = split_ / 4.0;
   gridOrigin_ = box.min - Vec2::Constant(2.0 * gridStep_);
@@ -257,9 +267,11 @@ DensityValue ThreatDensity::split(const Vec2& p) const {
   const int bx = clampedCell(q.x(), bucketNx_);
   const int by = clampedCell(q.y(), bucketNy_);
   const double reach2 = kStepEnd * kStepEnd * split_ * split_;
-  for (uint32_t i : buckets_[static_cast<size_t>(by) * bucketNx_ + bx]) {
-    if ((p - sources_[i].position).squaredNorm() >= reach2) continue;
-    add<Want, kNear>(sources_[i], p, v);
+  const size_t bucket = static_cast<size_t>(by) * bucketNx_ + bx;
+  for (uint32_t i = bucketStart_[bucket]; i < bucketStart_[bucket + 1]; ++i) {
+    const Source& s = bucketSources_[i];
+    if ((p - s.position).squaredNorm() >= reach2) continue;
+    add<Want, kNear>(s, p, v);
   }
   addFar(p, Want, v);
   v.hessian(1, 0) = v.hessian(0, 1);

@@ -87,10 +87,12 @@ class ThreatDensity {
   std::vector<Source> sources_;
   double samPiece_;
   double split_ = 0.0;  ///< R
-  // Near part: for each bucket of size R, the sources within 3R of it.
+  // Near part: for each bucket of size R, the sources within 3R of it, copied in source order
+  // (CSR: bucket b's are bucketSources_[bucketStart_[b] .. bucketStart_[b + 1])).
   Vec2 bucketOrigin_{0.0, 0.0};
   int bucketNx_ = 0, bucketNy_ = 0;
-  std::vector<std::vector<uint32_t>> buckets_;
+  std::vector<uint32_t> bucketStart_;
+  std::vector<Source> bucketSources_;
   // Far part: radar and SAM sums on a grid of spacing h, over the field and two nodes beyond.
   Vec2 gridOrigin_{0.0, 0.0};
   double gridStep_ = 1.0;
