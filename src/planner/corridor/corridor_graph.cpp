@@ -163,22 +163,30 @@ bool CorridorGraph::safe(const Polyline& path) const {
 CostParts CorridorGraph::arcCost(const Polyline& path, double pieceKm, const DensityValue* first,
                                  const DensityValue* last) const {
   CostParts c;
+  std::vector<double> along(path.size(), 0.0);
+  for (size_t i = 1; i < path.size(); ++i) along[i] = along[i - 1] + (path[i] - path[i - 1]).norm();
+  const double total = along.back();
+  c.fuel = total;
+  if (total <= 0.0) return c;
+  size_t seg = 1;
+  auto pointAt = [&](double s) {
+    while (seg + 1 < path.size() && along[seg] < s) ++seg;
+    const double len = along[seg] - along[seg - 1];
+    const double t = len > 0.0 ? std::clamp((s - along[seg - 1]) / len, 0.0, 1.0) : 0.0;
+    return Vec2(path[seg - 1] + t * (path[seg] - path[seg - 1]));
+  };
+  const int pieces = ceilCount(total / pieceKm, 1, 1 << 30);
+  const double each = total / pieces;
   DensityValue at = first != nullptr ? *first : density_.at(path.front());
-  for (size_t i = 1; i < path.size(); ++i) {
-    const Vec2 a = path[i - 1], d = path[i] - path[i - 1];
-    const double len = d.norm();
-    const int pieces = ceilCount(len / pieceKm, 1, 1 << 30);
-    for (int j = 0; j < pieces; ++j) {
-      const double t0 = static_cast<double>(j) / pieces, t1 = static_cast<double>(j + 1) / pieces;
-      const DensityValue mid = density_.at(a + 0.5 * (t0 + t1) * d);
-      const bool end = i + 1 == path.size() && j + 1 == pieces;
-      const DensityValue next = end && last != nullptr ? *last : density_.at(a + t1 * d);
-      const double w = len / pieces / 6.0;
-      c.radar += w * (at.radar + 4.0 * mid.radar + next.radar);
-      c.sam += w * (at.sam + 4.0 * mid.sam + next.sam);
-      at = next;
-    }
-    c.fuel += len;
+  for (int j = 0; j < pieces; ++j) {
+    const DensityValue mid = density_.at(pointAt((j + 0.5) * each));
+    const bool end = j + 1 == pieces;
+    const DensityValue next = end ? (last != nullptr ? *last : density_.at(path.back()))
+                                  : density_.at(pointAt((j + 1) * each));
+    const double w = each / 6.0;
+    c.radar += w * (at.radar + 4.0 * mid.radar + next.radar);
+    c.sam += w * (at.sam + 4.0 * mid.sam + next.sam);
+    at = next;
   }
   return c;
 }

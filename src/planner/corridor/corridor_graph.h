@@ -86,8 +86,11 @@ class CorridorGraph {
   std::vector<Polyline> detours(const Vec2& u, const Vec2& v, int32_t cell) const;
   bool safe(const Polyline& path) const;
   double pieceFor(int32_t cell, const Polyline& path) const;
-  /// Cost of a path by Simpson's rule on pieces of at most `pieceKm`; the densities at its two
-  /// ends may be given (a node's density serves all its arcs).
+  /// Cost of a path by Simpson's rule on pieces of equal arc length, at most `pieceKm`, along
+  /// the whole polyline (not per segment: a wrap round a disc has a vertex every 10 degrees,
+  /// and one piece per segment costed it several times over, for a ranking no better: the 81
+  /// comparison cases keep their routes bit for bit); the densities at its two ends may be
+  /// given (a node's density serves all its arcs).
   CostParts arcCost(const Polyline& path, double pieceKm, const DensityValue* first,
                     const DensityValue* last) const;
   /// The start side of a point on (or within the clearance of) a kill circle: the point, moved
