@@ -13,6 +13,9 @@ import re
 from collections import defaultdict
 
 PHASES = [  # (benchmark prefix, label)
+    ("BM_DelaunayTriangulation", "floor: CGAL's Delaunay triangulation of the threats"),
+    ("BM_ColdPlan/paper", "full plan, paper method (roadmap, edge costs, plan; nothing built before)"),
+    ("BM_ColdPlan/refined", "full plan, refined method (the same and its corridor graph)"),
     ("BM_RoadmapWithEdgeCosts", "roadmap + edge costs"),
     ("BM_VoronoiDiagramOnly", "of which: Voronoi roadmap (CGAL)"),
     ("BM_ThreatSumsOnly", "of which: threat sums (grids above 1,000 threats)"),
@@ -53,6 +56,36 @@ def table(times):
                 continue
             cells = [f"{row[n]:.3g}" if n in row else "-" for n in sizes]
             out.append(f"| {label} | {'clustered' if clustered else 'uniform'} | " + " | ".join(cells) + " |")
+            if prefix == "BM_DelaunayTriangulation":  # the full plan's target, from this floor
+                cells = [f"{1.5 * row[n] + 10.0:.3g}" if n in row else "-" for n in sizes]
+                out.append(f"| target of the full plan: 1.5 x the floor + 10 ms | "
+                           f"{'clustered' if clustered else 'uniform'} | " + " | ".join(cells) + " |")
+    return "\n".join(out) + "\n"
+
+
+# Phases stated against the floor: each one's median over the triangulation's median, both of
+# the same run and the same field.
+RATIO_PHASES = [
+    ("BM_ColdPlan/paper", "full plan, paper method"),
+    ("BM_ColdPlan/refined", "full plan, refined method"),
+    ("BM_RoadmapWithEdgeCosts", "roadmap + edge costs"),
+    ("BM_VoronoiDiagramOnly", "Voronoi roadmap (CGAL)"),
+    ("BM_ThreatSumsOnly", "threat sums"),
+]
+
+
+def ratio_table(times):
+    """Each cold phase in times CGAL's triangulation of the same points."""
+    sizes = sorted({n for v in times.values() for n in v})
+    out = ["| x the triangulation | layout | " + " | ".join(f"{n:,}" for n in sizes) + " |",
+           "|---|---|" + "---:|" * len(sizes)]
+    for prefix, label in RATIO_PHASES:
+        for clustered in (0, 1):
+            row, floor = times.get((prefix, clustered)), times.get(("BM_DelaunayTriangulation", clustered))
+            if not row or not floor:
+                continue
+            cells = [f"{row[n] / floor[n]:.3g}" if n in row and n in floor else "-" for n in sizes]
+            out.append(f"| {label} | {'clustered' if clustered else 'uniform'} | " + " | ".join(cells) + " |")
     return "\n".join(out) + "\n"
 
 
@@ -71,15 +104,18 @@ def figure(times, path):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    fig, axes = plt.subplots(1, 2, figsize=(11, 5.4), sharey=True)
+    fig, axes = plt.subplots(1, 2, figsize=(11, 6.0), sharey=True)
     for ax, clustered in zip(axes, (0, 1)):
-        styles = ["o-", "s--", "^--", "v:", "D-", "x-", "<-.", ">-.", "P-", "*--", "h:", "1-", "2--"]
+        styles = ["-", "o-", "s-", "o--", "s--", "^--", "v:", "D-", "x-", "<-.", ">-.", "P-", "*--",
+                  "h:", "1-", "2--"]
         for (prefix, label), style in zip(PHASES, styles):
             row = times.get((prefix, clustered))
             if not row:
                 continue
             ns = sorted(row)
-            ax.plot(ns, [max(row[n], 1e-4) for n in ns], style, label=label, ms=4, lw=1.2)
+            floor = prefix == "BM_DelaunayTriangulation"  # the floor: thick, grey, behind
+            ax.plot(ns, [max(row[n], 1e-4) for n in ns], style, label=label, ms=4,
+                    lw=4.0 if floor else 1.2, color="#bbbbbb" if floor else None, zorder=1 if floor else 2)
         ax.set_xscale("log")
         ax.set_yscale("log")
         ax.set_xlabel("radars (plus a quarter as many SAM sites)")
@@ -89,7 +125,7 @@ def figure(times, path):
     handles, labels = axes[0].get_legend_handles_labels()
     fig.legend(handles, labels, loc="lower center", ncol=3, fontsize=8, frameon=False)
     fig.suptitle("bench_scale: time against threat count, each phase (2 cores)", fontsize=11)
-    fig.tight_layout(rect=(0, 0.14, 1, 1))
+    fig.tight_layout(rect=(0, 0.2, 1, 1))
     fig.savefig(path, dpi=100)
 
 
@@ -116,6 +152,7 @@ def main():
                  f"{context['mhz_per_cpu']} MHz, load average "
                  f"{', '.join(f'{x:.2f}' for x in context.get('load_avg', []))}; "
                  "wall time in ms, Google Benchmark's median of its repetitions.\n\n")
+        text += "\n" + ratio_table(times)
         if args.runs:
             text += "\n" + runs_table(json.load(open(args.runs)))
         open(args.update_doc, "w").write(head + begin + "\n" + stamp + text + end + tail)
