@@ -6,11 +6,13 @@
 #include <array>
 #include <cmath>
 #include <complex>
+#include <cstdlib>
 #include <limits>
 #include <memory>
 #include <mutex>
 #include <new>
 
+#include "planner/cost/huge_pages.h"
 #include "planner/cost/kernel_table.h"
 
 namespace uav::planner {
@@ -82,16 +84,16 @@ int fftThreads(size_t points) {
   return ready && points >= (size_t{1} << 20) ? 2 : 1;
 }
 
-struct FftwFree {
-  void operator()(void* p) const { fftw_free(p); }
+struct BufferFree {
+  void operator()(void* p) const { std::free(p); }
 };
 template <class T>
-using FftwBuffer = std::unique_ptr<T[], FftwFree>;
+using FftwBuffer = std::unique_ptr<T[], BufferFree>;
+/// A transform buffer, aligned for FFTW's SIMD codelets, on huge pages when large
+/// (huge_pages.h: each grid's buffers are new, built once per field).
 template <class T>
 FftwBuffer<T> fftwAlloc(size_t n) {
-  auto* p = static_cast<T*>(fftw_malloc(sizeof(T) * std::max<size_t>(n, 1)));
-  if (p == nullptr) throw std::bad_alloc();
-  return FftwBuffer<T>(p);
+  return FftwBuffer<T>(static_cast<T*>(hugePageAlloc(sizeof(T) * std::max<size_t>(n, 1))));
 }
 
 }  // namespace
