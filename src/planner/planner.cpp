@@ -111,15 +111,14 @@ const CorridorGraph& Planner::corridors() const {
 void Planner::setWeight(double k) {
   params_.k = k;
   const VoronoiRoadmap& map = roadmap();
-  std::vector<std::pair<uint32_t, uint32_t>> ends;
-  std::vector<double> weights;
-  ends.reserve(map.edges.size());
-  weights.reserve(map.edges.size());
+  // Into the memory of the last graph (and of the last edge lists): no fresh pages to fault in.
+  graphEnds_.resize(map.edges.size());
+  graphWeights_.resize(map.edges.size());
   for (size_t i = 0; i < map.edges.size(); ++i) {
-    ends.emplace_back(map.edges[i].a, map.edges[i].b);
-    weights.push_back(edgeCosts_[i].weighted(k));  // lethal edges are infinite: left out
+    graphEnds_[i] = {map.edges[i].a, map.edges[i].b};
+    graphWeights_[i] = edgeCosts_[i].weighted(k);  // lethal edges are infinite: left out
   }
-  graph_ = Graph(static_cast<uint32_t>(map.nodes.size()), ends, weights);
+  graph_.assign(static_cast<uint32_t>(map.nodes.size()), graphEnds_, graphWeights_);
 }
 
 Plan Planner::plan(const PlanRequest& request) const {

@@ -175,6 +175,8 @@ class Planner {
   Polyline hull_;
   double pieceLength_ = 100.0;
   Graph graph_{0, {}, {}};
+  std::vector<std::pair<uint32_t, uint32_t>> graphEnds_;  ///< setWeight's lists, kept for reuse
+  std::vector<double> graphWeights_;
   size_t changesInPlace_ = 0;  ///< since the last build
   mutable std::mutex corridorsLock_;
   mutable std::unique_ptr<CorridorGraph> corridors_;

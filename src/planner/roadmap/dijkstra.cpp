@@ -11,6 +11,11 @@ namespace uav::planner {
 
 Graph::Graph(uint32_t nodeCount, const std::vector<std::pair<uint32_t, uint32_t>>& ends,
              const std::vector<double>& weights) {
+  assign(nodeCount, ends, weights);
+}
+
+void Graph::assign(uint32_t nodeCount, const std::vector<std::pair<uint32_t, uint32_t>>& ends,
+                   const std::vector<double>& weights) {
   // Counting sort into the compact form (one allocation, not one list per node: at 300,000
   // edges the lists' allocations were most of a replan's graph rebuild), then each node's few
   // arcs sorted by (to, edge).
@@ -22,18 +27,33 @@ Graph::Graph(uint32_t nodeCount, const std::vector<std::pair<uint32_t, uint32_t>
     ++offsets_[ends[i].second + 1];
   }
   for (uint32_t v = 0; v < nodeCount; ++v) offsets_[v + 1] += offsets_[v];
-  arcs_.resize(offsets_.back());
-  std::vector<uint32_t> fill(offsets_.begin(), offsets_.end() - 1);
+  const uint32_t total = offsets_.back();
+  arcs_.resize(total);
+  // Each node's arcs placed from its end backwards (offsets_[v + 1] counts down to v's start,
+  // no cursor array to allocate); the order within a node is the sort's below.
   for (size_t i = 0; i < ends.size(); ++i) {
     if (!usable(i)) continue;
     const auto [a, b] = ends[i];
-    arcs_[fill[a]++] = {b, static_cast<uint32_t>(i), weights[i]};
-    arcs_[fill[b]++] = {a, static_cast<uint32_t>(i), weights[i]};
+    arcs_[--offsets_[a + 1]] = {b, static_cast<uint32_t>(i), weights[i]};
+    arcs_[--offsets_[b + 1]] = {a, static_cast<uint32_t>(i), weights[i]};
   }
+  // offsets_[v + 1] is now v's start: shift them back into place.
+  std::copy(offsets_.begin() + 1, offsets_.end(), offsets_.begin());
+  offsets_.back() = total;
+  // A node has a handful of arcs: insertion sort, without std::sort's set-up per node (half
+  // the build's time at 250,000 nodes). (to, edge) is a total order: the result is std::sort's.
+  const auto before = [](const Arc& x, const Arc& y) {
+    return std::tie(x.to, x.edge) < std::tie(y.to, y.edge);
+  };
   for (uint32_t v = 0; v < nodeCount; ++v) {
-    std::sort(
-        arcs_.begin() + offsets_[v], arcs_.begin() + offsets_[v + 1],
-        [](const Arc& x, const Arc& y) { return std::tie(x.to, x.edge) < std::tie(y.to, y.edge); });
+    Arc* first = arcs_.data() + offsets_[v];
+    Arc* last = arcs_.data() + offsets_[v + 1];
+    for (Arc* i = first + (first != last ? 1 : 0); i < last; ++i) {
+      const Arc x = *i;
+      Arc* j = i;
+      for (; j > first && before(x, *(j - 1)); --j) *j = *(j - 1);
+      *j = x;
+    }
   }
 }
 

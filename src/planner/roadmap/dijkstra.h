@@ -19,6 +19,11 @@ class Graph {
   /// `ends[i]` = {a, b} of edge i; `weights[i]` its weight.
   Graph(uint32_t nodeCount, const std::vector<std::pair<uint32_t, uint32_t>>& ends,
         const std::vector<double>& weights);
+  /// The same graph as the constructor's, built into this one's storage: a planner that
+  /// reweights after every threat change reuses its memory instead of faulting in new pages
+  /// (at 375,000 edges a fresh graph was half of a pop-up radar's update).
+  void assign(uint32_t nodeCount, const std::vector<std::pair<uint32_t, uint32_t>>& ends,
+              const std::vector<double>& weights);
 
   uint32_t nodeCount() const { return static_cast<uint32_t>(offsets_.size() - 1); }
   /// Arcs leaving node v, sorted by (to, edge) so the search order is deterministic.
