@@ -108,14 +108,16 @@ def figure(times, path):
     for ax, clustered in zip(axes, (0, 1)):
         styles = ["-", "o-", "s-", "o--", "s--", "^--", "v:", "D-", "x-", "<-.", ">-.", "P-", "*--",
                   "h:", "1-", "2--"]
-        for (prefix, label), style in zip(PHASES, styles):
+        colours = plt.get_cmap("tab20").colors  # 20 distinct colours: no two phases share one
+        for i, ((prefix, label), style) in enumerate(zip(PHASES, styles)):
             row = times.get((prefix, clustered))
             if not row:
                 continue
             ns = sorted(row)
             floor = prefix == "BM_DelaunayTriangulation"  # the floor: thick, grey, behind
             ax.plot(ns, [max(row[n], 1e-4) for n in ns], style, label=label, ms=4,
-                    lw=4.0 if floor else 1.2, color="#bbbbbb" if floor else None, zorder=1 if floor else 2)
+                    lw=4.0 if floor else 1.2, color="#bbbbbb" if floor else colours[(2 * i) % 20 + (i // 10)],
+                    zorder=1 if floor else 2)
         ax.set_xscale("log")
         ax.set_yscale("log")
         ax.set_xlabel("radars (plus a quarter as many SAM sites)")
