@@ -121,14 +121,18 @@ TEST(OutputSize, PlanJsonLeavesTheRoadmapOutUnlessAskedFor) {
 }
 
 // At 100,000 radars the roadmap is 375,000 edges: printed whole it took `plan --json` to 964 MB
-// (236 MB without --json). The plan alone keeps it within the plan's own memory.
-TEST(OutputSize, PlanJsonAtAHundredThousandRadarsPeaksUnder300MB) {
+// (236 MB without --json). The plan alone keeps it within the plan's own memory. That memory
+// was 270 MB; since the threat sums and the Voronoi diagram are built side by side (a third of
+// the build's time at this size; docs/performance.md) their buffers are held at the same time:
+// 332 MB measured. The bound moved from 300 to 400 MB for that, still far below a roadmap
+// printed whole, and within the 500 MB wanted of a whole run.
+TEST(OutputSize, PlanJsonAtAHundredThousandRadarsPeaksUnder400MB) {
   if (kSanitizedBuild) GTEST_SKIP() << "a measure of the Release build's memory";
   const fs::path dir = scratch("plan-100000");
   const fs::path scenario = scaleScenario(100000, dir);
   const Measured m = runMeasured({"plan", scenario.string(), "--json"}, dir / "plan.json");
   EXPECT_EQ(m.status, 0) << readAll(dir / "plan.json.err");
-  EXPECT_LT(m.maxRssMb, 300) << "peak resident set of uavsim plan --json, MB";
+  EXPECT_LT(m.maxRssMb, 400) << "peak resident set of uavsim plan --json, MB";
   EXPECT_LT(fs::file_size(dir / "plan.json"), 1u << 20) << "the plan, not the roadmap";
   EXPECT_EQ(json::parse(readAll(dir / "plan.json")).at("status"), "found");
   fs::remove_all(dir);

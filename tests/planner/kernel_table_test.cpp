@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 #include <random>
 
 #include "planner/cost/split_sum.h"
@@ -38,7 +39,7 @@ TEST(CubicTable, TheRadarDecayIsWithinItsStatedBound) {
 TEST(CubicTable, TheSamDecayIsWithinItsStatedBound) {
   const auto f = [](double x) { return std::erfc(x); };
   const CubicTable table(
-      f, [](double x) { return -2.0 / std::sqrt(M_PI) * std::exp(-x * x); }, 6.5, 64);
+      f, [](double x) { return -2.0 / std::sqrt(std::numbers::pi) * std::exp(-x * x); }, 6.5, 64);
   // erfc^(4)(x) = (2 / sqrt(pi)) (8 x^3 - 12 x) e^{-x^2}: at most 4.405 (at x = 0.46).
   EXPECT_LE(worstError(table, f), 4.405 / (384.0 * std::pow(64.0, 4)));
   EXPECT_EQ(table(7.0), 0.0);
