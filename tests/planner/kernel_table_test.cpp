@@ -67,7 +67,9 @@ TEST(ThreatSums, ThreeSamplePointsAtOnceEqualThreeSingleQueriesBitForBit) {
     std::mt19937_64 rng(5);
     std::uniform_real_distribution<double> at(-100.0, 4100.0), step(-60.0, 60.0);
     for (int i = 0; i < 3000; ++i) {
-      const Vec2 a(at(rng), at(rng)), b = a + Vec2(step(rng), step(rng));
+      // Mostly edges of a spacing or so; every tenth one long, whose windows do not overlap.
+      const double scale = i % 10 == 0 ? 20.0 : 1.0;
+      const Vec2 a(at(rng), at(rng)), b = a + scale * Vec2(step(rng), step(rng));
       const std::array<Vec2, 3> q = {a + (b - a) / 6.0, 0.5 * (a + b), a + 5.0 * (b - a) / 6.0};
       std::array<double, 3> radar{}, sam{};
       sums.samples(q, radar, sam);

@@ -326,8 +326,14 @@ void SplitSum<Kernel>::nearSums(const std::array<Vec2, 3>& q, std::array<double,
     cy0 = std::min(cy0, cy);
     cy1 = std::max(cy1, cy);
   }
-  const double r2 = cutoff_ * cutoff_;
   const int reach = ceilCount(cutoff_ / binSize_, 0, 1 << 30);
+  if (cx1 - cx0 > 2 * reach || cy1 - cy0 > 2 * reach) {
+    // Points far apart (a long edge across a void): the union of their windows would hold far
+    // more than the three windows. One by one, the same sums.
+    for (int i = 0; i < 3; ++i) out[i] = nearSum(q[i]);
+    return;
+  }
+  const double r2 = cutoff_ * cutoff_;
   double s0 = 0.0, s1 = 0.0, s2 = 0.0;
   const int y0 = std::max(cy0 - reach, 0), y1 = std::min(cy1 + reach, binsY_ - 1);
   for (int ix = std::max(cx0 - reach, 0); y0 <= y1 && ix <= std::min(cx1 + reach, binsX_ - 1);
