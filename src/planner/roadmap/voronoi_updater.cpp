@@ -29,6 +29,7 @@ struct VoronoiUpdater::Impl {
   std::unordered_map<uint64_t, std::vector<uint32_t>> nodeCells;
   double mergeDistance = 0.0;
   uint32_t nextSerial = 0;
+  bool indexed = false;  ///< the tables above built (VoronoiUpdater::indexForChanges)
 
   static uint64_t key(Delaunay::Vertex_handle a, Delaunay::Vertex_handle b) {
     uint64_t x = a->info().serial, y = b->info().serial;
@@ -215,6 +216,15 @@ VoronoiUpdater::VoronoiUpdater(const ThreatField& field) : impl_(std::make_uniqu
   map_ = voronoi::roadmapOf(field, impl_->dt, &impl_->rawOf);
   impl_->mergeDistance = voronoi::mergeDistance(field.battlefield);
   impl_->nextSerial = static_cast<uint32_t>(field.threatCount());
+}
+
+void VoronoiUpdater::indexForChanges() {
+  // The tables a change needs, built at the first change rather than with the roadmap: most
+  // planners never see one, and at 100,000 threats the tables were a fifth of the build, on
+  // its critical path. Built before the change touches anything, from the state the
+  // constructor left, they are the constructor's tables.
+  if (impl_->indexed) return;
+  impl_->indexed = true;
   // At build every vertex's serial is its threat index, so the edges' generators are the keys.
   impl_->keyOf.reserve(map_.edges.size());
   impl_->edgeOf.reserve(map_.edges.size());
@@ -238,6 +248,7 @@ VoronoiUpdater::VoronoiUpdater(VoronoiUpdater&&) noexcept = default;
 VoronoiUpdater& VoronoiUpdater::operator=(VoronoiUpdater&&) noexcept = default;
 
 bool VoronoiUpdater::insert(const ThreatField& field, uint32_t t, EdgeChanges& changes) {
+  indexForChanges();
   Impl& m = *impl_;
   if (m.dt.dimension() != 2) return false;
   const Vec2 pos = field.threatPosition(t);
@@ -270,6 +281,7 @@ bool VoronoiUpdater::insert(const ThreatField& field, uint32_t t, EdgeChanges& c
 }
 
 bool VoronoiUpdater::remove(const ThreatField& field, uint32_t t, EdgeChanges& changes) {
+  indexForChanges();
   Impl& m = *impl_;
   if (m.dt.dimension() != 2 || m.dt.number_of_vertices() <= 3) return false;
   const Vec2 pos = field.threatPosition(t);
@@ -313,6 +325,7 @@ bool VoronoiUpdater::remove(const ThreatField& field, uint32_t t, EdgeChanges& c
 }
 
 void VoronoiUpdater::shiftIndices(uint32_t from, int delta) {
+  indexForChanges();
   auto shift = [&](uint32_t& i) {
     if (i >= from && i != UINT32_MAX) i = static_cast<uint32_t>(static_cast<int64_t>(i) + delta);
   };
@@ -326,6 +339,7 @@ void VoronoiUpdater::shiftIndices(uint32_t from, int delta) {
 
 void VoronoiUpdater::renameIndex(const ThreatField& field, uint32_t from, uint32_t to,
                                  EdgeChanges& changes) {
+  indexForChanges();
   const Vec2 pos = field.threatPosition(to);
   const auto v = impl_->vertexAt(pos);
   if (v == Delaunay::Vertex_handle()) return;

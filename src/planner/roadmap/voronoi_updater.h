@@ -66,6 +66,8 @@ class VoronoiUpdater {
   void renameIndex(const ThreatField& field, uint32_t from, uint32_t to, EdgeChanges& changes);
 
  private:
+  /// Builds the tables of edges, nodes and end points that changes work on (at the first one).
+  void indexForChanges();
   struct Impl;
   VoronoiRoadmap map_;
   std::unique_ptr<Impl> impl_;
