@@ -157,11 +157,23 @@ void BM_ReplanAfterTargetMove(benchmark::State& state, Method method) {
   state.counters["found"] = plan.found() ? 1.0 : 0.0;
 }
 
-/// A planner of its own for the pop-up benchmarks (they change it), built outside the timing.
+/// A planner of its own for the pop-up benchmarks (they change it), built outside the timing,
+/// and changed once outside it too: the first change in place also builds the tables changes
+/// work on (VoronoiUpdater, at the first change, not with the roadmap), which the benchmark
+/// states apart (docs/performance.md) rather than spread over its iterations.
 Planner& changingPlanner(int radars, FieldLayout layout) {
   static std::map<std::pair<int, FieldLayout>, std::unique_ptr<Planner>> cache;
   auto& p = cache[{radars, layout}];
-  if (!p) p = std::make_unique<Planner>(field(radars, layout), PlannerParams{});
+  if (!p) {
+    p = std::make_unique<Planner>(field(radars, layout), PlannerParams{});
+    uav::planner::ThreatChange warm;
+    warm.kind = uav::planner::ThreatChange::Kind::AddRadar;
+    warm.radar.id = "WARM";
+    warm.radar.position = {2000.0, 2000.0};
+    warm.radar.killRadius = 40.0 * std::sqrt(1000.0 / radars);
+    warm.radar.gain = 1.0e10 * std::pow(warm.radar.killRadius / 120.0, 4);
+    p->apply({warm});
+  }
   return *p;
 }
 
