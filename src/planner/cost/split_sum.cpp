@@ -353,14 +353,19 @@ void SplitSum<Kernel>::nearSums(const std::array<Vec2, 3>& q, std::array<double,
 }
 
 template <class Kernel>
-double SplitSum<Kernel>::operator()(const Vec2& q) const {
-  double far = 0.0;
-  if (!farSum(q, far)) return exact(q);
-  double sum = nearSum(q) + far;
+void SplitSum<Kernel>::addChanges(const Vec2& q, double& sum) const {
   for (size_t j = 0; j < removedPoints_.size(); ++j)
     sum -= removedWeights_[j] * kernel_.longRange((removedPoints_[j] - q).squaredNorm());
   for (size_t j = 0; j < addedPoints_.size(); ++j)
     sum += addedWeights_[j] * kernel_.exact((addedPoints_[j] - q).squaredNorm());
+}
+
+template <class Kernel>
+double SplitSum<Kernel>::operator()(const Vec2& q) const {
+  double far = 0.0;
+  if (!farSum(q, far)) return exact(q);
+  double sum = nearSum(q) + far;
+  addChanges(q, sum);
   return sum;
 }
 
@@ -376,10 +381,7 @@ void SplitSum<Kernel>::operator()(const std::array<Vec2, 3>& q, std::array<doubl
   nearSums(q, out);
   for (int i = 0; i < 3; ++i) {
     out[i] += far[i];
-    for (size_t j = 0; j < removedPoints_.size(); ++j)
-      out[i] -= removedWeights_[j] * kernel_.longRange((removedPoints_[j] - q[i]).squaredNorm());
-    for (size_t j = 0; j < addedPoints_.size(); ++j)
-      out[i] += addedWeights_[j] * kernel_.exact((addedPoints_[j] - q[i]).squaredNorm());
+    addChanges(q[i], out[i]);
   }
 }
 

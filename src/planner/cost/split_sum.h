@@ -115,6 +115,9 @@ class SplitSum {
 
  private:
   double nearSum(const Vec2& q) const;
+  /// Adds the threats added and removed since construction to the sum at q, one by one in
+  /// their lists' order (the single and the three-point queries round alike).
+  void addChanges(const Vec2& q, double& sum) const;
   /// nearSum at each of three points, in one pass over the bins around them all.
   void nearSums(const std::array<Vec2, 3>& q, std::array<double, 3>& out) const;
   bool farSum(const Vec2& q, double& out) const;  ///< false when q is off the grid
