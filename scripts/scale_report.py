@@ -45,21 +45,33 @@ def load(path):
     return data["context"], times
 
 
+def sizes_of(times):
+    return sorted({n for v in times.values() for n in v})
+
+
+def header(first, sizes):
+    return ["| " + first + " | layout | " + " | ".join(f"{n:,}" for n in sizes) + " |",
+            "|---|---|" + "---:|" * len(sizes)]
+
+
+def line(label, clustered, sizes, value):
+    """One table row: value(n) at each size, '-' where it is None."""
+    cells = [f"{v:.3g}" if (v := value(n)) is not None else "-" for n in sizes]
+    return f"| {label} | {'clustered' if clustered else 'uniform'} | " + " | ".join(cells) + " |"
+
+
 def table(times):
-    sizes = sorted({n for v in times.values() for n in v})
-    out = ["| phase | layout | " + " | ".join(f"{n:,}" for n in sizes) + " |",
-           "|---|---|" + "---:|" * len(sizes)]
+    sizes = sizes_of(times)
+    out = header("phase", sizes)
     for prefix, label in PHASES:
         for clustered in (0, 1):
             row = times.get((prefix, clustered))
             if not row:
                 continue
-            cells = [f"{row[n]:.3g}" if n in row else "-" for n in sizes]
-            out.append(f"| {label} | {'clustered' if clustered else 'uniform'} | " + " | ".join(cells) + " |")
+            out.append(line(label, clustered, sizes, row.get))
             if prefix == "BM_DelaunayTriangulation":  # the full plan's target, from this floor
-                cells = [f"{1.5 * row[n] + 10.0:.3g}" if n in row else "-" for n in sizes]
-                out.append(f"| target of the full plan: 1.5 x the floor + 10 ms | "
-                           f"{'clustered' if clustered else 'uniform'} | " + " | ".join(cells) + " |")
+                out.append(line("target of the full plan: 1.5 x the floor + 10 ms", clustered, sizes,
+                                lambda n: 1.5 * row[n] + 10.0 if n in row else None))
     return "\n".join(out) + "\n"
 
 
@@ -76,16 +88,15 @@ RATIO_PHASES = [
 
 def ratio_table(times):
     """Each cold phase in times CGAL's triangulation of the same points."""
-    sizes = sorted({n for v in times.values() for n in v})
-    out = ["| x the triangulation | layout | " + " | ".join(f"{n:,}" for n in sizes) + " |",
-           "|---|---|" + "---:|" * len(sizes)]
+    sizes = sizes_of(times)
+    out = header("x the triangulation", sizes)
     for prefix, label in RATIO_PHASES:
         for clustered in (0, 1):
             row, floor = times.get((prefix, clustered)), times.get(("BM_DelaunayTriangulation", clustered))
             if not row or not floor:
                 continue
-            cells = [f"{row[n] / floor[n]:.3g}" if n in row and n in floor else "-" for n in sizes]
-            out.append(f"| {label} | {'clustered' if clustered else 'uniform'} | " + " | ".join(cells) + " |")
+            out.append(line(label, clustered, sizes,
+                            lambda n: row[n] / floor[n] if n in row and n in floor else None))
     return "\n".join(out) + "\n"
 
 
