@@ -40,8 +40,9 @@ void Graph::assign(uint32_t nodeCount, const std::vector<std::pair<uint32_t, uin
   // offsets_[v + 1] is now v's start: shift them back into place.
   std::copy(offsets_.begin() + 1, offsets_.end(), offsets_.begin());
   offsets_.back() = total;
-  // A node has a handful of arcs: insertion sort, without std::sort's set-up per node (half
-  // the build's time at 250,000 nodes). (to, edge) is a total order: the result is std::sort's.
+  // A node has a handful of arcs: insertion sort, without std::sort's set-up per node (with
+  // std::sort the sorts were 2.7 of the 6.7 ms of a 250,000-node graph). (to, edge) is a total
+  // order: the result is std::sort's.
   const auto before = [](const Arc& x, const Arc& y) {
     return std::tie(x.to, x.edge) < std::tie(y.to, y.edge);
   };

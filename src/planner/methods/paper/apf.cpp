@@ -21,7 +21,6 @@ std::string_view toString(ApfStatus s) {
 
 namespace {
 
-/// Adds the improved repulsion of one obstacle whose edge is at distance rho from p.
 /// The goal distance's powers, rho_g^n and rho_g^(n - 1), of one step: the same for every
 /// obstacle, so computed once a step rather than twice an obstacle (the pow calls were a
 /// quarter of a replan at 1,000 radars).
