@@ -2,10 +2,16 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <limits>
 #include <random>
+#include <stdexcept>
+#include <tuple>
+#include <vector>
+
+#include "graph_arcs.h"
 
 namespace uav::planner {
 namespace {
@@ -105,6 +111,73 @@ TEST(Dijkstra, TiesAreBrokenTheSameWayEveryTime) {
   const ShortestPath sp = dijkstra(g, {{0, 0.0}}, {3})[0];
   ASSERT_EQ(sp.nodes.size(), 3u);
   EXPECT_EQ(sp.nodes[1], 1u);
+}
+
+using testing::arcLists;
+
+// The edit a roadmap's threat change makes: weights changed (some to infinity and back), ends
+// moved, edges gone from the end, moved into a gone one's id, appended, nodes appended, loops.
+TEST(GraphPatch, EqualsTheGraphBuiltFromTheChangedList) {
+  std::mt19937_64 rng(11);
+  size_t grown = 0;  // patches after which some node has more arcs than it had room for
+  for (int trial = 0; trial < 200; ++trial) {
+    uint32_t n = 2 + rng() % 40;
+    std::vector<std::pair<uint32_t, uint32_t>> ends;
+    std::vector<double> weights;
+    auto weight = [&] {
+      const uint64_t r = rng() % 100;
+      return r < 15 ? std::numeric_limits<double>::infinity() : double(1 + r % 7);
+    };
+    for (uint32_t i = 0, m = rng() % (3 * n); i < m; ++i) {
+      ends.push_back({uint32_t(rng() % n), uint32_t(rng() % n)});
+      weights.push_back(weight());
+    }
+    Graph patched(n, ends, weights);
+    for (int round = 0; round < 6; ++round) {
+      std::vector<uint32_t> touched;
+      // Edges moved into removed ones' ids and popped, as the Voronoi updater does.
+      for (uint64_t k = 0, drops = rng() % 3; k < drops && !ends.empty(); ++k) {
+        const auto gone = static_cast<uint32_t>(rng() % ends.size());
+        ends[gone] = ends.back();
+        weights[gone] = weights.back();
+        ends.pop_back();
+        weights.pop_back();
+        if (gone < ends.size()) touched.push_back(gone);
+      }
+      n += static_cast<uint32_t>(rng() % 3);
+      for (uint64_t k = 0, adds = rng() % 4; k < adds; ++k) {
+        touched.push_back(static_cast<uint32_t>(ends.size()));
+        ends.push_back({uint32_t(rng() % n), uint32_t(rng() % n)});
+        weights.push_back(weight());
+      }
+      for (uint64_t k = 0, edits = rng() % 6; k < edits && !ends.empty(); ++k) {
+        const auto e = static_cast<uint32_t>(rng() % ends.size());
+        if (rng() % 3 == 0) ends[e].second = static_cast<uint32_t>(rng() % n);
+        weights[e] = weight();
+        touched.push_back(e);
+      }
+      std::sort(touched.begin(), touched.end());
+      touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
+      std::vector<Graph::EdgeUpdate> updates;
+      for (uint32_t e : touched)
+        if (e < ends.size()) updates.push_back({e, ends[e].first, ends[e].second, weights[e]});
+      const auto before = arcLists(patched);
+      patched.patch(n, static_cast<uint32_t>(ends.size()), updates);
+      const auto after = arcLists(patched);
+      for (size_t v = 0; v < before.size(); ++v) grown += after[v].size() > before[v].size();
+      const Graph built(n, ends, weights);
+      ASSERT_EQ(arcLists(patched), arcLists(built)) << "trial " << trial << " round " << round;
+      ASSERT_EQ(patched.edgeCount(), ends.size());
+    }
+  }
+  EXPECT_GT(grown, 0u) << "no node gained arcs: the test lost its reach";
+}
+
+TEST(GraphPatch, RefusesAnUpdatePastTheEdgesAndFewerNodes) {
+  Graph g(3, {{0, 1}, {1, 2}}, {1.0, 2.0});
+  EXPECT_THROW(g.patch(3, 2, {{2, 0, 1, 1.0}}), std::invalid_argument);
+  EXPECT_THROW(g.patch(3, 2, {{1, 0, 1, 1.0}, {1, 0, 2, 1.0}}), std::invalid_argument);
+  EXPECT_THROW(g.patch(2, 1, {}), std::invalid_argument);
 }
 
 }  // namespace
