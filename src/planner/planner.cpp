@@ -279,7 +279,6 @@ bool Planner::insertGenerator(uint32_t t) {
 bool Planner::addInPlace(const Radar& r) {
   const auto t = static_cast<uint32_t>(field_.radars.size());
   field_.radars.push_back(r);
-  if (!field_.sams.empty()) voronoi_->shiftIndices(t, +1);  // the SAM sites follow the radars
   sums_.add(r);
   index_.addRadar(r);
   // Every edge there was gains the radar's exact term (and is lethal if it crosses its kill
@@ -338,10 +337,7 @@ bool Planner::removeInPlace(const std::string& id) {
       rebuild();
       return false;
     }
-    // The SAM sites' indices first: renaming computes the moved radar's edges from the
-    // generators' indices, which must be those of field_ by then.
-    if (!field_.sams.empty()) voronoi_->shiftIndices(radars, -1);
-    if (t != last) voronoi_->renameIndex(field_, last, t, changes);
+    if (t != last) voronoi_->renameGenerator(field_, last, t, changes);  // radars' ids: indices
     sums_.remove(goneRadar);
     index_.removeRadar(t);
   } else {
@@ -352,7 +348,9 @@ bool Planner::removeInPlace(const std::string& id) {
       rebuild();
       return false;
     }
-    if (j != last) voronoi_->renameIndex(field_, radars + last, t, changes);
+    if (j != last)
+      voronoi_->renameGenerator(field_, ThreatField::kSamGenerator + last,
+                                ThreatField::kSamGenerator + j, changes);
     sums_.remove(goneSam);
     index_.removeSam(j);
   }

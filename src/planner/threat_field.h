@@ -58,6 +58,21 @@ struct ThreatField {
   Vec2 threatPosition(size_t i) const {
     return i < radars.size() ? radars[i].position : sams[i - radars.size()].position;
   }
+  /// A threat's id as a Voronoi generator (RoadmapEdge::generatorA): radar i is i, SAM site j
+  /// is kSamGenerator + j. Ordered as the threat indices are, but a SAM site's id stays put when
+  /// a radar is added or withdrawn, so a threat change renumbers no generator.
+  static constexpr uint32_t kSamGenerator = 1u << 31;
+  uint32_t generatorOf(size_t threat) const {
+    return threat < radars.size() ? static_cast<uint32_t>(threat)
+                                  : kSamGenerator + static_cast<uint32_t>(threat - radars.size());
+  }
+  size_t threatOfGenerator(uint32_t generator) const {
+    return generator < kSamGenerator ? generator : radars.size() + (generator - kSamGenerator);
+  }
+  Vec2 generatorPosition(uint32_t generator) const {
+    return generator < kSamGenerator ? radars[generator].position
+                                     : sams[generator - kSamGenerator].position;
+  }
   /// Smallest (distance to radar - r0) over all radars from the segment [a, b], km.
   /// Negative inside a kill zone; +infinity without radars.
   double radarMargin(const Vec2& a, const Vec2& b) const;

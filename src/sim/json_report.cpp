@@ -55,7 +55,9 @@ json roadmapEdgeJson(const planner::Planner& planner, size_t i) {
   const planner::RoadmapEdge& e = planner.roadmap().edges[i];
   return {{"a", e.a},
           {"b", e.b},
-          {"generators", {e.generatorA, e.generatorB}},
+          {"generators",
+           {planner.field().threatOfGenerator(e.generatorA),
+            planner.field().threatOfGenerator(e.generatorB)}},
           {"lethal", planner.edgeCosts()[i].lethal},
           {"cost", costJson(planner.edgeCosts()[i], planner.params().k)}};
 }

@@ -27,8 +27,8 @@ void expectVoronoiProperty(const ThreatField& f, const VoronoiRoadmap& map) {
     EXPECT_TRUE(f.battlefield.contains(a) && f.battlefield.contains(b));
     for (double t : {0.0, 0.25, 0.5, 0.75, 1.0}) {
       const Vec2 p = a + t * (b - a);
-      const double da = (p - f.threatPosition(e.generatorA)).norm();
-      const double db = (p - f.threatPosition(e.generatorB)).norm();
+      const double da = (p - f.generatorPosition(e.generatorA)).norm();
+      const double db = (p - f.generatorPosition(e.generatorB)).norm();
       EXPECT_NEAR(da, db, tol) << "edge " << e.a << "-" << e.b << " at t=" << t;
       for (size_t g = 0; g < f.threatCount(); ++g) {
         EXPECT_GE((p - f.threatPosition(g)).norm(), da - tol) << "generator " << g << " is closer";

@@ -17,11 +17,11 @@
 namespace uav::planner::voronoi {
 
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-/// What a Delaunay vertex carries: the threat it stands for (the lowest index of the threats
-/// at its position), and a serial number that never changes while the vertex lives (the key
-/// of its Voronoi edges while threat indices move).
+/// What a Delaunay vertex carries: the generator id (ThreatField::generatorOf) of the threat it
+/// stands for (the lowest of the threats at its position), and a serial number that never
+/// changes while the vertex lives (the key of its Voronoi edges while generator ids move).
 struct VertexInfo {
-  uint32_t threat = 0;
+  uint32_t generator = 0;
   uint32_t serial = 0;
 };
 using VertexBase = CGAL::Triangulation_vertex_base_with_info_2<VertexInfo, Kernel>;

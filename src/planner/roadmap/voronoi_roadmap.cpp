@@ -20,13 +20,13 @@ void addClipped(const Rect& rect, const Vec2& origin, const Vec2& dir, double t0
       {inside(origin + t0 * dir), inside(origin + t1 * dir), std::min(ga, gb), std::max(ga, gb)});
 }
 
-/// Circumcentre of a finite face, from its generators sorted by threat index.
+/// Circumcentre of a finite face, from its generators sorted by id.
 Vec2 circumcentre(const ThreatField& field, Delaunay::Face_handle f) {
-  uint32_t g[3] = {f->vertex(0)->info().threat, f->vertex(1)->info().threat,
-                   f->vertex(2)->info().threat};
+  uint32_t g[3] = {f->vertex(0)->info().generator, f->vertex(1)->info().generator,
+                   f->vertex(2)->info().generator};
   std::sort(g, g + 3);
-  const Vec2 a = field.threatPosition(g[0]), b = field.threatPosition(g[1]),
-             c = field.threatPosition(g[2]);
+  const Vec2 a = field.generatorPosition(g[0]), b = field.generatorPosition(g[1]),
+             c = field.generatorPosition(g[2]);
   const Vec2 ab = b - a, ac = c - a;
   const double d = 2.0 * (ab.x() * ac.y() - ab.y() * ac.x());
   const double ab2 = ab.squaredNorm(), ac2 = ac.squaredNorm();
@@ -36,7 +36,7 @@ Vec2 circumcentre(const ThreatField& field, Delaunay::Face_handle f) {
 /// Beyond the field from the midpoint of generators ga and gb: where a flat face's vertex stands.
 double farFromField(const ThreatField& field, uint32_t ga, uint32_t gb) {
   const Rect& rect = field.battlefield;
-  const Vec2 mid = 0.5 * (field.threatPosition(ga) + field.threatPosition(gb));
+  const Vec2 mid = 0.5 * (field.generatorPosition(ga) + field.generatorPosition(gb));
   return rayLength(rect) + (mid - 0.5 * (rect.min + rect.max)).norm();
 }
 
@@ -52,10 +52,10 @@ Vec2 voronoiVertex(const ThreatField& field, Delaunay::Face_handle f, uint32_t g
   const Vec2 centre = circumcentre(field, f);
   if (flat) *flat = !(std::isfinite(centre.x()) && std::isfinite(centre.y()));
   if (std::isfinite(centre.x()) && std::isfinite(centre.y())) return centre;
-  uint32_t g[3] = {f->vertex(0)->info().threat, f->vertex(1)->info().threat,
-                   f->vertex(2)->info().threat};
+  uint32_t g[3] = {f->vertex(0)->info().generator, f->vertex(1)->info().generator,
+                   f->vertex(2)->info().generator};
   std::sort(g, g + 3);
-  auto site = [&](uint32_t i) { return field.threatPosition(i); };
+  auto site = [&](uint32_t i) { return field.generatorPosition(i); };
   auto point = [](const Vec2& v) { return Kernel::Point_2(v.x(), v.y()); };
   int longest = 0;  // the edge g[k] g[k + 1 mod 3] of largest length
   for (int k = 1; k < 3; ++k)
@@ -149,7 +149,8 @@ Delaunay triangulate(const ThreatField& field) {
   for (size_t k = 0; k < n; ++k) {
     const Vec2 p = field.threatPosition(order[k]);
     if (k > 0 && p == field.threatPosition(order[k - 1])) continue;
-    distinct.emplace_back(Kernel::Point_2(p.x(), p.y()), VertexInfo{order[k], order[k]});
+    const uint32_t generator = field.generatorOf(order[k]);
+    distinct.emplace_back(Kernel::Point_2(p.x(), p.y()), VertexInfo{generator, generator});
   }
   Delaunay dt;
   dt.insert(distinct.begin(), distinct.end());
@@ -159,14 +160,14 @@ Delaunay triangulate(const ThreatField& field) {
 void addDualOf(const ThreatField& field, const Delaunay& dt, Delaunay::Face_handle face, int i,
                std::vector<RawEdge>& out) {
   // The duals are computed here from the generators themselves, each in a canonical order
-  // (lower threat index first), rather than with CGAL's dual(): which face CGAL reports an edge
-  // from, and in which vertex rotation, varies between runs, and the rounding of a
-  // circumcentre or a clip point must not.
+  // (lower generator id, so lower threat index, first), rather than with CGAL's dual(): which face
+  // CGAL reports an edge from, and in which vertex rotation, varies between runs, and the rounding
+  // of a circumcentre or a clip point must not.
   const Rect& rect = field.battlefield;
   const double big = rayLength(rect);
-  auto site = [&](uint32_t g) { return field.threatPosition(g); };
-  uint32_t ga = face->vertex(Delaunay::cw(i))->info().threat,
-           gb = face->vertex(Delaunay::ccw(i))->info().threat;
+  auto site = [&](uint32_t g) { return field.generatorPosition(g); };
+  uint32_t ga = face->vertex(Delaunay::cw(i))->info().generator,
+           gb = face->vertex(Delaunay::ccw(i))->info().generator;
   if (ga > gb) std::swap(ga, gb);
   const auto other = face->neighbor(i);
   const bool faceFinite = !dt.is_infinite(face), otherFinite = !dt.is_infinite(other);
@@ -182,7 +183,7 @@ void addDualOf(const ThreatField& field, const Delaunay& dt, Delaunay::Face_hand
     const Vec2 origin = voronoiVertex(field, finite, ga, gb, &flat);
     uint32_t third = 0;
     for (int k = 0; k < 3; ++k) {
-      const uint32_t g = finite->vertex(k)->info().threat;
+      const uint32_t g = finite->vertex(k)->info().generator;
       if (g != ga && g != gb) third = g;
     }
     const Vec2 ab = site(gb) - site(ga);
@@ -201,13 +202,13 @@ VoronoiRoadmap roadmapOf(const ThreatField& field, const Delaunay& dt,
   map.generatorCount = dt.number_of_vertices();
   if (dt.dimension() < 1) return map;  // 0 or 1 distinct generator: no bisector at all
 
-  auto site = [&](uint32_t g) { return field.threatPosition(g); };
+  auto site = [&](uint32_t g) { return field.generatorPosition(g); };
   std::vector<RawEdge> raw;
   if (dt.dimension() == 1) {
     // All generators collinear: the bisectors of neighbours along the line, as full lines.
     std::vector<uint32_t> gens;
     for (auto v = dt.finite_vertices_begin(); v != dt.finite_vertices_end(); ++v)
-      gens.push_back(v->info().threat);
+      gens.push_back(v->info().generator);
     std::sort(gens.begin(), gens.end());
     const Vec2 axis = (site(gens.back()) - site(gens.front())).normalized();
     std::sort(gens.begin(), gens.end(), [&](uint32_t x, uint32_t y) {

@@ -13,8 +13,8 @@ namespace uav::planner {
 struct RoadmapEdge {
   uint32_t a = 0;           ///< node index of one end
   uint32_t b = 0;           ///< node index of the other end
-  uint32_t generatorA = 0;  ///< threat index (ThreatField::threatPosition order)
-  uint32_t generatorB = 0;  ///< threat index of the other generator
+  uint32_t generatorA = 0;  ///< generator id of one threat (ThreatField::generatorOf)
+  uint32_t generatorB = 0;  ///< generator id of the other, the greater
 };
 
 /// Nodes are Voronoi vertices and the points where rays and lines meet the battlefield border.

@@ -178,11 +178,11 @@ struct VoronoiUpdater::Impl {
     settleNodes(map, changes);
   }
 
-  /// Vertex v stands for threat t from now on: its edges are computed again (generator ids,
-  /// and the duals' rounding, which follows the generators' index order).
-  void setThreat(const ThreatField& field, VoronoiRoadmap& map, Delaunay::Vertex_handle v,
-                 uint32_t t, EdgeChanges& changes) {
-    v->info().threat = t;
+  /// Vertex v stands for generator g from now on: its edges are computed again (generator ids,
+  /// and the duals' rounding, which follows the generators' order).
+  void setGenerator(const ThreatField& field, VoronoiRoadmap& map, Delaunay::Vertex_handle v,
+                    uint32_t g, EdgeChanges& changes) {
+    v->info().generator = g;
     std::unordered_set<uint64_t> keys;
     std::vector<Delaunay::Edge> star;
     auto f = dt.incident_faces(v), done = f;
@@ -202,11 +202,11 @@ struct VoronoiUpdater::Impl {
 };
 
 namespace {
-/// The lowest index of the threats at p other than `except` (UINT32_MAX when none): the one a
-/// rebuild keeps for that position.
-uint32_t lowestThreatAt(const ThreatField& field, const Vec2& p, uint32_t except) {
+/// The lowest generator id of the threats at p other than `except` (UINT32_MAX when none): the
+/// one a rebuild keeps for that position.
+uint32_t lowestGeneratorAt(const ThreatField& field, const Vec2& p, uint32_t except) {
   for (uint32_t i = 0; i < field.threatCount(); ++i)
-    if (i != except && field.threatPosition(i) == p) return i;
+    if (field.generatorOf(i) != except && field.threatPosition(i) == p) return field.generatorOf(i);
   return UINT32_MAX;
 }
 }  // namespace
@@ -215,6 +215,7 @@ VoronoiUpdater::VoronoiUpdater(const ThreatField& field) : impl_(std::make_uniqu
   impl_->dt = voronoi::triangulate(field);
   map_ = voronoi::roadmapOf(field, impl_->dt, &impl_->rawOf);
   impl_->mergeDistance = voronoi::mergeDistance(field.battlefield);
+  // Past every radar's generator id, below every SAM site's (threat counts stay below 2^31).
   impl_->nextSerial = static_cast<uint32_t>(field.threatCount());
 }
 
@@ -225,7 +226,7 @@ void VoronoiUpdater::indexForChanges() {
   // constructor left, they are the constructor's tables.
   if (impl_->indexed) return;
   impl_->indexed = true;
-  // At build every vertex's serial is its threat index, so the edges' generators are the keys.
+  // At build every vertex's serial is its generator id, so the edges' generators are the keys.
   impl_->keyOf.reserve(map_.edges.size());
   impl_->edgeOf.reserve(map_.edges.size());
   for (uint32_t id = 0; id < map_.edges.size(); ++id) {
@@ -252,13 +253,14 @@ bool VoronoiUpdater::insert(const ThreatField& field, uint32_t t, EdgeChanges& c
   Impl& m = *impl_;
   if (m.dt.dimension() != 2) return false;
   const Vec2 pos = field.threatPosition(t);
+  const uint32_t g = field.generatorOf(t);
   const Impl::Kernel::Point_2 point(pos.x(), pos.y());
   Delaunay::Locate_type lt;
   int li = 0;
   const auto hint = m.dt.locate(point, lt, li);
   if (lt == Delaunay::VERTEX) {  // a duplicate position: the lower index stands for it
     const auto v = hint->vertex(li);
-    if (t < v->info().threat) m.setThreat(field, map_, v, t, changes);
+    if (g < v->info().generator) m.setGenerator(field, map_, v, g, changes);
     return true;
   }
   // The Delaunay edges of the faces in conflict are the ones whose dual goes or changes.
@@ -268,7 +270,7 @@ bool VoronoiUpdater::insert(const ThreatField& field, uint32_t t, EdgeChanges& c
   for (const auto& f : conflicts) m.finiteEdgesOf(f, gone, nullptr);
 
   const auto v = m.dt.insert(point, hint);
-  v->info() = {t, m.nextSerial++};
+  v->info() = {g, m.nextSerial++};
   std::unordered_set<uint64_t> freshKeys;
   std::vector<Delaunay::Edge> fresh;
   auto f = m.dt.incident_faces(v), done = f;
@@ -285,11 +287,12 @@ bool VoronoiUpdater::remove(const ThreatField& field, uint32_t t, EdgeChanges& c
   Impl& m = *impl_;
   if (m.dt.dimension() != 2 || m.dt.number_of_vertices() <= 3) return false;
   const Vec2 pos = field.threatPosition(t);
+  const uint32_t g = field.generatorOf(t);
   const auto v = m.vertexAt(pos);
   if (v == Delaunay::Vertex_handle()) return false;  // not a generator: cannot happen; rebuild
-  if (v->info().threat != t) return true;            // a duplicate the triangulation never held
-  if (const uint32_t next = lowestThreatAt(field, pos, t); next != UINT32_MAX) {
-    m.setThreat(field, map_, v, next, changes);  // another threat there stands for it now
+  if (v->info().generator != g) return true;         // a duplicate the triangulation never held
+  if (const uint32_t next = lowestGeneratorAt(field, pos, g); next != UINT32_MAX) {
+    m.setGenerator(field, map_, v, next, changes);  // another threat there stands for it now
     return true;
   }
   std::unordered_set<uint64_t> gone;
@@ -324,29 +327,16 @@ bool VoronoiUpdater::remove(const ThreatField& field, uint32_t t, EdgeChanges& c
   return true;
 }
 
-void VoronoiUpdater::shiftIndices(uint32_t from, int delta) {
+void VoronoiUpdater::renameGenerator(const ThreatField& field, uint32_t from, uint32_t to,
+                                     EdgeChanges& changes) {
   indexForChanges();
-  auto shift = [&](uint32_t& i) {
-    if (i >= from && i != UINT32_MAX) i = static_cast<uint32_t>(static_cast<int64_t>(i) + delta);
-  };
-  for (auto v = impl_->dt.finite_vertices_begin(); v != impl_->dt.finite_vertices_end(); ++v)
-    shift(v->info().threat);
-  for (RoadmapEdge& e : map_.edges) {
-    shift(e.generatorA);
-    shift(e.generatorB);
-  }
-}
-
-void VoronoiUpdater::renameIndex(const ThreatField& field, uint32_t from, uint32_t to,
-                                 EdgeChanges& changes) {
-  indexForChanges();
-  const Vec2 pos = field.threatPosition(to);
+  const Vec2 pos = field.generatorPosition(to);
   const auto v = impl_->vertexAt(pos);
   if (v == Delaunay::Vertex_handle()) return;
-  if (v->info().threat == from) {
-    impl_->setThreat(field, map_, v, std::min(to, lowestThreatAt(field, pos, to)), changes);
-  } else if (to < v->info().threat) {
-    impl_->setThreat(field, map_, v, to, changes);  // a duplicate that now has the lowest index
+  if (v->info().generator == from) {
+    impl_->setGenerator(field, map_, v, std::min(to, lowestGeneratorAt(field, pos, to)), changes);
+  } else if (to < v->info().generator) {
+    impl_->setGenerator(field, map_, v, to, changes);  // a duplicate that is now the lowest
   }
 }
 

@@ -52,18 +52,17 @@ class VoronoiUpdater {
     }
   };
 
-  /// Threat t of `field` is new; the triangulation's threat indices must already be those of
-  /// `field` (shiftIndices). False when the triangulation is not 2-D (fewer than three
+  /// Threat t of `field` is new (appended to its radars or SAM sites: no other threat's
+  /// generator id moves). False when the triangulation is not 2-D (fewer than three
   /// generators, or all collinear): then the caller rebuilds.
   bool insert(const ThreatField& field, uint32_t t, EdgeChanges& changes);
   /// Threat t of `field` (still in it, indices unchanged) is withdrawn. False as for insert, and
   /// when removing it would leave the triangulation not 2-D.
   bool remove(const ThreatField& field, uint32_t t, EdgeChanges& changes);
-  /// Threat indices >= from change by delta (a radar added or removed before the SAM sites).
-  void shiftIndices(uint32_t from, int delta);
-  /// Threat `from` is now threat `to` of `field` (the last one moved into a removed one's place).
-  /// Its edges are computed again: the duals' rounding follows the generators' index order.
-  void renameIndex(const ThreatField& field, uint32_t from, uint32_t to, EdgeChanges& changes);
+  /// Generator `from` is now generator `to` of `field` (the last radar, or SAM site, moved into
+  /// a removed one's place; ThreatField::generatorOf). Its edges are computed again: the duals'
+  /// rounding follows the generators' order.
+  void renameGenerator(const ThreatField& field, uint32_t from, uint32_t to, EdgeChanges& changes);
 
  private:
   /// Builds the tables of edges, nodes and end points that changes work on (at the first one).
