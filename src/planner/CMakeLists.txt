@@ -30,6 +30,7 @@ add_library(uavsim_planner STATIC
   cost/threat_density.cpp
   cost/threat_sums.cpp
   roadmap/dijkstra.cpp
+  roadmap/edge_buckets.cpp
   roadmap/roadmap_border.cpp
   roadmap/threat_region.cpp
   roadmap/voronoi_roadmap.cpp

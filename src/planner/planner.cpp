@@ -13,6 +13,7 @@
 #include "planner/fine_cost.h"
 #include "planner/method_registry.h"
 #include "planner/parallel_for.h"
+#include "planner/roadmap/edge_buckets.h"
 #include "planner/roadmap/threat_region.h"
 #include "planner/roadmap/voronoi_updater.h"
 
@@ -64,7 +65,8 @@ void Planner::build() {
   for (size_t i = 0; i < field_.threatCount(); ++i) sites.push_back(field_.threatPosition(i));
   hull_ = convexHull(std::move(sites));
   changesInPlace_ = 0;
-  finishUpdate();
+  buckets_.reset();
+  finishBuild();
 }
 
 void Planner::rebuild() {
@@ -72,27 +74,64 @@ void Planner::rebuild() {
   build();
 }
 
-void Planner::finishUpdate() {
-  double safeLength = 0.0;
+namespace {
+
+double pieceLengthOf(const PlannerParams& params, double safeLength, size_t safeEdges) {
+  if (params.connectorPiece > 0.0) return params.connectorPiece;
+  if (safeEdges > 0) return safeLength / static_cast<double>(safeEdges);
+  return 100.0;
+}
+
+}  // namespace
+
+void Planner::finishBuild() {
+  safeLength_ = 0.0;
   safeEdgeCount_ = 0;
-  for (const CostParts& c : edgeCosts_) {
-    if (!c.lethal) {
-      safeLength += c.fuel;
-      ++safeEdgeCount_;
-    }
-  }
-  if (params_.connectorPiece > 0.0) {
-    pieceLength_ = params_.connectorPiece;
-  } else if (safeEdgeCount_ > 0) {
-    pieceLength_ = safeLength / static_cast<double>(safeEdgeCount_);
-  } else {
-    pieceLength_ = 100.0;
-  }
+  for (const CostParts& c : edgeCosts_) tallyIn(c);
+  pieceLength_ = pieceLengthOf(params_, safeLength_, safeEdgeCount_);
   {
     std::lock_guard<std::mutex> lock(corridorsLock_);
     corridors_.reset();
   }
   setWeight(params_.k);
+}
+
+void Planner::finishChange(const std::vector<char>& touched) {
+  pieceLength_ = pieceLengthOf(params_, safeLength_, safeEdgeCount_);
+  {
+    std::lock_guard<std::mutex> lock(corridorsLock_);
+    corridors_.reset();
+  }
+  const VoronoiRoadmap& map = roadmap();
+  const auto edges = static_cast<uint32_t>(map.edges.size());
+  std::vector<Graph::EdgeUpdate> updates;
+  updates.reserve(edges / 4);
+  for (uint32_t i = 0; i < edges; ++i) {
+    if (touched[i])
+      updates.push_back({i, map.edges[i].a, map.edges[i].b, edgeCosts_[i].weighted(params_.k)});
+  }
+  if (updates.size() > edges / 2) {  // a SAM site's change: every edge (a rebuild is quicker)
+    setWeight(params_.k);
+    return;
+  }
+  graph_.patch(static_cast<uint32_t>(map.nodes.size()), edges, std::move(updates));
+}
+
+void Planner::tallyOut(const CostParts& c) {
+  if (c.lethal) return;
+  safeLength_ -= c.fuel;
+  --safeEdgeCount_;
+}
+
+void Planner::tallyIn(const CostParts& c) {
+  if (c.lethal) return;
+  safeLength_ += c.fuel;
+  ++safeEdgeCount_;
+}
+
+EdgeBuckets& Planner::buckets() {
+  if (!buckets_) buckets_ = std::make_unique<EdgeBuckets>(roadmap(), edgeCosts_);
+  return *buckets_;
 }
 
 Planner::~Planner() = default;
@@ -248,6 +287,7 @@ ThreatUpdate Planner::apply(const std::vector<ThreatChange>& changes) {
 
 void Planner::costEdges(const std::vector<uint32_t>& ids) {
   const VoronoiRoadmap& map = roadmap();
+  for (uint32_t i : ids) tallyOut(edgeCosts_[i]);
   parallelFor(
       ids.size(), 0,
       [&](size_t k) {
@@ -255,47 +295,97 @@ void Planner::costEdges(const std::vector<uint32_t>& ids) {
         edgeCosts_[ids[k]] = segmentCost(sums_, index_, map.edgeStart(e), map.edgeEnd(e));
       },
       64);
+  for (uint32_t i : ids) {
+    tallyIn(edgeCosts_[i]);
+    buckets().place(i, map, edgeCosts_[i]);
+  }
 }
 
-bool Planner::insertGenerator(uint32_t t) {
+void Planner::followMoves(const std::vector<std::pair<uint32_t, uint32_t>>& moves,
+                          std::vector<char>& touched) {
+  VoronoiUpdater::EdgeChanges changes;
+  changes.moves = moves;
+  changes.applyTo(
+      edgeCosts_, [&](const CostParts& gone) { tallyOut(gone); },
+      [&](const CostParts& appended) { tallyIn(appended); });
+  changes.applyTo(touched);
+  buckets().applyMoves(moves);
+  for (const auto& [from, to] : moves)
+    if (to < touched.size()) touched[to] = 1;  // a new edge in that id, or none
+}
+
+bool Planner::insertGenerator(uint32_t t, std::vector<char>& touched) {
   VoronoiUpdater::EdgeChanges changes;
   if (!voronoi_->insert(field_, t, changes)) {
     rebuild();
     return false;
   }
-  changes.applyTo(edgeCosts_);
-  costEdges(changes.added);
-  costEdges(changes.reshaped);
+  followMoves(changes.moves, touched);
+  std::vector<uint32_t> recost = changes.added;
+  recost.insert(recost.end(), changes.reshaped.begin(), changes.reshaped.end());
+  costEdges(recost);
+  for (uint32_t i : recost) touched[i] = 1;
   const Vec2 p = field_.threatPosition(t);
   if (!insideConvex(hull_, p)) {  // the hull grows only by a point outside it
     Polyline sites = hull_;
     sites.push_back(p);
     hull_ = convexHull(std::move(sites));
   }
-  finishUpdate();
+  finishChange(touched);
   return true;
 }
 
+template <class F>
+void Planner::forEachReached(const std::vector<char>& reach, F&& f) const {
+  // In id order, in chunks dealt out in turn: the edges a radar reaches lie in a few runs of
+  // ids (the roadmap's ids follow the triangulation's spatial order), which halves of the ids
+  // would leave to one thread; each edge's data is read in order.
+  constexpr size_t kChunk = 2048;
+  const size_t edges = edgeCosts_.size();
+  parallelFor((edges + kChunk - 1) / kChunk, 0, [&](size_t chunk) {
+    for (size_t i = chunk * kChunk; i < std::min(edges, (chunk + 1) * kChunk); ++i)
+      if (buckets_->reaches(reach, static_cast<uint32_t>(i))) f(static_cast<uint32_t>(i));
+  });
+}
+
 bool Planner::addInPlace(const Radar& r) {
+  buckets();  // of the roadmap before the change: its moves are followed from there
   const auto t = static_cast<uint32_t>(field_.radars.size());
   field_.radars.push_back(r);
   sums_.add(r);
   index_.addRadar(r);
-  // Every edge there was gains the radar's exact term (and is lethal if it crosses its kill
-  // zone); the edges around it are then taken out and recomputed.
+  // Every edge within the radar's reach gains its exact term (and is lethal if it crosses its
+  // kill zone); the edges around it are then taken out and recomputed. An edge that is lethal
+  // already, or whose cost the term changes by at most kFarShare, is left as it is.
+  const std::vector<char> reach = buckets().reach(r.position, r.gain, r.killRadius, kFarShare);
   const VoronoiRoadmap& map = roadmap();
-  parallelFor(edgeCosts_.size(), 0, [&](size_t i) {
-    const Vec2 a = map.edgeStart(map.edges[i]), b = map.edgeEnd(map.edges[i]);
+  std::vector<char> touched(edgeCosts_.size(), 0);  // 1 changed, 2 made lethal
+  forEachReached(reach, [&](uint32_t i) {
     CostParts& c = edgeCosts_[i];
-    c.radar += radarShare(r, a, b);
-    if (killMargin(distancePointSegment(a, b, r.position), r.killRadius) <= 0.0 ||
-        !std::isfinite(c.radar))
+    if (c.lethal) return;
+    const RoadmapEdge& e = map.edges[i];
+    const Vec2 a = map.edgeStart(e), b = map.edgeEnd(e);
+    const double share = radarShare(r, a, b);
+    const bool kills = killMargin(distancePointSegment(a, b, r.position), r.killRadius) <= 0.0;
+    if (!kills && share <= kFarShare * c.radar) return;
+    c.radar += share;
+    touched[i] = 1;
+    if (kills || !std::isfinite(c.radar)) {
       c.lethal = true;
+      touched[i] = 2;
+    }
   });
-  return insertGenerator(t);
+  for (size_t i = 0; i < touched.size(); ++i) {
+    if (touched[i] != 2) continue;
+    CostParts before = edgeCosts_[i];
+    before.lethal = false;
+    tallyOut(before);
+  }
+  return insertGenerator(t, touched);
 }
 
 bool Planner::addInPlace(const SamSite& s) {
+  buckets();
   const auto t = static_cast<uint32_t>(field_.threatCount());
   field_.sams.push_back(s);
   sums_.add(s);
@@ -304,10 +394,12 @@ bool Planner::addInPlace(const SamSite& s) {
   parallelFor(edgeCosts_.size(), 0, [&](size_t i) {
     edgeCosts_[i].sam += samShare(s, map.edgeStart(map.edges[i]), map.edgeEnd(map.edges[i]));
   });
-  return insertGenerator(t);
+  std::vector<char> touched(edgeCosts_.size(), 1);
+  return insertGenerator(t, touched);
 }
 
 bool Planner::removeInPlace(const std::string& id) {
+  buckets();
   const auto radarIt = std::find_if(field_.radars.begin(), field_.radars.end(),
                                     [&](const Radar& r) { return r.id == id; });
   const bool isRadar = radarIt != field_.radars.end();
@@ -356,33 +448,56 @@ bool Planner::removeInPlace(const std::string& id) {
   }
 
   const VoronoiRoadmap& map = roadmap();
-  changes.applyTo(edgeCosts_);
+  std::vector<char> touched(edgeCosts_.size(), 0);  // 1 changed, 2 to be costed again
+  followMoves(changes.moves, touched);
   std::vector<uint32_t> recost = changes.added;
   recost.insert(recost.end(), changes.reshaped.begin(), changes.reshaped.end());
-  std::vector<char> again(map.edges.size(), 0);
-  for (uint32_t i : changes.added) again[i] = 2;  // costed from scratch below anyway
-  parallelFor(map.edges.size(), 0, [&](size_t i) {
-    if (again[i]) return;
+  std::sort(changes.added.begin(), changes.added.end());  // costed from scratch below anyway
+  // The edges the threat's term reaches lose it: a radar's within its reach (as for a pop-up),
+  // a SAM site's everywhere.
+  auto loseTheTerm = [&](uint32_t i) {
+    if (std::binary_search(changes.added.begin(), changes.added.end(), i)) return;
     const Vec2 a = map.edgeStart(map.edges[i]), b = map.edgeEnd(map.edges[i]);
     CostParts& c = edgeCosts_[i];
     if (!isRadar) {
       c.sam -= samShare(goneSam, a, b);
+      touched[i] = 1;
       return;
     }
     // An edge whose cost was infinite, or that the radar made lethal, is costed again from
     // scratch (its kill-zone verdict may change; infinity minus its share is no number).
+    // Another lethal edge stays so, whatever its sum.
     if (!std::isfinite(c.radar) ||
         (c.lethal &&
-         killMargin(distancePointSegment(a, b, goneRadar.position), goneRadar.killRadius) <= 0.0))
-      again[i] = 1;
-    else
-      c.radar -= radarShare(goneRadar, a, b);
-  });
-  for (uint32_t i = 0; i < map.edges.size(); ++i)
-    if (again[i] == 1) recost.push_back(i);
+         killMargin(distancePointSegment(a, b, goneRadar.position), goneRadar.killRadius) <= 0.0)) {
+      touched[i] = 2;
+      return;
+    }
+    if (c.lethal) return;
+    const double share = radarShare(goneRadar, a, b);
+    if (share <= kFarShare * c.radar) return;
+    c.radar -= share;
+    touched[i] = 1;
+  };
+  if (isRadar) {
+    forEachReached(
+        buckets().reach(goneRadar.position, goneRadar.gain, goneRadar.killRadius, kFarShare),
+        loseTheTerm);
+  } else {
+    parallelFor(map.edges.size(), 0, [&](size_t i) { loseTheTerm(static_cast<uint32_t>(i)); });
+  }
+  for (uint32_t i = 0; i < touched.size(); ++i) {
+    if (touched[i] == 2) {
+      recost.push_back(i);
+      touched[i] = 1;
+    } else if (touched[i] && isRadar) {
+      buckets().lower(i, edgeCosts_[i]);  // its radar cost went down
+    }
+  }
   std::sort(recost.begin(), recost.end());
   recost.erase(std::unique(recost.begin(), recost.end()), recost.end());
   costEdges(recost);
+  for (uint32_t i : recost) touched[i] = 1;
 
   // The hull changes only when it loses a corner.
   if (std::find(hull_.begin(), hull_.end(), gonePos) != hull_.end()) {
@@ -390,7 +505,7 @@ bool Planner::removeInPlace(const std::string& id) {
     for (size_t i = 0; i < field_.threatCount(); ++i) sites.push_back(field_.threatPosition(i));
     hull_ = convexHull(std::move(sites));
   }
-  finishUpdate();
+  finishChange(touched);
   return true;
 }
 

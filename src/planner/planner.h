@@ -18,6 +18,7 @@
 namespace uav::planner {
 
 class CorridorGraph;
+class EdgeBuckets;
 class VoronoiUpdater;
 
 /// The refined method's settings (docs/planner.md, "The refined method").
@@ -138,6 +139,14 @@ class Planner {
   /// one. After kChangesBeforeRebuild changes in place everything is rebuilt.
   ThreatUpdate apply(const std::vector<ThreatChange>& changes);
   static constexpr size_t kChangesBeforeRebuild = 64;
+  /// A radar changed in place changes the edges within its reach: those whose radar cost its
+  /// exact term may change by more than this share (EdgeBuckets::near), and those its kill zone
+  /// touches. Edges beyond keep their cost: after kChangesBeforeRebuild changes they are off by
+  /// at most 64 x 1e-9 = 6.4e-8 of it, which the sums' measured error (at most 3.8e-7,
+  /// threat_sums.h) leaves inside their bound of 1e-6. At 100,000 radars a change's reach is
+  /// some 800 km, a tenth of the roadmap. SAM sites, whose term falls like 1 / d, change
+  /// every edge.
+  static constexpr double kFarShare = 1e-9;
 
   /// Plans with params().method: the method's plan, its planningMs, and the yardstick when
   /// asked for.
@@ -152,16 +161,34 @@ class Planner {
   void buildSumsAndDiagram();
   /// Rebuilds everything from field_.
   void rebuild();
-  /// After a change in place: safe edges, piece length, hull-independent caches, the graph.
-  void finishUpdate();
+  /// After a build: safe edges, piece length, the corridor graph dropped, the graph built.
+  void finishBuild();
+  /// After a change in place: piece length from the running tally, the corridor graph
+  /// dropped, the graph patched where `touched` (per edge, after the change's moves) is set.
+  void finishChange(const std::vector<char>& touched);
   /// The Voronoi edges around new threat t recomputed and costed; false when it rebuilt.
-  bool insertGenerator(uint32_t t);
+  /// `touched`: per edge (before the change's moves), the edges changed so far; the change's
+  /// own are added.
+  bool insertGenerator(uint32_t t, std::vector<char>& touched);
   bool addInPlace(const Radar& r);
   bool addInPlace(const SamSite& s);
   /// Removes the first threat with this id in place; false when it had to rebuild instead.
   bool removeInPlace(const std::string& id);
-  /// Costs the edges `ids` from scratch with the sums and index.
+  /// The edge ids' moves of a change made in edgeCosts_, the tally, the buckets and `touched`
+  /// (per edge), where the ids they moved into are set.
+  void followMoves(const std::vector<std::pair<uint32_t, uint32_t>>& moves,
+                   std::vector<char>& touched);
+  /// Costs the edges `ids` (each once) from scratch with the sums and index, in the tally and
+  /// the buckets too.
   void costEdges(const std::vector<uint32_t>& ids);
+  /// The safe edges' count and length without edge cost c, or with it.
+  void tallyOut(const CostParts& c);
+  void tallyIn(const CostParts& c);
+  /// Calls f(edge id) for every edge in a bucket `reach` marks, on every core, each once.
+  template <class F>
+  void forEachReached(const std::vector<char>& reach, F&& f) const;
+  /// The edges by where they lie, built at the first change in place (most planners see none).
+  EdgeBuckets& buckets();
 
   ThreatField field_;
   PlannerParams params_;
@@ -170,6 +197,8 @@ class Planner {
       nullptr;  ///< voronoi_'s roadmap (the updater stays behind its header)
   std::vector<CostParts> edgeCosts_;
   size_t safeEdgeCount_ = 0;
+  double safeLength_ = 0.0;  ///< of the safe edges, km: summed in order at a build, then tallied
+  std::unique_ptr<EdgeBuckets> buckets_;
   ThreatIndex index_;  ///< of field_, reach rho0: the APF walks' force and kill-zone checks
   ThreatSums sums_;    ///< of field_: the radar and SAM sums, exact or at scale
   Polyline hull_;

@@ -9,6 +9,7 @@
 #include <random>
 #include <tuple>
 
+#include "graph_arcs.h"
 #include "planner/field_generators.h"
 #include "planner/planner.h"
 
@@ -37,11 +38,26 @@ double relative(double x, double y) {
   return std::abs(x - y) / std::max(std::abs(y), 1e-300);
 }
 
+/// The planner's search graph, patched change by change, is the one built from its roadmap and
+/// edge costs as they are now: the same arcs in the same order.
+void expectTheGraphOfItsEdges(const Planner& p) {
+  const VoronoiRoadmap& m = p.roadmap();
+  std::vector<std::pair<uint32_t, uint32_t>> ends;
+  std::vector<double> weights;
+  for (size_t i = 0; i < m.edges.size(); ++i) {
+    ends.emplace_back(m.edges[i].a, m.edges[i].b);
+    weights.push_back(p.edgeCosts()[i].weighted(p.params().k));
+  }
+  const Graph built(static_cast<uint32_t>(m.nodes.size()), ends, weights);
+  EXPECT_TRUE(testing::arcLists(p.graph()) == testing::arcLists(built));
+}
+
 /// Same edges (exactly: the same generators and end points, computed by the same code), costs
 /// within the bound (each the threat's exact term plus the split sums, against the split sums
-/// of a new grid), the same lethal verdicts.
+/// of a new grid), the same lethal verdicts; and the updated planner's graph that of its edges.
 void expectSameRoadmap(const Planner& updated, const Planner& rebuilt) {
   ASSERT_FALSE(rebuilt.threatSums().exact()) << "the test field must be summed at scale";
+  expectTheGraphOfItsEdges(updated);
   const auto u = edgesByGeometry(updated), r = edgesByGeometry(rebuilt);
   ASSERT_EQ(u.size(), r.size());
   double worstRadar = 0.0, worstSam = 0.0;
@@ -190,6 +206,68 @@ TEST_P(PlannerUpdate, ManyChangesInARowEqualRebuild) {
 
 INSTANTIATE_TEST_SUITE_P(Layouts, PlannerUpdate,
                          ::testing::Values(FieldLayout::Uniform, FieldLayout::Clustered));
+
+/// A radar's exact share of edge [a, b], as the planner adds it (the paper's three points).
+double radarShareOf(const Radar& r, const Vec2& a, const Vec2& b) {
+  const Vec2 ab = b - a;
+  double sum = 0.0;
+  for (double f : kSampleFractions) sum += radarTerm(r, a + f * ab);
+  return ab.norm() / 3.0 * sum;
+}
+
+// On a dense field a radar changed in place reaches a part of it: an edge within its reach
+// gains the radar's exact term, one beyond keeps its cost, and the term it did not gain is at
+// most Planner::kFarShare of that cost.
+TEST(PlannerUpdateReach, EdgesBeyondARadarsReachKeepTheirCostWithinItsShare) {
+  Planner p(scaleField(13, 20000), {});
+  const Radar r = radarAt({300.0, 300.0}, 12.0, "CORNER");
+  const auto before = edgesByGeometry(p);
+  const std::vector<CostParts> was = p.edgeCosts();
+  ASSERT_EQ(p.apply({popUp(r)}).updates, 1);
+  size_t kept = 0, gained = 0;
+  const VoronoiRoadmap& m = p.roadmap();
+  for (const auto& [key, i] : edgesByGeometry(p)) {
+    const auto it = before.find(key);
+    const Vec2 a = m.edgeStart(m.edges[i]), b = m.edgeEnd(m.edges[i]);
+    // New edges, and the edges around the radar's cell (costed anew), are not in question.
+    if (it == before.end() || distancePointSegment(a, b, r.position) < 200.0) continue;
+    const CostParts& then = was[it->second];
+    const CostParts& now = p.edgeCosts()[i];
+    if (then.lethal) continue;
+    const double share = radarShareOf(r, a, b);
+    if (now.radar == then.radar) {
+      ++kept;
+      EXPECT_LE(share, Planner::kFarShare * then.radar) << "edge " << i;
+    } else {
+      ++gained;
+      EXPECT_EQ(now.radar, then.radar + share) << "edge " << i;
+    }
+  }
+  EXPECT_GT(kept, before.size() / 4) << "the radar reached nearly every edge";
+  EXPECT_GT(gained, 100u);
+}
+
+// Radars added and withdrawn in place on that dense field, some far from each other, against a
+// planner built from the changed field: within the bound, with the same graph and plans.
+TEST(PlannerUpdateReach, ChangesWithinTheirReachEqualRebuild) {
+  Planner p(scaleField(17, 20000), {});
+  const auto nearest = [&](const Vec2& q) {
+    size_t best = 0;
+    for (size_t i = 0; i < p.field().radars.size(); ++i)
+      if ((p.field().radars[i].position - q).norm() < (p.field().radars[best].position - q).norm())
+        best = i;
+    return p.field().radars[best].id;
+  };
+  const std::vector<ThreatChange> changes = {
+      popUp(radarAt({300.0, 3700.0}, 12.0, "NW")), withdraw(nearest({3700.0, 300.0})),
+      popUp(radarAt({2000.0, 2000.0}, 20.0, "MID")), withdraw(nearest({300.0, 3650.0})),
+      popUp(radarAt({3700.0, 3700.0}, 12.0, "NE"))};
+  EXPECT_EQ(p.apply(changes).updates, 5);
+  const Planner rebuilt(p.field(), p.params());
+  expectSameRoadmap(p, rebuilt);
+  expectSamePlan(p, rebuilt, kStart, kGoal);
+  expectSamePlan(p, rebuilt, {3800.0, 200.0}, {200.0, 3800.0});
+}
 
 TEST(PlannerUpdateDuplicates, AThreatOnAnotherOnesPositionChangesNoEdge) {
   Planner p(scaleField(2, 2000), {});

@@ -41,11 +41,19 @@ class VoronoiUpdater {
     /// Makes the same moves in a per-edge array; appended elements are value-initialised.
     template <class T>
     void applyTo(std::vector<T>& perEdge) const {
+      applyTo(
+          perEdge, [](const T&) {}, [](const T&) {});
+    }
+    /// The same, calling gone(element) for each element a move takes out (before it goes) and
+    /// appended(element) for each one it appends: a running total over the array can follow.
+    template <class T, class Gone, class Appended>
+    void applyTo(std::vector<T>& perEdge, Gone&& gone, Appended&& appended) const {
       for (const auto& [from, to] : moves) {
         if (from == kAppended) {
-          perEdge.emplace_back();
+          appended(perEdge.emplace_back());
           continue;
         }
+        gone(perEdge[to]);
         if (from != to) perEdge[to] = perEdge[from];
         perEdge.pop_back();
       }
