@@ -139,13 +139,13 @@ class Planner {
   /// one. After kChangesBeforeRebuild changes in place everything is rebuilt.
   ThreatUpdate apply(const std::vector<ThreatChange>& changes);
   static constexpr size_t kChangesBeforeRebuild = 64;
-  /// A radar changed in place changes the edges within its reach: those whose radar cost its
-  /// exact term may change by more than this share (EdgeBuckets::near), and those its kill zone
-  /// touches. Edges beyond keep their cost: after kChangesBeforeRebuild changes they are off by
-  /// at most 64 x 1e-9 = 6.4e-8 of it, which the sums' measured error (at most 3.8e-7,
-  /// threat_sums.h) leaves inside their bound of 1e-6. At 100,000 radars a change's reach is
-  /// some 800 km, a tenth of the roadmap. SAM sites, whose term falls like 1 / d, change
-  /// every edge.
+  /// A radar changed in place changes the edges its exact term changes by more than this share
+  /// of their radar cost, and those its kill zone touches (EdgeBuckets::reach finds the buckets
+  /// where it may; each of their edges is then checked). The others keep their cost: after
+  /// kChangesBeforeRebuild changes they are off by at most 64 x 1e-9 = 6.4e-8 of it, which the
+  /// sums' measured error (at most 3.8e-7, threat_sums.h) leaves inside their bound of 1e-6.
+  /// At 100,000 radars a pop-up's buckets hold a third of the roadmap's 375,000 edges, and it
+  /// changes 55,000 of them. SAM sites, whose term falls like 1 / d, change every edge.
   static constexpr double kFarShare = 1e-9;
 
   /// Plans with params().method: the method's plan, its planningMs, and the yardstick when

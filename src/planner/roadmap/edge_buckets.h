@@ -14,8 +14,8 @@ namespace uav::planner {
 
 class EdgeBuckets {
  public:
-  /// About this many edges a bucket: a query looks at every bucket's box (a few microseconds
-  /// for the 12,000 buckets of a 375,000-edge roadmap), then at the edges of the near ones.
+  /// About this many edges a bucket: a query looks at every bucket's box (0.03 ms for the
+  /// 12,000 buckets of a 375,000-edge roadmap), then the caller at the edges of those reached.
   static constexpr size_t kEdgesPerBucket = 32;
 
   EdgeBuckets(const VoronoiRoadmap& map, const std::vector<CostParts>& costs);
@@ -39,8 +39,6 @@ class EdgeBuckets {
   bool reaches(const std::vector<char>& reach, uint32_t e) const {
     return bucketOf_[e] != kNone && reach[bucketOf_[e]];
   }
-
-  size_t bucketCount() const { return buckets_.size(); }
 
  private:
   static constexpr uint32_t kNone = UINT32_MAX;
