@@ -87,8 +87,16 @@ inline bool clipToRect(const Rect& rect, const Vec2& origin, const Vec2& dir, do
 
 /// Wraps an angle to (-pi, pi], rad.
 inline double wrapAngle(double a) {
-  a = std::remainder(a, 2.0 * std::numbers::pi);
-  return a <= -std::numbers::pi ? a + 2.0 * std::numbers::pi : a;
+  constexpr double kPi = std::numbers::pi, kTwoPi = 2.0 * std::numbers::pi;
+  // Within a turn either way (every heading change of an APF walk) remainder's result without
+  // its call (a tenth of a replan): it subtracts n turns, n the nearest integer to a / 2 pi,
+  // here -1, 0 or 1 (0 at a tie, |a| = pi), and a -+ 2 pi is then exact, as remainder's
+  // result always is (tests/planner/geometry_helpers_test.cpp holds the two equal).
+  if (std::abs(a) < kTwoPi)
+    a = a > kPi ? a - kTwoPi : (a < -kPi ? a + kTwoPi : a);
+  else
+    a = std::remainder(a, kTwoPi);
+  return a <= -kPi ? a + kTwoPi : a;
 }
 
 }  // namespace uav::planner

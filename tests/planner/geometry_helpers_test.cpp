@@ -3,6 +3,8 @@
 
 #include <cmath>
 #include <numbers>
+#include <random>
+#include <vector>
 
 #include "planner/corridor/detour.h"
 #include "planner/corridor/homotopy.h"
@@ -109,6 +111,33 @@ TEST(Rect, ToleranceScalesWithTheFieldAndContainsAllowsIt) {
   EXPECT_TRUE(paper.contains({4000 + tol, 4000 + tol}, tol));
   EXPECT_FALSE(paper.contains({4000 + 3 * tol, 10}, tol));
   EXPECT_FALSE(paper.contains({NAN, 10}, tol));
+}
+
+// wrapAngle's short cut within a turn either way gives remainder's result to the bit (the APF
+// walks, and so the paper scenario's tracks, depend on it): at the ties, next to them, at and
+// next to a whole turn, at zero of either sign, and at a million random angles of a few turns.
+TEST(WrapAngle, EqualsTheRemainderItStandsForBitForBit) {
+  constexpr double kPi = std::numbers::pi, kTwoPi = 2.0 * std::numbers::pi;
+  const auto byRemainder = [&](double a) {
+    a = std::remainder(a, kTwoPi);
+    return a <= -kPi ? a + kTwoPi : a;
+  };
+  const auto same = [](double x, double y) {
+    return std::signbit(x) == std::signbit(y) && (x == y || (std::isnan(x) && std::isnan(y)));
+  };
+  std::vector<double> angles = {0.0, -0.0, NAN, INFINITY, 1e300, -1e-300};
+  for (double c : {kPi, kTwoPi, 3.0 * kPi, 2.0 * kTwoPi}) {
+    for (double a : {c, std::nextafter(c, 0.0), std::nextafter(c, 10.0 * c)}) {
+      angles.push_back(a);
+      angles.push_back(-a);
+    }
+  }
+  std::mt19937_64 rng(3);
+  for (int i = 0; i < 1000000; ++i)
+    angles.push_back((static_cast<double>(rng() >> 11) / 9007199254740992.0 - 0.5) * 6.0 * kTwoPi);
+  size_t differ = 0;
+  for (double a : angles) differ += !same(wrapAngle(a), byRemainder(a));
+  EXPECT_EQ(differ, 0u);
 }
 
 }  // namespace

@@ -103,11 +103,12 @@ ApfResult runApf(const ThreatField& field, const ThreatIndex& index, const ApfPa
       return res;
     }
     // Near the goal, fly straight onto it when the turn allows; otherwise keep following the
-    // field (a goal abeam at close range needs a wider turn first).
-    const double direct = std::atan2(toGoal.y(), toGoal.x());
+    // field (a goal abeam at close range needs a wider turn first). The goal's bearing only
+    // matters near it (an atan2 a step was a tenth of a replan).
+    const bool near = rhoG <= std::max(prm.goalTolerance, prm.step);
+    const double direct = near ? std::atan2(toGoal.y(), toGoal.x()) : 0.0;
     const bool canFinish =
-        rhoG <= std::max(prm.goalTolerance, prm.step) &&
-        (std::isnan(heading) || std::abs(wrapAngle(direct - heading)) <= prm.maxTurn);
+        near && (std::isnan(heading) || std::abs(wrapAngle(direct - heading)) <= prm.maxTurn);
     double want = direct;
     if (!canFinish) {
       const Vec2 f = apfForce(field, index, prm, p, goal);
