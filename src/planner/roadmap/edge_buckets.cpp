@@ -40,8 +40,9 @@ EdgeBuckets::EdgeBuckets(const VoronoiRoadmap& map, const std::vector<CostParts>
 }
 
 uint32_t EdgeBuckets::bucketAt(const Vec2& p) const {
-  const auto clampTo = [](double v, uint32_t n) {
-    return static_cast<uint32_t>(std::clamp(v, 0.0, static_cast<double>(n - 1)));
+  const auto clampTo = [](double v, uint32_t n) -> uint32_t {  // a NaN to cell 0, not to UB
+    if (!(v > 0.0)) return 0;
+    return v >= static_cast<double>(n - 1) ? n - 1 : static_cast<uint32_t>(v);
   };
   return clampTo(std::floor((p.y() - origin_.y()) / cell_), rows_) * columns_ +
          clampTo(std::floor((p.x() - origin_.x()) / cell_), columns_);
