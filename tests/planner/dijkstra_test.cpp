@@ -173,11 +173,14 @@ TEST(GraphPatch, EqualsTheGraphBuiltFromTheChangedList) {
   EXPECT_GT(grown, 0u) << "no node gained arcs: the test lost its reach";
 }
 
-TEST(GraphPatch, RefusesAnUpdatePastTheEdgesAndFewerNodes) {
+TEST(GraphPatch, RefusesAnUpdatePastTheEdgesOrNodesAndChangesNothing) {
   Graph g(3, {{0, 1}, {1, 2}}, {1.0, 2.0});
   EXPECT_THROW(g.patch(3, 2, {{2, 0, 1, 1.0}}), std::invalid_argument);
   EXPECT_THROW(g.patch(3, 2, {{1, 0, 1, 1.0}, {1, 0, 2, 1.0}}), std::invalid_argument);
   EXPECT_THROW(g.patch(2, 1, {}), std::invalid_argument);
+  const auto before = arcLists(g);
+  EXPECT_THROW(g.patch(3, 2, {{0, 0, 1, 5.0}, {1, 1, 3, 1.0}}), std::invalid_argument);
+  EXPECT_EQ(arcLists(g), before) << "a refused patch changed the graph";
 }
 
 }  // namespace

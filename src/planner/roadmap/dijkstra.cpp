@@ -85,9 +85,12 @@ void Graph::patch(uint32_t nodeCount, uint32_t edgeCount, std::vector<EdgeUpdate
   const auto byId = [](const EdgeUpdate& x, const EdgeUpdate& y) { return x.id < y.id; };
   if (!std::is_sorted(updates.begin(), updates.end(), byId))
     std::sort(updates.begin(), updates.end(), byId);
+  // Checked before anything changes: a refused patch leaves the graph as it was.
   for (size_t i = 0; i < updates.size(); ++i) {
     if (updates[i].id >= edgeCount || (i > 0 && updates[i].id == updates[i - 1].id))
       throw std::invalid_argument("Graph::patch: an update's edge id is past the edges or twice");
+    if (updates[i].a >= nodeCount || updates[i].b >= nodeCount)
+      throw std::invalid_argument("Graph::patch: an edge's end is past the nodes");
   }
   const auto usable = [](double w) { return std::isfinite(w) && w >= 0.0; };
   const uint32_t oldEdges = this->edgeCount();
@@ -129,10 +132,6 @@ void Graph::patch(uint32_t nodeCount, uint32_t edgeCount, std::vector<EdgeUpdate
   first_.resize(nodeCount, 0);
   last_.resize(nodeCount, 0);
   capacity_.resize(nodeCount, 0);
-  for (const auto& [v, arc] : arriving) {
-    if (v >= nodeCount)
-      throw std::invalid_argument("Graph::patch: an edge's end is past the nodes");
-  }
 
   std::sort(dirty.begin(), dirty.end());
   dirty.erase(std::unique(dirty.begin(), dirty.end()), dirty.end());
