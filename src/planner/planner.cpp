@@ -104,15 +104,17 @@ void Planner::finishChange(const std::vector<char>& touched) {
   }
   const VoronoiRoadmap& map = roadmap();
   const auto edges = static_cast<uint32_t>(map.edges.size());
+  const auto changed =
+      static_cast<size_t>(edges - std::count(touched.begin(), touched.begin() + edges, char{0}));
+  if (changed > edges / 2) {  // a SAM site's change: every edge (a rebuild is quicker)
+    setWeight(params_.k);
+    return;
+  }
   std::vector<Graph::EdgeUpdate> updates;
-  updates.reserve(edges / 4);
+  updates.reserve(changed);
   for (uint32_t i = 0; i < edges; ++i) {
     if (touched[i])
       updates.push_back({i, map.edges[i].a, map.edges[i].b, edgeCosts_[i].weighted(params_.k)});
-  }
-  if (updates.size() > edges / 2) {  // a SAM site's change: every edge (a rebuild is quicker)
-    setWeight(params_.k);
-    return;
   }
   graph_.patch(static_cast<uint32_t>(map.nodes.size()), edges, std::move(updates));
 }
@@ -303,12 +305,12 @@ void Planner::costEdges(const std::vector<uint32_t>& ids) {
 
 void Planner::followMoves(const std::vector<std::pair<uint32_t, uint32_t>>& moves,
                           std::vector<char>& touched) {
-  VoronoiUpdater::EdgeChanges changes;
-  changes.moves = moves;
-  changes.applyTo(
-      edgeCosts_, [&](const CostParts& gone) { tallyOut(gone); },
+  using Changes = VoronoiUpdater::EdgeChanges;
+  Changes::applyMoves(
+      moves, edgeCosts_, [&](const CostParts& gone) { tallyOut(gone); },
       [&](const CostParts& appended) { tallyIn(appended); });
-  changes.applyTo(touched);
+  Changes::applyMoves(
+      moves, touched, [](char) {}, [](char) {});
   buckets().applyMoves(moves);
   for (const auto& [from, to] : moves)
     if (to < touched.size()) touched[to] = 1;  // a new edge in that id, or none

@@ -28,7 +28,7 @@ class VoronoiUpdater {
   VoronoiRoadmap& roadmap() { return map_; }
   const VoronoiRoadmap& roadmap() const { return map_; }
 
-  /// What a change did to the edge ids, so that a per-edge array can follow (applyTo).
+  /// What a change did to the edge ids, so that a per-edge array can follow (applyMoves).
   struct EdgeChanges {
     /// In order: {from, to} moved the last edge `from` into the removed edge's id `to` and
     /// popped; {kAppended, id} appended edge id.
@@ -38,16 +38,12 @@ class VoronoiUpdater {
     /// Edges kept whose end node moved by a rounding (a node is the least of the end points
     /// merged into it, and those changed): their geometry is the same to 1e-12, not bit for bit.
     std::vector<uint32_t> reshaped;
-    /// Makes the same moves in a per-edge array; appended elements are value-initialised.
-    template <class T>
-    void applyTo(std::vector<T>& perEdge) const {
-      applyTo(
-          perEdge, [](const T&) {}, [](const T&) {});
-    }
-    /// The same, calling gone(element) for each element a move takes out (before it goes) and
-    /// appended(element) for each one it appends: a running total over the array can follow.
+    /// Makes `moves` in a per-edge array (appended elements value-initialised), calling
+    /// gone(element) for each element a move takes out (before it goes) and appended(element)
+    /// for each one it appends: a running total over the array can follow.
     template <class T, class Gone, class Appended>
-    void applyTo(std::vector<T>& perEdge, Gone&& gone, Appended&& appended) const {
+    static void applyMoves(const std::vector<std::pair<uint32_t, uint32_t>>& moves,
+                           std::vector<T>& perEdge, Gone&& gone, Appended&& appended) {
       for (const auto& [from, to] : moves) {
         if (from == kAppended) {
           appended(perEdge.emplace_back());
