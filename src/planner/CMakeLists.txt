@@ -17,6 +17,7 @@ add_library(uavsim_planner STATIC
   leg_costs.cpp
   method.cpp
   plan.cpp
+  path_margin.cpp
   planner.cpp
   threat_field.cpp
   threat_index.cpp

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace uav::planner {
 
@@ -17,33 +18,6 @@ std::string_view toString(PlanStatus s) {
       return "goal_in_kill_zone";
   }
   return "unknown";
-}
-
-double clearMargin(const ThreatField& field, const Polyline& path, const ThreatIndex* index) {
-  if (path.size() < 2) return field.radarMargin(path.empty() ? Vec2(0, 0) : path.front());
-  const double tol = field.battlefield.tolerance();
-  const size_t last = path.size() - 2;
-  double margin = INFINITY;
-  for (size_t i = 0; i + 1 < path.size(); ++i) {
-    const Vec2 a = path[i], b = path[i + 1];
-    auto marginOf = [&](const Radar& r) {
-      // An end on the circle, left (or reached) along a direction away from the radar: the
-      // segment is nearest the radar at that end, exactly on the circle, and clear elsewhere.
-      const bool startOn = i == 0 && std::abs((a - r.position).norm() - r.killRadius) <= tol &&
-                           (b - a).dot(a - r.position) > 0.0;
-      const bool goalOn = i == last && std::abs((b - r.position).norm() - r.killRadius) <= tol &&
-                          (a - b).dot(b - r.position) > 0.0;
-      return startOn || goalOn ? INFINITY
-                               : killMargin(distancePointSegment(a, b, r.position), r.killRadius);
-    };
-    if (index) {
-      margin = std::min(margin, index->leastRadarMargin(
-                                    a, b, [&](uint32_t k) { return marginOf(field.radars[k]); }));
-    } else {
-      for (const Radar& r : field.radars) margin = std::min(margin, marginOf(r));
-    }
-  }
-  return margin;
 }
 
 Polyline leaveKillCircle(const ThreatField& field, const Vec2& p, double clearance) {

@@ -29,6 +29,7 @@ ThreatIndex::ThreatIndex(const ThreatField& field, double reach) : reach_(std::m
   killRadius_ = radarKill_;
   slotOfRadar_.resize(radarPos_.size());
   for (uint32_t i = 0; i < slotOfRadar_.size(); ++i) slotOfRadar_[i] = i;
+  radarOfSlot_ = slotOfRadar_;
   const size_t n = field.threatCount();
   useGrid_ = n >= kGridThreshold;
   if (!useGrid_) return;
@@ -123,6 +124,7 @@ void ThreatIndex::addRadar(const Radar& r) {
   radarKill_.push_back(r.killRadius);
   slotOfRadar_.push_back(static_cast<uint32_t>(killPos_.size()));
   killAdded_.push_back(static_cast<uint32_t>(killPos_.size()));
+  radarOfSlot_.push_back(i);
   killPos_.push_back(r.position);
   killRadius_.push_back(r.killRadius);
   if (useGrid_)
@@ -147,6 +149,8 @@ void ThreatIndex::removeRadar(uint32_t i) {
     }
   }
   killRadius_[slotOfRadar_[i]] = -std::numeric_limits<double>::infinity();
+  radarOfSlot_[slotOfRadar_[i]] = kNoRadar;
+  if (i != last) radarOfSlot_[slotOfRadar_[last]] = i;
   radarPos_[i] = radarPos_[last];
   radarKill_[i] = radarKill_[last];
   slotOfRadar_[i] = slotOfRadar_[last];
@@ -189,40 +193,22 @@ bool ThreatIndex::lethal(const Vec2& a, const Vec2& b) const {
       if (killMargin(distancePointSegment(a, b, radarPos_[i]), radarKill_[i]) <= 0.0) return true;
     return false;
   }
-  auto hits = [&](uint32_t slot) {
-    return killMargin(distancePointSegment(a, b, killPos_[slot]), killRadius_[slot]) <= 0.0;
-  };
-  for (uint32_t slot : killAdded_)
-    if (hits(slot)) return true;
-  if (killStart_.empty()) return false;  // no radars when built
   // Every point of the segment lies in a kill-grid cell the segment crosses, and every radar
-  // within r0 of that point is listed in that cell. The cells crossed are found column by
-  // column: the segment's y-range within each column's x-range, widened by a cell's rounding.
-  const auto clampCell = [](double t, int n) { return clampedCell(t, n); };
-  const double ax = (a.x() - killOrigin_.x()) / killCell_,
-               ay = (a.y() - killOrigin_.y()) / killCell_;
-  const double bx = (b.x() - killOrigin_.x()) / killCell_,
-               by = (b.y() - killOrigin_.y()) / killCell_;
-  const int x0 = clampCell(std::min(ax, bx), killNx_), x1 = clampCell(std::max(ax, bx), killNx_);
-  for (int x = x0; x <= x1; ++x) {
-    double ylo = std::min(ay, by), yhi = std::max(ay, by);
-    if (bx != ax) {  // the segment's y over this column's x-interval
-      const double t0 = std::clamp((x - ax) / (bx - ax), 0.0, 1.0);
-      const double t1 = std::clamp((x + 1 - ax) / (bx - ax), 0.0, 1.0);
-      const double ya = ay + t0 * (by - ay), yb = ay + t1 * (by - ay);
-      ylo = std::max(ylo, std::min(ya, yb) - 1e-9);
-      yhi = std::min(yhi, std::max(ya, yb) + 1e-9);
-    }
-    if (x == 0 || x == killNx_ - 1) {  // clamped columns also hold what lies beyond them
-      ylo = std::min(ay, by);
-      yhi = std::max(ay, by);
-    }
-    const int y0 = clampCell(ylo, killNy_), y1 = clampCell(yhi, killNy_);
-    const size_t column = static_cast<size_t>(x) * killNy_;
-    for (uint32_t k = killStart_[column + y0]; k < killStart_[column + y1 + 1]; ++k)
-      if (hits(killSlots_[k])) return true;
-  }
-  return false;
+  // within r0 of that point is listed in that cell.
+  const double length = (b - a).norm();
+  return anyKillSlotNear(a, b, 0.0, [&](uint32_t slot) {
+    // A circle farther from a than its radius and the segment's length, by more than any
+    // rounding, is missed (most of those listed, for a flight step): spared the exact distance.
+    const double reach = killRadius_[slot] + length;
+    if ((killPos_[slot] - a).squaredNorm() > reach * reach * (1.0 + 1e-12)) return false;
+    return killMargin(distancePointSegment(a, b, killPos_[slot]), killRadius_[slot]) <= 0.0;
+  });
+}
+
+double ThreatIndex::killCellsNear(const Vec2& a, const Vec2& b, double reach) const {
+  // The segment widened by `reach` on every side, in cells, and a cell's rounding around it.
+  const double r = reach / killCell_, length = (b - a).norm() / killCell_;
+  return (length + 2.0 * r + 2.0) * (2.0 * r + 2.0);
 }
 
 double ThreatIndex::radarMargin(const Vec2& a, const Vec2& b) const {

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "planner/float_to_int.h"
 #include "planner/threat_field.h"
 
 namespace uav::planner {
@@ -32,6 +33,18 @@ class ThreatIndex {
   /// radar, visiting only those near a when it is within the reach (as radarMargin).
   template <typename MarginFn>
   double leastRadarMargin(const Vec2& a, const Vec2& b, MarginFn&& margin) const;
+  /// leastRadarMargin's first step: the least of margin(i) over the radars listed in a's cell,
+  /// with `exact` set when that is the least over every radar. Either way it is the margin of
+  /// some radar (or +infinity): an upper bound on the least.
+  template <typename MarginFn>
+  double nearRadarMargin(const Vec2& a, const Vec2& b, MarginFn&& margin, bool& exact) const;
+  /// The least of margin(i) over every radar when it is below `cap`, to the bit; otherwise some
+  /// value at least `cap`. Only the kill-grid cells within `cap` of the segment are visited (a
+  /// radar's margin is the distance from the segment to its kill circle, whose nearest point
+  /// lies in a cell listing it); every radar when `cap` is infinite or that region is most of
+  /// the grid.
+  template <typename MarginFn>
+  double radarMarginBelow(const Vec2& a, const Vec2& b, MarginFn&& margin, double cap) const;
 
   /// Threat changes, kept equal to an index built from the changed field (same answers, same
   /// visiting order) in time that does not grow with the field. The field's indices change as
@@ -42,10 +55,12 @@ class ThreatIndex {
   void removeRadar(uint32_t i);
   void removeSam(uint32_t j);
 
-  /// Calls f(i) for each radar i whose kill circle lies within `reach` of p, then g(j) for each
-  /// SAM site j within `reach` of p, each in increasing index order.
-  template <typename RadarFn, typename SamFn>
-  void forThreatsNear(const Vec2& p, RadarFn&& f, SamFn&& g) const;
+  /// Calls f(centre, edge) for each radar whose kill circle lies within `reach` of p (edge: its
+  /// kill radius), then for each SAM site within `reach` of p (edge 0), each in increasing index
+  /// order. Others may come too (those listed in p's cell); the caller tests the distance. The
+  /// index's own copies are passed: compact, where the field's threats are wide structs.
+  template <typename EdgeFn>
+  void forThreatEdgesNear(const Vec2& p, EdgeFn&& f) const;
 
  private:
   struct Cell {
@@ -59,6 +74,14 @@ class ThreatIndex {
   /// Calls f(cell) for each reach-grid cell the disc (c, r) overlaps.
   template <typename F>
   void forCellsOf(const Vec2& c, double r, F&& f);
+  /// Calls stop(slot) for each kill-grid slot listed in a cell that holds a point within
+  /// `reach` of the segment [a, b] (and every slot added since the build), until it returns
+  /// true; returns whether it did. Slots may come more than once (a circle over several cells).
+  template <typename SlotFn>
+  bool anyKillSlotNear(const Vec2& a, const Vec2& b, double reach, SlotFn&& stop) const;
+  /// The kill-grid cells that hold a point within `reach` of [a, b]: about what
+  /// anyKillSlotNear visits, to choose it or every radar.
+  double killCellsNear(const Vec2& a, const Vec2& b, double reach) const;
 
   std::vector<Vec2> radarPos_;
   std::vector<double> radarKill_;
@@ -84,6 +107,8 @@ class ThreatIndex {
   std::vector<Vec2> killPos_;
   std::vector<double> killRadius_;
   std::vector<uint32_t> slotOfRadar_;
+  static constexpr uint32_t kNoRadar = UINT32_MAX;
+  std::vector<uint32_t> radarOfSlot_;  ///< kNoRadar for a removed radar's slot
 };
 
 /// True when every point of `path` lies in `battlefield` (to 1e-9 of its diagonal) and no
@@ -91,29 +116,90 @@ class ThreatIndex {
 bool flyable(const Rect& battlefield, const ThreatIndex& index, const Polyline& path);
 
 template <typename MarginFn>
-double ThreatIndex::leastRadarMargin(const Vec2& a, const Vec2& b, MarginFn&& margin) const {
+double ThreatIndex::nearRadarMargin(const Vec2& a, const Vec2& b, MarginFn&& margin,
+                                    bool& exact) const {
+  exact = false;
+  if (!useGrid_) return INFINITY;
   double least = INFINITY;
-  if (useGrid_) {
-    // A radar within margin m of the segment is within m + r0 + |ab| of a; when that is at most
-    // reach + r0 its reach disc holds a, and a's cell lists it.
-    for (uint32_t i : cells_[cellOf(a)].radars) least = std::min(least, margin(i));
-    if (least <= reach_ - (b - a).norm()) return least;
-    least = INFINITY;
-  }
-  for (uint32_t i = 0; i < radarPos_.size(); ++i) least = std::min(least, margin(i));
+  for (uint32_t i : cells_[cellOf(a)].radars) least = std::min(least, margin(i));
+  // A radar within margin m of the segment is within m + r0 + |ab| of a; when that is at most
+  // reach + r0 its reach disc holds a, and a's cell lists it.
+  exact = least <= reach_ - (b - a).norm();
   return least;
 }
 
-template <typename RadarFn, typename SamFn>
-void ThreatIndex::forThreatsNear(const Vec2& p, RadarFn&& f, SamFn&& g) const {
+template <typename MarginFn>
+double ThreatIndex::radarMarginBelow(const Vec2& a, const Vec2& b, MarginFn&& margin,
+                                     double cap) const {
+  double least = INFINITY;
+  // The region a little wider than cap, so that a circle whose margin rounds below cap is
+  // never missed for the last bits of a distance.
+  const double reach = std::max(cap, 0.0) + 1e-6 * killCell_;
+  const bool everyRadar = !useGrid_ || !(reach < INFINITY) ||
+                          4.0 * killCellsNear(a, b, reach) >= double(killNx_) * killNy_;
+  if (everyRadar) {
+    for (uint32_t i = 0; i < radarPos_.size(); ++i) least = std::min(least, margin(i));
+    return least;
+  }
+  anyKillSlotNear(a, b, reach, [&](uint32_t slot) {
+    const uint32_t i = radarOfSlot_[slot];
+    if (i != kNoRadar) least = std::min(least, margin(i));
+    return false;
+  });
+  return least;
+}
+
+template <typename MarginFn>
+double ThreatIndex::leastRadarMargin(const Vec2& a, const Vec2& b, MarginFn&& margin) const {
+  bool exact = false;
+  const double near = nearRadarMargin(a, b, margin, exact);
+  if (exact) return near;
+  // `near` is some radar's margin: only the radars below it can be the least.
+  return std::min(near, radarMarginBelow(a, b, margin, near));
+}
+
+template <typename SlotFn>
+bool ThreatIndex::anyKillSlotNear(const Vec2& a, const Vec2& b, double reach, SlotFn&& stop) const {
+  for (uint32_t slot : killAdded_)
+    if (stop(slot)) return true;
+  if (killStart_.empty()) return false;  // no radars when built
+  // The cells are found column by column: the y-range of the segment's points whose x lies
+  // within `reach` of the column, widened by `reach` and a cell's rounding. Columns clamped
+  // at the grid's border also hold what lies beyond them.
+  const double r = reach / killCell_;
+  const double ax = (a.x() - killOrigin_.x()) / killCell_,
+               ay = (a.y() - killOrigin_.y()) / killCell_;
+  const double bx = (b.x() - killOrigin_.x()) / killCell_,
+               by = (b.y() - killOrigin_.y()) / killCell_;
+  const int x0 = clampedCell(std::min(ax, bx) - r, killNx_);
+  const int x1 = clampedCell(std::max(ax, bx) + r, killNx_);
+  for (int x = x0; x <= x1; ++x) {
+    double ylo = std::min(ay, by), yhi = std::max(ay, by);
+    if (bx != ax && x != 0 && x != killNx_ - 1) {
+      const double t0 = std::clamp((x - r - ax) / (bx - ax), 0.0, 1.0);
+      const double t1 = std::clamp((x + 1 + r - ax) / (bx - ax), 0.0, 1.0);
+      const double ya = ay + t0 * (by - ay), yb = ay + t1 * (by - ay);
+      ylo = std::max(ylo, std::min(ya, yb) - 1e-9);
+      yhi = std::min(yhi, std::max(ya, yb) + 1e-9);
+    }
+    const int y0 = clampedCell(ylo - r, killNy_), y1 = clampedCell(yhi + r, killNy_);
+    const size_t column = static_cast<size_t>(x) * killNy_;
+    for (uint32_t k = killStart_[column + y0]; k < killStart_[column + y1 + 1]; ++k)
+      if (stop(killSlots_[k])) return true;
+  }
+  return false;
+}
+
+template <typename EdgeFn>
+void ThreatIndex::forThreatEdgesNear(const Vec2& p, EdgeFn&& f) const {
   if (!useGrid_) {
-    for (uint32_t i = 0; i < radarPos_.size(); ++i) f(i);
-    for (uint32_t j = 0; j < samCount_; ++j) g(j);
+    for (uint32_t i = 0; i < radarPos_.size(); ++i) f(radarPos_[i], radarKill_[i]);
+    for (uint32_t j = 0; j < samCount_; ++j) f(samPos_[j], 0.0);
     return;
   }
   const Cell& c = cells_[cellOf(p)];
-  for (uint32_t i : c.radars) f(i);
-  for (uint32_t j : c.sams) g(j);
+  for (uint32_t i : c.radars) f(radarPos_[i], radarKill_[i]);
+  for (uint32_t j : c.sams) f(samPos_[j], 0.0);
 }
 
 }  // namespace uav::planner

@@ -5,7 +5,9 @@
 #include <numbers>
 #include <random>
 
+#include "planner/field_generators.h"
 #include "planner/methods/paper/apf.h"
+#include "planner/plan.h"
 #include "random_field.h"
 
 namespace uav::planner {
@@ -88,9 +90,100 @@ TEST(ThreatIndex, ApfForceEqualsThePlainSumBitForBit) {
     };
     for (const Radar& r : f.radars) add(r.position, r.killRadius);
     for (const SamSite& s : f.sams) add(s.position, 0.0);
-    const Vec2 indexed = apfForce(f, index, p, q, goal);
+    const Vec2 indexed = apfForce(index, p, q, goal);
     ASSERT_EQ(indexed.x(), plain.x()) << i;
     ASSERT_EQ(indexed.y(), plain.y()) << i;
+  }
+}
+
+TEST(ThreatIndex, RadarMarginBelowIsExactBelowItsCapAndAtLeastItAbove) {
+  // Uniform and clustered fields (whose voids leave segments far from every radar), caps from
+  // below the segment's margin to far above it, before and after changes in place.
+  for (FieldLayout layout : {FieldLayout::Uniform, FieldLayout::Clustered}) {
+    ThreatField f = scaleField(7, 2000, layout);
+    ThreatIndex index(f, 150.0);
+    std::mt19937_64 rng(11);
+    auto u = [&](double lo, double hi) {
+      return lo + (hi - lo) * (double(rng() >> 11) / 9007199254740992.0);
+    };
+    int below = 0, above = 0;
+    for (int round = 0; round < 2; ++round) {
+      for (int i = 0; i < 4000; ++i) {
+        const Vec2 a{u(-500, 4500), u(-500, 4500)};
+        const double len = i % 10 == 0 ? u(0, 800) : u(0, 3);
+        const double h = u(-std::numbers::pi, std::numbers::pi);
+        const Vec2 b = a + len * Vec2(std::cos(h), std::sin(h));
+        const double plain = f.radarMargin(a, b);
+        // Caps around the margin (a few exactly at it) and anywhere up to 2000 km.
+        const double cap = i % 7 == 0 ? plain : i % 2 == 0 ? plain + u(-50, 50) : u(-20, 2000);
+        const double got = index.radarMarginBelow(
+            a, b,
+            [&](uint32_t k) {
+              return killMargin(distancePointSegment(a, b, f.radars[k].position),
+                                f.radars[k].killRadius);
+            },
+            cap);
+        if (plain < cap) {
+          ASSERT_EQ(got, plain) << "segment " << i << ", cap " << cap;
+          ++below;
+        } else {
+          ASSERT_GE(got, cap) << "segment " << i << ", margin " << plain;
+          ++above;
+        }
+      }
+      Radar r;  // appended, then radar 1 removed (the last moves), as the planner does
+      r.position = {u(0, 4000), u(0, 4000)};
+      r.killRadius = 50.0;
+      f.radars.push_back(r);
+      index.addRadar(r);
+      f.radars[1] = f.radars.back();
+      f.radars.pop_back();
+      index.removeRadar(1);
+    }
+    EXPECT_GT(below, 1000);
+    EXPECT_GT(above, 1000);
+  }
+}
+
+/// A walk of `steps` steps of about `step` km from `from`, turning a little each step: a path
+/// like an APF leg, or a long straight one.
+Polyline walk(std::mt19937_64& rng, Vec2 from, int steps, double step) {
+  auto u = [&](double lo, double hi) {
+    return lo + (hi - lo) * (double(rng() >> 11) / 9007199254740992.0);
+  };
+  Polyline path{from};
+  double heading = u(-std::numbers::pi, std::numbers::pi);
+  for (int i = 0; i < steps; ++i) {
+    heading += u(-0.05, 0.05);
+    path.push_back(path.back() + step * u(0.5, 1.0) * Vec2(std::cos(heading), std::sin(heading)));
+  }
+  return path;
+}
+
+TEST(ClearMargin, WithTheIndexIsEveryRadarFromEverySegmentBitForBit) {
+  // The branch and bound over the segments must find the very least: on walks near and far
+  // from the radars (a clustered field's voids), short and long, and paths that start and end
+  // on a kill circle, left along the radius (whose circle does not count there).
+  for (FieldLayout layout : {FieldLayout::Uniform, FieldLayout::Clustered}) {
+    ThreatField f = scaleField(5, 1000, layout);
+    const ThreatIndex index(f, 150.0);
+    std::mt19937_64 rng(23);
+    auto u = [&](double lo, double hi) {
+      return lo + (hi - lo) * (double(rng() >> 11) / 9007199254740992.0);
+    };
+    for (int i = 0; i < 300; ++i) {
+      const int steps = i % 3 == 0 ? 2 + int(u(0, 10)) : 50 + int(u(0, 800));
+      Polyline path = walk(rng, {u(0, 4000), u(0, 4000)}, steps, i % 5 == 0 ? 40.0 : 1.0);
+      if (i % 4 == 0) {  // out of a kill circle along its radius, and into one at the end
+        const Radar& r = f.radars[i % f.radars.size()];
+        const Vec2 out = (path[1] - r.position).normalized();
+        path[0] = r.position + r.killRadius * out;
+        const Radar& s = f.radars[(i * 7 + 3) % f.radars.size()];
+        const Vec2 in = (path[path.size() - 2] - s.position).normalized();
+        path.back() = s.position + s.killRadius * in;
+      }
+      ASSERT_EQ(clearMargin(f, path, &index), clearMargin(f, path)) << "path " << i;
+    }
   }
 }
 

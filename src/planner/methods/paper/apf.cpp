@@ -46,6 +46,10 @@ class GoalPowers {
 void addRepulsion(const ApfParams& prm, const Vec2& p, const Vec2& centre, double edgeRadius,
                   const Vec2& toGoalUnit, GoalPowers& rhoG, Vec2& force) {
   const Vec2 away = p - centre;
+  // Far beyond rho0 of the edge, by more than any rounding: the test below would return too.
+  // (Most threats a step is handed are; this spares their square root.)
+  const double far = prm.rho0 + edgeRadius;
+  if (away.squaredNorm() > far * far * (1.0 + 1e-12)) return;
   const double dc = away.norm();
   const double rho = std::max(dc - edgeRadius, 1e-6);
   if (rho > prm.rho0 || dc <= 0.0) return;
@@ -57,37 +61,30 @@ void addRepulsion(const ApfParams& prm, const Vec2& p, const Vec2& centre, doubl
 
 }  // namespace
 
-Vec2 apfForce(const ThreatField& field, const ThreatIndex& index, const ApfParams& prm,
-              const Vec2& p, const Vec2& goal) {
+Vec2 apfForce(const ThreatIndex& index, const ApfParams& prm, const Vec2& p, const Vec2& goal) {
   const Vec2 toGoal = goal - p;
   const double rhoG = toGoal.norm();
   if (rhoG <= 0.0) return Vec2::Zero();
   const Vec2 toGoalUnit = toGoal / rhoG;
   Vec2 force = prm.xi * toGoal;  // -grad of (6): xi * rho_g towards the goal
   GoalPowers powers(rhoG, prm.n);
-  index.forThreatsNear(
-      p,
-      [&](uint32_t i) {
-        const Radar& r = field.radars[i];
-        addRepulsion(prm, p, r.position, r.killRadius, toGoalUnit, powers, force);
-      },
-      [&](uint32_t j) {
-        addRepulsion(prm, p, field.sams[j].position, 0.0, toGoalUnit, powers, force);
-      });
+  index.forThreatEdgesNear(p, [&](const Vec2& centre, double edge) {
+    addRepulsion(prm, p, centre, edge, toGoalUnit, powers, force);
+  });
   return force;
 }
 
 Vec2 apfForce(const ThreatField& field, const ApfParams& prm, const Vec2& p, const Vec2& goal) {
-  return apfForce(field, ThreatIndex(field, prm.rho0), prm, p, goal);
+  return apfForce(ThreatIndex(field, prm.rho0), prm, p, goal);
 }
 
 ApfResult runApf(const ThreatField& field, const ApfParams& prm, const Vec2& start,
                  const Vec2& goal, double initialHeading) {
-  return runApf(field, ThreatIndex(field, prm.rho0), prm, start, goal, initialHeading);
+  return runApf(ThreatIndex(field, prm.rho0), prm, start, goal, initialHeading);
 }
 
-ApfResult runApf(const ThreatField& field, const ThreatIndex& index, const ApfParams& prm,
-                 const Vec2& start, const Vec2& goal, double initialHeading) {
+ApfResult runApf(const ThreatIndex& index, const ApfParams& prm, const Vec2& start,
+                 const Vec2& goal, double initialHeading) {
   ApfResult res;
   res.path.push_back(start);
   Vec2 p = start;
@@ -111,7 +108,7 @@ ApfResult runApf(const ThreatField& field, const ThreatIndex& index, const ApfPa
         near && (std::isnan(heading) || std::abs(wrapAngle(direct - heading)) <= prm.maxTurn);
     double want = direct;
     if (!canFinish) {
-      const Vec2 f = apfForce(field, index, prm, p, goal);
+      const Vec2 f = apfForce(index, prm, p, goal);
       want = std::atan2(f.y(), f.x());
     }
     if (std::isnan(heading)) {

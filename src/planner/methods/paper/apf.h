@@ -46,18 +46,17 @@ struct ApfResult {
 /// repulsion grows without bound at the kill-zone border rather than at the radar's centre.
 Vec2 apfForce(const ThreatField& field, const ApfParams& params, const Vec2& p, const Vec2& goal);
 /// The same, visiting only the threats the index finds near p (identical result). The index
-/// must be of `field` with a reach of at least params.rho0.
-Vec2 apfForce(const ThreatField& field, const ThreatIndex& index, const ApfParams& params,
-              const Vec2& p, const Vec2& goal);
+/// (which holds the threats' positions and edges) must have a reach of at least params.rho0.
+Vec2 apfForce(const ThreatIndex& index, const ApfParams& params, const Vec2& p, const Vec2& goal);
 
 /// Walks from start towards goal in fixed steps along the APF force, turning at most maxTurn
 /// per step from the current heading. initialHeading (rad) is the heading the UAV already has;
 /// NaN means free (the first step may point anywhere).
 ApfResult runApf(const ThreatField& field, const ApfParams& params, const Vec2& start,
                  const Vec2& goal, double initialHeading);
-/// The same with a prebuilt index of `field` (reach >= params.rho0): the planner runs many walks
-/// through one field.
-ApfResult runApf(const ThreatField& field, const ThreatIndex& index, const ApfParams& params,
-                 const Vec2& start, const Vec2& goal, double initialHeading);
+/// The same with a prebuilt index of the field (reach >= params.rho0): the planner runs many
+/// walks through one field.
+ApfResult runApf(const ThreatIndex& index, const ApfParams& params, const Vec2& start,
+                 const Vec2& goal, double initialHeading);
 
 }  // namespace uav::planner

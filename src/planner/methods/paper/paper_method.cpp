@@ -92,8 +92,8 @@ std::vector<Connector> PaperPipeline::connectors(const Vec2& point, bool fromPoi
     const RoadmapEdge& e = map_.edges[edge];
     const Vec2 a = map_.edgeStart(e), b = map_.edgeEnd(e);
     const Vec2 join = closestPointOnSegment(a, b, point);
-    ApfResult apf = fromPoint ? runApf(field_, in_.index, apfParams, point, join, heading)
-                              : runApf(field_, in_.index, apfParams, join, point, NAN);
+    ApfResult apf = fromPoint ? runApf(in_.index, apfParams, point, join, heading)
+                              : runApf(in_.index, apfParams, join, point, NAN);
     if (apf.status != ApfStatus::Reached && in_.straightJoins && !in_.index.lethal(point, join)) {
       apf.status = ApfStatus::Reached;
       apf.path = fromPoint ? Polyline{point, join} : Polyline{join, point};
@@ -216,7 +216,7 @@ Plan PaperPipeline::plan(const Vec2& start, const Vec2& goal, double initialHead
 
   // One APF leg from start to goal: when allowed, or when there is no usable roadmap at all.
   if (p_.params().allowDirect || in_.safeEdgeCount == 0) {
-    ApfResult apf = runApf(field_, in_.index, in_.apf, start, goal, initialHeading);
+    ApfResult apf = runApf(in_.index, in_.apf, start, goal, initialHeading);
     if (apf.status != ApfStatus::Reached && in_.straightJoins && !in_.index.lethal(start, goal)) {
       apf.status = ApfStatus::Reached;
       apf.path = {start, goal};
