@@ -60,6 +60,9 @@ struct PlannerParams {
   /// point nearest the start (goal); the chosen pair is the one of least total cost:
   /// connector + route + connector, not merely the nearest point.
   size_t connectorCandidates = 8;
+  /// Threads the connectors' APF walks run on; 0 = the machine's cores. The plan is the same for
+  /// any number (each walk is made on its own, into its own slot).
+  size_t connectorThreads = 0;
   /// Arc length of the pieces a connector is costed in, km; 0 = the roadmap's mean edge
   /// length, so a connector is costed like the edges it competes with.
   double connectorPiece = 0.0;

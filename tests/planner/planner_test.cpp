@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "planner/field_generators.h"
 #include "random_field.h"
 #include "scenario/scenario.h"
 
@@ -131,6 +132,28 @@ TEST(Planner, SetWeightEqualsAFreshPlanner) {
   ASSERT_EQ(a.status, b.status);
   EXPECT_EQ(a.path, b.path);
   EXPECT_EQ(a.total, b.total);
+}
+
+TEST(Planner, TheSamePlanWithItsConnectorsWalkedOnOneThreadOrOnTwo) {
+  // The connectors' APF walks run at once on every core, each into its own slot: one thread
+  // and two give the same plan to the bit, on uniform and clustered fields, with a heading.
+  for (FieldLayout layout : {FieldLayout::Uniform, FieldLayout::Clustered}) {
+    const ThreatField f = scaleField(3, 1000, layout);
+    PlannerParams one, two;
+    one.connectorThreads = 1;
+    two.connectorThreads = 2;
+    const Planner a(f, one), b(f, two);
+    for (const PlanRequest& r :
+         {PlanRequest{{200, 200}, {3800, 3800}, NAN}, PlanRequest{{900, 300}, {3500, 3650}, 0.7}}) {
+      const Plan pa = a.plan(r), pb = b.plan(r);
+      ASSERT_EQ(pa.status, PlanStatus::Found) << pa.reason;
+      ASSERT_EQ(pb.status, pa.status);
+      EXPECT_EQ(pa.path, pb.path);
+      EXPECT_EQ(pa.routeEdges, pb.routeEdges);
+      EXPECT_EQ(pa.total, pb.total);
+      EXPECT_EQ(pa.minRadarMargin, pb.minRadarMargin);
+    }
+  }
 }
 
 TEST(Planner, StartOrGoalInKillZoneIsAStatus) {

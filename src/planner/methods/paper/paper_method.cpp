@@ -4,9 +4,11 @@
 #include <limits>
 #include <map>
 #include <numbers>
+#include <optional>
 #include <tuple>
 
 #include "planner/corridor/corridor_graph.h"
+#include "planner/parallel_for.h"
 #include "planner/planner.h"
 #include "planner/roadmap/roadmap_border.h"
 
@@ -60,7 +62,14 @@ class PaperPipeline {
 
  private:
   std::vector<uint32_t> nearestEdges(const Vec2& p) const;
-  std::vector<Connector> connectors(const Vec2& point, bool fromPoint, double heading) const;
+  /// The connector joining `point` to `edge`, when its leg arrives and is safe.
+  std::optional<Connector> connector(const Vec2& point, bool fromPoint, double heading,
+                                     uint32_t edge) const;
+  /// The entry connectors from the start and the exit connectors to the goal (none when no
+  /// entry arrives), in the order of their edges' distance.
+  std::pair<std::vector<Connector>, std::vector<Connector>> connectors(const Vec2& start,
+                                                                       const Vec2& goal,
+                                                                       double heading) const;
 
   const Planner& p_;
   const PipelineInputs& in_;
@@ -82,29 +91,47 @@ std::vector<uint32_t> PaperPipeline::nearestEdges(const Vec2& p) const {
   return ids;
 }
 
-std::vector<Connector> PaperPipeline::connectors(const Vec2& point, bool fromPoint,
-                                                 double heading) const {
-  // fromPoint: APF from the start to each nearby edge; otherwise from each edge near the goal
-  // to the goal itself (the improved APF lets that goal sit close to a threat).
+std::optional<Connector> PaperPipeline::connector(const Vec2& point, bool fromPoint, double heading,
+                                                  uint32_t edge) const {
+  // fromPoint: APF from the start to the edge; otherwise from the edge to the goal itself (the
+  // improved APF lets that goal sit close to a threat).
   const ApfParams& apfParams = in_.apf;
-  std::vector<Connector> out;
-  for (uint32_t edge : nearestEdges(point)) {
-    const RoadmapEdge& e = map_.edges[edge];
-    const Vec2 a = map_.edgeStart(e), b = map_.edgeEnd(e);
-    const Vec2 join = closestPointOnSegment(a, b, point);
-    ApfResult apf = fromPoint ? runApf(in_.index, apfParams, point, join, heading)
-                              : runApf(in_.index, apfParams, join, point, NAN);
-    if (apf.status != ApfStatus::Reached && in_.straightJoins && !in_.index.lethal(point, join)) {
-      apf.status = ApfStatus::Reached;
-      apf.path = fromPoint ? Polyline{point, join} : Polyline{join, point};
-    }
-    if (apf.status != ApfStatus::Reached) continue;
-    CostParts cost = polylineCost(p_.costModel(), in_.index, apf.path, p_.costPieceLength());
-    if (cost.lethal) continue;
-    const CostParts& whole = in_.edgeCosts[edge];
-    out.push_back({edge, join, std::move(apf), cost, edgePieceCost(p_.costModel(), join, a, whole),
-                   edgePieceCost(p_.costModel(), join, b, whole)});
+  const RoadmapEdge& e = map_.edges[edge];
+  const Vec2 a = map_.edgeStart(e), b = map_.edgeEnd(e);
+  const Vec2 join = closestPointOnSegment(a, b, point);
+  ApfResult apf = fromPoint ? runApf(in_.index, apfParams, point, join, heading)
+                            : runApf(in_.index, apfParams, join, point, NAN);
+  if (apf.status != ApfStatus::Reached && in_.straightJoins && !in_.index.lethal(point, join)) {
+    apf.status = ApfStatus::Reached;
+    apf.path = fromPoint ? Polyline{point, join} : Polyline{join, point};
   }
+  if (apf.status != ApfStatus::Reached) return std::nullopt;
+  CostParts cost = polylineCost(p_.costModel(), in_.index, apf.path, p_.costPieceLength());
+  if (cost.lethal) return std::nullopt;
+  const CostParts& whole = in_.edgeCosts[edge];
+  return Connector{edge,
+                   join,
+                   std::move(apf),
+                   cost,
+                   edgePieceCost(p_.costModel(), join, a, whole),
+                   edgePieceCost(p_.costModel(), join, b, whole)};
+}
+
+std::pair<std::vector<Connector>, std::vector<Connector>> PaperPipeline::connectors(
+    const Vec2& start, const Vec2& goal, double heading) const {
+  // The walks are independent, hundreds of steps each, and most of a plan: all of them at once
+  // on every core, the goal's too (they are not needed when no entry arrives, which is rare),
+  // each into its own slot, so the connectors are the same for any thread count.
+  const std::vector<uint32_t> fromStart = nearestEdges(start), toGoal = nearestEdges(goal);
+  std::vector<std::optional<Connector>> slots(fromStart.size() + toGoal.size());
+  parallelFor(slots.size(), p_.params().connectorThreads, [&](size_t i) {
+    slots[i] = i < fromStart.size() ? connector(start, true, heading, fromStart[i])
+                                    : connector(goal, false, NAN, toGoal[i - fromStart.size()]);
+  });
+  std::pair<std::vector<Connector>, std::vector<Connector>> out;
+  for (size_t i = 0; i < slots.size(); ++i)
+    if (slots[i]) (i < fromStart.size() ? out.first : out.second).push_back(std::move(*slots[i]));
+  if (out.first.empty()) out.second.clear();
   return out;
 }
 
@@ -128,9 +155,7 @@ Plan PaperPipeline::plan(const Vec2& start, const Vec2& goal, double initialHead
   // Through the roadmap: one multi-source Dijkstra. Each entry connector seeds both ends of
   // its edge with (connector + edge piece) cost; each exit connector adds (edge piece +
   // connector) at both ends of its edge.
-  const std::vector<Connector> entries = connectors(start, true, initialHeading);
-  const std::vector<Connector> exits =
-      entries.empty() ? std::vector<Connector>{} : connectors(goal, false, NAN);
+  const auto [entries, exits] = connectors(start, goal, initialHeading);
   if (!exits.empty()) {
     std::vector<Source> sources;
     std::map<uint32_t, std::pair<double, size_t>>
