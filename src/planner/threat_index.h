@@ -24,20 +24,14 @@ class ThreatIndex {
   bool lethal(const Vec2& a, const Vec2& b) const;
   /// True when any step of the polyline is lethal.
   bool lethal(const Polyline& line) const;
-  /// field.radarMargin(a, b), the very same number: the radars listed near a are enough when
-  /// the nearest kill circle is within the reach of the segment (always, in a dense field);
-  /// otherwise every radar is visited.
+  /// field.radarMargin(a, b), the very same number (leastRadarMargin).
   double radarMargin(const Vec2& a, const Vec2& b) const;
   /// The least of margin(i) over the radars, where margin(i) is radar i's margin from the
-  /// segment [a, b] or +infinity (a radar the caller leaves out): exactly the minimum over every
-  /// radar, visiting only those near a when it is within the reach (as radarMargin).
+  /// segment [a, b], or more (+infinity for a radar the caller leaves out): exactly the minimum
+  /// over every radar, visiting the kill-grid cells ever farther around the segment until the
+  /// least lies within them (a dense field's nearest circle is a cell or so away).
   template <typename MarginFn>
   double leastRadarMargin(const Vec2& a, const Vec2& b, MarginFn&& margin) const;
-  /// leastRadarMargin's first step: the least of margin(i) over the radars listed in a's cell,
-  /// with `exact` set when that is the least over every radar. Either way it is the margin of
-  /// some radar (or +infinity): an upper bound on the least.
-  template <typename MarginFn>
-  double nearRadarMargin(const Vec2& a, const Vec2& b, MarginFn&& margin, bool& exact) const;
   /// The least of margin(i) over every radar when it is below `cap`, to the bit; otherwise some
   /// value at least `cap`. Only the kill-grid cells within `cap` of the segment are visited (a
   /// radar's margin is the distance from the segment to its kill circle, whose nearest point
@@ -79,6 +73,11 @@ class ThreatIndex {
   /// true; returns whether it did. Slots may come more than once (a circle over several cells).
   template <typename SlotFn>
   bool anyKillSlotNear(const Vec2& a, const Vec2& b, double reach, SlotFn&& stop) const;
+  /// radarMarginBelow, telling whether it visited every radar (then the least is exact
+  /// whatever the cap).
+  template <typename MarginFn>
+  double marginWithin(const Vec2& a, const Vec2& b, MarginFn&& margin, double cap,
+                      bool& everyRadar) const;
   /// The kill-grid cells that hold a point within `reach` of [a, b]: about what
   /// anyKillSlotNear visits, to choose it or every radar.
   double killCellsNear(const Vec2& a, const Vec2& b, double reach) const;
@@ -116,27 +115,14 @@ class ThreatIndex {
 bool flyable(const Rect& battlefield, const ThreatIndex& index, const Polyline& path);
 
 template <typename MarginFn>
-double ThreatIndex::nearRadarMargin(const Vec2& a, const Vec2& b, MarginFn&& margin,
-                                    bool& exact) const {
-  exact = false;
-  if (!useGrid_) return INFINITY;
-  double least = INFINITY;
-  for (uint32_t i : cells_[cellOf(a)].radars) least = std::min(least, margin(i));
-  // A radar within margin m of the segment is within m + r0 + |ab| of a; when that is at most
-  // reach + r0 its reach disc holds a, and a's cell lists it.
-  exact = least <= reach_ - (b - a).norm();
-  return least;
-}
-
-template <typename MarginFn>
-double ThreatIndex::radarMarginBelow(const Vec2& a, const Vec2& b, MarginFn&& margin,
-                                     double cap) const {
+double ThreatIndex::marginWithin(const Vec2& a, const Vec2& b, MarginFn&& margin, double cap,
+                                 bool& everyRadar) const {
   double least = INFINITY;
   // The region a little wider than cap, so that a circle whose margin rounds below cap is
   // never missed for the last bits of a distance.
   const double reach = std::max(cap, 0.0) + 1e-6 * killCell_;
-  const bool everyRadar = !useGrid_ || !(reach < INFINITY) ||
-                          4.0 * killCellsNear(a, b, reach) >= double(killNx_) * killNy_;
+  everyRadar = !useGrid_ || killStart_.empty() || !(reach < INFINITY) ||
+               4.0 * killCellsNear(a, b, reach) >= double(killNx_) * killNy_;
   if (everyRadar) {
     for (uint32_t i = 0; i < radarPos_.size(); ++i) least = std::min(least, margin(i));
     return least;
@@ -150,12 +136,21 @@ double ThreatIndex::radarMarginBelow(const Vec2& a, const Vec2& b, MarginFn&& ma
 }
 
 template <typename MarginFn>
+double ThreatIndex::radarMarginBelow(const Vec2& a, const Vec2& b, MarginFn&& margin,
+                                     double cap) const {
+  bool everyRadar = false;
+  return marginWithin(a, b, margin, cap, everyRadar);
+}
+
+template <typename MarginFn>
 double ThreatIndex::leastRadarMargin(const Vec2& a, const Vec2& b, MarginFn&& margin) const {
-  bool exact = false;
-  const double near = nearRadarMargin(a, b, margin, exact);
-  if (exact) return near;
-  // `near` is some radar's margin: only the radars below it can be the least.
-  return std::min(near, radarMarginBelow(a, b, margin, near));
+  // Caps growing fourfold from a cell: the least below a search's cap is the least, and the
+  // search over most of the grid visits every radar.
+  for (double cap = killCell_;; cap *= 4.0) {
+    bool everyRadar = false;
+    const double least = marginWithin(a, b, margin, cap, everyRadar);
+    if (least < cap || everyRadar) return least;
+  }
 }
 
 template <typename SlotFn>
