@@ -44,8 +44,12 @@ ThreatIndex::ThreatIndex(const ThreatField& field, double reach) : reach_(std::m
   lo -= Vec2::Constant(radius + 1.0);
   hi += Vec2::Constant(radius + 1.0);
   const Vec2 extent = hi - lo;
-  cellSize_ =
-      std::max({radius, 1.0, std::sqrt(extent.x() * extent.y() / static_cast<double>(kMaxCells))});
+  // Cells of half the reach: a cell lists the threats within the reach of some point of it, and
+  // a smaller cell lists fewer beyond the reach of a given point (5.4 against 8.1 times the
+  // reach squared, per unit of density), which every APF step visits; each threat is listed in
+  // 36 cells rather than 16.
+  cellSize_ = std::max(
+      {0.5 * radius, 1.0, std::sqrt(extent.x() * extent.y() / static_cast<double>(kMaxCells))});
   origin_ = lo;
   nx_ = ceilCount(extent.x() / cellSize_, 1, 1 << 30);
   ny_ = ceilCount(extent.y() / cellSize_, 1, 1 << 30);
