@@ -63,6 +63,24 @@ TEST(Apf, NeverEntersAKillZone) {
   EXPECT_GT(f.radarMargin(r.path), 0.0);
 }
 
+TEST(Apf, StopsAtTheStepThatWouldEnterAKillZone) {
+  // Repulsion too weak to turn the walk: it flies straight at the circle and must stop at the
+  // step that would cross it, outside. (Steps far from every circle skip the check: the one
+  // nearest must not.) Alone, and among 40 radars, where the threat index's grids answer.
+  for (int others : {0, 40}) {
+    std::vector<Radar> radars{{"A", {500, 500}, 80, 1}};
+    for (int i = 0; i < others; ++i)
+      radars.push_back({"F" + std::to_string(i), {20.0 + 24.0 * i, 980}, 5, 1});
+    const ThreatField f = fieldWith(radars);
+    ApfParams p;
+    p.eta = 1e-30;
+    const ApfResult r = runApf(f, p, {150, 500.5}, {850, 499.5}, NAN);
+    ASSERT_EQ(r.status, ApfStatus::EnteredKillZone) << toString(r.status);
+    EXPECT_GT(f.radarMargin(r.path), 0.0);
+    EXPECT_LE(f.radarMargin(r.path.back()), p.step) << "stopped within a step of the circle";
+  }
+}
+
 TEST(Apf, GoalNextToAThreatIsReachableThanksToRhoGFactor) {
   // The goal lies 10 km outside a kill zone, deep inside the repulsion range. The rho_g^n
   // factor makes the repulsion vanish at the goal, so the walk arrives.

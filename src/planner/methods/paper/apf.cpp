@@ -42,15 +42,17 @@ class GoalPowers {
   bool done_ = false;
 };
 
-/// Adds the improved repulsion of one obstacle whose edge is at distance rho from p.
+/// Adds the improved repulsion of one obstacle whose edge is at distance rho from p, and lowers
+/// `clearance` to that distance where it is within rho0.
 void addRepulsion(const ApfParams& prm, const Vec2& p, const Vec2& centre, double edgeRadius,
-                  const Vec2& toGoalUnit, GoalPowers& rhoG, Vec2& force) {
+                  const Vec2& toGoalUnit, GoalPowers& rhoG, Vec2& force, double& clearance) {
   const Vec2 away = p - centre;
   // Far beyond rho0 of the edge, by more than any rounding: the test below would return too.
   // (Most threats a step is handed are; this spares their square root.)
   const double far = prm.rho0 + edgeRadius;
   if (away.squaredNorm() > far * far * (1.0 + 1e-12)) return;
   const double dc = away.norm();
+  clearance = std::min(clearance, dc - edgeRadius);
   const double rho = std::max(dc - edgeRadius, 1e-6);
   if (rho > prm.rho0 || dc <= 0.0) return;
   const double inv = 1.0 / rho - 1.0 / prm.rho0;
@@ -59,19 +61,29 @@ void addRepulsion(const ApfParams& prm, const Vec2& p, const Vec2& centre, doubl
   force += f1 * (away / dc) + f2 * toGoalUnit;
 }
 
-}  // namespace
-
-Vec2 apfForce(const ThreatIndex& index, const ApfParams& prm, const Vec2& p, const Vec2& goal) {
+/// apfForce, and the least distance from p to a threat's edge within rho0 of it (+infinity when
+/// none is; -infinity when p is the goal, where no force is summed).
+Vec2 forceAt(const ThreatIndex& index, const ApfParams& prm, const Vec2& p, const Vec2& goal,
+             double& clearance) {
+  clearance = -INFINITY;
   const Vec2 toGoal = goal - p;
   const double rhoG = toGoal.norm();
   if (rhoG <= 0.0) return Vec2::Zero();
+  clearance = INFINITY;
   const Vec2 toGoalUnit = toGoal / rhoG;
   Vec2 force = prm.xi * toGoal;  // -grad of (6): xi * rho_g towards the goal
   GoalPowers powers(rhoG, prm.n);
   index.forThreatEdgesNear(p, [&](const Vec2& centre, double edge) {
-    addRepulsion(prm, p, centre, edge, toGoalUnit, powers, force);
+    addRepulsion(prm, p, centre, edge, toGoalUnit, powers, force, clearance);
   });
   return force;
+}
+
+}  // namespace
+
+Vec2 apfForce(const ThreatIndex& index, const ApfParams& prm, const Vec2& p, const Vec2& goal) {
+  double clearance = 0.0;
+  return forceAt(index, prm, p, goal, clearance);
 }
 
 Vec2 apfForce(const ThreatField& field, const ApfParams& prm, const Vec2& p, const Vec2& goal) {
@@ -107,8 +119,9 @@ ApfResult runApf(const ThreatIndex& index, const ApfParams& prm, const Vec2& sta
     const bool canFinish =
         near && (std::isnan(heading) || std::abs(wrapAngle(direct - heading)) <= prm.maxTurn);
     double want = direct;
+    double clearance = -INFINITY;  // unknown: the step's kill-zone check is made
     if (!canFinish) {
-      const Vec2 f = apfForce(index, prm, p, goal);
+      const Vec2 f = forceAt(index, prm, p, goal, clearance);
       want = std::atan2(f.y(), f.x());
     }
     if (std::isnan(heading)) {
@@ -120,7 +133,13 @@ ApfResult runApf(const ThreatIndex& index, const ApfParams& prm, const Vec2& sta
     }
     const Vec2 next =
         canFinish ? goal : Vec2(p + prm.step * Vec2(std::cos(heading), std::sin(heading)));
-    if (index.lethal(p, next)) {
+    // A step from p, prm.step long, keeps clear of every kill circle farther from p than that,
+    // by more than any rounding: of the radars within rho0, which the force measured, and of
+    // the others, farther still. Only a step nearer a circle is checked (most steps are not).
+    constexpr double kRounding = 1e-6;  // km; the distances' rounding is far below it
+    const bool clear =
+        clearance - prm.step > kRounding && prm.rho0 - prm.step > kRounding && !canFinish;
+    if (!clear && index.lethal(p, next)) {
       res.status = ApfStatus::EnteredKillZone;
       return res;
     }
