@@ -21,25 +21,30 @@ namespace uav::planner {
 Planner::Planner(ThreatField field, PlannerParams params)
     : field_(std::move(field)),
       params_(params),
-      index_(field_, params_.apf.rho0),
+      index_(ThreatField{}, params_.apf.rho0),
       sums_(ThreatField{}) {
   build();
 }
 
 void Planner::buildSumsAndDiagram() {
-  // The threat sums and the Voronoi diagram depend on the field alone. At scale, where each
-  // takes tens to hundreds of milliseconds, they are built side by side, one per core; the
-  // result is the same either way.
+  // The threat sums, the Voronoi diagram and the threat index depend on the field alone. At
+  // scale, where the first two take tens to hundreds of milliseconds and the index a tenth of
+  // that, they are built side by side (the index beside whichever ends first); the result is
+  // the same either way.
+  auto indexOfField = [this] { return ThreatIndex(field_, params_.apf.rho0); };
 #ifndef UAVSIM_SINGLE_THREADED
   if (field_.threatCount() > ThreatSumOptions{}.exactUpTo &&
       std::thread::hardware_concurrency() > 1) {
     std::future<ThreatSums> sums =
         std::async(std::launch::async, [this] { return ThreatSums(field_); });
+    std::future<ThreatIndex> index = std::async(std::launch::async, indexOfField);
     voronoi_ = std::make_unique<VoronoiUpdater>(field_);  // should this throw, ~future waits
     sums_ = sums.get();
+    index_ = index.get();
     return;
   }
 #endif
+  index_ = indexOfField();
   sums_ = ThreatSums(field_);
   voronoi_ = std::make_unique<VoronoiUpdater>(field_);
 }
@@ -67,11 +72,6 @@ void Planner::build() {
   changesInPlace_ = 0;
   buckets_.reset();
   finishBuild();
-}
-
-void Planner::rebuild() {
-  index_ = ThreatIndex(field_, params_.apf.rho0);
-  build();
 }
 
 namespace {
@@ -255,7 +255,7 @@ ThreatUpdate Planner::apply(const std::vector<ThreatChange>& changes) {
     }
     if (sums_.exact() || after.threatCount() <= exactUpTo) {
       field_ = std::move(after);
-      rebuild();
+      build();
       ++done.rebuilds;
       return done;
     }
@@ -278,7 +278,7 @@ ThreatUpdate Planner::apply(const std::vector<ThreatChange>& changes) {
     if (!inPlace) {
       ++done.rebuilds;
     } else if (++changesInPlace_ >= kChangesBeforeRebuild) {
-      rebuild();  // the sums' and index's lists of changes would slow every query
+      build();  // the sums' and index's lists of changes would slow every query
       ++done.rebuilds;
     } else {
       ++done.updates;
@@ -319,7 +319,7 @@ void Planner::followMoves(const std::vector<std::pair<uint32_t, uint32_t>>& move
 bool Planner::insertGenerator(uint32_t t, std::vector<char>& touched) {
   VoronoiUpdater::EdgeChanges changes;
   if (!voronoi_->insert(field_, t, changes)) {
-    rebuild();
+    build();
     return false;
   }
   followMoves(changes.moves, touched);
@@ -428,7 +428,7 @@ bool Planner::removeInPlace(const std::string& id) {
     field_.radars[t] = field_.radars[last];
     field_.radars.pop_back();
     if (!inPlace) {
-      rebuild();
+      build();
       return false;
     }
     if (t != last) voronoi_->renameGenerator(field_, last, t, changes);  // radars' ids: indices
@@ -439,7 +439,7 @@ bool Planner::removeInPlace(const std::string& id) {
     field_.sams[j] = field_.sams[last];
     field_.sams.pop_back();
     if (!inPlace) {
-      rebuild();
+      build();
       return false;
     }
     if (j != last)

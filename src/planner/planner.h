@@ -158,12 +158,10 @@ class Planner {
   Plan plan(Method method, const PlanRequest& request) const;
 
  private:
-  /// Everything derived from field_ (the index being built already).
+  /// Everything derived from field_: at construction, and again after changes a rebuild suits.
   void build();
-  /// sums_ and voronoi_ from field_ (side by side at scale).
+  /// sums_, voronoi_ and index_ from field_ (side by side at scale).
   void buildSumsAndDiagram();
-  /// Rebuilds everything from field_.
-  void rebuild();
   /// After a build: safe edges, piece length, the corridor graph dropped, the graph built.
   void finishBuild();
   /// After a change in place: piece length from the running tally, the corridor graph
