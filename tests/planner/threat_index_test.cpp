@@ -4,6 +4,7 @@
 
 #include <numbers>
 #include <random>
+#include <utility>
 
 #include "planner/field_generators.h"
 #include "planner/methods/paper/apf.h"
@@ -13,20 +14,45 @@
 namespace uav::planner {
 namespace {
 
+/// Uniform draws in [lo, hi) from raw mt19937_64 output: the same on every machine (the
+/// standard leaves <random>'s distributions to the library).
+struct Draws {
+  std::mt19937_64 rng;
+  double operator()(double lo, double hi) {
+    return lo + (hi - lo) * (double(rng() >> 11) / 9007199254740992.0);
+  }
+};
+
+/// Segment i of a random set: from a point in [lo, hi]^2, mostly a flight step (up to 3 km),
+/// every tenth a long piece (up to `longest` km), in any direction.
+std::pair<Vec2, Vec2> randomSegment(Draws& u, int i, double lo, double hi, double longest) {
+  const Vec2 a{u(lo, hi), u(lo, hi)};
+  const double len = i % 10 == 0 ? u(0, longest) : u(0, 3);
+  const double h = u(-std::numbers::pi, std::numbers::pi);
+  return {a, a + len * Vec2(std::cos(h), std::sin(h))};
+}
+
+/// A change as the planner makes it, in the field and the index alike: a radar of kill radius
+/// 50 km appended at `at`, then radar 1 removed (the last moves into its place).
+void appendOneRemoveOne(ThreatField& f, ThreatIndex& index, const Vec2& at) {
+  Radar r;
+  r.position = at;
+  r.killRadius = 50.0;
+  f.radars.push_back(r);
+  index.addRadar(r);
+  f.radars[1] = f.radars.back();
+  f.radars.pop_back();
+  index.removeRadar(1);
+}
+
 TEST(ThreatIndex, LethalEqualsThePlainMarginOnRandomSegments) {
   for (int threats : {5, 40, 400}) {  // below and above the grid threshold
     const ThreatField f = testing::randomField(threats, threats, threats / 4, 4000.0, 10.0, 80.0);
     const ThreatIndex index(f, 150.0);
-    std::mt19937_64 rng(threats);
-    auto u = [&](double lo, double hi) {
-      return lo + (hi - lo) * (double(rng() >> 11) / 9007199254740992.0);
-    };
+    Draws u{std::mt19937_64(threats)};
     int lethal = 0;
     for (int i = 0; i < 20000; ++i) {
-      const Vec2 a{u(-200, 4200), u(-200, 4200)};
-      const double len = i % 10 == 0 ? u(0, 2000) : u(0, 3);  // mostly APF steps, some long pieces
-      const double h = u(-std::numbers::pi, std::numbers::pi);
-      const Vec2 b = a + len * Vec2(std::cos(h), std::sin(h));
+      const auto [a, b] = randomSegment(u, i, -200, 4200, 2000);
       const bool expected = f.radarMargin(a, b) <= 0.0;
       ASSERT_EQ(index.lethal(a, b), expected) << threats << " threats, segment " << i;
       lethal += expected ? 1 : 0;
@@ -41,27 +67,13 @@ TEST(ThreatIndex, RadarMarginIsThePlainMarginBitForBit) {
   for (int threats : {5, 40, 400, 4000}) {
     ThreatField f = testing::randomField(threats, threats, threats / 4, 4000.0, 10.0, 80.0);
     ThreatIndex index(f, 150.0);
-    std::mt19937_64 rng(threats + 1);
-    auto u = [&](double lo, double hi) {
-      return lo + (hi - lo) * (double(rng() >> 11) / 9007199254740992.0);
-    };
+    Draws u{std::mt19937_64(threats + 1)};
     for (int round = 0; round < 2; ++round) {
       for (int i = 0; i < 5000; ++i) {
-        const Vec2 a{u(-3000, 7000), u(-3000, 7000)};
-        const double len = i % 10 == 0 ? u(0, 2000) : u(0, 3);
-        const double h = u(-std::numbers::pi, std::numbers::pi);
-        const Vec2 b = a + len * Vec2(std::cos(h), std::sin(h));
+        const auto [a, b] = randomSegment(u, i, -3000, 7000, 2000);
         ASSERT_EQ(index.radarMargin(a, b), f.radarMargin(a, b)) << threats << ", segment " << i;
       }
-      // Changes as the planner makes them: one radar appended, one removed (the last moves).
-      Radar r;
-      r.position = {u(0, 4000), u(0, 4000)};
-      r.killRadius = 50.0;
-      f.radars.push_back(r);
-      index.addRadar(r);
-      f.radars[1] = f.radars.back();
-      f.radars.pop_back();
-      index.removeRadar(1);
+      appendOneRemoveOne(f, index, {u(0, 4000), u(0, 4000)});
     }
   }
 }
@@ -70,10 +82,7 @@ TEST(ThreatIndex, ApfForceEqualsThePlainSumBitForBit) {
   const ThreatField f = testing::randomField(9, 300, 60, 4000.0, 10.0, 60.0);
   ApfParams p;
   const ThreatIndex index(f, p.rho0);
-  std::mt19937_64 rng(3);
-  auto u = [&](double lo, double hi) {
-    return lo + (hi - lo) * (double(rng() >> 11) / 9007199254740992.0);
-  };
+  Draws u{std::mt19937_64(3)};
   for (int i = 0; i < 5000; ++i) {
     const Vec2 q{u(0, 4000), u(0, 4000)}, goal{u(0, 4000), u(0, 4000)};
     // The plain sum over every threat, in index order, as equations (6)-(9) read.
@@ -102,17 +111,11 @@ TEST(ThreatIndex, RadarMarginBelowIsExactBelowItsCapAndAtLeastItAbove) {
   for (FieldLayout layout : {FieldLayout::Uniform, FieldLayout::Clustered}) {
     ThreatField f = scaleField(7, 2000, layout);
     ThreatIndex index(f, 150.0);
-    std::mt19937_64 rng(11);
-    auto u = [&](double lo, double hi) {
-      return lo + (hi - lo) * (double(rng() >> 11) / 9007199254740992.0);
-    };
+    Draws u{std::mt19937_64(11)};
     int below = 0, above = 0;
     for (int round = 0; round < 2; ++round) {
       for (int i = 0; i < 4000; ++i) {
-        const Vec2 a{u(-500, 4500), u(-500, 4500)};
-        const double len = i % 10 == 0 ? u(0, 800) : u(0, 3);
-        const double h = u(-std::numbers::pi, std::numbers::pi);
-        const Vec2 b = a + len * Vec2(std::cos(h), std::sin(h));
+        const auto [a, b] = randomSegment(u, i, -500, 4500, 800);
         const double plain = f.radarMargin(a, b);
         // Caps around the margin (a few exactly at it) and anywhere up to 2000 km.
         const double cap = i % 7 == 0 ? plain : i % 2 == 0 ? plain + u(-50, 50) : u(-20, 2000);
@@ -131,14 +134,7 @@ TEST(ThreatIndex, RadarMarginBelowIsExactBelowItsCapAndAtLeastItAbove) {
           ++above;
         }
       }
-      Radar r;  // appended, then radar 1 removed (the last moves), as the planner does
-      r.position = {u(0, 4000), u(0, 4000)};
-      r.killRadius = 50.0;
-      f.radars.push_back(r);
-      index.addRadar(r);
-      f.radars[1] = f.radars.back();
-      f.radars.pop_back();
-      index.removeRadar(1);
+      appendOneRemoveOne(f, index, {u(0, 4000), u(0, 4000)});
     }
     EXPECT_GT(below, 1000);
     EXPECT_GT(above, 1000);
@@ -147,10 +143,7 @@ TEST(ThreatIndex, RadarMarginBelowIsExactBelowItsCapAndAtLeastItAbove) {
 
 /// A walk of `steps` steps of about `step` km from `from`, turning a little each step: a path
 /// like an APF leg, or a long straight one.
-Polyline walk(std::mt19937_64& rng, Vec2 from, int steps, double step) {
-  auto u = [&](double lo, double hi) {
-    return lo + (hi - lo) * (double(rng() >> 11) / 9007199254740992.0);
-  };
+Polyline walk(Draws& u, Vec2 from, int steps, double step) {
   Polyline path{from};
   double heading = u(-std::numbers::pi, std::numbers::pi);
   for (int i = 0; i < steps; ++i) {
@@ -167,13 +160,10 @@ TEST(ClearMargin, WithTheIndexIsEveryRadarFromEverySegmentBitForBit) {
   for (FieldLayout layout : {FieldLayout::Uniform, FieldLayout::Clustered}) {
     ThreatField f = scaleField(5, 1000, layout);
     const ThreatIndex index(f, 150.0);
-    std::mt19937_64 rng(23);
-    auto u = [&](double lo, double hi) {
-      return lo + (hi - lo) * (double(rng() >> 11) / 9007199254740992.0);
-    };
+    Draws u{std::mt19937_64(23)};
     for (int i = 0; i < 300; ++i) {
       const int steps = i % 3 == 0 ? 2 + int(u(0, 10)) : 50 + int(u(0, 800));
-      Polyline path = walk(rng, {u(0, 4000), u(0, 4000)}, steps, i % 5 == 0 ? 40.0 : 1.0);
+      Polyline path = walk(u, {u(0, 4000), u(0, 4000)}, steps, i % 5 == 0 ? 40.0 : 1.0);
       if (i % 4 == 0) {  // out of a kill circle along its radius, and into one at the end
         const Radar& r = f.radars[i % f.radars.size()];
         const Vec2 out = (path[1] - r.position).normalized();
