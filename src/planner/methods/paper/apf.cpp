@@ -137,8 +137,7 @@ ApfResult runApf(const ThreatIndex& index, const ApfParams& prm, const Vec2& sta
     // by more than any rounding: of the radars within rho0, which the force measured, and of
     // the others, farther still. Only a step nearer a circle is checked (most steps are not).
     constexpr double kRounding = 1e-6;  // km; the distances' rounding is far below it
-    const bool clear =
-        clearance - prm.step > kRounding && prm.rho0 - prm.step > kRounding && !canFinish;
+    const bool clear = clearance - prm.step > kRounding && prm.rho0 - prm.step > kRounding;
     if (!clear && index.lethal(p, next)) {
       res.status = ApfStatus::EnteredKillZone;
       return res;
