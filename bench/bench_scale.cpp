@@ -13,6 +13,7 @@
 
 #include "delaunay_floor.h"
 #include "figure/mission_scene.h"
+#include "planner/cost/edge_cost.h"
 #include "planner/field_generators.h"
 #include "planner/planner.h"
 #include "render/figure_renderer.h"
@@ -276,6 +277,22 @@ void BM_ThreatSumsOnly(benchmark::State& state) {
     benchmark::DoNotOptimize(sums.radar({1000.0, 1000.0}));
   }
 }
+/// The edge costs alone (the roadmap, the sums and the index built before, outside the timing),
+/// on one thread: what the build spends after the sums and the Voronoi diagram, times the cores.
+void BM_EdgeCostsOnly(benchmark::State& state) {
+  const Planner& p = planner(static_cast<int>(state.range(0)), layoutOf(state));
+  const uav::planner::VoronoiRoadmap& map = p.roadmap();
+  for (auto _ : state) {
+    double sum = 0.0;
+    for (const uav::planner::RoadmapEdge& e : map.edges) {
+      const uav::planner::CostParts c = uav::planner::segmentCost(p.threatSums(), p.threatIndex(),
+                                                                  map.edgeStart(e), map.edgeEnd(e));
+      sum += c.radar + c.sam;
+    }
+    benchmark::DoNotOptimize(sum);
+  }
+  state.counters["edges"] = static_cast<double>(map.edges.size());
+}
 /// Loading and validating a scale scenario from its text (the file read itself excluded: it is
 /// the disk's, not uavsim's), as `uavsim validate` and every command do.
 void BM_LoadScenario(benchmark::State& state) {
@@ -319,5 +336,6 @@ BENCHMARK_CAPTURE(BM_Frame, heat, true)->Apply(uniformFieldSizes)->Unit(benchmar
 BENCHMARK(BM_VoronoiDiagramOnly)->Apply(fieldSizes)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ThreatIndexOnly)->Apply(fieldSizes)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ThreatSumsOnly)->Apply(fieldSizes)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_EdgeCostsOnly)->Apply(fieldSizes)->Unit(benchmark::kMillisecond);
 }  // namespace
 BENCHMARK_MAIN();

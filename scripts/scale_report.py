@@ -20,6 +20,7 @@ PHASES = [  # (benchmark prefix, label)
     ("BM_VoronoiDiagramOnly", "of which: Voronoi roadmap (CGAL)"),
     ("BM_ThreatSumsOnly", "of which: threat sums (grids above 1,000 threats)"),
     ("BM_ThreatIndexOnly", "of which: threat index"),
+    ("BM_EdgeCostsOnly", "of which: edge costs, on one thread (the build shares them out)"),
     ("BM_Plan/paper", "plan, paper method"),
     ("BM_Plan/refined", "plan, refined method"),
     ("BM_ReplanAfterTargetMove/paper", "replan after a target move, paper"),

@@ -275,20 +275,50 @@ SplitSum<Kernel>::SplitSum(Kernel kernel, std::vector<Vec2> points, std::vector<
 }
 
 template <class Kernel>
+template <int Q>
+void SplitSum<Kernel>::addNearTerms(uint32_t begin, uint32_t end, const Vec2* q,
+                                    double* sums) const {
+  // Two passes a chunk of points. The first measures each point's distance to every query and
+  // keeps those within the cutoff, with no branch: the slot is written always and kept by
+  // counting it. The second sums each query's kept terms in the points' order. One branch a
+  // point and query, as the loop had, is a coin toss near the cutoff's circle, and its
+  // mispredictions cost more than the terms; the terms and their order are the same, so the
+  // sums are too, to the last bit.
+  constexpr uint32_t kChunk = 128;
+  const double r2 = cutoff_ * cutoff_;
+  std::array<double, kChunk> keptD2[Q], keptW[Q];
+  for (uint32_t from = begin; from < end; from += kChunk) {
+    const uint32_t to = std::min(end, from + kChunk);
+    std::array<uint32_t, Q> kept{};
+    for (uint32_t j = from; j < to; ++j) {
+      const Vec2 x = binnedPoints_[j];
+      const double w = binnedWeights_[j];
+      for (int i = 0; i < Q; ++i) {
+        const double d2 = (x - q[i]).squaredNorm();
+        keptD2[i][kept[i]] = d2;
+        keptW[i][kept[i]] = w;
+        kept[i] += d2 < r2 ? 1u : 0u;
+      }
+    }
+    for (int i = 0; i < Q; ++i) {
+      double s = sums[i];
+      for (uint32_t k = 0; k < kept[i]; ++k) s += keptW[i][k] * kernel_.nearTerm(keptD2[i][k]);
+      sums[i] = s;
+    }
+  }
+}
+
+template <class Kernel>
 double SplitSum<Kernel>::nearSum(const Vec2& q) const {
   const int cx = floorClamped((q.x() - binOrigin_.x()) / binSize_, -(1 << 30), 1 << 30);
   const int cy = floorClamped((q.y() - binOrigin_.y()) / binSize_, -(1 << 30), 1 << 30);
-  const double r2 = cutoff_ * cutoff_;
   double sum = 0.0;
   const int reach = ceilCount(cutoff_ / binSize_, 0, 1 << 30);
   for (int ix = std::max(cx - reach, 0); ix <= std::min(cx + reach, binsX_ - 1); ++ix) {
     const size_t row = static_cast<size_t>(ix) * binsY_;
     const int y0 = std::max(cy - reach, 0), y1 = std::min(cy + reach, binsY_ - 1);
     if (y0 > y1) continue;
-    for (uint32_t j = binStart_[row + y0]; j < binStart_[row + y1 + 1]; ++j) {
-      const double d2 = (binnedPoints_[j] - q).squaredNorm();
-      if (d2 < r2) sum += binnedWeights_[j] * kernel_.nearTerm(d2);
-    }
+    addNearTerms<1>(binStart_[row + y0], binStart_[row + y1 + 1], &q, &sum);
   }
   return sum;
 }
@@ -333,23 +363,13 @@ void SplitSum<Kernel>::nearSums(const std::array<Vec2, 3>& q, std::array<double,
     for (int i = 0; i < 3; ++i) out[i] = nearSum(q[i]);
     return;
   }
-  const double r2 = cutoff_ * cutoff_;
-  double s0 = 0.0, s1 = 0.0, s2 = 0.0;
+  out = {0.0, 0.0, 0.0};
   const int y0 = std::max(cy0 - reach, 0), y1 = std::min(cy1 + reach, binsY_ - 1);
   for (int ix = std::max(cx0 - reach, 0); y0 <= y1 && ix <= std::min(cx1 + reach, binsX_ - 1);
        ++ix) {
     const size_t row = static_cast<size_t>(ix) * binsY_;
-    for (uint32_t j = binStart_[row + y0]; j < binStart_[row + y1 + 1]; ++j) {
-      const Vec2 x = binnedPoints_[j];
-      const double w = binnedWeights_[j];
-      const double d0 = (x - q[0]).squaredNorm(), d1 = (x - q[1]).squaredNorm(),
-                   d2 = (x - q[2]).squaredNorm();
-      if (d0 < r2) s0 += w * kernel_.nearTerm(d0);
-      if (d1 < r2) s1 += w * kernel_.nearTerm(d1);
-      if (d2 < r2) s2 += w * kernel_.nearTerm(d2);
-    }
+    addNearTerms<3>(binStart_[row + y0], binStart_[row + y1 + 1], q.data(), out.data());
   }
-  out = {s0, s1, s2};
 }
 
 template <class Kernel>

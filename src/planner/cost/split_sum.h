@@ -115,6 +115,10 @@ class SplitSum {
 
  private:
   double nearSum(const Vec2& q) const;
+  /// Adds to sums[i] the short-range terms of the binned points begin .. end - 1 within the
+  /// cutoff of q[i], i < Q, in the points' order.
+  template <int Q>
+  void addNearTerms(uint32_t begin, uint32_t end, const Vec2* q, double* sums) const;
   /// Adds the threats added and removed since construction to the sum at q, one by one in
   /// their lists' order (the single and the three-point queries round alike).
   void addChanges(const Vec2& q, double& sum) const;
