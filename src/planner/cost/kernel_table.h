@@ -3,8 +3,13 @@
 /// polynomials (value and slope matched at every node), for the hot loops of the split sums:
 /// one table lookup and three multiply-adds instead of an exp or an erfc per threat and point.
 /// The error on a step s is at most s^4 / 384 max |f''''|, so a table states its own bound.
+#ifdef __SSE2__
+#include <emmintrin.h>  // in every x86-64; elsewhere the kernels take one term at a time
+#endif
+
 #include <array>
 #include <cmath>
+#include <cstddef>
 #include <vector>
 
 namespace uav::planner {
@@ -38,7 +43,28 @@ class CubicTable {
     return c[0] + u * (c[1] + u * (c[2] + u * c[3]));
   }
 
-  double end() const { return end_; }
+#ifdef __SSE2__
+  /// operator() at the two lanes of x: each lane makes operator()'s IEEE operations in its
+  /// order, so each value is operator()'s to the last bit (tested).
+  __m128d operator()(__m128d x) const {
+    const __m128d inside = _mm_cmplt_pd(x, _mm_set1_pd(end_));  // all ones, or 0 beyond (NaN)
+    const __m128d t = _mm_mul_pd(_mm_and_pd(x, inside), _mm_set1_pd(perUnit_));  // beyond: 0
+    const __m128i piece = _mm_cvttpd_epi32(t);
+    const __m128d u = _mm_sub_pd(t, _mm_cvtepi32_pd(piece));
+    const std::array<double, 4>& c0 = coefficients_[static_cast<size_t>(_mm_cvtsi128_si32(piece))];
+    const std::array<double, 4>& c1 =
+        coefficients_[static_cast<size_t>(_mm_cvtsi128_si32(_mm_shuffle_epi32(piece, 1)))];
+    __m128d p = _mm_mul_pd(u, _mm_set_pd(c1[3], c0[3]));
+    p = _mm_mul_pd(u, _mm_add_pd(_mm_set_pd(c1[2], c0[2]), p));
+    p = _mm_mul_pd(u, _mm_add_pd(_mm_set_pd(c1[1], c0[1]), p));
+    p = _mm_add_pd(_mm_set_pd(c1[0], c0[0]), p);
+    return _mm_and_pd(p, inside);
+  }
+#endif
+
+  double end() const {
+    return end_;
+  }
 
  private:
   double perUnit_;

@@ -125,6 +125,34 @@ double InverseSlantKernel::nearTerm(double d2) const {
   return kSamDecay(r / b) / r;
 }
 
+// The two below are nearTerm's expressions two lanes at a time (divpd and sqrtpd give the same
+// IEEE results as their one-lane forms), an odd last term alone: the divisions, two a term,
+// were what the near sums waited on.
+void InverseFourthKernel::nearTerms(const double* d2, double* out, size_t n) const {
+  size_t k = 0;
+#ifdef __SSE2__
+  const __m128d a2 = _mm_set1_pd(a * a);
+  for (; k + 2 <= n; k += 2) {
+    const __m128d q = _mm_loadu_pd(d2 + k);
+    const __m128d decay = kRadarDecay(_mm_div_pd(q, a2));
+    _mm_storeu_pd(out + k, _mm_div_pd(decay, _mm_mul_pd(q, q)));
+  }
+#endif
+  for (; k < n; ++k) out[k] = nearTerm(d2[k]);
+}
+
+void InverseSlantKernel::nearTerms(const double* d2, double* out, size_t n) const {
+  size_t k = 0;
+#ifdef __SSE2__
+  const __m128d h2 = _mm_set1_pd(height * height), bb = _mm_set1_pd(b);
+  for (; k + 2 <= n; k += 2) {
+    const __m128d r = _mm_sqrt_pd(_mm_add_pd(_mm_loadu_pd(d2 + k), h2));
+    _mm_storeu_pd(out + k, _mm_div_pd(kSamDecay(_mm_div_pd(r, bb)), r));
+  }
+#endif
+  for (; k < n; ++k) out[k] = nearTerm(d2[k]);
+}
+
 double InverseFourthKernel::longRange(double d2) const {
   const double u = d2 / (a * a);
   const double a4 = a * a * a * a;
@@ -300,9 +328,11 @@ void SplitSum<Kernel>::addNearTerms(uint32_t begin, uint32_t end, const Vec2* q,
         kept[i] += d2 < r2 ? 1u : 0u;
       }
     }
+    std::array<double, kChunk> terms;
     for (int i = 0; i < Q; ++i) {
+      kernel_.nearTerms(keptD2[i].data(), terms.data(), kept[i]);
       double s = sums[i];
-      for (uint32_t k = 0; k < kept[i]; ++k) s += keptW[i][k] * kernel_.nearTerm(keptD2[i][k]);
+      for (uint32_t k = 0; k < kept[i]; ++k) s += keptW[i][k] * terms[k];
       sums[i] = s;
     }
   }

@@ -30,6 +30,8 @@ struct InverseFourthKernel {
   /// shortRange from a table of e^{-u}(1 + u) (kernel_table.h): within 7.5e-9 of exact(d2),
   /// relative; what the sums' hot loop adds per threat.
   double nearTerm(double d2) const;
+  /// nearTerm at d2[0] .. d2[n - 1], each to the last bit, two at a time.
+  void nearTerms(const double* d2, double* out, size_t n) const;
   double longRange(double d2) const;
   /// A distance beyond which shortRange(d^2) <= tail * exact(d^2) (its relative decay).
   double cutoff(double tail) const;
@@ -44,6 +46,8 @@ struct InverseSlantKernel {
   double shortRange(double d2) const;
   /// shortRange from a table of erfc: within 6.9e-10 of exact(d2), relative.
   double nearTerm(double d2) const;
+  /// nearTerm at d2[0] .. d2[n - 1], each to the last bit, two at a time.
+  void nearTerms(const double* d2, double* out, size_t n) const;
   double longRange(double d2) const;
   double cutoff(double tail) const;
 };
@@ -60,6 +64,9 @@ struct SteppedKernel {
   }
   double shortRange(double d2) const { return (1.0 - stepWeight(d2, r * r)) * exact(d2); }
   double nearTerm(double d2) const { return shortRange(d2); }
+  void nearTerms(const double* d2, double* out, size_t n) const {
+    for (size_t k = 0; k < n; ++k) out[k] = nearTerm(d2[k]);
+  }
   double longRange(double d2) const {
     const double w = stepWeight(d2, r * r);
     return w > 0.0 ? w * exact(d2) : 0.0;  // 0, not 0 * infinity, at d = 0
