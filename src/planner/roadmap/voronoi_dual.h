@@ -4,6 +4,7 @@
 // Delaunay edge, computed the same way by both so that an updated roadmap equals a rebuilt one.
 #include <CGAL/Delaunay_triangulation_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Triangulation_face_base_with_info_2.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
 
 #include <algorithm>
@@ -25,7 +26,10 @@ struct VertexInfo {
   uint32_t serial = 0;
 };
 using VertexBase = CGAL::Triangulation_vertex_base_with_info_2<VertexInfo, Kernel>;
-using Tds = CGAL::Triangulation_data_structure_2<VertexBase>;
+/// A face carries its place in the build's table of circumcentres (roadmapOf), so that each is
+/// computed once rather than once from each of its three edges.
+using FaceBase = CGAL::Triangulation_face_base_with_info_2<uint32_t, Kernel>;
+using Tds = CGAL::Triangulation_data_structure_2<VertexBase, FaceBase>;
 using Delaunay = CGAL::Delaunay_triangulation_2<Kernel, Tds>;
 
 /// A clipped Voronoi piece before node merging.
@@ -50,8 +54,10 @@ inline double rayLength(const Rect& rect) {
 inline double mergeDistance(const Rect& rect) {
   return rect.tolerance();
 }
-/// Appends the clipped dual of the finite Delaunay edge (face, i) of a 2-D triangulation.
+/// Appends the clipped dual of the finite Delaunay edge (face, i) of a 2-D triangulation. With
+/// `centres`, the finite faces' circumcentres by their info (roadmapOf's table), read, not
+/// computed: the same points to the bit.
 void addDualOf(const ThreatField& field, const Delaunay& dt, Delaunay::Face_handle face, int i,
-               std::vector<RawEdge>& out);
+               std::vector<RawEdge>& out, const std::vector<Vec2>* centres = nullptr);
 
 }  // namespace uav::planner::voronoi

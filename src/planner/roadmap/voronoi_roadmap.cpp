@@ -48,8 +48,8 @@ double farFromField(const ThreatField& field, uint32_t ga, uint32_t gb) {
 /// face's longest edge p0p1, towards its third point p2 when p2 is outside the circle on p0p1 as
 /// diameter, away from it when inside.
 Vec2 voronoiVertex(const ThreatField& field, Delaunay::Face_handle f, uint32_t ga, uint32_t gb,
-                   bool* flat = nullptr) {
-  const Vec2 centre = circumcentre(field, f);
+                   const std::vector<Vec2>* centres, bool* flat = nullptr) {
+  const Vec2 centre = centres ? (*centres)[f->info()] : circumcentre(field, f);
   if (flat) *flat = !(std::isfinite(centre.x()) && std::isfinite(centre.y()));
   if (std::isfinite(centre.x()) && std::isfinite(centre.y())) return centre;
   uint32_t g[3] = {f->vertex(0)->info().generator, f->vertex(1)->info().generator,
@@ -158,7 +158,7 @@ Delaunay triangulate(const ThreatField& field) {
 }
 
 void addDualOf(const ThreatField& field, const Delaunay& dt, Delaunay::Face_handle face, int i,
-               std::vector<RawEdge>& out) {
+               std::vector<RawEdge>& out, const std::vector<Vec2>* centres) {
   // The duals are computed here from the generators themselves, each in a canonical order
   // (lower generator id, so lower threat index, first), rather than with CGAL's dual(): which face
   // CGAL reports an edge from, and in which vertex rotation, varies between runs, and the rounding
@@ -172,7 +172,8 @@ void addDualOf(const ThreatField& field, const Delaunay& dt, Delaunay::Face_hand
   const auto other = face->neighbor(i);
   const bool faceFinite = !dt.is_infinite(face), otherFinite = !dt.is_infinite(other);
   if (faceFinite && otherFinite) {
-    Vec2 p = voronoiVertex(field, face, ga, gb), q = voronoiVertex(field, other, ga, gb);
+    Vec2 p = voronoiVertex(field, face, ga, gb, centres),
+         q = voronoiVertex(field, other, ga, gb, centres);
     if (std::tie(q.x(), q.y()) < std::tie(p.x(), p.y())) std::swap(p, q);
     addClipped(rect, p, q - p, 0.0, 1.0, ga, gb, out);
   } else if (faceFinite || otherFinite) {
@@ -180,7 +181,7 @@ void addDualOf(const ThreatField& field, const Delaunay& dt, Delaunay::Face_hand
     // third generator (the hull edge faces the infinite side).
     const auto finite = faceFinite ? face : other;
     bool flat = false;
-    const Vec2 origin = voronoiVertex(field, finite, ga, gb, &flat);
+    const Vec2 origin = voronoiVertex(field, finite, ga, gb, centres, &flat);
     uint32_t third = 0;
     for (int k = 0; k < 3; ++k) {
       const uint32_t g = finite->vertex(k)->info().generator;
@@ -219,8 +220,17 @@ VoronoiRoadmap roadmapOf(const ThreatField& field, const Delaunay& dt,
       addBisectorLine(rect, site(ga), site(gb), rayLength(rect), ga, gb, raw);
     }
   } else {
+    // Each finite face's circumcentre once, in the faces' order (the triangulation is not
+    // changed here, so the face infos are this table's alone).
+    std::vector<Vec2> centres;
+    centres.reserve(dt.number_of_faces());
+    for (auto f = dt.finite_faces_begin(); f != dt.finite_faces_end(); ++f) {
+      f->info() = static_cast<uint32_t>(centres.size());
+      centres.push_back(circumcentre(field, f));
+    }
+    raw.reserve(dt.number_of_vertices() * 3);
     for (auto e = dt.finite_edges_begin(); e != dt.finite_edges_end(); ++e)
-      addDualOf(field, dt, e->first, e->second, raw);
+      addDualOf(field, dt, e->first, e->second, raw, &centres);
   }
 
   // Merge endpoints: cocircular threats give Voronoi vertices that coincide up to rounding.
