@@ -5,6 +5,7 @@
 // Results and the command: docs/performance.md ("Scale").
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <map>
@@ -98,21 +99,53 @@ void BM_DelaunayTriangulation(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(uav::bench::triangulate(f));
 }
 
-/// A first plan with nothing built before, as `uavsim plan` makes it: the planner (roadmap,
-/// index, sums, every edge cost; for the refined method its corridor graph too) and one plan
-/// from (200, 200) to (3800, 3800).
-void BM_ColdPlan(benchmark::State& state, Method method) {
+/// A first plan with nothing built before: the planner (roadmap, index, sums, the edge costs
+/// as `costing` says; for the refined method its corridor graph too) and one plan from `from`
+/// to `to` (across the field: (200, 200) to (3800, 3800)). Counter edges_costed: the share of
+/// the roadmap's edges costed by the plan's end.
+void coldPlan(benchmark::State& state, Method method, uav::planner::EdgeCosting costing, Vec2 from,
+              Vec2 to) {
   const ThreatField& f = field(static_cast<int>(state.range(0)), layoutOf(state));
   PlannerParams params;
   params.k = 0.5;
   params.method = method;
+  params.edgeCosting = costing;
   uav::planner::Plan plan;
+  double costed = 0.0;
   timedAgainstTheFloor(state, f, [&] {
     Planner p(f, params);
-    plan = p.plan({{200.0, 200.0}, {3800.0, 3800.0}, NAN});
+    plan = p.plan({from, to, NAN});
+    costed = double(p.costedEdgeCount()) / double(std::max<size_t>(p.roadmap().edges.size(), 1));
     benchmark::DoNotOptimize(plan.path.size());
   });
   state.counters["found"] = plan.found() ? 1.0 : 0.0;
+  state.counters["edges_costed"] = costed;
+}
+
+void BM_ColdPlan(benchmark::State& state, Method method, uav::planner::EdgeCosting costing) {
+  coldPlan(state, method, costing, {200.0, 200.0}, {3800.0, 3800.0});
+}
+
+/// The roadmap's vertex nearest p outside every kill zone (a vertex is as far from its three
+/// threats as it can be, but kill circles that overlap may still cover it).
+Vec2 roadmapVertexNear(const Planner& p, const Vec2& at) {
+  Vec2 best = at;
+  double bestSq = INFINITY;
+  for (const Vec2& v : p.roadmap().nodes) {
+    if ((v - at).squaredNorm() < bestSq && !p.field().inKillZone(v)) {
+      best = v;
+      bestSq = (v - at).squaredNorm();
+    }
+  }
+  return best;
+}
+
+/// A leg of about 566 km in the middle of the 4000 km field, between the roadmap's vertices
+/// nearest (1800, 1800) and (2200, 2200): a mission in one part of a large threat picture.
+void BM_ColdPlanLocal(benchmark::State& state, uav::planner::EdgeCosting costing) {
+  const Planner& built = planner(static_cast<int>(state.range(0)), layoutOf(state));
+  coldPlan(state, Method::Paper, costing, roadmapVertexNear(built, {1800.0, 1800.0}),
+           roadmapVertexNear(built, {2200.0, 2200.0}));
 }
 
 /// Where the UAV is once it has flown `share` of the plan's path.
@@ -227,10 +260,22 @@ void refinedFieldSizes(benchmark::internal::Benchmark* b) {
 
 BENCHMARK(BM_RoadmapWithEdgeCosts)->Apply(fieldSizes)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_DelaunayTriangulation)->Apply(fieldSizes)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_ColdPlan, paper, Method::Paper)
+using uav::planner::EdgeCosting;
+BENCHMARK_CAPTURE(BM_ColdPlan, paper, Method::Paper, EdgeCosting::AtBuild)
     ->Apply(fieldSizes)
     ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_ColdPlan, refined, Method::Refined)
+BENCHMARK_CAPTURE(BM_ColdPlan, paper_when_reached, Method::Paper, EdgeCosting::WhenReached)
+    ->Apply(fieldSizes)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ColdPlanLocal, at_build, EdgeCosting::AtBuild)
+    ->Apply(fieldSizes)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ColdPlanLocal, when_reached, EdgeCosting::WhenReached)
+    ->Apply(fieldSizes)
+    ->Unit(benchmark::kMillisecond);
+// As `uavsim plan --method refined` makes it: the roadmap's edges are costed when reached, and
+// the refined method reaches none of them.
+BENCHMARK_CAPTURE(BM_ColdPlan, refined, Method::Refined, EdgeCosting::WhenReached)
     ->Apply(refinedFieldSizes)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Plan, paper, Method::Paper)->Apply(fieldSizes)->Unit(benchmark::kMillisecond);

@@ -22,6 +22,7 @@ struct PlanOptions {
   std::string target = "1";
   bool json = false;
   bool roadmap = false;  ///< with --json: the whole Voronoi roadmap too
+  std::string edgeCosts = "when-reached";
 };
 
 double msSince(std::chrono::steady_clock::time_point t0) {
@@ -63,7 +64,8 @@ void printHuman(const sim::Scenario& sc, const sim::TargetSpec& target,
   }
   std::printf("  %zu route edges, %zu path points, closest kill zone %.1f km away\n",
               plan.routeEdges.size(), plan.path.size(), plan.minRadarMargin);
-  std::printf("  roadmap %.2f ms, planning %.2f ms\n", roadmapMs, planMs);
+  std::printf("  roadmap %.2f ms, planning %.2f ms (%zu of the roadmap's edges costed)\n",
+              roadmapMs, planMs, planner.costedEdgeCount());
 }
 
 /// The plan's JSON with "voronoi" (the last key in sorted order) added, written as it is made:
@@ -94,12 +96,20 @@ Runner addPlanCommand(CLI::App& app) {
                 "their costs; 156 MB at 100,000 radars)")
       ->needs(json);
   addMethodOption(*cmd, opt->method);
+  cmd->add_option("--edge-costs", opt->edgeCosts,
+                  "When the roadmap's edges are costed at scale: when-reached (as the plan's "
+                  "search reaches them; one plan needs a part of them) or at-build (all, on every "
+                  "core, before planning). The plan is the same either way (default: "
+                  "when-reached)")
+      ->check(CLI::IsMember({"when-reached", "at-build"}));
 
   return [opt]() {
     sim::Scenario sc = sim::loadScenario(opt->scenario);
     if (opt->k) sc.planner.k = *opt->k;
     applyMethod(opt->method, sc);
     const sim::TargetSpec& target = targetOption(sc, opt->target);
+    sc.planner.edgeCosting = opt->edgeCosts == "at-build" ? planner::EdgeCosting::AtBuild
+                                                          : planner::EdgeCosting::WhenReached;
 
     auto t0 = std::chrono::steady_clock::now();
     const planner::Planner planner(sc.threats, sc.planner);
@@ -116,6 +126,7 @@ Runner addPlanCommand(CLI::App& app) {
       j["goal_km"] = sim::pointJson(target.position);
       j["roadmap_ms"] = roadmapMs;
       j["planning_ms"] = planMs;
+      j["roadmap_edges_costed"] = planner.costedEdgeCount();
       if (opt->roadmap) {
         printWithRoadmap(j, planner);
       } else {

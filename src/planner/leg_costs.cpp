@@ -65,14 +65,14 @@ std::vector<std::vector<LegEstimate>> legEstimates(const Planner& planner,
     if (join[i].empty() || targets.empty()) continue;
     std::vector<Source> sources;
     for (const Join& s : join[i]) sources.push_back({s.node, s.cost});
-    const std::vector<ShortestPath> found = dijkstra(planner.graph(), sources, targets);
+    const std::vector<ShortestPath> found = planner.searchRoadmap(sources, targets);
     // Per roadmap node reached: the least J from points[i] and the length of that way.
     std::vector<LegEstimate> reached(nodes.size());
     for (size_t t = 0; t < targets.size(); ++t) {
       const ShortestPath& sp = found[t];
       if (sp.status != SearchStatus::Found) continue;
       double length = (nodes[sp.nodes.front()] - points[i]).norm();
-      for (uint32_t e : sp.edges) length += planner.edgeCosts()[e].fuel;
+      for (uint32_t e : sp.edges) length += planner.edgeCost(e).fuel;
       reached[targets[t]] = {sp.cost, length};
     }
     for (size_t j = 0; j < n; ++j) {

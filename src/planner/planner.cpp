@@ -54,17 +54,25 @@ void Planner::build() {
   roadmap_ = &voronoi_->roadmap();
   const VoronoiRoadmap& map = voronoi_->roadmap();
   edgeCosts_.assign(map.edges.size(), CostParts{});
+  forgetReached();
   if (sums_.exact()) {
     // The paper's loops as they always were: its fields' numbers stay bit for bit.
-    for (size_t i = 0; i < edgeCosts_.size(); ++i) {
-      const RoadmapEdge& e = map.edges[i];
-      edgeCosts_[i] = segmentCost(field_, map.edgeStart(e), map.edgeEnd(e));
-    }
-  } else {
+    for (size_t i = 0; i < edgeCosts_.size(); ++i)
+      edgeCosts_[i] = costEdge(static_cast<uint32_t>(i));
+  } else if (costsWhenReached()) {
+    // Only the kill-zone tests now (the safe edges' tally and the connectors' candidates need
+    // them all): a twentieth of the costs' time. The threat sums wait for a search.
+    costed_ = std::make_unique<std::atomic<uint8_t>[]>(edgeCosts_.size());
+    edgeLethal_.assign(edgeCosts_.size(), 0);
     parallelFor(edgeCosts_.size(), 0, [&](size_t i) {
       const RoadmapEdge& e = map.edges[i];
-      edgeCosts_[i] = segmentCost(sums_, index_, map.edgeStart(e), map.edgeEnd(e));
+      edgeLethal_[i] = index_.lethal(map.edgeStart(e), map.edgeEnd(e));
     });
+    costedCount_.store(0, std::memory_order_relaxed);
+    allCosted_.store(false, std::memory_order_release);
+  } else {
+    parallelFor(edgeCosts_.size(), 0,
+                [&](size_t i) { edgeCosts_[i] = costEdge(static_cast<uint32_t>(i)); });
   }
   Polyline sites;
   for (size_t i = 0; i < field_.threatCount(); ++i) sites.push_back(field_.threatPosition(i));
@@ -87,13 +95,117 @@ double pieceLengthOf(const PlannerParams& params, double safeLength, size_t safe
 void Planner::finishBuild() {
   safeLength_ = 0.0;
   safeEdgeCount_ = 0;
-  for (const CostParts& c : edgeCosts_) tallyIn(c);
+  const VoronoiRoadmap& map = roadmap();
+  if (allCosted_.load(std::memory_order_acquire)) {
+    for (const CostParts& c : edgeCosts_) tallyIn(c);
+  } else {
+    // What the tally reads of a cost, from the build's tests: its fuel is the same length, and
+    // with every kill radius above 0 a lethal edge is one the kill-zone test finds (an infinite
+    // radar term needs a sample point on a radar).
+    for (size_t i = 0; i < map.edges.size(); ++i) {
+      const RoadmapEdge& e = map.edges[i];
+      CostParts c;
+      c.fuel = (map.edgeEnd(e) - map.edgeStart(e)).norm();
+      c.lethal = edgeLethal_[i] != 0;
+      tallyIn(c);
+    }
+  }
   pieceLength_ = pieceLengthOf(params_, safeLength_, safeEdgeCount_);
   {
     std::lock_guard<std::mutex> lock(corridorsLock_);
     corridors_.reset();
   }
-  setWeight(params_.k);
+  if (allCosted_.load(std::memory_order_acquire)) {
+    weighGraph();
+  } else {
+    std::vector<std::pair<uint32_t, uint32_t>> ends(map.edges.size());
+    for (size_t i = 0; i < map.edges.size(); ++i) ends[i] = {map.edges[i].a, map.edges[i].b};
+    topology_.assign(static_cast<uint32_t>(map.nodes.size()), ends,
+                     std::vector<double>(map.edges.size(), 0.0));
+  }
+}
+
+bool Planner::costsWhenReached() const {
+  if (params_.edgeCosting != EdgeCosting::WhenReached || sums_.exact()) return false;
+  return std::all_of(field_.radars.begin(), field_.radars.end(),
+                     [](const Radar& r) { return r.killRadius > 0.0; });
+}
+
+CostParts Planner::costEdge(uint32_t i) const {
+  const VoronoiRoadmap& map = roadmap();
+  const RoadmapEdge& e = map.edges[i];
+  if (sums_.exact()) return segmentCost(field_, map.edgeStart(e), map.edgeEnd(e));
+  return segmentCost(sums_, index_, map.edgeStart(e), map.edgeEnd(e));
+}
+
+CostParts Planner::edgeCost(uint32_t i) const {
+  if (allCosted_.load(std::memory_order_acquire) || costed_[i].load(std::memory_order_acquire))
+    return edgeCosts_[i];
+  const CostParts c = costEdge(i);  // outside the lock: two threads may cost an edge, alike
+  std::lock_guard<std::mutex> lock(costingLock_);
+  if (costed_[i].load(std::memory_order_relaxed) == 0) {
+    edgeCosts_[i] = c;
+    costed_[i].store(1, std::memory_order_release);
+    costedCount_.fetch_add(1, std::memory_order_relaxed);
+  }
+  return c;
+}
+
+size_t Planner::costedEdgeCount() const {
+  return allCosted_.load(std::memory_order_acquire) ? edgeCosts_.size()
+                                                    : costedCount_.load(std::memory_order_relaxed);
+}
+
+const std::vector<CostParts>& Planner::edgeCosts() const {
+  costAllEdges();
+  return edgeCosts_;
+}
+
+const Graph& Planner::graph() const {
+  costAllEdges();
+  return graph_;
+}
+
+void Planner::costAllEdges() const {
+  if (allCosted_.load(std::memory_order_acquire)) return;
+  std::lock_guard<std::mutex> lock(costingLock_);
+  if (allCosted_.load(std::memory_order_relaxed)) return;
+  // Searches on other threads read only edges flagged costed (never written again) and the
+  // topology; edgeCost's writers wait for the lock.
+  parallelFor(edgeCosts_.size(), 0, [&](size_t i) {
+    if (costed_[i].load(std::memory_order_acquire) != 0) return;
+    edgeCosts_[i] = costEdge(static_cast<uint32_t>(i));
+    costed_[i].store(1, std::memory_order_release);
+  });
+  weighGraph();
+  costedCount_.store(edgeCosts_.size(), std::memory_order_relaxed);
+  allCosted_.store(true, std::memory_order_release);
+}
+
+void Planner::forgetReached() {
+  costed_.reset();
+  edgeLethal_.clear();
+  topology_ = Graph{0, {}, {}};
+  costedCount_.store(edgeCosts_.size(), std::memory_order_relaxed);
+  allCosted_.store(true, std::memory_order_release);
+}
+
+std::vector<ShortestPath> Planner::searchRoadmap(const std::vector<Source>& sources,
+                                                 const std::vector<uint32_t>& targets,
+                                                 const std::vector<double>& targetExtra) const {
+  if (allCosted_.load(std::memory_order_acquire))
+    return targetExtra.empty() ? dijkstra(graph_, sources, targets)
+                               : dijkstra(graph_, sources, targets, targetExtra);
+  const double k = params_.k;
+  const size_t allAt = static_cast<size_t>(kReachedShareBeforeAll * double(edgeCosts_.size()));
+  return dijkstraWith(
+      topology_,
+      [&](const Graph::Arc& a) {
+        // The rest at once when this search has gone far (every cost the same bits either way).
+        if (costedCount_.load(std::memory_order_relaxed) > allAt) costAllEdges();
+        return edgeCost(a.edge).weighted(k);
+      },
+      sources, targets, targetExtra);
 }
 
 void Planner::finishChange(const std::vector<char>& touched) {
@@ -151,6 +263,11 @@ const CorridorGraph& Planner::corridors() const {
 
 void Planner::setWeight(double k) {
   params_.k = k;
+  if (allCosted_.load(std::memory_order_acquire)) weighGraph();  // else searches weigh as they go
+}
+
+void Planner::weighGraph() const {
+  const double k = params_.k;
   const VoronoiRoadmap& map = roadmap();
   // Into the memory of the last graph (and of the last edge lists): no fresh pages to fault in.
   graphEnds_.resize(map.edges.size());
@@ -262,6 +379,11 @@ ThreatUpdate Planner::apply(const std::vector<ThreatChange>& changes) {
     done.unknown = 0;  // counted again below, as the changes are made
   }
   for (const ThreatChange& c : changes) {
+    // A change in place works on every edge's cost (each gets the threat's exact term).
+    if (!allCosted_.load(std::memory_order_acquire)) {
+      costAllEdges();
+      forgetReached();
+    }
     bool inPlace = true;
     switch (c.kind) {
       case ThreatChange::Kind::AddRadar:

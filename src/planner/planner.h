@@ -2,6 +2,7 @@
 /// The planner: one threat field's shared parts (Voronoi roadmap, edge costs, threat index,
 /// corridor graph) and the seam that asks a planning method for a plan. Geometry in, plan out;
 /// knows nothing of time, files or rendering.
+#include <atomic>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -52,8 +53,22 @@ struct RrtStarParams {
   double rangeKm = 0.0;      ///< longest motion, km; 0 = OMPL's default (0.2 x the field's extent)
 };
 
+/// When the roadmap's edges are costed (docs/planner.md, "Costs when reached").
+enum class EdgeCosting {
+  /// Every edge at the build, on every core: for planners that replan, change threats or show
+  /// the whole roadmap (the engine, the viewer).
+  AtBuild,
+  /// An edge when a search first reaches it, kept for later plans: for one plan on a field at
+  /// scale, where a plan's search reaches a part of the roadmap. Anything that asks for all the
+  /// costs (edgeCosts(), graph(), apply) gets all of them, costed then. The plans are the same
+  /// to the bit as AtBuild's. Small fields (exact sums) and fields with a radar of kill radius 0
+  /// are costed at the build regardless.
+  WhenReached,
+};
+
 struct PlannerParams {
   Method method = Method::Paper;
+  EdgeCosting edgeCosting = EdgeCosting::AtBuild;
   double k = 0.5;  ///< equation (4) weight in [0, 1]: 1 fears threats, 0 saves fuel
   ApfParams apf;
   /// Roadmap edges tried as entry (and as exit) corridors, nearest first. Each is joined at its
@@ -105,12 +120,35 @@ class Planner {
   /// The Voronoi roadmap. Its edge ids are canonical (build order) until a change is applied in
   /// place (apply); then removed edges' ids are reused and new edges appended.
   const VoronoiRoadmap& roadmap() const { return *roadmap_; }
-  /// Cost parts of roadmap edge i (lethal edges included, flagged).
-  const std::vector<CostParts>& edgeCosts() const { return edgeCosts_; }
+  /// Cost parts of roadmap edge i (lethal edges included, flagged). Costs every edge not yet
+  /// costed (EdgeCosting::WhenReached).
+  const std::vector<CostParts>& edgeCosts() const;
+  /// Cost parts of roadmap edge i, costed now if it was not yet: the same bits as edgeCosts()[i].
+  /// Safe to call from several threads at once.
+  CostParts edgeCost(uint32_t i) const;
+  /// Whether roadmap edge i comes within a kill zone (edgeCosts()[i].lethal), without costing it.
+  bool edgeLethal(uint32_t i) const {
+    return edgeLethal_.empty() ? edgeCosts_[i].lethal : edgeLethal_[i] != 0;
+  }
+  /// Roadmap edges costed so far (all of them, but after a build with EdgeCosting::WhenReached).
+  size_t costedEdgeCount() const;
   /// Roadmap edges that keep outside every kill zone.
   size_t safeEdgeCount() const { return safeEdgeCount_; }
-  /// The roadmap weighted with the current k (lethal edges left out).
-  const Graph& graph() const { return graph_; }
+  /// The roadmap weighted with the current k (lethal edges left out). Costs every edge not yet
+  /// costed (EdgeCosting::WhenReached).
+  const Graph& graph() const;
+  /// dijkstra over graph(), with the edges not yet costed costed as the search reaches them: the
+  /// same routes, to the bit. Once kReachedShareBeforeAll of the edges are costed, the rest are
+  /// costed at once, on every core.
+  /// With `targetExtra` (dijkstra's), the search stops once no target left can do better.
+  std::vector<ShortestPath> searchRoadmap(const std::vector<Source>& sources,
+                                          const std::vector<uint32_t>& targets,
+                                          const std::vector<double>& targetExtra = {}) const;
+  /// A search that has costed an eighth of the roadmap will cost most of it (a plan across a
+  /// uniform field settles 81-84 % of the nodes): the rest on two cores then, rather than one
+  /// by one, costs such a plan 0.125 + 0.875 / 2 = 0.56 of costing them one by one, 12 % more
+  /// than costing all at the build (docs/performance.md, "Costs when reached").
+  static constexpr double kReachedShareBeforeAll = 0.125;
   /// Of field(), reach rho0: the APF walks' force and the kill-zone checks.
   const ThreatIndex& threatIndex() const { return index_; }
   /// The field's radar and SAM sums: the exact loops on small fields, the split sums at scale.
@@ -162,8 +200,20 @@ class Planner {
   void build();
   /// sums_, voronoi_ and index_ from field_ (side by side at scale).
   void buildSumsAndDiagram();
-  /// After a build: safe edges, piece length, the corridor graph dropped, the graph built.
+  /// After a build: safe edges, piece length, the corridor graph dropped, the graph built (or,
+  /// costs when reached, the roadmap's topology in its place).
   void finishBuild();
+  /// Whether this build costs its edges when reached (EdgeCosting::WhenReached, where it applies).
+  bool costsWhenReached() const;
+  /// Edge i's cost parts from scratch, as the build costs it.
+  CostParts costEdge(uint32_t i) const;
+  /// Costs every edge not yet costed and builds the weighted graph (costs when reached).
+  void costAllEdges() const;
+  /// graph_ from edgeCosts_ and the current k.
+  void weighGraph() const;
+  /// Every edge counted as costed, and the state of costs when reached dropped (a build's
+  /// start, and before a change in place, once all are costed).
+  void forgetReached();
   /// After a change in place: piece length from the running tally, the corridor graph
   /// dropped, the graph patched where `touched` (per edge, after the change's moves) is set.
   void finishChange(const std::vector<char>& touched);
@@ -196,7 +246,15 @@ class Planner {
   std::unique_ptr<VoronoiUpdater> voronoi_;
   const VoronoiRoadmap* roadmap_ =
       nullptr;  ///< voronoi_'s roadmap (the updater stays behind its header)
-  std::vector<CostParts> edgeCosts_;
+  /// Costs when reached: edges are costed from const plans, so these are mutable. An edge's
+  /// parts are written once, before its flag in costed_ is set (release), and read only after
+  /// the flag is seen (acquire) or once allCosted_ is; writes hold costingLock_.
+  mutable std::vector<CostParts> edgeCosts_;
+  mutable std::unique_ptr<std::atomic<uint8_t>[]> costed_;  ///< per edge; null when all costed
+  mutable std::atomic<bool> allCosted_{true};
+  mutable std::atomic<size_t> costedCount_{0};
+  mutable std::mutex costingLock_;
+  std::vector<char> edgeLethal_;  ///< costs when reached: each edge's kill-zone test, at the build
   size_t safeEdgeCount_ = 0;
   double safeLength_ = 0.0;  ///< of the safe edges, km: summed in order at a build, then tallied
   std::unique_ptr<EdgeBuckets> buckets_;
@@ -204,9 +262,14 @@ class Planner {
   ThreatSums sums_;    ///< of field_: the radar and SAM sums, exact or at scale
   Polyline hull_;
   double pieceLength_ = 100.0;
-  Graph graph_{0, {}, {}};
-  std::vector<std::pair<uint32_t, uint32_t>> graphEnds_;  ///< setWeight's lists, kept for reuse
-  std::vector<double> graphWeights_;
+  /// The weighted roadmap; with costs when reached, until all are costed, its topology: every
+  /// edge, of weight 0 (searchRoadmap weighs the arcs it reaches).
+  mutable Graph graph_{0, {}, {}};
+  /// Costs when reached: every edge of the roadmap, of weight 0, until the next build (a search
+  /// may still read it while another thread weighs graph_).
+  Graph topology_{0, {}, {}};
+  mutable std::vector<std::pair<uint32_t, uint32_t>> graphEnds_;  ///< weighGraph's lists, reused
+  mutable std::vector<double> graphWeights_;
   size_t changesInPlace_ = 0;  ///< since the last build
   mutable std::mutex corridorsLock_;
   mutable std::unique_ptr<CorridorGraph> corridors_;

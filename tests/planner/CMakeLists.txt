@@ -5,6 +5,7 @@ uavsim_test(planner_test unit
   corridor_graph_test.cpp
   dijkstra_test.cpp
   edge_cost_test.cpp
+  edge_costing_test.cpp
   kernel_table_test.cpp
   leg_costs_test.cpp
   method_registry_test.cpp

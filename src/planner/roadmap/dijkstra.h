@@ -1,6 +1,11 @@
 #pragma once
 /// Undirected Dijkstra (paper section 3.2) over a compact adjacency graph.
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
+#include <functional>
+#include <limits>
+#include <queue>
 #include <vector>
 
 namespace uav::planner {
@@ -85,5 +90,95 @@ struct Source {
 /// Each target gets its own route; all targets are searched in one pass.
 std::vector<ShortestPath> dijkstra(const Graph& g, const std::vector<Source>& sources,
                                    const std::vector<uint32_t>& targets);
+/// The same, for a caller that wants only the best of label + targetExtra[i] over the targets
+/// (targetExtra[i] >= 0 the cost beyond targets[i]): the search stops once every label left
+/// exceeds the best such total of a settled target. Every target whose label is at most that
+/// total is found as dijkstra finds it; the others may be reported unreachable.
+std::vector<ShortestPath> dijkstra(const Graph& g, const std::vector<Source>& sources,
+                                   const std::vector<uint32_t>& targets,
+                                   const std::vector<double>& targetExtra);
+
+/// The same search with each arc's weight asked of `weightOf(const Graph::Arc&)` when the search
+/// first relaxes it (an arc into a settled node is never asked), and left out when that weight
+/// is non-finite or negative: over a graph whose kept arcs are those with a usable weightOf, it
+/// settles the same nodes in the same order and gives the same routes as dijkstra over the
+/// graph built with those weights (tests/planner/edge_costing_test.cpp). Planner's costs when
+/// reached run it over the roadmap's whole topology, costing an edge when the search reaches it.
+/// `targetExtra`: empty, or as dijkstra's with it.
+template <class WeightOf>
+std::vector<ShortestPath> dijkstraWith(const Graph& g, WeightOf&& weightOf,
+                                       const std::vector<Source>& sources,
+                                       const std::vector<uint32_t>& targets,
+                                       const std::vector<double>& targetExtra = {}) {
+  const uint32_t n = g.nodeCount();
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  constexpr uint32_t kNone = std::numeric_limits<uint32_t>::max();
+  std::vector<double> label(n, kInf);  // T labels, made permanent (P) when settled
+  std::vector<uint32_t> prevNode(n, kNone), prevEdge(n, kNone);
+  std::vector<char> settled(n, 0);
+
+  using Entry = std::pair<double, uint32_t>;  // (label, node): ties go to the smaller node id
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> heap;
+  for (const Source& s : sources) {
+    if (s.node < n && s.cost < label[s.node]) {
+      label[s.node] = s.cost;
+      heap.push({s.cost, s.node});
+    }
+  }
+
+  size_t targetsLeft = targets.size();
+  std::vector<char> isTarget(n, 0);
+  for (uint32_t t : targets)
+    if (t < n) isTarget[t] = 1;
+  std::vector<double> extraAt;  // per node: the least extra of a target there
+  if (!targetExtra.empty()) {
+    extraAt.assign(n, kInf);
+    for (size_t i = 0; i < targets.size(); ++i)
+      if (targets[i] < n) extraAt[targets[i]] = std::min(extraAt[targets[i]], targetExtra[i]);
+  }
+  double bestTotal = kInf;  // of a settled target, label + extra
+
+  while (!heap.empty() && targetsLeft > 0) {
+    const auto [d, v] = heap.top();
+    heap.pop();
+    if (settled[v] || d > label[v]) continue;  // stale heap entry
+    if (d > bestTotal) break;                  // no target left can do better
+    settled[v] = 1;
+    if (isTarget[v]) {
+      isTarget[v] = 0;
+      --targetsLeft;
+      // A little above: the caller adds the parts in its own order, which may round up.
+      if (!extraAt.empty()) bestTotal = std::min(bestTotal, (d + extraAt[v]) * (1.0 + 1e-12));
+    }
+    for (const Graph::Arc* a = g.begin(v); a != g.end(v); ++a) {
+      if (settled[a->to]) continue;
+      const double w = weightOf(*a);
+      if (!(std::isfinite(w) && w >= 0.0)) continue;
+      const double nd = d + w;
+      if (nd < label[a->to]) {
+        label[a->to] = nd;
+        prevNode[a->to] = v;
+        prevEdge[a->to] = a->edge;
+        heap.push({nd, a->to});
+      }
+    }
+  }
+
+  std::vector<ShortestPath> out(targets.size());
+  for (size_t i = 0; i < targets.size(); ++i) {
+    const uint32_t t = targets[i];
+    if (t >= n || !settled[t]) continue;
+    ShortestPath& sp = out[i];
+    sp.status = SearchStatus::Found;
+    sp.cost = label[t];
+    for (uint32_t v = t; v != kNone; v = prevNode[v]) {
+      sp.nodes.push_back(v);
+      if (prevEdge[v] != kNone) sp.edges.push_back(prevEdge[v]);
+    }
+    std::reverse(sp.nodes.begin(), sp.nodes.end());
+    std::reverse(sp.edges.begin(), sp.edges.end());
+  }
+  return out;
+}
 
 }  // namespace uav::planner

@@ -38,12 +38,38 @@ struct Connector {
   CostParts toB;   ///< of the edge piece from join to node b
 };
 
+/// The roadmap's edge costs and its search as the pipeline reads them: a planner's own (costed
+/// as the search reaches them, where the planner costs so), or the fallback's lists.
+class RoadmapCosts {
+ public:
+  explicit RoadmapCosts(const Planner& planner) : planner_(&planner) {}
+  RoadmapCosts(const std::vector<CostParts>& costs, const Graph& graph)
+      : costs_(&costs), graph_(&graph) {}
+
+  CostParts cost(uint32_t edge) const {
+    return planner_ != nullptr ? planner_->edgeCost(edge) : (*costs_)[edge];
+  }
+  bool lethal(uint32_t edge) const {
+    return planner_ != nullptr ? planner_->edgeLethal(edge) : (*costs_)[edge].lethal;
+  }
+  std::vector<ShortestPath> search(const std::vector<Source>& sources,
+                                   const std::vector<uint32_t>& targets,
+                                   const std::vector<double>& targetExtra) const {
+    return planner_ != nullptr ? planner_->searchRoadmap(sources, targets, targetExtra)
+                               : dijkstra(*graph_, sources, targets, targetExtra);
+  }
+
+ private:
+  const Planner* planner_ = nullptr;
+  const std::vector<CostParts>* costs_ = nullptr;
+  const Graph* graph_ = nullptr;
+};
+
 /// What the pipeline runs on: the planner's own roadmap, or (for the fallback) the roadmap
 /// completed by the battlefield's border, with APF settings scaled to the field.
 struct PipelineInputs {
   const VoronoiRoadmap& map;
-  const std::vector<CostParts>& edgeCosts;
-  const Graph& graph;
+  RoadmapCosts costs;
   size_t safeEdgeCount;
   const ApfParams& apf;
   const ThreatIndex& index;  ///< reach at least apf.rho0
@@ -80,7 +106,7 @@ class PaperPipeline {
 std::vector<uint32_t> PaperPipeline::nearestEdges(const Vec2& p) const {
   std::vector<std::pair<double, uint32_t>> byDistance;
   for (uint32_t i = 0; i < map_.edges.size(); ++i) {
-    if (in_.edgeCosts[i].lethal) continue;
+    if (in_.costs.lethal(i)) continue;
     const RoadmapEdge& e = map_.edges[i];
     byDistance.emplace_back(distancePointSegment(map_.edgeStart(e), map_.edgeEnd(e), p), i);
   }
@@ -108,7 +134,7 @@ std::optional<Connector> PaperPipeline::connector(const Vec2& point, bool fromPo
   if (apf.status != ApfStatus::Reached) return std::nullopt;
   CostParts cost = polylineCost(p_.costModel(), in_.index, apf.path, p_.costPieceLength());
   if (cost.lethal) return std::nullopt;
-  const CostParts& whole = in_.edgeCosts[edge];
+  const CostParts whole = in_.costs.cost(edge);
   return Connector{edge,
                    join,
                    std::move(apf),
@@ -177,7 +203,19 @@ Plan PaperPipeline::plan(const Vec2& start, const Vec2& goal, double initialHead
     }
     std::sort(targets.begin(), targets.end());
     targets.erase(std::unique(targets.begin(), targets.end()), targets.end());
-    const std::vector<ShortestPath> routes = dijkstra(in_.graph, sources, targets);
+    // Beyond each target node, the least of its exits' (edge piece + connector): the search
+    // stops once no target left can beat the best total found (the choice below is the same,
+    // and a search need not exhaust a part of the roadmap cut off from a far exit).
+    std::vector<double> extra(targets.size(), kInf);
+    for (const Connector& x : exits) {
+      const RoadmapEdge& e = map_.edges[x.edge];
+      for (const auto& [node, piece] : {std::pair{e.a, x.toA}, std::pair{e.b, x.toB}}) {
+        double& at =
+            extra[std::lower_bound(targets.begin(), targets.end(), node) - targets.begin()];
+        at = std::min(at, piece.weighted(k) + x.cost.weighted(k));
+      }
+    }
+    const std::vector<ShortestPath> routes = in_.costs.search(sources, targets, extra);
     auto routeTo = [&](uint32_t node) -> const ShortestPath& {
       return routes[std::lower_bound(targets.begin(), targets.end(), node) - targets.begin()];
     };
@@ -204,7 +242,7 @@ Plan PaperPipeline::plan(const Vec2& start, const Vec2& goal, double initialHead
       for (size_t i = 0; i < entries.size(); ++i) {  // along one shared edge, join to join
         if (entries[i].edge != x.edge) continue;
         const CostParts piece =
-            edgePieceCost(p_.costModel(), entries[i].join, x.join, in_.edgeCosts[x.edge]);
+            edgePieceCost(p_.costModel(), entries[i].join, x.join, in_.costs.cost(x.edge));
         const double total = entries[i].cost.weighted(k) + piece.weighted(k) + x.cost.weighted(k);
         if (total < bestTotal) {
           bestTotal = total;
@@ -219,14 +257,14 @@ Plan PaperPipeline::plan(const Vec2& start, const Vec2& goal, double initialHead
       PlanPart routePart{PlanPart::Kind::Route, {in.join}, {}, std::nullopt};
       if (best.route == nullptr) {
         routePart.points.push_back(out.join);
-        routePart.cost = edgePieceCost(p_.costModel(), in.join, out.join, in_.edgeCosts[out.edge]);
+        routePart.cost = edgePieceCost(p_.costModel(), in.join, out.join, in_.costs.cost(out.edge));
       } else {
         const ShortestPath& r = *best.route;
         const RoadmapEdge& inEdge = map_.edges[in.edge];
         routePart.cost = r.nodes.front() == inEdge.a ? in.toA : in.toB;
         for (size_t i = 0; i < r.nodes.size(); ++i) {
           routePart.points.push_back(map_.nodes[r.nodes[i]]);
-          if (i > 0) routePart.cost += in_.edgeCosts[r.edges[i - 1]];
+          if (i > 0) routePart.cost += in_.costs.cost(r.edges[i - 1]);
         }
         routePart.cost += best.exitViaA ? out.toA : out.toB;
         routePart.points.push_back(out.join);
@@ -274,8 +312,8 @@ Plan PaperPipeline::plan(const Vec2& start, const Vec2& goal, double initialHead
 
 Plan planPaperPipeline(const Planner& planner, const Vec2& start, const Vec2& goal,
                        double heading) {
-  const PipelineInputs in{planner.roadmap(),       planner.edgeCosts(),  planner.graph(),
-                          planner.safeEdgeCount(), planner.params().apf, planner.threatIndex()};
+  const PipelineInputs in{planner.roadmap(), RoadmapCosts(planner), planner.safeEdgeCount(),
+                          planner.params().apf, planner.threatIndex()};
   return PaperPipeline(planner, in).plan(start, goal, heading);
 }
 
@@ -323,7 +361,7 @@ Plan completedPipeline(const Planner& planner, const Vec2& start, const Vec2& go
   const Graph graph(static_cast<uint32_t>(map.nodes.size()), ends, weights);
   const ApfParams apf = scaledApf(planner.params().apf, field.battlefield);
   const ThreatIndex index(field, apf.rho0);
-  PipelineInputs in{map, costs, graph, safe, apf, index};
+  PipelineInputs in{map, RoadmapCosts(costs, graph), safe, apf, index};
   in.straightJoins = true;
   Plan plan = PaperPipeline(planner, in).plan(s, g, startExit.empty() ? heading : NAN);
   if (plan.status != PlanStatus::Found) return plan;
