@@ -15,7 +15,10 @@ from collections import defaultdict
 PHASES = [  # (benchmark prefix, label)
     ("BM_DelaunayTriangulation", "floor: CGAL's Delaunay triangulation of the threats"),
     ("BM_ColdPlan/paper", "full plan, paper method (roadmap, edge costs, plan; nothing built before)"),
-    ("BM_ColdPlan/refined", "full plan, refined method (the same and its corridor graph)"),
+    ("BM_ColdPlan/paper_when_reached", "the same, edges costed when reached (`uavsim plan`)"),
+    ("BM_ColdPlanLocal/at_build", "full plan of a 566 km leg mid-field, edges costed at the build"),
+    ("BM_ColdPlanLocal/when_reached", "the same leg, edges costed when reached"),
+    ("BM_ColdPlan/refined", "full plan, refined method (its corridor graph; no roadmap edge costed)"),
     ("BM_RoadmapWithEdgeCosts", "roadmap + edge costs"),
     ("BM_VoronoiDiagramOnly", "of which: Voronoi roadmap (CGAL)"),
     ("BM_ThreatSumsOnly", "of which: threat sums (grids above 1,000 threats)"),
@@ -80,6 +83,8 @@ def table(times):
 # the same run and the same field.
 RATIO_PHASES = [
     ("BM_ColdPlan/paper", "full plan, paper method"),
+    ("BM_ColdPlan/paper_when_reached", "the same, edges costed when reached"),
+    ("BM_ColdPlanLocal/when_reached", "full plan of a 566 km leg, costed when reached"),
     ("BM_ColdPlan/refined", "full plan, refined method"),
     ("BM_RoadmapWithEdgeCosts", "roadmap + edge costs"),
     ("BM_VoronoiDiagramOnly", "Voronoi roadmap (CGAL)"),
@@ -118,8 +123,8 @@ def figure(times, path):
 
     fig, axes = plt.subplots(1, 2, figsize=(11, 6.0), sharey=True)
     for ax, clustered in zip(axes, (0, 1)):
-        styles = ["-", "o-", "s-", "o--", "s--", "^--", "v:", "D-", "x-", "<-.", ">-.", "P-", "*--",
-                  "h:", "1-", "2--"]
+        styles = ["-", "o-", "o:", "d-", "d:", "s-", "o--", "s--", "^--", "v:", "D-", "x-", "<-.",
+                  ">-.", "P-", "*--", "h:", "1-", "2--", "3:"]
         colours = plt.get_cmap("tab20").colors  # 20 distinct colours: no two phases share one
         for i, ((prefix, label), style) in enumerate(zip(PHASES, styles)):
             row = times.get((prefix, clustered))
