@@ -121,7 +121,7 @@ def figure(times, path):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    fig, axes = plt.subplots(1, 2, figsize=(11, 6.0), sharey=True)
+    fig, axes = plt.subplots(1, 2, figsize=(11, 7.6), sharey=True)
     for ax, clustered in zip(axes, (0, 1)):
         styles = ["-", "o-", "o:", "d-", "d:", "s-", "o--", "s--", "^--", "v:", "D-", "x-", "<-.",
                   ">-.", "P-", "*--", "h:", "1-", "2--", "3:"]
@@ -142,9 +142,9 @@ def figure(times, path):
         ax.grid(True, which="major", color="#dddddd")
     axes[0].set_ylabel("wall time (ms), median")
     handles, labels = axes[0].get_legend_handles_labels()
-    fig.legend(handles, labels, loc="lower center", ncol=3, fontsize=8, frameon=False)
+    fig.legend(handles, labels, loc="lower center", ncol=2, fontsize=8, frameon=False)
     fig.suptitle("bench_scale: time against threat count, each phase (2 cores)", fontsize=11)
-    fig.tight_layout(rect=(0, 0.2, 1, 1))
+    fig.tight_layout(rect=(0, 0.3, 1, 1))
     fig.savefig(path, dpi=100)
 
 
