@@ -118,9 +118,7 @@ void Planner::finishBuild() {
   if (allCosted_.load(std::memory_order_acquire)) {
     weighGraph();
   } else {
-    std::vector<std::pair<uint32_t, uint32_t>> ends(map.edges.size());
-    for (size_t i = 0; i < map.edges.size(); ++i) ends[i] = {map.edges[i].a, map.edges[i].b};
-    topology_.assign(static_cast<uint32_t>(map.nodes.size()), ends,
+    topology_.assign(static_cast<uint32_t>(map.nodes.size()), edgeEnds(),
                      std::vector<double>(map.edges.size(), 0.0));
   }
 }
@@ -178,7 +176,6 @@ void Planner::costAllEdges() const {
     costed_[i].store(1, std::memory_order_release);
   });
   weighGraph();
-  costedCount_.store(edgeCosts_.size(), std::memory_order_relaxed);
   allCosted_.store(true, std::memory_order_release);
 }
 
@@ -186,7 +183,6 @@ void Planner::forgetReached() {
   costed_.reset();
   edgeLethal_.clear();
   topology_ = Graph{0, {}, {}};
-  costedCount_.store(edgeCosts_.size(), std::memory_order_relaxed);
   allCosted_.store(true, std::memory_order_release);
 }
 
@@ -194,8 +190,7 @@ std::vector<ShortestPath> Planner::searchRoadmap(const std::vector<Source>& sour
                                                  const std::vector<uint32_t>& targets,
                                                  const std::vector<double>& targetExtra) const {
   if (allCosted_.load(std::memory_order_acquire))
-    return targetExtra.empty() ? dijkstra(graph_, sources, targets)
-                               : dijkstra(graph_, sources, targets, targetExtra);
+    return dijkstra(graph_, sources, targets, targetExtra);
   const double k = params_.k;
   const size_t allAt = static_cast<size_t>(kReachedShareBeforeAll * double(edgeCosts_.size()));
   return dijkstraWith(
@@ -266,17 +261,21 @@ void Planner::setWeight(double k) {
   if (allCosted_.load(std::memory_order_acquire)) weighGraph();  // else searches weigh as they go
 }
 
+const std::vector<std::pair<uint32_t, uint32_t>>& Planner::edgeEnds() const {
+  const VoronoiRoadmap& map = roadmap();
+  graphEnds_.resize(map.edges.size());
+  for (size_t i = 0; i < map.edges.size(); ++i) graphEnds_[i] = {map.edges[i].a, map.edges[i].b};
+  return graphEnds_;
+}
+
 void Planner::weighGraph() const {
   const double k = params_.k;
   const VoronoiRoadmap& map = roadmap();
   // Into the memory of the last graph (and of the last edge lists): no fresh pages to fault in.
-  graphEnds_.resize(map.edges.size());
   graphWeights_.resize(map.edges.size());
-  for (size_t i = 0; i < map.edges.size(); ++i) {
-    graphEnds_[i] = {map.edges[i].a, map.edges[i].b};
+  for (size_t i = 0; i < map.edges.size(); ++i)
     graphWeights_[i] = edgeCosts_[i].weighted(k);  // lethal edges are infinite: left out
-  }
-  graph_.assign(static_cast<uint32_t>(map.nodes.size()), graphEnds_, graphWeights_);
+  graph_.assign(static_cast<uint32_t>(map.nodes.size()), edgeEnds(), graphWeights_);
 }
 
 Plan Planner::plan(const PlanRequest& request) const {

@@ -211,6 +211,8 @@ class Planner {
   void costAllEdges() const;
   /// graph_ from edgeCosts_ and the current k.
   void weighGraph() const;
+  /// Each roadmap edge's {a, b}, in graphEnds_ (reused): the weighted graph's and the topology's.
+  const std::vector<std::pair<uint32_t, uint32_t>>& edgeEnds() const;
   /// Every edge counted as costed, and the state of costs when reached dropped (a build's
   /// start, and before a change in place, once all are costed).
   void forgetReached();
@@ -252,7 +254,7 @@ class Planner {
   mutable std::vector<CostParts> edgeCosts_;
   mutable std::unique_ptr<std::atomic<uint8_t>[]> costed_;  ///< per edge; null when all costed
   mutable std::atomic<bool> allCosted_{true};
-  mutable std::atomic<size_t> costedCount_{0};
+  mutable std::atomic<size_t> costedCount_{0};  ///< read only until allCosted_
   mutable std::mutex costingLock_;
   std::vector<char> edgeLethal_;  ///< costs when reached: each edge's kill-zone test, at the build
   size_t safeEdgeCount_ = 0;
@@ -268,7 +270,7 @@ class Planner {
   /// Costs when reached: every edge of the roadmap, of weight 0, until the next build (a search
   /// may still read it while another thread weighs graph_).
   Graph topology_{0, {}, {}};
-  mutable std::vector<std::pair<uint32_t, uint32_t>> graphEnds_;  ///< weighGraph's lists, reused
+  mutable std::vector<std::pair<uint32_t, uint32_t>> graphEnds_;  ///< edgeEnds()'s, reused
   mutable std::vector<double> graphWeights_;
   size_t changesInPlace_ = 0;  ///< since the last build
   mutable std::mutex corridorsLock_;

@@ -161,12 +161,6 @@ void Graph::patch(uint32_t nodeCount, uint32_t edgeCount, std::vector<EdgeUpdate
 }
 
 std::vector<ShortestPath> dijkstra(const Graph& g, const std::vector<Source>& sources,
-                                   const std::vector<uint32_t>& targets) {
-  return dijkstraWith(
-      g, [](const Graph::Arc& a) { return a.weight; }, sources, targets);
-}
-
-std::vector<ShortestPath> dijkstra(const Graph& g, const std::vector<Source>& sources,
                                    const std::vector<uint32_t>& targets,
                                    const std::vector<double>& targetExtra) {
   return dijkstraWith(

@@ -88,15 +88,14 @@ struct Source {
 /// Dijkstra with a binary heap. Ties between equal labels are broken by the smaller node id,
 /// and between equal-cost predecessors by the first settled, so results are deterministic.
 /// Each target gets its own route; all targets are searched in one pass.
-std::vector<ShortestPath> dijkstra(const Graph& g, const std::vector<Source>& sources,
-                                   const std::vector<uint32_t>& targets);
-/// The same, for a caller that wants only the best of label + targetExtra[i] over the targets
-/// (targetExtra[i] >= 0 the cost beyond targets[i]): the search stops once every label left
-/// exceeds the best such total of a settled target. Every target whose label is at most that
-/// total is found as dijkstra finds it; the others may be reported unreachable.
+/// With `targetExtra` (one per target, or empty), for a caller that wants only the best of
+/// label + targetExtra[i] over the targets (targetExtra[i] >= 0 the cost beyond targets[i]): the
+/// search stops once every label left exceeds the best such total of a settled target. Every
+/// target whose label is at most that total is found as without it; the others may be reported
+/// unreachable.
 std::vector<ShortestPath> dijkstra(const Graph& g, const std::vector<Source>& sources,
                                    const std::vector<uint32_t>& targets,
-                                   const std::vector<double>& targetExtra);
+                                   const std::vector<double>& targetExtra = {});
 
 /// The same search with each arc's weight asked of `weightOf(const Graph::Arc&)` when the search
 /// first relaxes it (an arc into a settled node is never asked), and left out when that weight
